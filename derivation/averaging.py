@@ -1,0 +1,134 @@
+"""Step 3: the collision average over theta in [0, pi], alpha in [alpha1, alpha2].
+
+<f> = int_0^pi int_{-alpha2}^{alpha2} f dalpha dtheta / int_0^pi int_{-alpha2}^{alpha2} dalpha dtheta
+
+with alpha2 = -alpha1 = pi/2 - asin(R sin 2 theta) (eq 15, or eq 17 when asin is
+linear).  Nothing here calls ``sympy.integrate``; both integrals are reduced to
+closed-form moments:
+
+* alpha: cos^p(alpha) sin^q(alpha) is a finite cosine series (product to sum),
+  and int_{-a}^{a} cos(k alpha) dalpha = 2 sin(k a)/k (2a for k = 0);
+* alpha2 then enters only through alpha2 and sin(k alpha2), each turned into a
+  polynomial in x = R sin 2 theta by the configuration (Appendix A);
+* theta: the integrand is a polynomial in sin(theta), cos(theta), and
+  int_0^pi sin^a cos^b dtheta = B((a+1)/2, (b+1)/2) for even b, 0 for odd b.
+"""
+
+from __future__ import annotations
+
+from functools import lru_cache
+
+import sympy as sp
+
+from .config import ModelConfig
+from .symbols import R, alpha, theta
+
+_ca, _sa, _ct, _st, _x, _z, _y = sp.symbols("c_alpha s_alpha c_theta s_theta x z y")
+
+
+@lru_cache(maxsize=None)
+def cosine_series(p: int, q: int) -> tuple[tuple[int, sp.Expr], ...]:
+    """cos(a)^p sin(a)^q for even q as sum_k c_k cos(k a); returns ((k, c_k), ...)."""
+    z = _z  # z = exp(i a)
+    e = sp.expand(((z + 1 / z) / 2) ** p * ((z - 1 / z) / (2 * sp.I)) ** q)
+    coeffs = {}
+    for term in sp.Add.make_args(e):
+        c, k = term.as_coeff_exponent(z)
+        coeffs[int(k)] = coeffs.get(int(k), 0) + c
+    out = [(0, sp.nsimplify(coeffs.get(0, 0)))]
+    for k in range(1, p + q + 1):
+        ck = coeffs.get(k, 0) + coeffs.get(-k, 0)
+        if ck != 0:
+            out.append((k, sp.nsimplify(ck)))
+    return tuple(out)
+
+
+def _truncate(poly_expr: sp.Expr, var: sp.Symbol, order: int) -> sp.Expr:
+    """Drop the powers of ``var`` above ``order`` from a polynomial."""
+    p = sp.Poly(sp.expand(poly_expr), var)
+    return sp.Add(*(c * var**m for (m,), c in p.terms() if m <= order))
+
+
+def _series(expr: sp.Expr, var: sp.Symbol, order: int) -> sp.Expr:
+    """Taylor polynomial of expr in ``var`` about 0, through var**order."""
+    return sp.series(expr, var, 0, order + 1).removeO()
+
+
+@lru_cache(maxsize=None)
+def alpha2_series(config: ModelConfig) -> sp.Expr:
+    """alpha2 as a polynomial in x = R sin 2 theta through x**r_order (eq 15/17)."""
+    if config.asin == "linear":
+        return sp.pi / 2 - _x
+    return sp.pi / 2 - _series(sp.asin(_x), _x, config.r_order)
+
+
+def maclaurin_sin(y: sp.Expr, terms: int) -> sp.Expr:
+    """sin y by its Maclaurin polynomial with ``terms`` non-zero terms (Appendix A)."""
+    return sp.Add(*((-1) ** j * y ** (2 * j + 1) / sp.factorial(2 * j + 1) for j in range(terms)))
+
+
+@lru_cache(maxsize=None)
+def sin_k_alpha2(k: int, config: ModelConfig) -> sp.Expr:
+    """sin(k alpha2) as a polynomial in x through x**r_order."""
+    a2 = alpha2_series(config)
+    if config.trig == "maclaurin":
+        return _truncate(maclaurin_sin(k * a2, config.maclaurin_terms), _x, config.r_order)
+    # true sine: sin(k pi/2 - k d) with d = pi/2 - alpha2 = O(x)
+    d = sp.expand(sp.pi / 2 - a2)
+    kp = k * sp.pi / 2
+    cos_d = _truncate(_series(sp.cos(_y), _y, config.r_order).subs(_y, d), _x, config.r_order)
+    sin_d = _truncate(_series(sp.sin(_y), _y, config.r_order).subs(_y, d), _x, config.r_order)
+    return sp.expand(sp.sin(kp) * cos_d - sp.cos(kp) * sin_d)
+
+
+@lru_cache(maxsize=None)
+def alpha_moment(p: int, q: int, config: ModelConfig) -> sp.Expr:
+    """int_{-alpha2}^{alpha2} cos^p sin^q dalpha as a polynomial in x."""
+    if q % 2:
+        return sp.Integer(0)
+    total = sp.Integer(0)
+    for k, c in cosine_series(p, q):
+        total += c * (2 * alpha2_series(config) if k == 0 else 2 * sin_k_alpha2(k, config) / k)
+    return sp.expand(total)
+
+
+@lru_cache(maxsize=None)
+def theta_moment(a: int, b: int) -> sp.Expr:
+    """int_0^pi sin^a(theta) cos^b(theta) dtheta (Beta function; 0 for odd b)."""
+    if b % 2:
+        return sp.Integer(0)
+    h = sp.Rational(1, 2)
+    return sp.simplify(sp.gamma(a * h + h) * sp.gamma(b * h + h) / sp.gamma((a + b) * h + 1))
+
+
+def _to_polynomial_form(expr: sp.Expr) -> sp.Expr:
+    return sp.expand(
+        expr.subs({sp.sin(alpha): _sa, sp.cos(alpha): _ca, sp.sin(theta): _st, sp.cos(theta): _ct})
+    )
+
+
+def collision_integral(expr: sp.Expr, config: ModelConfig) -> sp.Expr:
+    """int_0^pi int_{-alpha2}^{alpha2} expr dalpha dtheta, truncated after R**r_order.
+
+    ``expr`` must be a polynomial in sin/cos of theta and alpha with
+    coefficients free of theta and alpha.
+    """
+    e = _to_polynomial_form(expr)
+    if e.has(theta) or e.has(alpha):
+        raise ValueError("integrand must be a polynomial in sin/cos of theta and alpha")
+    poly_alpha = sp.Poly(e, _ca, _sa)
+    after_alpha = sp.Integer(0)
+    for (p, q), coeff in poly_alpha.terms():
+        after_alpha += coeff * alpha_moment(p, q, config)
+    after_alpha = sp.expand(after_alpha.subs(_x, 2 * R * _st * _ct))
+    after_alpha = _truncate(after_alpha, R, config.r_order)
+    poly_theta = sp.Poly(after_alpha, _st, _ct)
+    result = sp.Integer(0)
+    for (a, b), coeff in poly_theta.terms():
+        result += coeff * theta_moment(a, b)
+    return sp.expand(result)
+
+
+def collision_average(expr: sp.Expr, config: ModelConfig) -> sp.Expr:
+    """<expr> over the collision domain (the denominator is pi**2 for both asin choices)."""
+    return sp.expand(collision_integral(expr, config) / collision_integral(sp.Integer(1), config))

@@ -1,0 +1,142 @@
+"""Step 5: closure and constitutive relations (eq 10-14, 33-38).
+
+The averages of step 4 are written in the report's variables, with
+r = D gamma / v' (= 2 sqrt(2) R, eq 16), per unit disk mass m:
+
+    dM1 = v' M1(r),  dM2 = v' M2(r),  dE = v'^2 E(r),  w'^2 = (v'/D)^2 W(r),
+
+each a polynomial in r whose coefficient of r^j is a polynomial in epsilon: the
+printed eq 23, 25, 29 and 32 are exactly these coefficients.  The energy
+balance D gamma dM1 = dE (eq 14) fixes r, hence v'/(D gamma) = 1/r, as a
+function of epsilon alone; every output is a function of epsilon (and C, Co).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, fields
+
+import sympy as sp
+
+from . import averages
+from .cache import cached_step
+from .config import ModelConfig
+from .symbols import C, Co, D, R, epsilon, v
+
+#: r = D gamma / v'
+r = sp.Symbol("r", positive=True)
+
+
+@dataclass(frozen=True)
+class Averages:
+    """The four collision averages as polynomials in r = D gamma / v'."""
+
+    dM1: sp.Expr  # dM1 / (m v')
+    dM2: sp.Expr  # dM2 / (m v')
+    dE: sp.Expr  # dE / (m v'^2)
+    w2: sp.Expr  # w'^2 / (v'/D)^2
+
+
+@cached_step(Averages)
+def collision_averages(config: ModelConfig) -> Averages:
+    """Steps 1-4 for one configuration, in powers of r = D gamma / v'."""
+    at = {R: r / (2 * sp.sqrt(2))}
+    return Averages(
+        dM1=sp.expand((averages.delta_M1(config) / v).subs(at)),
+        dM2=sp.expand((averages.delta_M2(config) / v).subs(at)),
+        dE=sp.expand((averages.delta_E(config) / v**2).subs(at)),
+        w2=sp.expand((averages.w_prime_squared(config) * D**2 / v**2).subs(at)),
+    )
+
+
+def coefficient_blocks(avg: Averages) -> tuple[Averages, dict[sp.Symbol, sp.Expr]]:
+    """Name each non-zero r-coefficient of the averages (``dM1_1``, ``dE_0``, ...).
+
+    ``dE_2`` is the coefficient of (D gamma)^2 in dE/m, ``dE_0`` that of v'^2,
+    and so on (the printed eq 23, 25, 29, 32).  Returns the averages rewritten
+    with those symbols and the map from each symbol to its polynomial in
+    epsilon, so that the closure stays readable and generated code evaluates
+    each polynomial once.
+    """
+    blocks: dict[sp.Symbol, sp.Expr] = {}
+    named = {}
+    for f in fields(avg):
+        poly = sp.Poly(getattr(avg, f.name), r)
+        expr = sp.Integer(0)
+        for (power,), coeff in sorted(poly.terms()):
+            sym = sp.Symbol(f"{f.name}_{power}", real=True)
+            blocks[sym] = sp.expand(coeff)
+            expr += sym * r**power
+        named[f.name] = expr
+    return Averages(**named), blocks
+
+
+def energy_balance(avg: Averages) -> sp.Expr:
+    """(v'/(D gamma))^2 from eq 14, D gamma dM1 = dE, i.e. r M1(r) = E(r).
+
+    Through r^2 this is linear in r^2 and gives eq 33:
+    (v'/(D gamma))^2 = (dM1_1 - dE_2) / dE_0.
+    """
+    eq = sp.Poly(sp.expand(r * avg.dM1 - avg.dE), r)
+    if eq.degree() != 2 or eq.coeff_monomial(r) != 0:
+        raise NotImplementedError("energy balance must be a quadratic in r without a linear term")
+    return sp.factor(-eq.coeff_monomial(r**2) / eq.coeff_monomial(1))
+
+
+def gap_ratio() -> sp.Expr:
+    """s/D = (Co/C)^(1/2) - 1 (eq 13), written as (Co - C) / (C^(1/2) (C^(1/2) + Co^(1/2))).
+
+    The naive form cancels catastrophically as C -> Co; this one keeps full
+    relative precision because Co - C is exact there (Sterbenz).
+    """
+    return (Co - C) / (sp.sqrt(C) * (sp.sqrt(C) + sp.sqrt(Co)))
+
+
+@dataclass(frozen=True)
+class ConstitutiveRelations:
+    """Dimensionless outputs of one model, as SymPy expressions.
+
+    Units: v_prime = v'/(D gamma); w_prime = w'/gamma; delta_M1, delta_M2 per
+    m D gamma; delta_E per m (D gamma)^2; T21_star, T22_star per
+    rho_s d C D^2 gamma^2 (eq 36); Tr_over_Tt the energy partition (eq 37-38);
+    R = D gamma / (2 sqrt(2) v') (eq 16).
+    """
+
+    R: sp.Expr
+    v_prime: sp.Expr
+    w_prime: sp.Expr
+    delta_M1: sp.Expr
+    delta_M2: sp.Expr
+    delta_E: sp.Expr
+    T21_star: sp.Expr
+    T22_star: sp.Expr
+    Tr_over_Tt: sp.Expr
+
+
+def constitutive_relations(avg: Averages, config: ModelConfig) -> ConstitutiveRelations:
+    """v' (eq 33), w' (eq 34), stresses (eq 11, 35-36) and Tr/Tt (eq 37-38).
+
+    T21 = p (v'/s) dM1 and T22 = -p (v'/s) dM2 (eq 11a-b, p = 4C/(pi D),
+    m = rho_s pi D^2 d/4) give T21* = (v'/(D gamma)) (dM1/(m D gamma)) / (s/D),
+    likewise T22*; Tr/Tt = (I w'^2)/(m v'^2) with I/m = K D^2/4.
+    """
+    v_hat2 = energy_balance(avg)  # (v'/(D gamma))^2
+    v_hat = sp.sqrt(v_hat2)
+    at = {r: 1 / v_hat}
+    dM1 = avg.dM1.subs(at) * v_hat  # per m D gamma
+    dM2 = avg.dM2.subs(at) * v_hat
+    w2 = avg.w2.subs(at)
+    gap = sp.Symbol("s_over_D", positive=True)
+    rel = dict(
+        R=1 / (2 * sp.sqrt(2) * v_hat),
+        v_prime=v_hat,
+        w_prime=sp.sqrt(w2 * v_hat2),
+        delta_M1=dM1,
+        delta_M2=dM2,
+        delta_E=avg.dE.subs(at) * v_hat2,
+        T21_star=v_hat * dM1 / gap,
+        T22_star=-v_hat * dM2 / gap,
+        Tr_over_Tt=config.K / 4 * w2,
+    )
+    return ConstitutiveRelations(
+        **{k: sp.factor(sp.simplify(e)).subs(gap, gap_ratio()) for k, e in rel.items()}
+    )

@@ -1,0 +1,209 @@
+"""Code generation: one plain-numpy module per model (``generated/<name>.py``).
+
+The emitted module is deterministic (same derivation -> same bytes, whatever
+PYTHONHASHSEED): polynomial blocks are printed in Horner form with
+shortest-round-trip float literals, outputs go through SymPy's CSE with
+canonical ordering, and nothing depends on set or dict iteration order.
+"""
+
+from __future__ import annotations
+
+from dataclasses import asdict, dataclass, fields
+
+import sympy as sp
+from sympy.printing.numpy import NumPyPrinter
+
+from .cache import inputs_hash
+from .closure import (
+    Averages, ConstitutiveRelations, coefficient_blocks, collision_averages, constitutive_relations,
+)
+from .config import ModelConfig
+from .report_forms import report_coefficients
+from .symbols import C, Co, epsilon
+
+REGENERATE = "roughdisks derive"
+
+#: what each output means (units), shown in the generated docstrings
+OUTPUT_DOCS = {
+    "R": "R = D gamma / (2 sqrt(2) v') (eq 16), dimensionless",
+    "v_prime": "translational fluctuation v' / (D gamma) (eq 33)",
+    "w_prime": "rotational fluctuation w' / gamma (eq 34)",
+    "delta_M1": "momentum transfer per collision dM1 / (m D gamma) (eq 23)",
+    "delta_M2": "momentum transfer per collision dM2 / (m D gamma) (eq 25), negative",
+    "delta_E": "energy loss per collision dE / (m D^2 gamma^2) (eq 32); equals delta_M1 by eq 14",
+    "T21_star": "shear stress T21 / (rho_s d C D^2 gamma^2) (eq 36a)",
+    "T22_star": "normal stress T22 / (rho_s d C D^2 gamma^2) (eq 36b)",
+    "Tr_over_Tt": "rotational over translational fluctuation energy (eq 37-38)",
+}
+
+BLOCK_DOCS = {
+    "dM1": "dM1/m, coefficient of (D gamma)^j v'^(1-j)",
+    "dM2": "dM2/m, coefficient of (D gamma)^j v'^(1-j)",
+    "dE": "dE/m, coefficient of (D gamma)^j v'^(2-j)",
+    "w2": "w'^2, coefficient of gamma^j (v'/D)^(2-j)",
+}
+
+
+@dataclass(frozen=True)
+class DerivedModel:
+    """Everything one derivation produces, ready for printing."""
+
+    config: ModelConfig
+    averages: Averages
+    blocks: dict  # Symbol -> polynomial in epsilon (exact)
+    relations: ConstitutiveRelations  # in terms of the block symbols
+    coefficients: dict  # report-form key -> exact number
+
+
+def derive(config: ModelConfig) -> DerivedModel:
+    """Run the whole pipeline (steps 1-5) for one configuration."""
+    avg = collision_averages(config)
+    named, blocks = coefficient_blocks(avg)
+    return DerivedModel(
+        config=config,
+        averages=avg,
+        blocks=blocks,
+        relations=constitutive_relations(named, config),
+        coefficients=report_coefficients(avg, config.K),
+    )
+
+
+def _float(x: sp.Expr) -> float:
+    return float(sp.N(x, 30))
+
+
+def horner(poly: sp.Expr) -> tuple[str, int]:
+    """A polynomial in epsilon in Horner form with round-trip float literals,
+    and its operation count."""
+    coeffs = [_float(c) for c in sp.Poly(poly, epsilon).all_coeffs()]
+    text, ops = repr(coeffs[0]), 0
+    for c in coeffs[1:]:
+        text = f"{text} * epsilon" if ops == 0 else f"({text}) * epsilon"
+        ops += 1
+        if c:
+            text = f"{text} + {c!r}" if c > 0 else f"{text} - {-c!r}"
+            ops += 1
+    return text, ops
+
+
+class _Printer(NumPyPrinter):
+    """NumPy printer that names C ``concentration`` and writes 1/x, not x**(-1.0)."""
+
+    def __init__(self):
+        super().__init__({"fully_qualified_modules": True, "allow_unknown_functions": False})
+
+    def _print_Symbol(self, expr):
+        return "concentration" if expr == C else super()._print_Symbol(expr)
+
+    def _print_Pow(self, expr, rational=False):
+        if expr.exp == -1:
+            return f"1/{self.parenthesize(expr.base, 1000)}"
+        return super()._print_Pow(expr, rational=rational)
+
+
+_CONCENTRATION = sp.Symbol("concentration", positive=True)
+
+
+def _formula(expr: sp.Expr) -> str:
+    return str(expr.subs(C, _CONCENTRATION))
+
+
+def _args_for(exprs) -> str:
+    free = set().union(*(e.free_symbols for e in exprs))
+    return "epsilon, concentration, Co" if (C in free or Co in free) else "epsilon"
+
+
+def _function(name: str, exprs: list, names: list | None, blocks: dict, doc: str) -> tuple[str, int]:
+    """Source of one generated function: the blocks it needs, CSE temporaries,
+    then the return (a value, or a dict when ``names`` is given)."""
+    printer = _Printer()
+    args = "epsilon, concentration, Co" if names else _args_for(exprs)
+    replacements, reduced = sp.cse(exprs, symbols=sp.numbered_symbols("x"), order="canonical")
+    free = set().union(*(e.free_symbols for e in exprs))
+    lines = [f"def {name}({args}):", f'    """{doc}', '    """']
+    ops = 0
+    for sym, (src, n) in blocks.items():
+        if sym in free:
+            lines.append(f"    {sym} = {src}")
+            ops += n
+    for sym, sub in replacements:
+        lines.append(f"    {sym} = {printer.doprint(sub)}")
+        ops += sp.count_ops(sub)
+    ops += sum(sp.count_ops(e) for e in reduced)
+    if names is None:
+        lines.append(f"    return {printer.doprint(reduced[0])}")
+    else:
+        lines.append("    return {")
+        lines += [f"        {n!r}: {printer.doprint(e)}," for n, e in zip(names, reduced)]
+        lines.append("    }")
+    return "\n".join(lines) + "\n", int(ops)
+
+
+def render_model(model: DerivedModel) -> str:
+    """The text of ``generated/<name>.py`` for one derived model."""
+    cfg = model.config
+    block_syms = sorted(model.blocks, key=lambda s: s.name)
+    blocks = {s: horner(model.blocks[s]) for s in block_syms}
+    rel = {f.name: getattr(model.relations, f.name) for f in fields(model.relations)}
+    funcs, ops = [], {}
+    for name, expr in rel.items():
+        doc = (f"{OUTPUT_DOCS[name]}.\n\n    {name} = {_formula(expr)}\n\n"
+               "    Broadcasts like a numpy ufunc over its array arguments.")
+        src, ops[name] = _function(name, [expr], None, blocks, doc)
+        funcs.append(src)
+    doc = ("All outputs at once, sharing common subexpressions.\n\n"
+           "    Returns a dict keyed by output name; see each single-output function.")
+    src, ops["evaluate"] = _function("evaluate", list(rel.values()), list(rel), blocks, doc)
+    funcs.append(src)
+
+    block_lines = "\n".join(
+        f"    {s} = {sp.N(model.blocks[s], 6)}" for s in block_syms
+    )
+    config_items = {k: str(v) for k, v in asdict(cfg).items()}
+    coeffs = "\n".join(f"    {k!r}: {_float(v)!r}," for k, v in model.coefficients.items())
+    ops_text = ", ".join(f"{k}: {v}" for k, v in ops.items())
+    header = f'''\
+# ---------------------------------------------------------------------------
+# GENERATED FILE -- DO NOT EDIT.  Regenerate with:  {REGENERATE}
+# Model: {cfg.name} ({cfg.key()})
+# SymPy {sp.__version__}; derivation inputs sha256: {inputs_hash(cfg)}
+# Operation count (after CSE): {ops_text}
+# ---------------------------------------------------------------------------
+"""Constitutive relations of the '{cfg.name}' model (Shen & Hopkins, rough disks).
+
+All inputs and outputs are dimensionless: epsilon is the coefficient of
+restitution in [0, 1], concentration the area concentration C in (0, Co), Co
+the densest concentration.  See each function for the units of its output.
+
+Collision-average blocks (polynomials in epsilon, shown to 6 digits; every
+name is <average>_<j>, the coefficient of (D gamma)^j):
+{block_lines}
+
+with {", ".join(f"{k}: {v}" for k, v in BLOCK_DOCS.items())}.
+"""
+
+import numpy
+
+MODEL = {cfg.name!r}
+CONFIG = {config_items!r}
+SYMPY_VERSION = {sp.__version__!r}
+INPUTS_SHA256 = {inputs_hash(cfg)!r}
+OPERATION_COUNT = {ops!r}
+OUTPUTS = {tuple(rel)!r}
+
+#: the derived coefficients in the report's printed forms (see roughdisks coefficients)
+COEFFICIENTS = {{
+{coeffs}
+}}
+
+'''
+    return header + "\n\n".join(funcs)
+
+
+def render_package_init(names: list[str]) -> str:
+    """``generated/__init__.py``: the list of generated models."""
+    return (
+        f"# GENERATED FILE -- DO NOT EDIT.  Regenerate with:  {REGENERATE}\n"
+        '"""Generated constitutive-relation modules, one per model."""\n\n'
+        f"MODELS = {tuple(sorted(names))!r}\n"
+    )

@@ -1,0 +1,12 @@
+"""roughdisks: constitutive relations of rapid granular flow of rough disks.
+
+Derived symbolically (``roughdisks.derivation``) from Shen & Hopkins,
+*Constitutive relations for a planar, simple shear flow of rough disks*, and
+evaluated through generated numpy code (``roughdisks.generated``).
+"""
+
+from .api import CO_DEFAULT, Result, Stresses, evaluate, stresses
+from .models import available_models, load_model
+
+__all__ = ["CO_DEFAULT", "Result", "Stresses", "available_models", "evaluate", "load_model", "stresses"]
+__version__ = "0.1.0"

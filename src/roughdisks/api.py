@@ -1,0 +1,136 @@
+"""Public API: evaluate the constitutive relations of a generated model.
+
+Dtype rule: inputs are converted to float64 and results are float64, whatever
+the input dtype (float32, integers, Python floats); scalar inputs give numpy
+float64 scalars, array inputs broadcast like a numpy ufunc and give arrays.
+NaN in an input propagates to the outputs that depend on it, silently.
+Out-of-range entries raise ValueError naming the parameter, its valid range,
+and (for arrays) the first bad index and value.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from .models import load_model
+
+#: densest area concentration of the report (hexagonal packing, rounded as printed)
+CO_DEFAULT = 0.906
+#: hexagonal close packing, the largest Co that makes sense
+CO_MAX = math.pi / (2 * math.sqrt(3))
+
+
+def _as_float_array(name: str, value) -> np.ndarray:
+    try:
+        arr = np.asarray(value, dtype=np.float64)
+    except (TypeError, ValueError):
+        raise ValueError(f"{name} must be a real number or an array of real numbers; got {value!r}") from None
+    return arr
+
+
+def _check_range(name: str, arr: np.ndarray, lo: float, hi: float, lo_open: bool, hi_open: bool,
+                 allow_nan: bool = True) -> None:
+    """Raise ValueError naming ``name``, its range and the first bad entry."""
+    with np.errstate(invalid="ignore"):
+        bad = (arr <= lo if lo_open else arr < lo) | (arr >= hi if hi_open else arr > hi)
+        bad |= np.isinf(arr)
+        if not allow_nan:
+            bad |= np.isnan(arr)
+    if bad.any():
+        rng = f"{'(' if lo_open else '['}{lo:g}, {hi:g}{')' if hi_open else ']'}"
+        if arr.ndim == 0:
+            raise ValueError(f"{name} must be in {rng}; got {arr.item()!r}")
+        idx = tuple(int(i) for i in np.argwhere(bad)[0])
+        raise ValueError(f"{name} must be in {rng}; got {arr[idx].item()!r} at index {idx}")
+
+
+def _check_Co(Co) -> float:
+    if isinstance(Co, bool) or not isinstance(Co, (int, float, np.floating, np.integer)):
+        raise ValueError(f"Co must be a real number in (0, {CO_MAX:.6g}]; got {Co!r}")
+    Co = float(Co)
+    if not (0 < Co <= CO_MAX):
+        raise ValueError(f"Co must be in (0, {CO_MAX:.6g}]; got {Co!r}")
+    return Co
+
+
+@dataclass(frozen=True)
+class Result:
+    """Dimensionless outputs of one model (numpy float64 scalars or arrays).
+
+    v_prime     v' / (D gamma)                        (eq 33)
+    w_prime     w' / gamma                            (eq 34)
+    R           D gamma / (2 sqrt(2) v')              (eq 16)
+    T21_star    T21 / (rho_s d C D^2 gamma^2)         (eq 36a)
+    T22_star    T22 / (rho_s d C D^2 gamma^2)         (eq 36b)
+    Tr_over_Tt  rotational / translational fluctuation energy (eq 37-38)
+    delta_M1, delta_M2   momentum transfer per collision / (m D gamma) (eq 23, 25)
+    delta_E     energy loss per collision / (m D^2 gamma^2) (eq 32)
+    """
+
+    v_prime: np.ndarray
+    w_prime: np.ndarray
+    R: np.ndarray
+    T21_star: np.ndarray
+    T22_star: np.ndarray
+    Tr_over_Tt: np.ndarray
+    delta_M1: np.ndarray
+    delta_M2: np.ndarray
+    delta_E: np.ndarray
+
+    def as_dict(self) -> dict:
+        return {k: getattr(self, k) for k in self.__dataclass_fields__}
+
+
+def evaluate(epsilon, concentration, *, model: str = "paper", Co: float = CO_DEFAULT) -> Result:
+    """Evaluate every output of ``model`` at restitution ``epsilon`` and area concentration.
+
+    epsilon: coefficient of restitution, in [0, 1].
+    concentration: area concentration C, in (0, Co).
+    Co: densest area concentration, in (0, pi/(2 sqrt 3)]; the report uses 0.906.
+    Array arguments broadcast against each other like a numpy ufunc.
+    """
+    mod = load_model(model)
+    Co = _check_Co(Co)
+    eps = _as_float_array("epsilon", epsilon)
+    conc = _as_float_array("concentration", concentration)
+    _check_range("epsilon", eps, 0.0, 1.0, False, False)
+    _check_range("concentration", conc, 0.0, Co, True, True)
+    eps, conc = np.broadcast_arrays(eps, conc)
+    with np.errstate(invalid="ignore"):  # NaN inputs propagate silently
+        out = mod.evaluate(eps, conc, Co)
+    if eps.ndim == 0:
+        fields = {k: np.float64(v) for k, v in out.items()}
+    else:
+        fields = {k: np.broadcast_to(np.asarray(v, dtype=np.float64), eps.shape).copy()
+                  for k, v in out.items()}
+    return Result(**fields)
+
+
+@dataclass(frozen=True)
+class Stresses:
+    """Dimensional collisional stresses, force per unit length (N/m in SI)."""
+
+    T21: np.ndarray  # shear stress
+    T22: np.ndarray  # normal stress
+
+
+def stresses(D, d, rho_s, shear_rate, epsilon, concentration, *, model: str = "paper",
+             Co: float = CO_DEFAULT) -> Stresses:
+    """T21 and T22 (eq 35) from disk diameter D, thickness d, density rho_s,
+    shear rate du/dx2, restitution epsilon and area concentration.
+
+    T = rho_s d C D^2 gamma^2 T* (eq 36).  Consistent units give the stress
+    in force per unit length (D, d in m, rho_s in kg/m^3, shear rate in 1/s: N/m).
+    """
+    dims = {}
+    for name, value in (("D", D), ("d", d), ("rho_s", rho_s), ("shear_rate", shear_rate)):
+        arr = _as_float_array(name, value)
+        _check_range(name, arr, 0.0, math.inf, True, True, allow_nan=False)
+        dims[name] = arr
+    res = evaluate(epsilon, concentration, model=model, Co=Co)
+    conc = np.asarray(concentration, dtype=np.float64)
+    scale = dims["rho_s"] * dims["d"] * conc * dims["D"] ** 2 * dims["shear_rate"] ** 2
+    return Stresses(T21=scale * res.T21_star, T22=scale * res.T22_star)

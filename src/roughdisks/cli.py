@@ -1,0 +1,133 @@
+"""The ``roughdisks`` command line.
+
+    roughdisks derive [--out DIR] [--check] [--no-cache]
+    roughdisks evaluate [--model paper] [--epsilon 0.8] [--concentration 0.5] [--Co 0.906] [--json]
+    roughdisks coefficients [--model paper] [--json | --markdown]
+
+Errors print one line to stderr and exit with status 2.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import sys
+import time
+from pathlib import Path
+
+
+class _Parser(argparse.ArgumentParser):
+    def error(self, message):  # one line, no usage dump
+        _fail(f"{message} (see {self.prog} --help)")
+
+
+def _fail(message: str):
+    print(f"roughdisks: error: {message}", file=sys.stderr)
+    raise SystemExit(2)
+
+
+def default_generated_dir() -> Path:
+    """The checkout's ``generated/`` when run inside one, else the installed package's."""
+    for folder in [Path.cwd(), *Path.cwd().parents]:
+        pyproject = folder / "pyproject.toml"
+        if (folder / "generated").is_dir() and (folder / "derivation").is_dir() and pyproject.is_file():
+            if 'name = "roughdisks"' in pyproject.read_text(encoding="utf-8", errors="replace"):
+                return folder / "generated"
+    import roughdisks.generated
+
+    return Path(roughdisks.generated.__file__).parent
+
+
+def cmd_derive(args) -> int:
+    if args.no_cache:
+        os.environ["ROUGHDISKS_CACHE_DIR"] = "off"
+    from .derivation import diff_files, render_all, write_files
+
+    out = Path(args.out) if args.out else default_generated_dir()
+    t0 = time.perf_counter()
+    files = render_all()
+    elapsed = time.perf_counter() - t0
+    if args.check:
+        diff = diff_files(files, out)
+        if diff:
+            sys.stdout.write(diff)
+            print(f"roughdisks: {out} is stale; run `roughdisks derive`", file=sys.stderr)
+            return 1
+        print(f"{out}: up to date ({len(files)} files, derived in {elapsed:.2f} s)")
+        return 0
+    for path in write_files(files, out):
+        print(f"wrote {path}")
+    print(f"derived in {elapsed:.2f} s")
+    return 0
+
+
+def cmd_evaluate(args) -> int:
+    from .api import evaluate
+
+    res = evaluate(args.epsilon, args.concentration, model=args.model, Co=args.Co).as_dict()
+    values = {k: float(v) for k, v in res.items()}
+    if args.json:
+        print(json.dumps({"model": args.model, "epsilon": args.epsilon,
+                          "concentration": args.concentration, "Co": args.Co, **values}, indent=2))
+    else:
+        print(f"model {args.model}, epsilon {args.epsilon}, concentration {args.concentration}, Co {args.Co}")
+        for k, v in values.items():
+            print(f"  {k:<11} {v:.10g}")
+    return 0
+
+
+def cmd_coefficients(args) -> int:
+    from .coefficients import markdown, table
+
+    rows = table(args.model)
+    if args.json:
+        print(json.dumps(rows, indent=2))
+    elif args.markdown:
+        sys.stdout.write(markdown(rows))
+    else:
+        print(f"{'key':<26} {'printed':>8} {'derived':>11} {'off':>6}  status")
+        for r in rows:
+            print(f"{r['key']:<26} {r['printed']:>8} {r['derived']:>11.6g} {r['units_off']:>6.2f}  {r['status']}")
+        n = sum(r["status"] == "reproduced" for r in rows)
+        print(f"{n} of {len(rows)} printed coefficients reproduced by model '{args.model}'")
+    return 0
+
+
+def build_parser() -> argparse.ArgumentParser:
+    p = _Parser(prog="roughdisks", description=__doc__.split("\n\n")[0])
+    sub = p.add_subparsers(dest="command", required=True, parser_class=_Parser)
+
+    d = sub.add_parser("derive", help="rerun the SymPy derivation and regenerate generated/")
+    d.add_argument("--out", help="write into this folder instead of generated/")
+    d.add_argument("--check", action="store_true", help="exit 1 and print a diff if the folder is stale")
+    d.add_argument("--no-cache", action="store_true", help="ignore the on-disk derivation cache")
+    d.set_defaults(func=cmd_derive)
+
+    e = sub.add_parser("evaluate", help="evaluate a model at one (epsilon, concentration)")
+    e.add_argument("--model", default="paper")
+    e.add_argument("--epsilon", type=float, default=0.8, help="restitution, in [0, 1] (default 0.8)")
+    e.add_argument("--concentration", type=float, default=0.5, help="area concentration, in (0, Co) (default 0.5)")
+    e.add_argument("--Co", type=float, default=0.906, help="densest concentration (default 0.906)")
+    e.add_argument("--json", action="store_true")
+    e.set_defaults(func=cmd_evaluate)
+
+    c = sub.add_parser("coefficients", help="derived coefficients beside the report's printed ones")
+    c.add_argument("--model", default="paper")
+    fmt = c.add_mutually_exclusive_group()
+    fmt.add_argument("--json", action="store_true")
+    fmt.add_argument("--markdown", action="store_true")
+    c.set_defaults(func=cmd_coefficients)
+    return p
+
+
+def main(argv: list[str] | None = None) -> int:
+    args = build_parser().parse_args(argv)
+    try:
+        return args.func(args)
+    except ValueError as exc:
+        _fail(str(exc).splitlines()[0])
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

@@ -1,0 +1,108 @@
+"""The report's printed coefficients beside the derived ones.
+
+``roughdisks coefficients --model paper`` prints this table.  Each row holds
+the printed digits, the value the model derives, their difference in units of
+the last printed digit, and the verdict: *reproduced* when within half a unit.
+The column "from printed" recomputes each downstream equation (33-38) from the
+report's own printed eq 23, 25, 29 and 32, which separates the report's
+arithmetic (and its misprints) from its method.
+"""
+
+from __future__ import annotations
+
+import tomllib
+from dataclasses import dataclass
+from decimal import Decimal
+from importlib import resources
+
+from .models import load_model
+
+
+@dataclass(frozen=True)
+class PrintedCoefficient:
+    key: str
+    what: str
+    printed: str
+    reproduced: bool = True
+    derived: str | None = None
+    reason: str | None = None
+
+    @property
+    def eq(self) -> str:
+        return self.key.split("/")[0]
+
+    @property
+    def value(self) -> float:
+        return float(self.printed)
+
+    @property
+    def half_unit(self) -> float:
+        """Half a unit of the last printed digit."""
+        return float(Decimal(1).scaleb(Decimal(self.printed).as_tuple().exponent)) / 2
+
+
+def load_printed() -> list[PrintedCoefficient]:
+    """The transcribed coefficients (``data/printed_coefficients.toml``)."""
+    text = resources.files("roughdisks").joinpath("data/printed_coefficients.toml").read_text()
+    return [PrintedCoefficient(**row) for row in tomllib.loads(text)["coefficient"]]
+
+
+def units_off(row: PrintedCoefficient, value: float) -> float:
+    """|value - printed| in units of the last printed digit."""
+    return abs(value - row.value) / (2 * row.half_unit)
+
+
+def from_printed() -> dict[str, float]:
+    """Downstream coefficients (eq 33-38) computed from the printed eq 23, 25, 29, 32."""
+    import sympy as sp
+
+    from .derivation.closure import Averages, r
+    from .derivation.report_forms import report_coefficients
+    from .derivation.symbols import epsilon as e
+
+    p = {row.key: sp.Rational(row.printed) for row in load_printed()}
+    avg = Averages(
+        dM1=r * (p["23/Dgamma/eps0"] + p["23/Dgamma/eps1"] * e),
+        dM2=-(r**2 * (p["25/Dgamma2/eps0"] + p["25/Dgamma2/eps1"] * e)
+              + p["25/v2_over_1plus_eps/eps0"] * (1 + e)),
+        dE=r**2 * (p["32/Dgamma2/eps0"] + p["32/Dgamma2/eps2"] * e**2)
+        + p["32/v2/eps0"] + p["32/v2/eps2"] * e**2,
+        w2=r**2 * p["29/gamma2/eps0"] + p["29/v2_over_D2/eps0"],
+    )
+    return {k: float(v) for k, v in report_coefficients(avg, sp.Rational(1, 2)).items()}
+
+
+def table(model: str = "paper") -> list[dict]:
+    """One dict per printed coefficient: printed, derived, units off, verdict, reason."""
+    derived = load_model(model).COEFFICIENTS
+    upstream = from_printed()
+    rows = []
+    for row in load_printed():
+        value = derived.get(row.key, 0.0)
+        ok = units_off(row, value) <= 0.5 + 1e-9
+        rows.append({
+            "key": row.key,
+            "eq": row.eq,
+            "what": row.what,
+            "printed": row.printed,
+            "derived": value,
+            "units_off": units_off(row, value),
+            "from_printed": upstream.get(row.key, 0.0),
+            "status": "reproduced" if ok else "not reproduced",
+            "reason": row.reason or "",
+        })
+    return rows
+
+
+def markdown(rows: list[dict]) -> str:
+    """The table as Markdown (the README carries the `paper` table)."""
+    lines = [
+        "| eq | coefficient | printed | derived | off (last digit) | from printed | status |",
+        "|---|---|---|---|---|---|---|",
+    ]
+    for r in rows:
+        lines.append(
+            f"| {r['eq']} | {r['what']} | {r['printed']} | {r['derived']:.6g} | {r['units_off']:.2f} "
+            f"| {r['from_printed']:.4g} | {r['status']} |"
+        )
+    return "\n".join(lines) + "\n"

@@ -1,0 +1,19 @@
+"""Look-up of the generated model modules (imported on first use)."""
+
+from __future__ import annotations
+
+import importlib
+from types import ModuleType
+
+
+def available_models() -> tuple[str, ...]:
+    """Names of the generated models (``generated/<name>.py``)."""
+    return importlib.import_module("roughdisks.generated").MODELS
+
+
+def load_model(model: str) -> ModuleType:
+    """The generated module of ``model``; ValueError naming the valid names otherwise."""
+    names = available_models()
+    if not isinstance(model, str) or model not in names:
+        raise ValueError(f"model must be one of {', '.join(names)}; got {model!r}")
+    return importlib.import_module(f"roughdisks.generated.{model}")
