@@ -1,0 +1,58 @@
+"""The command line: output, JSON, one-line errors with exit status 2."""
+
+import json
+import subprocess
+import sys
+
+import pytest
+
+
+def run(*args, cwd=None):
+    return subprocess.run([sys.executable, "-m", "roughdisks.cli", *args],
+                          capture_output=True, text=True, cwd=cwd)
+
+
+def test_evaluate_json_matches_api(tmp_path):
+    from roughdisks import evaluate
+
+    out = run("evaluate", "--model", "paper", "--epsilon", "0.8", "--concentration", "0.5", "--json", cwd=tmp_path)
+    assert out.returncode == 0, out.stderr
+    data = json.loads(out.stdout)
+    assert data["T21_star"] == float(evaluate(0.8, 0.5).T21_star)
+    assert set(data) >= {"v_prime", "w_prime", "R", "T21_star", "T22_star", "Tr_over_Tt"}
+
+
+@pytest.mark.parametrize("args,needle", [
+    (["evaluate", "--epsilon", "1.5"], "epsilon must be in [0, 1]"),
+    (["evaluate", "--concentration", "0.95"], "concentration must be in (0, 0.906)"),
+    (["evaluate", "--model", "nope"], "model must be one of paper"),
+    (["evaluate", "--epsilon", "abc"], "invalid float value: 'abc'"),
+    (["coefficients", "--model", "nope"], "model must be one of paper"),
+    (["frobnicate"], "invalid choice"),
+])
+def test_errors_are_one_line_exit_2(args, needle, tmp_path):
+    out = run(*args, cwd=tmp_path)
+    assert out.returncode == 2
+    assert "Traceback" not in out.stderr
+    assert len(out.stderr.strip().splitlines()) == 1
+    assert needle in out.stderr
+
+
+def test_coefficients_table_and_json(tmp_path):
+    text = run("coefficients", cwd=tmp_path)
+    assert text.returncode == 0
+    assert "34/den/eps0" in text.stdout and "not reproduced" in text.stdout
+    rows = json.loads(run("coefficients", "--model", "paper", "--json", cwd=tmp_path).stdout)
+    assert {r["key"] for r in rows} >= {"23/Dgamma/eps1", "38/const/eps0"}
+
+
+def test_derive_check_passes_in_the_checkout(repo):
+    out = run("derive", "--check", cwd=repo)
+    assert out.returncode == 0, out.stdout + out.stderr
+    assert "up to date" in out.stdout
+
+
+def test_ci_runs_the_readme_commands(repo):
+    readme = (repo / "README.md").read_text().split("```sh\n", 1)[1].split("```", 1)[0].splitlines()
+    assert len(readme) == 2 and readme[0].startswith("pip install . && roughdisks ")
+    assert readme[1] in (repo / ".ci" / "run").read_text()

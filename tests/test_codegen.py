@@ -1,0 +1,86 @@
+"""Code generation: compare-or-update against generated/, determinism, atomicity."""
+
+import os
+import subprocess
+import sys
+
+import pytest
+
+import roughdisks.generated
+from roughdisks import derivation
+from roughdisks.derivation import cache
+from roughdisks.derivation.config import PAPER
+
+
+def test_generated_is_up_to_date(repo, cold_cache):
+    """Regenerate from scratch (empty cache) and compare with the committed files."""
+    files = derivation.render_all()
+    diff = derivation.diff_files(files, repo / "generated")
+    assert diff == "", "generated/ is stale; run `roughdisks derive`:\n" + diff
+
+
+def test_installed_generated_matches_repository(repo):
+    installed = os.path.dirname(roughdisks.generated.__file__)
+    for name in ("paper.py", "__init__.py"):
+        with open(os.path.join(installed, name), encoding="utf-8") as fh:
+            assert fh.read() == (repo / "generated" / name).read_text(), name
+
+
+def test_banner_names_command_sympy_and_inputs_hash():
+    import sympy
+
+    text = derivation.render_model(derivation.derive(PAPER))
+    head = text.split('"""')[0]
+    assert "DO NOT EDIT" in head and "roughdisks derive" in head
+    assert f"SymPy {sympy.__version__}" in head
+    assert cache.inputs_hash(PAPER) in head
+    assert "Operation count" in head
+
+
+@pytest.mark.parametrize("seed", ["1", "12345"])
+def test_bytes_do_not_depend_on_hash_seed(tmp_path, seed, repo):
+    env = {**os.environ, "PYTHONHASHSEED": seed, "ROUGHDISKS_CACHE_DIR": "off"}
+    out = tmp_path / "gen"
+    subprocess.run([sys.executable, "-m", "roughdisks.cli", "derive", "--out", str(out)],
+                   check=True, env=env, capture_output=True, cwd=tmp_path)
+    for name in ("paper.py", "__init__.py"):
+        assert (out / name).read_bytes() == (repo / "generated" / name).read_bytes()
+
+
+def test_check_reports_a_stale_folder_with_a_diff(tmp_path):
+    out = tmp_path / "gen"
+    derivation.write_files(derivation.render_all(), out)
+    ok = subprocess.run([sys.executable, "-m", "roughdisks.cli", "derive", "--check", "--out", str(out)],
+                        capture_output=True, text=True, cwd=tmp_path)
+    assert ok.returncode == 0, ok.stderr
+    paper = out / "paper.py"
+    paper.write_text(paper.read_text().replace("0.10604287264192971 * eps", "0.10604287264192972 * eps", 1))
+    stale = subprocess.run([sys.executable, "-m", "roughdisks.cli", "derive", "--check", "--out", str(out)],
+                           capture_output=True, text=True, cwd=tmp_path)
+    assert stale.returncode == 1
+    assert "-    dM1_1 = 0.10604287264192972 * eps" in stale.stdout
+    assert "+    dM1_1 = 0.10604287264192971 * eps" in stale.stdout
+
+
+def test_failed_derivation_leaves_output_untouched(tmp_path, monkeypatch):
+    out = tmp_path / "gen"
+    out.mkdir()
+    (out / "paper.py").write_text("old\n")
+
+    def boom(config):
+        raise RuntimeError("derivation failed half way")
+
+    monkeypatch.setattr(derivation.writer, "derive", boom)
+    with pytest.raises(RuntimeError):
+        derivation.write_files(derivation.render_all(), out)
+    assert sorted(p.name for p in out.iterdir()) == ["paper.py"]
+    assert (out / "paper.py").read_text() == "old\n"
+
+
+def test_cache_hit_returns_equal_averages(cold_cache):
+    from roughdisks.derivation.closure import collision_averages
+
+    first = collision_averages(PAPER)
+    assert len(list(cold_cache.glob("*.pkl"))) == 1
+    again = collision_averages(PAPER)
+    assert again == first
