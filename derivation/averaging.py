@@ -24,6 +24,26 @@ from .config import ModelConfig
 from .symbols import R, alpha, theta
 
 _ca, _sa, _ct, _st, _x, _z, _y = sp.symbols("c_alpha s_alpha c_theta s_theta x z y")
+# markers of the two non-polynomial functions of x = R sin 2theta in the exact model
+_ASIN, _SQRT = sp.symbols("asin_x sqrt_1_minus_x2")
+
+
+class J_asin(sp.Function):
+    """J_asin(a, b, R) = int_0^pi sin^a(theta) cos^b(theta) asin(R sin 2theta) dtheta.
+
+    Odd in R; zero for even b (theta -> pi - theta flips the sign of the integrand).
+    """
+
+    nargs = 3
+
+
+class J_sqrt(sp.Function):
+    """J_sqrt(a, b, R) = int_0^pi sin^a(theta) cos^b(theta) sqrt(1 - R^2 sin^2 2theta) dtheta.
+
+    Even in R; zero for odd b (theta -> pi - theta flips the sign of the integrand).
+    """
+
+    nargs = 3
 
 
 @lru_cache(maxsize=None)
@@ -56,7 +76,10 @@ def _series(expr: sp.Expr, var: sp.Symbol, order: int) -> sp.Expr:
 
 @lru_cache(maxsize=None)
 def alpha2_series(config: ModelConfig) -> sp.Expr:
-    """alpha2 as a polynomial in x = R sin 2 theta through x**r_order (eq 15/17)."""
+    """alpha2 as a polynomial in x = R sin 2 theta through x**r_order (eq 15/17);
+    exactly pi/2 - asin(x) in the exact model (``r_order`` None)."""
+    if config.r_order is None:
+        return sp.pi / 2 - _ASIN
     if config.asin == "linear":
         return sp.pi / 2 - _x
     return sp.pi / 2 - _series(sp.asin(_x), _x, config.r_order)
@@ -69,7 +92,10 @@ def maclaurin_sin(y: sp.Expr, terms: int) -> sp.Expr:
 
 @lru_cache(maxsize=None)
 def sin_k_alpha2(k: int, config: ModelConfig) -> sp.Expr:
-    """sin(k alpha2) as a polynomial in x through x**r_order."""
+    """sin(k alpha2) as a polynomial in x through x**r_order; in the exact model
+    sin(k arccos x) = sqrt(1 - x^2) U_{k-1}(x) exactly."""
+    if config.r_order is None:
+        return sp.expand(_SQRT * sp.chebyshevu(k - 1, _x))
     a2 = alpha2_series(config)
     if config.trig == "maclaurin":
         return _truncate(maclaurin_sin(k * a2, config.maclaurin_terms), _x, config.r_order)
@@ -107,11 +133,29 @@ def _to_polynomial_form(expr: sp.Expr) -> sp.Expr:
     )
 
 
+def _theta_integral(poly_expr: sp.Expr) -> sp.Expr:
+    """int_0^pi of a polynomial in sin/cos theta, linear in the asin/sqrt markers."""
+    result = sp.Integer(0)
+    for (a, b, m_asin, m_sqrt), coeff in sp.Poly(poly_expr, _st, _ct, _ASIN, _SQRT).terms():
+        if m_asin + m_sqrt > 1:
+            raise ValueError("the exact alpha moments are linear in asin(x) and sqrt(1 - x^2)")
+        if m_asin:
+            term = J_asin(a, b, R) if b % 2 else 0
+        elif m_sqrt:
+            term = J_sqrt(a, b, R) if b % 2 == 0 else 0
+        else:
+            term = theta_moment(a, b)
+        result += coeff * term
+    return result
+
+
 def collision_integral(expr: sp.Expr, config: ModelConfig) -> sp.Expr:
     """int_0^pi int_{-alpha2}^{alpha2} expr dalpha dtheta, truncated after R**r_order.
 
     ``expr`` must be a polynomial in sin/cos of theta and alpha with
-    coefficients free of theta and alpha.
+    coefficients free of theta and alpha.  In the exact model (``r_order``
+    None) nothing is truncated: what the theta -> pi - theta parity does not
+    cancel is left as the functions J_asin and J_sqrt of R.
     """
     e = _to_polynomial_form(expr)
     if e.has(theta) or e.has(alpha):
@@ -121,12 +165,9 @@ def collision_integral(expr: sp.Expr, config: ModelConfig) -> sp.Expr:
     for (p, q), coeff in poly_alpha.terms():
         after_alpha += coeff * alpha_moment(p, q, config)
     after_alpha = sp.expand(after_alpha.subs(_x, 2 * R * _st * _ct))
-    after_alpha = _truncate(after_alpha, R, config.r_order)
-    poly_theta = sp.Poly(after_alpha, _st, _ct)
-    result = sp.Integer(0)
-    for (a, b), coeff in poly_theta.terms():
-        result += coeff * theta_moment(a, b)
-    return sp.expand(result)
+    if config.r_order is not None:
+        after_alpha = _truncate(after_alpha, R, config.r_order)
+    return sp.expand(_theta_integral(after_alpha))
 
 
 def collision_average(expr: sp.Expr, config: ModelConfig) -> sp.Expr:

@@ -61,7 +61,9 @@ def cached_step(rebuild):
             root = cache_dir()
             if root is None:
                 return func(config)
-            path = root / f"{func.__name__}-{inputs_hash(config)[:32]}.pkl"
+            # pickles name their classes by module, so the import name is part of the key
+            key = hashlib.sha256(f"{inputs_hash(config)}\n{__package__}".encode()).hexdigest()
+            path = root / f"{func.__name__}-{key[:32]}.pkl"
             try:
                 return rebuild(**pickle.loads(path.read_bytes()))
             except Exception:  # missing, truncated or foreign entry: recompute

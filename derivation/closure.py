@@ -19,6 +19,7 @@ import sympy as sp
 
 from . import averages
 from .cache import cached_step
+from .averaging import J_asin, J_sqrt
 from .config import ModelConfig
 from .symbols import C, Co, D, R, epsilon, v
 
@@ -56,11 +57,22 @@ def coefficient_blocks(avg: Averages) -> tuple[Averages, dict[sp.Symbol, sp.Expr
     with those symbols and the map from each symbol to its polynomial in
     epsilon, so that the closure stays readable and generated code evaluates
     each polynomial once.
+
+    An average that is not a polynomial in r (the exact model's dM2, which
+    holds J_asin and J_sqrt) becomes one opaque block ``<name>_R``: its value,
+    per m v'^n, at the model's own R(epsilon); it maps to the full expression
+    in epsilon and r.
     """
     blocks: dict[sp.Symbol, sp.Expr] = {}
     named = {}
     for f in fields(avg):
-        poly = sp.Poly(getattr(avg, f.name), r)
+        value = getattr(avg, f.name)
+        if value.has(J_asin, J_sqrt):
+            sym = sp.Symbol(f"{f.name}_R", real=True)
+            blocks[sym] = value
+            named[f.name] = sym
+            continue
+        poly = sp.Poly(value, r)
         expr = sp.Integer(0)
         for (power,), coeff in sorted(poly.terms()):
             sym = sp.Symbol(f"{f.name}_{power}", real=True)

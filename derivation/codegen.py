@@ -8,18 +8,24 @@ canonical ordering, and nothing depends on set or dict iteration order.
 
 from __future__ import annotations
 
-from dataclasses import asdict, dataclass, fields
+from dataclasses import asdict, dataclass, fields, replace
 
 import sympy as sp
 from sympy.printing.numpy import NumPyPrinter
 
+from . import chebyshev, special
+from .averaging import J_asin, J_sqrt
 from .cache import inputs_hash
 from .closure import (
-    Averages, ConstitutiveRelations, coefficient_blocks, collision_averages, constitutive_relations,
+    Averages, ConstitutiveRelations, coefficient_blocks, collision_averages, constitutive_relations, r,
 )
 from .config import ModelConfig
 from .report_forms import report_coefficients
 from .symbols import C, Co, epsilon
+from .symbols import R as R_sym
+
+#: relative size of the Chebyshev coefficients dropped from an opaque block
+CHEBYSHEV_TOL = 1e-16
 
 REGENERATE = "roughdisks derive"
 
@@ -53,19 +59,40 @@ class DerivedModel:
     blocks: dict  # Symbol -> polynomial in epsilon (exact)
     relations: ConstitutiveRelations  # in terms of the block symbols
     coefficients: dict  # report-form key -> exact number
+    chebyshev: dict  # opaque block Symbol -> Chebyshev coefficients in 2 eps - 1
 
 
 def derive(config: ModelConfig) -> DerivedModel:
     """Run the whole pipeline (steps 1-5) for one configuration."""
     avg = collision_averages(config)
     named, blocks = coefficient_blocks(avg)
+    relations = constitutive_relations(named, config)
+    # the printed forms are truncated after R^2 by definition; the exact
+    # model's are the exact Taylor coefficients
+    series = avg if config.r_order is not None else collision_averages(replace(config, r_order=2))
     return DerivedModel(
         config=config,
         averages=avg,
         blocks=blocks,
-        relations=constitutive_relations(named, config),
-        coefficients=report_coefficients(avg, config.K),
+        relations=relations,
+        coefficients=report_coefficients(series, config.K),
+        chebyshev={s: opaque_block_series(e, blocks, relations) for s, e in blocks.items()
+                   if e.has(J_asin, J_sqrt)},
     )
+
+
+def opaque_block_series(expr: sp.Expr, blocks: dict, relations: ConstitutiveRelations) -> tuple:
+    """Chebyshev coefficients in 2 eps - 1 of an average with J functions, taken
+    at the model's own R(eps) (r = 1/v_prime), computed at 40 digits."""
+    polynomial = {s: e for s, e in blocks.items() if not e.has(J_asin, J_sqrt)}
+    v_hat = relations.v_prime.subs(polynomial)
+    at_model = expr.subs(r, 1 / v_hat)
+    J = {
+        "J_asin": lambda a, b, R: special.evaluate(J_asin(a, b, R_sym), R),
+        "J_sqrt": lambda a, b, R: special.evaluate(J_sqrt(a, b, R_sym), R),
+    }
+    f = sp.lambdify(epsilon, at_model, modules=[J, "mpmath"])
+    return chebyshev.truncated(f, tol=CHEBYSHEV_TOL)
 
 
 def _float(x: sp.Expr) -> float:
@@ -143,7 +170,8 @@ def render_model(model: DerivedModel) -> str:
     """The text of ``generated/<name>.py`` for one derived model."""
     cfg = model.config
     block_syms = sorted(model.blocks, key=lambda s: s.name)
-    blocks = {s: horner(model.blocks[s]) for s in block_syms}
+    blocks = {s: (f"_clenshaw(_{s.name.upper()}, epsilon)", 3 * len(model.chebyshev[s]) + 2)
+              if s in model.chebyshev else horner(model.blocks[s]) for s in block_syms}
     rel = {f.name: getattr(model.relations, f.name) for f in fields(model.relations)}
     funcs, ops = [], {}
     for name, expr in rel.items():
@@ -157,8 +185,17 @@ def render_model(model: DerivedModel) -> str:
     funcs.append(src)
 
     block_lines = "\n".join(
-        f"    {s} = {sp.N(model.blocks[s], 6)}" for s in block_syms
+        f"    {s} = Chebyshev series in 2 epsilon - 1 ({len(model.chebyshev[s])} terms, dropped "
+        f"terms below {CHEBYSHEV_TOL:g} relative) of\n"
+        f"        {sp.N(model.blocks[s], 6)}\n        at r = D gamma / v' = 1/v_prime(epsilon)"
+        if s in model.chebyshev else f"    {s} = {sp.N(model.blocks[s], 6)}" for s in block_syms
     )
+    series_defs = "".join(
+        f"_{s.name.upper()} = (\n" + "".join(f"    {c!r},\n" for c in model.chebyshev[s]) + ")\n\n"
+        for s in block_syms if s in model.chebyshev
+    )
+    if series_defs:
+        series_defs += CLENSHAW_SOURCE
     config_items = {k: str(v) for k, v in asdict(cfg).items()}
     coeffs = "\n".join(f"    {k!r}: {_float(v)!r}," for k, v in model.coefficients.items())
     ops_text = ", ".join(f"{k}: {v}" for k, v in ops.items())
@@ -196,8 +233,21 @@ COEFFICIENTS = {{
 {coeffs}
 }}
 
+{series_defs}
 '''
     return header + "\n\n".join(funcs)
+
+
+CLENSHAW_SOURCE = '''
+def _clenshaw(coeffs, epsilon):
+    """sum_k coeffs[k] T_k(2 epsilon - 1), by Clenshaw's recurrence."""
+    t2 = 4.0 * epsilon - 2.0
+    b1 = b2 = 0.0
+    for c in coeffs[:0:-1]:
+        b1, b2 = c + t2 * b1 - b2, b1
+    return coeffs[0] + 0.5 * t2 * b1 - b2
+
+'''
 
 
 def render_package_init(names: list[str]) -> str:
@@ -205,5 +255,5 @@ def render_package_init(names: list[str]) -> str:
     return (
         f"# GENERATED FILE -- DO NOT EDIT.  Regenerate with:  {REGENERATE}\n"
         '"""Generated constitutive-relation modules, one per model."""\n\n'
-        f"MODELS = {tuple(sorted(names))!r}\n"
+        f"MODELS = {tuple(names)!r}\n"
     )

@@ -35,7 +35,7 @@ class ModelConfig:
         prints four: through x**7 for sin, x**6 for cos).
     r_order:
         Highest power of R kept in every average (Appendix A: "truncated after
-        the R**2 term").
+        the R**2 term"); None keeps everything (the exact model).
     K:
         Squared radius of gyration over squared radius (1/2 for a uniform disk).
     B:
@@ -47,7 +47,7 @@ class ModelConfig:
     asin: Literal["linear", "exact"] = "linear"
     trig: Literal["maclaurin", "exact"] = "maclaurin"
     maclaurin_terms: int = 4
-    r_order: int = 2
+    r_order: int | None = 2
     K: sp.Rational = sp.Rational(1, 2)
     B: sp.Rational = sp.Integer(0)
 
@@ -58,10 +58,15 @@ class ModelConfig:
             raise ValueError(f"trig must be 'maclaurin' or 'exact', got {self.trig!r}")
         if self.trig == "maclaurin" and not 1 <= self.maclaurin_terms <= 40:
             raise ValueError(f"maclaurin_terms must be in [1, 40], got {self.maclaurin_terms}")
-        if self.r_order not in (2,):
-            # The closure (eq 14) is solved in closed form for a quadratic in R;
-            # higher orders belong to the approximation ladder.
-            raise ValueError(f"r_order must be 2, got {self.r_order}")
+        if self.r_order is None:
+            if (self.asin, self.trig) != ("exact", "exact"):
+                raise ValueError("r_order=None (no series in R) needs asin='exact' and trig='exact'")
+        elif not (isinstance(self.r_order, int) and self.r_order >= 2 and self.r_order % 2 == 0):
+            raise ValueError(f"r_order must be None or an even integer >= 2, got {self.r_order!r}")
+        elif self.trig == "maclaurin" and self.r_order != 2:
+            # Maclaurin terms give the energy balance R^4 terms; its closure
+            # (eq 14) is solved in closed form only as a quadratic in R.
+            raise ValueError("trig='maclaurin' supports r_order=2 only")
         object.__setattr__(self, "K", sp.Rational(self.K))
         object.__setattr__(self, "B", sp.Rational(self.B))
 
@@ -74,4 +79,25 @@ class ModelConfig:
 #: multiple-angle arguments, series in R truncated after R**2 (Appendix A).
 PAPER = ModelConfig(name="paper")
 
-MODELS: dict[str, ModelConfig] = {c.name: c for c in (PAPER,)}
+#: No truncation anywhere: alpha2 = arccos(R sin 2theta), true sin and cos, no
+#: series in R.
+EXACT = ModelConfig(name="exact", asin="exact", trig="exact", r_order=None)
+
+#: The approximation ladder from the report's method to the exact model.
+#: More Maclaurin terms (at R^2); then true sin/cos with series in R of rising
+#: order (linear asin is indistinguishable from exact asin at R^2, so the
+#: asin choice is shown at R^4).
+LADDER: tuple[ModelConfig, ...] = (
+    PAPER,
+    ModelConfig(name="maclaurin5", maclaurin_terms=5),
+    ModelConfig(name="maclaurin6", maclaurin_terms=6),
+    ModelConfig(name="maclaurin8", maclaurin_terms=8),
+    ModelConfig(name="series_r2", trig="exact", asin="exact", r_order=2),
+    ModelConfig(name="series_r4_linear_asin", trig="exact", asin="linear", r_order=4),
+    ModelConfig(name="series_r4", trig="exact", asin="exact", r_order=4),
+    ModelConfig(name="series_r6", trig="exact", asin="exact", r_order=6),
+    ModelConfig(name="series_r8", trig="exact", asin="exact", r_order=8),
+    EXACT,
+)
+
+MODELS: dict[str, ModelConfig] = {c.name: c for c in LADDER}

@@ -7,6 +7,7 @@ import os
 import tempfile
 from pathlib import Path
 
+from . import ladder
 from .codegen import derive, render_model, render_package_init
 from .config import MODELS, ModelConfig
 
@@ -14,8 +15,11 @@ from .config import MODELS, ModelConfig
 def render_all(configs: list[ModelConfig] | None = None) -> dict[str, str]:
     """File name -> text for every generated file; nothing is written."""
     configs = list(MODELS.values()) if configs is None else configs
-    files = {f"{c.name}.py": render_model(derive(c)) for c in configs}
-    files["__init__.py"] = render_package_init([c.name for c in configs])
+    sources = {c.name: render_model(derive(c)) for c in configs}
+    files = {f"{name}.py": text for name, text in sources.items()}
+    files["__init__.py"] = render_package_init(list(sources))
+    if "exact" in sources:
+        files["ladder_errors.json"] = ladder.render(sources)
     return dict(sorted(files.items()))
 
 
@@ -44,11 +48,11 @@ def write_files(files: dict[str, str], out: Path) -> list[Path]:
 def diff_files(files: dict[str, str], out: Path) -> str:
     """Unified diff from the files in ``out`` to ``files`` ('' when identical).
 
-    Extra ``*.py`` files in ``out`` that the derivation would not write count as
-    differences too.
+    Extra ``*.py`` and ``*.json`` files in ``out`` that the derivation would not
+    write count as differences too.
     """
     chunks = []
-    names = sorted(set(files) | {p.name for p in out.glob("*.py")})
+    names = sorted(set(files) | {p.name for p in [*out.glob("*.py"), *out.glob("*.json")]})
     for name in names:
         path = out / name
         old = path.read_text(encoding="utf-8") if path.exists() else ""

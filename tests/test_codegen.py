@@ -21,7 +21,7 @@ def test_generated_is_up_to_date(repo, cold_cache):
 
 def test_installed_generated_matches_repository(repo):
     installed = os.path.dirname(roughdisks.generated.__file__)
-    for name in ("paper.py", "__init__.py"):
+    for name in ("paper.py", "exact.py", "__init__.py", "ladder_errors.json"):
         with open(os.path.join(installed, name), encoding="utf-8") as fh:
             assert fh.read() == (repo / "generated" / name).read_text(), name
 
@@ -43,7 +43,7 @@ def test_bytes_do_not_depend_on_hash_seed(tmp_path, seed, repo):
     out = tmp_path / "gen"
     subprocess.run([sys.executable, "-m", "roughdisks.cli", "derive", "--out", str(out)],
                    check=True, env=env, capture_output=True, cwd=tmp_path)
-    for name in ("paper.py", "__init__.py"):
+    for name in sorted(p.name for p in (repo / "generated").glob("*.*")):
         assert (out / name).read_bytes() == (repo / "generated" / name).read_bytes()
 
 

@@ -1,0 +1,230 @@
+# ---------------------------------------------------------------------------
+# GENERATED FILE -- DO NOT EDIT.  Regenerate with:  roughdisks derive
+# Model: maclaurin6 (B=0;K=1/2;asin=linear;maclaurin_terms=6;name=maclaurin6;r_order=2;trig=maclaurin)
+# SymPy 1.14.0; derivation inputs sha256: de314c11640883273a087373416df7c5fafda706efea5ddb040635a6543b3d13
+# Operation count (after CSE): R: 17, v_prime: 13, w_prime: 15, delta_M1: 2, delta_M2: 25, delta_E: 2, T21_star: 23, T22_star: 28, Tr_over_Tt: 18, evaluate: 58
+# ---------------------------------------------------------------------------
+"""Constitutive relations of the 'maclaurin6' model (Shen & Hopkins, rough disks).
+
+All inputs and outputs are dimensionless: epsilon is the coefficient of
+restitution in [0, 1], concentration the area concentration C in (0, Co), Co
+the densest concentration.  See each function for the units of its output.
+
+Collision-average blocks (polynomials in epsilon, shown to 6 digits; every
+name is <average>_<j>, the coefficient of (D gamma)^j):
+    dE_0 = 0.388873 - 0.249965*epsilon**2
+    dE_2 = 0.0485805 - 0.0311811*epsilon**2
+    dM1_1 = 0.106103*epsilon + 0.123787
+    dM2_0 = -0.28658*epsilon - 0.28658
+    dM2_2 = -0.00955262*epsilon - 0.0111447
+    w2_0 = 1.00014
+    w2_2 = 0.125276
+
+with dM1: dM1/m, coefficient of (D gamma)^j v'^(1-j), dM2: dM2/m, coefficient of (D gamma)^j v'^(1-j), dE: dE/m, coefficient of (D gamma)^j v'^(2-j), w2: w'^2, coefficient of gamma^j (v'/D)^(2-j).
+"""
+
+import numpy
+
+MODEL = 'maclaurin6'
+CONFIG = {'name': 'maclaurin6', 'asin': 'linear', 'trig': 'maclaurin', 'maclaurin_terms': '6', 'r_order': '2', 'K': '1/2', 'B': '0'}
+SYMPY_VERSION = '1.14.0'
+INPUTS_SHA256 = 'de314c11640883273a087373416df7c5fafda706efea5ddb040635a6543b3d13'
+OPERATION_COUNT = {'R': 17, 'v_prime': 13, 'w_prime': 15, 'delta_M1': 2, 'delta_M2': 25, 'delta_E': 2, 'T21_star': 23, 'T22_star': 28, 'Tr_over_Tt': 18, 'evaluate': 58}
+OUTPUTS = ('R', 'v_prime', 'w_prime', 'delta_M1', 'delta_M2', 'delta_E', 'T21_star', 'T22_star', 'Tr_over_Tt')
+
+#: the derived coefficients in the report's printed forms (see roughdisks coefficients)
+COEFFICIENTS = {
+    '23/Dgamma/eps0': 0.12378714656660164,
+    '23/Dgamma/eps1': 0.1061032640008355,
+    '25/Dgamma2/eps0': 0.011144727763798101,
+    '25/Dgamma2/eps1': 0.009552618963101557,
+    '25/v2_over_1plus_eps/eps0': 0.2865795680027119,
+    '29/gamma2/eps0': 0.12527554776633723,
+    '29/v2_over_D2/eps0': 1.000141698904758,
+    '32/Dgamma2/eps0': 0.048580476200177296,
+    '32/Dgamma2/eps2': -0.03118109456596379,
+    '32/v2/eps0': 0.388873144566138,
+    '32/v2/eps2': -0.2499645752738105,
+    '33/den/eps0': 0.388873144566138,
+    '33/den/eps2': -0.2499645752738105,
+    '33/num/eps0': 0.07520667036642435,
+    '33/num/eps1': 0.1061032640008355,
+    '33/num/eps2': 0.03118109456596379,
+    '34/den/eps0': 0.388873144566138,
+    '34/den/eps2': -0.2499645752738105,
+    '34/num/eps0': 0.12393362326638675,
+    '34/num/eps1': 0.10611829871713567,
+    '34/num/eps2': -0.0001289361966935003,
+    '35b/den/eps0': 0.388873144566138,
+    '35b/den/eps2': -0.2499645752738105,
+    '35b/num/eps0': 0.025886580435373955,
+    '35b/num/eps1': 0.0556744796405928,
+    '35b/num/eps2': 0.036557105029582704,
+    '35b/num/eps3': 0.006548048268701381,
+    '38/const/eps0': 0.12501771236309475,
+    '38/den/eps0': 0.7520667036642436,
+    '38/den/eps1': 1.061032640008355,
+    '38/den/eps2': 0.3118109456596379,
+    '38/num/eps0': 0.060895370246426224,
+    '38/num/eps2': -0.039143061362008055,
+    '6/gamma/eps0': -0.5,
+}
+
+
+def R(epsilon):
+    """R = D gamma / (2 sqrt(2) v') (eq 16), dimensionless.
+
+    R = sqrt(2)/(4*sqrt(-(dE_2 - dM1_1)/dE_0))
+
+    Broadcasts like a numpy ufunc over its array arguments.
+    """
+    dE_0 = (-0.2499645752738105 * epsilon) * epsilon + 0.388873144566138
+    dE_2 = (-0.03118109456596379 * epsilon) * epsilon + 0.048580476200177296
+    dM1_1 = 0.1061032640008355 * epsilon + 0.12378714656660164
+    return (1/4)*numpy.sqrt(2)/numpy.sqrt(-(dE_2 - dM1_1)/dE_0)
+
+
+def v_prime(epsilon):
+    """translational fluctuation v' / (D gamma) (eq 33).
+
+    v_prime = sqrt(-(dE_2 - dM1_1)/dE_0)
+
+    Broadcasts like a numpy ufunc over its array arguments.
+    """
+    dE_0 = (-0.2499645752738105 * epsilon) * epsilon + 0.388873144566138
+    dE_2 = (-0.03118109456596379 * epsilon) * epsilon + 0.048580476200177296
+    dM1_1 = 0.1061032640008355 * epsilon + 0.12378714656660164
+    return numpy.sqrt(-(dE_2 - dM1_1)/dE_0)
+
+
+def w_prime(epsilon):
+    """rotational fluctuation w' / gamma (eq 34).
+
+    w_prime = sqrt(w2_2 - dE_2*w2_0/dE_0 + dM1_1*w2_0/dE_0)
+
+    Broadcasts like a numpy ufunc over its array arguments.
+    """
+    dE_0 = (-0.2499645752738105 * epsilon) * epsilon + 0.388873144566138
+    dE_2 = (-0.03118109456596379 * epsilon) * epsilon + 0.048580476200177296
+    dM1_1 = 0.1061032640008355 * epsilon + 0.12378714656660164
+    w2_0 = 1.000141698904758
+    w2_2 = 0.12527554776633723
+    x0 = w2_0/dE_0
+    return numpy.sqrt(-dE_2*x0 + dM1_1*x0 + w2_2)
+
+
+def delta_M1(epsilon):
+    """momentum transfer per collision dM1 / (m D gamma) (eq 23).
+
+    delta_M1 = dM1_1
+
+    Broadcasts like a numpy ufunc over its array arguments.
+    """
+    dM1_1 = 0.1061032640008355 * epsilon + 0.12378714656660164
+    return dM1_1
+
+
+def delta_M2(epsilon):
+    """momentum transfer per collision dM2 / (m D gamma) (eq 25), negative.
+
+    delta_M2 = -sqrt(-(dE_2 - dM1_1)/dE_0)*(dE_0*dM2_2 - dE_2*dM2_0 + dM1_1*dM2_0)/(dE_2 - dM1_1)
+
+    Broadcasts like a numpy ufunc over its array arguments.
+    """
+    dE_0 = (-0.2499645752738105 * epsilon) * epsilon + 0.388873144566138
+    dE_2 = (-0.03118109456596379 * epsilon) * epsilon + 0.048580476200177296
+    dM1_1 = 0.1061032640008355 * epsilon + 0.12378714656660164
+    dM2_0 = -0.2865795680027119 * epsilon - 0.2865795680027119
+    dM2_2 = -0.009552618963101557 * epsilon - 0.011144727763798101
+    x0 = dE_2 - dM1_1
+    return -numpy.sqrt(-x0/dE_0)*(dE_0*dM2_2 - dE_2*dM2_0 + dM1_1*dM2_0)/x0
+
+
+def delta_E(epsilon):
+    """energy loss per collision dE / (m D^2 gamma^2) (eq 32); equals delta_M1 by eq 14.
+
+    delta_E = dM1_1
+
+    Broadcasts like a numpy ufunc over its array arguments.
+    """
+    dM1_1 = 0.1061032640008355 * epsilon + 0.12378714656660164
+    return dM1_1
+
+
+def T21_star(epsilon, concentration, Co):
+    """shear stress T21 / (rho_s d C D^2 gamma^2) (eq 36a).
+
+    T21_star = sqrt(concentration)*dM1_1*sqrt(-(dE_2 - dM1_1)/dE_0)*(sqrt(Co) + sqrt(concentration))/(Co - concentration)
+
+    Broadcasts like a numpy ufunc over its array arguments.
+    """
+    dE_0 = (-0.2499645752738105 * epsilon) * epsilon + 0.388873144566138
+    dE_2 = (-0.03118109456596379 * epsilon) * epsilon + 0.048580476200177296
+    dM1_1 = 0.1061032640008355 * epsilon + 0.12378714656660164
+    x0 = numpy.sqrt(concentration)
+    return dM1_1*x0*numpy.sqrt(-(dE_2 - dM1_1)/dE_0)*(numpy.sqrt(Co) + x0)/(-concentration + Co)
+
+
+def T22_star(epsilon, concentration, Co):
+    """normal stress T22 / (rho_s d C D^2 gamma^2) (eq 36b).
+
+    T22_star = -sqrt(concentration)*(sqrt(Co) + sqrt(concentration))*(dE_0*dM2_2 - dE_2*dM2_0 + dM1_1*dM2_0)/(dE_0*(Co - concentration))
+
+    Broadcasts like a numpy ufunc over its array arguments.
+    """
+    dE_0 = (-0.2499645752738105 * epsilon) * epsilon + 0.388873144566138
+    dE_2 = (-0.03118109456596379 * epsilon) * epsilon + 0.048580476200177296
+    dM1_1 = 0.1061032640008355 * epsilon + 0.12378714656660164
+    dM2_0 = -0.2865795680027119 * epsilon - 0.2865795680027119
+    dM2_2 = -0.009552618963101557 * epsilon - 0.011144727763798101
+    x0 = numpy.sqrt(concentration)
+    return -x0*(numpy.sqrt(Co) + x0)*(dE_0*dM2_2 - dE_2*dM2_0 + dM1_1*dM2_0)/(dE_0*(-concentration + Co))
+
+
+def Tr_over_Tt(epsilon):
+    """rotational over translational fluctuation energy (eq 37-38).
+
+    Tr_over_Tt = -(dE_0*w2_2 - dE_2*w2_0 + dM1_1*w2_0)/(8*(dE_2 - dM1_1))
+
+    Broadcasts like a numpy ufunc over its array arguments.
+    """
+    dE_0 = (-0.2499645752738105 * epsilon) * epsilon + 0.388873144566138
+    dE_2 = (-0.03118109456596379 * epsilon) * epsilon + 0.048580476200177296
+    dM1_1 = 0.1061032640008355 * epsilon + 0.12378714656660164
+    w2_0 = 1.000141698904758
+    w2_2 = 0.12527554776633723
+    return -1/8*(dE_0*w2_2 - dE_2*w2_0 + dM1_1*w2_0)/(dE_2 - dM1_1)
+
+
+def evaluate(epsilon, concentration, Co):
+    """All outputs at once, sharing common subexpressions.
+
+    Returns a dict keyed by output name; see each single-output function.
+    """
+    dE_0 = (-0.2499645752738105 * epsilon) * epsilon + 0.388873144566138
+    dE_2 = (-0.03118109456596379 * epsilon) * epsilon + 0.048580476200177296
+    dM1_1 = 0.1061032640008355 * epsilon + 0.12378714656660164
+    dM2_0 = -0.2865795680027119 * epsilon - 0.2865795680027119
+    dM2_2 = -0.009552618963101557 * epsilon - 0.011144727763798101
+    w2_0 = 1.000141698904758
+    w2_2 = 0.12527554776633723
+    x0 = 1/(dE_0)
+    x1 = dE_2 - dM1_1
+    x2 = numpy.sqrt(-x0*x1)
+    x3 = dM1_1*w2_0
+    x4 = dE_2*w2_0
+    x5 = 1/(x1)
+    x6 = dE_0*dM2_2 - dE_2*dM2_0 + dM1_1*dM2_0
+    x7 = numpy.sqrt(concentration)
+    x8 = x7*(numpy.sqrt(Co) + x7)/(-concentration + Co)
+    return {
+        'R': (1/4)*numpy.sqrt(2)/x2,
+        'v_prime': x2,
+        'w_prime': numpy.sqrt(w2_2 + x0*x3 - x0*x4),
+        'delta_M1': dM1_1,
+        'delta_M2': -x2*x5*x6,
+        'delta_E': dM1_1,
+        'T21_star': dM1_1*x2*x8,
+        'T22_star': -x0*x6*x8,
+        'Tr_over_Tt': -1/8*x5*(dE_0*w2_2 + x3 - x4),
+    }

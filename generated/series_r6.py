@@ -1,0 +1,251 @@
+# ---------------------------------------------------------------------------
+# GENERATED FILE -- DO NOT EDIT.  Regenerate with:  roughdisks derive
+# Model: series_r6 (B=0;K=1/2;asin=exact;maclaurin_terms=4;name=series_r6;r_order=6;trig=exact)
+# SymPy 1.14.0; derivation inputs sha256: 77bd8072260be199bd54af069714f53b13565bf07661d27cf34e743704f686c7
+# Operation count (after CSE): R: 17, v_prime: 13, w_prime: 15, delta_M1: 2, delta_M2: 57, delta_E: 2, T21_star: 23, T22_star: 62, Tr_over_Tt: 18, evaluate: 91
+# ---------------------------------------------------------------------------
+"""Constitutive relations of the 'series_r6' model (Shen & Hopkins, rough disks).
+
+All inputs and outputs are dimensionless: epsilon is the coefficient of
+restitution in [0, 1], concentration the area concentration C in (0, Co), Co
+the densest concentration.  See each function for the units of its output.
+
+Collision-average blocks (polynomials in epsilon, shown to 6 digits; every
+name is <average>_<j>, the coefficient of (D gamma)^j):
+    dE_0 = 0.388889 - 0.25*epsilon**2
+    dE_2 = 0.0486111 - 0.03125*epsilon**2
+    dM1_1 = 0.106103*epsilon + 0.123787
+    dM2_0 = -0.28658*epsilon - 0.28658
+    dM2_2 = -0.00955265*epsilon - 0.0111448
+    dM2_4 = -7.58147e-5*epsilon - 8.84505e-5
+    dM2_6 = -2.38578e-6*epsilon - 2.78341e-6
+    w2_0 = 1.00000
+    w2_2 = 0.125000
+
+with dM1: dM1/m, coefficient of (D gamma)^j v'^(1-j), dM2: dM2/m, coefficient of (D gamma)^j v'^(1-j), dE: dE/m, coefficient of (D gamma)^j v'^(2-j), w2: w'^2, coefficient of gamma^j (v'/D)^(2-j).
+"""
+
+import numpy
+
+MODEL = 'series_r6'
+CONFIG = {'name': 'series_r6', 'asin': 'exact', 'trig': 'exact', 'maclaurin_terms': '4', 'r_order': '6', 'K': '1/2', 'B': '0'}
+SYMPY_VERSION = '1.14.0'
+INPUTS_SHA256 = '77bd8072260be199bd54af069714f53b13565bf07661d27cf34e743704f686c7'
+OPERATION_COUNT = {'R': 17, 'v_prime': 13, 'w_prime': 15, 'delta_M1': 2, 'delta_M2': 57, 'delta_E': 2, 'T21_star': 23, 'T22_star': 62, 'Tr_over_Tt': 18, 'evaluate': 91}
+OUTPUTS = ('R', 'v_prime', 'w_prime', 'delta_M1', 'delta_M2', 'delta_E', 'T21_star', 'T22_star', 'Tr_over_Tt')
+
+#: the derived coefficients in the report's printed forms (see roughdisks coefficients)
+COEFFICIENTS = {
+    '23/Dgamma/eps0': 0.12378717796036304,
+    '23/Dgamma/eps1': 0.1061032953945969,
+    '25/Dgamma2/eps0': 0.011144761604875816,
+    '25/Dgamma2/eps1': 0.009552652804179272,
+    '25/v2_over_1plus_eps/eps0': 0.28657958412537815,
+    '29/gamma2/eps0': 0.125,
+    '29/v2_over_D2/eps0': 1.0,
+    '32/Dgamma2/eps0': 0.04861111111111111,
+    '32/Dgamma2/eps2': -0.03125,
+    '32/v2/eps0': 0.3888888888888889,
+    '32/v2/eps2': -0.25,
+    '33/den/eps0': 0.3888888888888889,
+    '33/den/eps2': -0.25,
+    '33/num/eps0': 0.07517606684925193,
+    '33/num/eps1': 0.1061032953945969,
+    '33/num/eps2': 0.03125,
+    '34/den/eps0': 0.3888888888888889,
+    '34/den/eps2': -0.25,
+    '34/num/eps0': 0.12378717796036304,
+    '34/num/eps1': 0.1061032953945969,
+    '35b/den/eps0': 0.3888888888888889,
+    '35b/den/eps2': -0.25,
+    '35b/num/eps0': 0.02587799993129195,
+    '35b/num/eps1': 0.05566588477731457,
+    '35b/num/eps2': 0.036576459871214835,
+    '35b/num/eps3': 0.006567448802873249,
+    '38/const/eps0': 0.125,
+    '38/den/eps0': 0.7517606684925193,
+    '38/den/eps1': 1.0610329539459689,
+    '38/den/eps2': 0.3125,
+    '38/num/eps0': 0.06076388888888889,
+    '38/num/eps2': -0.0390625,
+    '6/gamma/eps0': -0.5,
+}
+
+
+def R(epsilon):
+    """R = D gamma / (2 sqrt(2) v') (eq 16), dimensionless.
+
+    R = sqrt(2)/(4*sqrt(-(dE_2 - dM1_1)/dE_0))
+
+    Broadcasts like a numpy ufunc over its array arguments.
+    """
+    dE_0 = (-0.25 * epsilon) * epsilon + 0.3888888888888889
+    dE_2 = (-0.03125 * epsilon) * epsilon + 0.04861111111111111
+    dM1_1 = 0.1061032953945969 * epsilon + 0.12378717796036304
+    return (1/4)*numpy.sqrt(2)/numpy.sqrt(-(dE_2 - dM1_1)/dE_0)
+
+
+def v_prime(epsilon):
+    """translational fluctuation v' / (D gamma) (eq 33).
+
+    v_prime = sqrt(-(dE_2 - dM1_1)/dE_0)
+
+    Broadcasts like a numpy ufunc over its array arguments.
+    """
+    dE_0 = (-0.25 * epsilon) * epsilon + 0.3888888888888889
+    dE_2 = (-0.03125 * epsilon) * epsilon + 0.04861111111111111
+    dM1_1 = 0.1061032953945969 * epsilon + 0.12378717796036304
+    return numpy.sqrt(-(dE_2 - dM1_1)/dE_0)
+
+
+def w_prime(epsilon):
+    """rotational fluctuation w' / gamma (eq 34).
+
+    w_prime = sqrt(w2_2 - dE_2*w2_0/dE_0 + dM1_1*w2_0/dE_0)
+
+    Broadcasts like a numpy ufunc over its array arguments.
+    """
+    dE_0 = (-0.25 * epsilon) * epsilon + 0.3888888888888889
+    dE_2 = (-0.03125 * epsilon) * epsilon + 0.04861111111111111
+    dM1_1 = 0.1061032953945969 * epsilon + 0.12378717796036304
+    w2_0 = 1.0
+    w2_2 = 0.125
+    x0 = w2_0/dE_0
+    return numpy.sqrt(-dE_2*x0 + dM1_1*x0 + w2_2)
+
+
+def delta_M1(epsilon):
+    """momentum transfer per collision dM1 / (m D gamma) (eq 23).
+
+    delta_M1 = dM1_1
+
+    Broadcasts like a numpy ufunc over its array arguments.
+    """
+    dM1_1 = 0.1061032953945969 * epsilon + 0.12378717796036304
+    return dM1_1
+
+
+def delta_M2(epsilon):
+    """momentum transfer per collision dM2 / (m D gamma) (eq 25), negative.
+
+    delta_M2 = -sqrt(-(dE_2 - dM1_1)/dE_0)*(dE_0**3*dM2_6 - dE_0**2*dE_2*dM2_4 + dE_0**2*dM1_1*dM2_4 + dE_0*dE_2**2*dM2_2 - 2*dE_0*dE_2*dM1_1*dM2_2 + dE_0*dM1_1**2*dM2_2 - dE_2**3*dM2_0 + 3*dE_2**2*dM1_1*dM2_0 - 3*dE_2*dM1_1**2*dM2_0 + dM1_1**3*dM2_0)/(dE_2 - dM1_1)**3
+
+    Broadcasts like a numpy ufunc over its array arguments.
+    """
+    dE_0 = (-0.25 * epsilon) * epsilon + 0.3888888888888889
+    dE_2 = (-0.03125 * epsilon) * epsilon + 0.04861111111111111
+    dM1_1 = 0.1061032953945969 * epsilon + 0.12378717796036304
+    dM2_0 = -0.28657958412537815 * epsilon - 0.28657958412537815
+    dM2_2 = -0.009552652804179272 * epsilon - 0.011144761604875816
+    dM2_4 = -7.581470479507358e-05 * epsilon - 8.845048892758585e-05
+    dM2_6 = -2.3857774236211966e-06 * epsilon - 2.7834069942247293e-06
+    x0 = dE_2 - dM1_1
+    x1 = dE_2**2
+    x2 = dE_0*dM2_2
+    x3 = dM1_1**2
+    x4 = dE_0**2*dM2_4
+    x5 = 3*dM2_0
+    return -numpy.sqrt(-x0/dE_0)*(dE_0**3*dM2_6 - dE_2**3*dM2_0 - 2*dE_2*dM1_1*x2 - dE_2*x3*x5 - dE_2*x4 + dM1_1**3*dM2_0 + dM1_1*x1*x5 + dM1_1*x4 + x1*x2 + x2*x3)/x0**3
+
+
+def delta_E(epsilon):
+    """energy loss per collision dE / (m D^2 gamma^2) (eq 32); equals delta_M1 by eq 14.
+
+    delta_E = dM1_1
+
+    Broadcasts like a numpy ufunc over its array arguments.
+    """
+    dM1_1 = 0.1061032953945969 * epsilon + 0.12378717796036304
+    return dM1_1
+
+
+def T21_star(epsilon, concentration, Co):
+    """shear stress T21 / (rho_s d C D^2 gamma^2) (eq 36a).
+
+    T21_star = sqrt(concentration)*dM1_1*sqrt(-(dE_2 - dM1_1)/dE_0)*(sqrt(Co) + sqrt(concentration))/(Co - concentration)
+
+    Broadcasts like a numpy ufunc over its array arguments.
+    """
+    dE_0 = (-0.25 * epsilon) * epsilon + 0.3888888888888889
+    dE_2 = (-0.03125 * epsilon) * epsilon + 0.04861111111111111
+    dM1_1 = 0.1061032953945969 * epsilon + 0.12378717796036304
+    x0 = numpy.sqrt(concentration)
+    return dM1_1*x0*numpy.sqrt(-(dE_2 - dM1_1)/dE_0)*(numpy.sqrt(Co) + x0)/(-concentration + Co)
+
+
+def T22_star(epsilon, concentration, Co):
+    """normal stress T22 / (rho_s d C D^2 gamma^2) (eq 36b).
+
+    T22_star = -sqrt(concentration)*(sqrt(Co) + sqrt(concentration))*(dE_0**3*dM2_6 - dE_0**2*dE_2*dM2_4 + dE_0**2*dM1_1*dM2_4 + dE_0*dE_2**2*dM2_2 - 2*dE_0*dE_2*dM1_1*dM2_2 + dE_0*dM1_1**2*dM2_2 - dE_2**3*dM2_0 + 3*dE_2**2*dM1_1*dM2_0 - 3*dE_2*dM1_1**2*dM2_0 + dM1_1**3*dM2_0)/(dE_0*(Co - concentration)*(dE_2 - dM1_1)**2)
+
+    Broadcasts like a numpy ufunc over its array arguments.
+    """
+    dE_0 = (-0.25 * epsilon) * epsilon + 0.3888888888888889
+    dE_2 = (-0.03125 * epsilon) * epsilon + 0.04861111111111111
+    dM1_1 = 0.1061032953945969 * epsilon + 0.12378717796036304
+    dM2_0 = -0.28657958412537815 * epsilon - 0.28657958412537815
+    dM2_2 = -0.009552652804179272 * epsilon - 0.011144761604875816
+    dM2_4 = -7.581470479507358e-05 * epsilon - 8.845048892758585e-05
+    dM2_6 = -2.3857774236211966e-06 * epsilon - 2.7834069942247293e-06
+    x0 = numpy.sqrt(concentration)
+    x1 = dE_2**2
+    x2 = dE_0*dM2_2
+    x3 = dM1_1**2
+    x4 = dE_0**2*dM2_4
+    x5 = 3*dM2_0
+    return -x0*(numpy.sqrt(Co) + x0)*(dE_0**3*dM2_6 - dE_2**3*dM2_0 - 2*dE_2*dM1_1*x2 - dE_2*x3*x5 - dE_2*x4 + dM1_1**3*dM2_0 + dM1_1*x1*x5 + dM1_1*x4 + x1*x2 + x2*x3)/(dE_0*(-concentration + Co)*(dE_2 - dM1_1)**2)
+
+
+def Tr_over_Tt(epsilon):
+    """rotational over translational fluctuation energy (eq 37-38).
+
+    Tr_over_Tt = -(dE_0*w2_2 - dE_2*w2_0 + dM1_1*w2_0)/(8*(dE_2 - dM1_1))
+
+    Broadcasts like a numpy ufunc over its array arguments.
+    """
+    dE_0 = (-0.25 * epsilon) * epsilon + 0.3888888888888889
+    dE_2 = (-0.03125 * epsilon) * epsilon + 0.04861111111111111
+    dM1_1 = 0.1061032953945969 * epsilon + 0.12378717796036304
+    w2_0 = 1.0
+    w2_2 = 0.125
+    return -1/8*(dE_0*w2_2 - dE_2*w2_0 + dM1_1*w2_0)/(dE_2 - dM1_1)
+
+
+def evaluate(epsilon, concentration, Co):
+    """All outputs at once, sharing common subexpressions.
+
+    Returns a dict keyed by output name; see each single-output function.
+    """
+    dE_0 = (-0.25 * epsilon) * epsilon + 0.3888888888888889
+    dE_2 = (-0.03125 * epsilon) * epsilon + 0.04861111111111111
+    dM1_1 = 0.1061032953945969 * epsilon + 0.12378717796036304
+    dM2_0 = -0.28657958412537815 * epsilon - 0.28657958412537815
+    dM2_2 = -0.009552652804179272 * epsilon - 0.011144761604875816
+    dM2_4 = -7.581470479507358e-05 * epsilon - 8.845048892758585e-05
+    dM2_6 = -2.3857774236211966e-06 * epsilon - 2.7834069942247293e-06
+    w2_0 = 1.0
+    w2_2 = 0.125
+    x0 = 1/(dE_0)
+    x1 = dE_2 - dM1_1
+    x2 = numpy.sqrt(-x0*x1)
+    x3 = dM1_1*w2_0
+    x4 = dE_2*w2_0
+    x5 = dE_2**2
+    x6 = dE_0*dM2_2
+    x7 = dM1_1**2
+    x8 = dE_0**2*dM2_4
+    x9 = 3*dM2_0
+    x10 = dE_0**3*dM2_6 - dE_2**3*dM2_0 - 2*dE_2*dM1_1*x6 - dE_2*x7*x9 - dE_2*x8 + dM1_1**3*dM2_0 + dM1_1*x5*x9 + dM1_1*x8 + x5*x6 + x6*x7
+    x11 = numpy.sqrt(concentration)
+    x12 = x11*(numpy.sqrt(Co) + x11)/(-concentration + Co)
+    return {
+        'R': (1/4)*numpy.sqrt(2)/x2,
+        'v_prime': x2,
+        'w_prime': numpy.sqrt(w2_2 + x0*x3 - x0*x4),
+        'delta_M1': dM1_1,
+        'delta_M2': -x10*x2/x1**3,
+        'delta_E': dM1_1,
+        'T21_star': dM1_1*x12*x2,
+        'T22_star': -x0*x10*x12/x1**2,
+        'Tr_over_Tt': -1/8*(dE_0*w2_2 + x3 - x4)/x1,
+    }
