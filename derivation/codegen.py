@@ -22,7 +22,6 @@ from .closure import (
 from .config import ModelConfig
 from .report_forms import report_coefficients
 from .symbols import C, Co, epsilon
-from .symbols import R as R_sym
 
 #: relative size of the Chebyshev coefficients dropped from an opaque block
 CHEBYSHEV_TOL = 1e-16
@@ -86,12 +85,7 @@ def opaque_block_series(expr: sp.Expr, blocks: dict, relations: ConstitutiveRela
     at the model's own R(eps) (r = 1/v_prime), computed at 40 digits."""
     polynomial = {s: e for s, e in blocks.items() if not e.has(J_asin, J_sqrt)}
     v_hat = relations.v_prime.subs(polynomial)
-    at_model = expr.subs(r, 1 / v_hat)
-    J = {
-        "J_asin": lambda a, b, R: special.evaluate(J_asin(a, b, R_sym), R),
-        "J_sqrt": lambda a, b, R: special.evaluate(J_sqrt(a, b, R_sym), R),
-    }
-    f = sp.lambdify(epsilon, at_model, modules=[J, "mpmath"])
+    f = special.lambdify_mp(epsilon, expr.subs(r, 1 / v_hat))
     return chebyshev.truncated(f, tol=CHEBYSHEV_TOL)
 
 

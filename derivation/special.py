@@ -77,3 +77,13 @@ def evaluate(func: sp.Function, R) -> mp.mpf:
     value = mp.mpf(sp.N(t0, mp.mp.dps + 5)) * mp.hyper([mp.mpf(sp.N(u, mp.mp.dps + 5)) for u in upper],
                                                        [mp.mpf(sp.N(l, mp.mp.dps + 5)) for l in lower], R**2)
     return value * R if kind == "asin" else value
+
+
+def lambdify_mp(args, expr):
+    """``sympy.lambdify`` to mpmath, with J_asin and J_sqrt summed by :func:`evaluate`."""
+    R = sp.Symbol("R")
+    J = {
+        "J_asin": lambda a, b, x: evaluate(J_asin(a, b, R), x),
+        "J_sqrt": lambda a, b, x: evaluate(J_sqrt(a, b, R), x),
+    }
+    return sp.lambdify(args, expr, modules=[J, "mpmath"])

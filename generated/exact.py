@@ -1,7 +1,7 @@
 # ---------------------------------------------------------------------------
 # GENERATED FILE -- DO NOT EDIT.  Regenerate with:  roughdisks derive
 # Model: exact (B=0;K=1/2;asin=exact;maclaurin_terms=4;name=exact;r_order=None;trig=exact)
-# SymPy 1.14.0; derivation inputs sha256: c0972e0dcb33fd10a05c1889633939e9eb66882f61023ba64fcf723b64d7763c
+# SymPy 1.14.0; derivation inputs sha256: 782b7c7141b14e2f95b8d864b71120feb6c6241a833cbbfe823a505f8f246bb5
 # Operation count (after CSE): R: 17, v_prime: 13, w_prime: 15, delta_M1: 2, delta_M2: 88, delta_E: 2, T21_star: 23, T22_star: 94, Tr_over_Tt: 18, evaluate: 119
 # ---------------------------------------------------------------------------
 """Constitutive relations of the 'exact' model (Shen & Hopkins, rough disks).
@@ -29,7 +29,7 @@ import numpy
 MODEL = 'exact'
 CONFIG = {'name': 'exact', 'asin': 'exact', 'trig': 'exact', 'maclaurin_terms': '4', 'r_order': 'None', 'K': '1/2', 'B': '0'}
 SYMPY_VERSION = '1.14.0'
-INPUTS_SHA256 = 'c0972e0dcb33fd10a05c1889633939e9eb66882f61023ba64fcf723b64d7763c'
+INPUTS_SHA256 = '782b7c7141b14e2f95b8d864b71120feb6c6241a833cbbfe823a505f8f246bb5'
 OPERATION_COUNT = {'R': 17, 'v_prime': 13, 'w_prime': 15, 'delta_M1': 2, 'delta_M2': 88, 'delta_E': 2, 'T21_star': 23, 'T22_star': 94, 'Tr_over_Tt': 18, 'evaluate': 119}
 OUTPUTS = ('R', 'v_prime', 'w_prime', 'delta_M1', 'delta_M2', 'delta_E', 'T21_star', 'T22_star', 'Tr_over_Tt')
 

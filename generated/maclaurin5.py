@@ -1,7 +1,7 @@
 # ---------------------------------------------------------------------------
 # GENERATED FILE -- DO NOT EDIT.  Regenerate with:  roughdisks derive
 # Model: maclaurin5 (B=0;K=1/2;asin=linear;maclaurin_terms=5;name=maclaurin5;r_order=2;trig=maclaurin)
-# SymPy 1.14.0; derivation inputs sha256: e2615e3631ca6fe34302bf20809dfbfca093d686378ed1044840867e2b1ea00b
+# SymPy 1.14.0; derivation inputs sha256: 1c739a365993ca414bd7cbcff45cc04075f4823ac54d586f787855a9b3fd4dd9
 # Operation count (after CSE): R: 17, v_prime: 13, w_prime: 15, delta_M1: 2, delta_M2: 25, delta_E: 2, T21_star: 23, T22_star: 28, Tr_over_Tt: 18, evaluate: 58
 # ---------------------------------------------------------------------------
 """Constitutive relations of the 'maclaurin5' model (Shen & Hopkins, rough disks).
@@ -28,7 +28,7 @@ import numpy
 MODEL = 'maclaurin5'
 CONFIG = {'name': 'maclaurin5', 'asin': 'linear', 'trig': 'maclaurin', 'maclaurin_terms': '5', 'r_order': '2', 'K': '1/2', 'B': '0'}
 SYMPY_VERSION = '1.14.0'
-INPUTS_SHA256 = 'e2615e3631ca6fe34302bf20809dfbfca093d686378ed1044840867e2b1ea00b'
+INPUTS_SHA256 = '1c739a365993ca414bd7cbcff45cc04075f4823ac54d586f787855a9b3fd4dd9'
 OPERATION_COUNT = {'R': 17, 'v_prime': 13, 'w_prime': 15, 'delta_M1': 2, 'delta_M2': 25, 'delta_E': 2, 'T21_star': 23, 'T22_star': 28, 'Tr_over_Tt': 18, 'evaluate': 58}
 OUTPUTS = ('R', 'v_prime', 'w_prime', 'delta_M1', 'delta_M2', 'delta_E', 'T21_star', 'T22_star', 'Tr_over_Tt')
 

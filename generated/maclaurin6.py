@@ -1,7 +1,7 @@
 # ---------------------------------------------------------------------------
 # GENERATED FILE -- DO NOT EDIT.  Regenerate with:  roughdisks derive
 # Model: maclaurin6 (B=0;K=1/2;asin=linear;maclaurin_terms=6;name=maclaurin6;r_order=2;trig=maclaurin)
-# SymPy 1.14.0; derivation inputs sha256: de314c11640883273a087373416df7c5fafda706efea5ddb040635a6543b3d13
+# SymPy 1.14.0; derivation inputs sha256: f14cbbb6f2e992fea84d22d2959cf3a8eb47e70086173d07f1376f997d761b04
 # Operation count (after CSE): R: 17, v_prime: 13, w_prime: 15, delta_M1: 2, delta_M2: 25, delta_E: 2, T21_star: 23, T22_star: 28, Tr_over_Tt: 18, evaluate: 58
 # ---------------------------------------------------------------------------
 """Constitutive relations of the 'maclaurin6' model (Shen & Hopkins, rough disks).
@@ -28,7 +28,7 @@ import numpy
 MODEL = 'maclaurin6'
 CONFIG = {'name': 'maclaurin6', 'asin': 'linear', 'trig': 'maclaurin', 'maclaurin_terms': '6', 'r_order': '2', 'K': '1/2', 'B': '0'}
 SYMPY_VERSION = '1.14.0'
-INPUTS_SHA256 = 'de314c11640883273a087373416df7c5fafda706efea5ddb040635a6543b3d13'
+INPUTS_SHA256 = 'f14cbbb6f2e992fea84d22d2959cf3a8eb47e70086173d07f1376f997d761b04'
 OPERATION_COUNT = {'R': 17, 'v_prime': 13, 'w_prime': 15, 'delta_M1': 2, 'delta_M2': 25, 'delta_E': 2, 'T21_star': 23, 'T22_star': 28, 'Tr_over_Tt': 18, 'evaluate': 58}
 OUTPUTS = ('R', 'v_prime', 'w_prime', 'delta_M1', 'delta_M2', 'delta_E', 'T21_star', 'T22_star', 'Tr_over_Tt')
 

@@ -1,7 +1,7 @@
 # ---------------------------------------------------------------------------
 # GENERATED FILE -- DO NOT EDIT.  Regenerate with:  roughdisks derive
 # Model: maclaurin8 (B=0;K=1/2;asin=linear;maclaurin_terms=8;name=maclaurin8;r_order=2;trig=maclaurin)
-# SymPy 1.14.0; derivation inputs sha256: dc4737dae2ed2339e3bfbdfc3d02996b0a6290d0249878449af6d76229c8f069
+# SymPy 1.14.0; derivation inputs sha256: 73c2f09166c1f7df662f699af4026f54e2e44a0a93f9235ca2c8040054220b14
 # Operation count (after CSE): R: 17, v_prime: 13, w_prime: 15, delta_M1: 2, delta_M2: 25, delta_E: 2, T21_star: 23, T22_star: 28, Tr_over_Tt: 18, evaluate: 58
 # ---------------------------------------------------------------------------
 """Constitutive relations of the 'maclaurin8' model (Shen & Hopkins, rough disks).
@@ -28,7 +28,7 @@ import numpy
 MODEL = 'maclaurin8'
 CONFIG = {'name': 'maclaurin8', 'asin': 'linear', 'trig': 'maclaurin', 'maclaurin_terms': '8', 'r_order': '2', 'K': '1/2', 'B': '0'}
 SYMPY_VERSION = '1.14.0'
-INPUTS_SHA256 = 'dc4737dae2ed2339e3bfbdfc3d02996b0a6290d0249878449af6d76229c8f069'
+INPUTS_SHA256 = '73c2f09166c1f7df662f699af4026f54e2e44a0a93f9235ca2c8040054220b14'
 OPERATION_COUNT = {'R': 17, 'v_prime': 13, 'w_prime': 15, 'delta_M1': 2, 'delta_M2': 25, 'delta_E': 2, 'T21_star': 23, 'T22_star': 28, 'Tr_over_Tt': 18, 'evaluate': 58}
 OUTPUTS = ('R', 'v_prime', 'w_prime', 'delta_M1', 'delta_M2', 'delta_E', 'T21_star', 'T22_star', 'Tr_over_Tt')
 

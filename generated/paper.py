@@ -1,7 +1,7 @@
 # ---------------------------------------------------------------------------
 # GENERATED FILE -- DO NOT EDIT.  Regenerate with:  roughdisks derive
 # Model: paper (B=0;K=1/2;asin=linear;maclaurin_terms=4;name=paper;r_order=2;trig=maclaurin)
-# SymPy 1.14.0; derivation inputs sha256: f37f302bf9c098c11de6a4b228b7f921366c716cf27e1269c6f33a326c53d95d
+# SymPy 1.14.0; derivation inputs sha256: 168ce6b2cbbcd31a73b489da59bc1db71b0b73435b7280e2a9c5299b72058665
 # Operation count (after CSE): R: 17, v_prime: 13, w_prime: 15, delta_M1: 2, delta_M2: 25, delta_E: 2, T21_star: 23, T22_star: 28, Tr_over_Tt: 18, evaluate: 58
 # ---------------------------------------------------------------------------
 """Constitutive relations of the 'paper' model (Shen & Hopkins, rough disks).
@@ -28,7 +28,7 @@ import numpy
 MODEL = 'paper'
 CONFIG = {'name': 'paper', 'asin': 'linear', 'trig': 'maclaurin', 'maclaurin_terms': '4', 'r_order': '2', 'K': '1/2', 'B': '0'}
 SYMPY_VERSION = '1.14.0'
-INPUTS_SHA256 = 'f37f302bf9c098c11de6a4b228b7f921366c716cf27e1269c6f33a326c53d95d'
+INPUTS_SHA256 = '168ce6b2cbbcd31a73b489da59bc1db71b0b73435b7280e2a9c5299b72058665'
 OPERATION_COUNT = {'R': 17, 'v_prime': 13, 'w_prime': 15, 'delta_M1': 2, 'delta_M2': 25, 'delta_E': 2, 'T21_star': 23, 'T22_star': 28, 'Tr_over_Tt': 18, 'evaluate': 58}
 OUTPUTS = ('R', 'v_prime', 'w_prime', 'delta_M1', 'delta_M2', 'delta_E', 'T21_star', 'T22_star', 'Tr_over_Tt')
 

@@ -1,7 +1,7 @@
 # ---------------------------------------------------------------------------
 # GENERATED FILE -- DO NOT EDIT.  Regenerate with:  roughdisks derive
 # Model: series_r2 (B=0;K=1/2;asin=exact;maclaurin_terms=4;name=series_r2;r_order=2;trig=exact)
-# SymPy 1.14.0; derivation inputs sha256: af836e7dc9df2ebd86bd531aee851947e21fc5637b7152f4e6a47570bdf0c348
+# SymPy 1.14.0; derivation inputs sha256: e1657ea183f862bf7ef5699a96aed93b1c1af5f2115e13aba3cff693246c76fa
 # Operation count (after CSE): R: 17, v_prime: 13, w_prime: 15, delta_M1: 2, delta_M2: 25, delta_E: 2, T21_star: 23, T22_star: 28, Tr_over_Tt: 18, evaluate: 58
 # ---------------------------------------------------------------------------
 """Constitutive relations of the 'series_r2' model (Shen & Hopkins, rough disks).
@@ -28,7 +28,7 @@ import numpy
 MODEL = 'series_r2'
 CONFIG = {'name': 'series_r2', 'asin': 'exact', 'trig': 'exact', 'maclaurin_terms': '4', 'r_order': '2', 'K': '1/2', 'B': '0'}
 SYMPY_VERSION = '1.14.0'
-INPUTS_SHA256 = 'af836e7dc9df2ebd86bd531aee851947e21fc5637b7152f4e6a47570bdf0c348'
+INPUTS_SHA256 = 'e1657ea183f862bf7ef5699a96aed93b1c1af5f2115e13aba3cff693246c76fa'
 OPERATION_COUNT = {'R': 17, 'v_prime': 13, 'w_prime': 15, 'delta_M1': 2, 'delta_M2': 25, 'delta_E': 2, 'T21_star': 23, 'T22_star': 28, 'Tr_over_Tt': 18, 'evaluate': 58}
 OUTPUTS = ('R', 'v_prime', 'w_prime', 'delta_M1', 'delta_M2', 'delta_E', 'T21_star', 'T22_star', 'Tr_over_Tt')
 

@@ -1,7 +1,7 @@
 # ---------------------------------------------------------------------------
 # GENERATED FILE -- DO NOT EDIT.  Regenerate with:  roughdisks derive
 # Model: series_r4 (B=0;K=1/2;asin=exact;maclaurin_terms=4;name=series_r4;r_order=4;trig=exact)
-# SymPy 1.14.0; derivation inputs sha256: 9b92480cce780ea67565e4334f6069809820eb7fd0b8c023d1a6efbdc1d896e4
+# SymPy 1.14.0; derivation inputs sha256: 885cc5a948e696e0374af43d07c9215045e17b5c908193a7b1832eb3a5457817
 # Operation count (after CSE): R: 17, v_prime: 13, w_prime: 15, delta_M1: 2, delta_M2: 39, delta_E: 2, T21_star: 23, T22_star: 43, Tr_over_Tt: 18, evaluate: 72
 # ---------------------------------------------------------------------------
 """Constitutive relations of the 'series_r4' model (Shen & Hopkins, rough disks).
@@ -29,7 +29,7 @@ import numpy
 MODEL = 'series_r4'
 CONFIG = {'name': 'series_r4', 'asin': 'exact', 'trig': 'exact', 'maclaurin_terms': '4', 'r_order': '4', 'K': '1/2', 'B': '0'}
 SYMPY_VERSION = '1.14.0'
-INPUTS_SHA256 = '9b92480cce780ea67565e4334f6069809820eb7fd0b8c023d1a6efbdc1d896e4'
+INPUTS_SHA256 = '885cc5a948e696e0374af43d07c9215045e17b5c908193a7b1832eb3a5457817'
 OPERATION_COUNT = {'R': 17, 'v_prime': 13, 'w_prime': 15, 'delta_M1': 2, 'delta_M2': 39, 'delta_E': 2, 'T21_star': 23, 'T22_star': 43, 'Tr_over_Tt': 18, 'evaluate': 72}
 OUTPUTS = ('R', 'v_prime', 'w_prime', 'delta_M1', 'delta_M2', 'delta_E', 'T21_star', 'T22_star', 'Tr_over_Tt')
 

@@ -1,7 +1,7 @@
 # ---------------------------------------------------------------------------
 # GENERATED FILE -- DO NOT EDIT.  Regenerate with:  roughdisks derive
 # Model: series_r4_linear_asin (B=0;K=1/2;asin=linear;maclaurin_terms=4;name=series_r4_linear_asin;r_order=4;trig=exact)
-# SymPy 1.14.0; derivation inputs sha256: ac20976cbeeb1cad006cf757caa7f2c885c01062c58380975f7d39969c32ca52
+# SymPy 1.14.0; derivation inputs sha256: d29644806cb73da1ab7448155cdee154feea07ac31feb4c7f8cb8a6935d1c526
 # Operation count (after CSE): R: 17, v_prime: 13, w_prime: 15, delta_M1: 2, delta_M2: 39, delta_E: 2, T21_star: 23, T22_star: 43, Tr_over_Tt: 18, evaluate: 72
 # ---------------------------------------------------------------------------
 """Constitutive relations of the 'series_r4_linear_asin' model (Shen & Hopkins, rough disks).
@@ -29,7 +29,7 @@ import numpy
 MODEL = 'series_r4_linear_asin'
 CONFIG = {'name': 'series_r4_linear_asin', 'asin': 'linear', 'trig': 'exact', 'maclaurin_terms': '4', 'r_order': '4', 'K': '1/2', 'B': '0'}
 SYMPY_VERSION = '1.14.0'
-INPUTS_SHA256 = 'ac20976cbeeb1cad006cf757caa7f2c885c01062c58380975f7d39969c32ca52'
+INPUTS_SHA256 = 'd29644806cb73da1ab7448155cdee154feea07ac31feb4c7f8cb8a6935d1c526'
 OPERATION_COUNT = {'R': 17, 'v_prime': 13, 'w_prime': 15, 'delta_M1': 2, 'delta_M2': 39, 'delta_E': 2, 'T21_star': 23, 'T22_star': 43, 'Tr_over_Tt': 18, 'evaluate': 72}
 OUTPUTS = ('R', 'v_prime', 'w_prime', 'delta_M1', 'delta_M2', 'delta_E', 'T21_star', 'T22_star', 'Tr_over_Tt')
 

@@ -1,7 +1,7 @@
 # ---------------------------------------------------------------------------
 # GENERATED FILE -- DO NOT EDIT.  Regenerate with:  roughdisks derive
 # Model: series_r6 (B=0;K=1/2;asin=exact;maclaurin_terms=4;name=series_r6;r_order=6;trig=exact)
-# SymPy 1.14.0; derivation inputs sha256: 77bd8072260be199bd54af069714f53b13565bf07661d27cf34e743704f686c7
+# SymPy 1.14.0; derivation inputs sha256: d0c2d902d35d258300596f267c233ce495149f1780b98615534495e72010f981
 # Operation count (after CSE): R: 17, v_prime: 13, w_prime: 15, delta_M1: 2, delta_M2: 57, delta_E: 2, T21_star: 23, T22_star: 62, Tr_over_Tt: 18, evaluate: 91
 # ---------------------------------------------------------------------------
 """Constitutive relations of the 'series_r6' model (Shen & Hopkins, rough disks).
@@ -30,7 +30,7 @@ import numpy
 MODEL = 'series_r6'
 CONFIG = {'name': 'series_r6', 'asin': 'exact', 'trig': 'exact', 'maclaurin_terms': '4', 'r_order': '6', 'K': '1/2', 'B': '0'}
 SYMPY_VERSION = '1.14.0'
-INPUTS_SHA256 = '77bd8072260be199bd54af069714f53b13565bf07661d27cf34e743704f686c7'
+INPUTS_SHA256 = 'd0c2d902d35d258300596f267c233ce495149f1780b98615534495e72010f981'
 OPERATION_COUNT = {'R': 17, 'v_prime': 13, 'w_prime': 15, 'delta_M1': 2, 'delta_M2': 57, 'delta_E': 2, 'T21_star': 23, 'T22_star': 62, 'Tr_over_Tt': 18, 'evaluate': 91}
 OUTPUTS = ('R', 'v_prime', 'w_prime', 'delta_M1', 'delta_M2', 'delta_E', 'T21_star', 'T22_star', 'Tr_over_Tt')
 

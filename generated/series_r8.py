@@ -1,7 +1,7 @@
 # ---------------------------------------------------------------------------
 # GENERATED FILE -- DO NOT EDIT.  Regenerate with:  roughdisks derive
 # Model: series_r8 (B=0;K=1/2;asin=exact;maclaurin_terms=4;name=series_r8;r_order=8;trig=exact)
-# SymPy 1.14.0; derivation inputs sha256: 57a9d305fb142ff26ed4759ec77601fc7344dcdc83e735816482da0c78622cba
+# SymPy 1.14.0; derivation inputs sha256: f58c6a3362ca74057223e2e4dcb758ba76d7e19de299154aa9a78b51277e450f
 # Operation count (after CSE): R: 17, v_prime: 13, w_prime: 15, delta_M1: 2, delta_M2: 77, delta_E: 2, T21_star: 23, T22_star: 82, Tr_over_Tt: 18, evaluate: 110
 # ---------------------------------------------------------------------------
 """Constitutive relations of the 'series_r8' model (Shen & Hopkins, rough disks).
@@ -31,7 +31,7 @@ import numpy
 MODEL = 'series_r8'
 CONFIG = {'name': 'series_r8', 'asin': 'exact', 'trig': 'exact', 'maclaurin_terms': '4', 'r_order': '8', 'K': '1/2', 'B': '0'}
 SYMPY_VERSION = '1.14.0'
-INPUTS_SHA256 = '57a9d305fb142ff26ed4759ec77601fc7344dcdc83e735816482da0c78622cba'
+INPUTS_SHA256 = 'f58c6a3362ca74057223e2e4dcb758ba76d7e19de299154aa9a78b51277e450f'
 OPERATION_COUNT = {'R': 17, 'v_prime': 13, 'w_prime': 15, 'delta_M1': 2, 'delta_M2': 77, 'delta_E': 2, 'T21_star': 23, 'T22_star': 82, 'Tr_over_Tt': 18, 'evaluate': 110}
 OUTPUTS = ('R', 'v_prime', 'w_prime', 'delta_M1', 'delta_M2', 'delta_E', 'T21_star', 'T22_star', 'Tr_over_Tt')
 

@@ -18,3 +18,26 @@ def cold_cache(tmp_path, monkeypatch):
     d = tmp_path / "cache"
     monkeypatch.setenv("ROUGHDISKS_CACHE_DIR", str(d))
     return d
+
+
+@pytest.fixture(scope="session")
+def session_cache(tmp_path_factory):
+    """One derivation cache for the whole session, empty at its start."""
+    import os
+
+    d = tmp_path_factory.mktemp("derivation-cache")
+    old = os.environ.get("ROUGHDISKS_CACHE_DIR")
+    os.environ["ROUGHDISKS_CACHE_DIR"] = str(d)
+    yield d
+    if old is None:
+        del os.environ["ROUGHDISKS_CACHE_DIR"]
+    else:
+        os.environ["ROUGHDISKS_CACHE_DIR"] = old
+
+
+@pytest.fixture(scope="session")
+def rendered(session_cache):
+    """Every generated file, derived from scratch once per session."""
+    from roughdisks import derivation
+
+    return derivation.render_all()

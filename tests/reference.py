@@ -68,3 +68,61 @@ def averages(R, eps, n=48, K=0.5, B=0.0):
     a0 = spin_fluct(0.0)  # <(w*_B - Omega)^2> = a0 + b w'^2
     b = spin_fluct(1.0) - a0
     return {"dM1": dM1, "dM2": dM2, "dE": dE, "w2": a0 / (1 - b)}
+
+
+def mp_averages(R, eps, dps=30, K="1/2", B=0, alpha_nodes=40):
+    """dM1/m, dM2/m, dE/m, w'^2 at (R, eps) to ~dps digits with mpmath (v' = D = 1).
+
+    The collision map is the inverse of the A1a-f matrix (mpmath), applied at
+    every node; alpha by a 40-point Gauss-Legendre rule (the integrands are
+    quadratic in cos, sin alpha, so the rule is exact to far below 1e-30),
+    theta by tanh-sinh split where R sin 2theta peaks; alpha2 = arccos(R sin 2theta).
+    """
+    import mpmath as mp
+
+    with mp.workdps(dps + 5):
+        R, eps, K, B = mp.mpf(R), mp.mpf(eps), mp.mpf(mp.mpmathify(K)), mp.mpf(B)
+        h = K / 2
+        M = mp.matrix([[1, 0, 1, 0, 0, 0], [0, 1, 0, 1, 0, 0], [0, -1, 0, 0, h, 0],
+                       [0, 0, 0, 1, 0, h], [-1, 0, 1, 0, 0, 0], [0, 1, 0, -1, mp.mpf(1) / 2, mp.mpf(1) / 2]])
+        Minv = mp.inverse(M)
+        # post spin of B is linear in the pre spins: omega*_B = q(VAN, VAP) + bA omega_A + bB omega_B
+        # (rhs rows 2, 3, 5 carry h omega_A, h omega_B, B (omega_A + omega_B)/2)
+        bA = Minv[5, 2] * h + Minv[5, 5] * B / 2
+        bB = Minv[5, 3] * h + Minv[5, 5] * B / 2
+        u = 2 * mp.sqrt(2) * R
+        Omega = -u / 2
+        s2 = mp.sqrt(2)
+        gx, gw = mp.gauss_quadrature(alpha_nodes, "legendre")
+        xs, ws = list(gx), list(gw)
+        memo = {}
+
+        def inner(t):
+            if t in memo:
+                return memo[t]
+            st, ct = mp.sin(t), mp.cos(t)
+            a2 = mp.acos(R * 2 * st * ct)
+            acc = [mp.mpf(0)] * 5
+            for x, wgt in zip(xs, ws):
+                a = a2 * x
+                VAN = -u * st * ct + s2 * mp.cos(a)
+                VAP = u * st**2 + s2 * mp.sin(a)
+                slip = VAP + Omega  # D/2 (omega_A + omega_B) with mean spins, D = 1
+                rhs = mp.matrix([VAN, VAP, h * Omega - VAP, h * Omega, eps * VAN, B * slip])
+                post = Minv * rhs
+                vAN, vAP, vBN, vBP, _, wB = post
+                wq = wgt * a2
+                acc[0] += wq * (-vBN * ct + vBP * st)
+                acc[1] += wq * (-vBN * st - vBP * ct)
+                acc[2] += wq * (VAN**2 + VAP**2 - vAN**2 - vAP**2 - vBN**2 - vBP**2) / 2
+                acc[3] += wq * (wB - Omega) ** 2  # spin fluctuation at w' = 0
+                acc[4] += wq
+            memo[t] = acc
+            return acc
+
+        pts = [0, mp.pi / 4, mp.pi / 2, 3 * mp.pi / 4, mp.pi]
+        vals = [mp.quad(lambda t, i=i: inner(t)[i], pts) for i in range(5)]
+        norm = vals[4]
+        a0 = vals[3] / norm
+        b = bA**2 + bB**2  # sign average of (bA sA + bB sB)^2 w'^2
+        return {"dM1": vals[0] / norm, "dM2": vals[1] / norm, "dE": vals[2] / norm, "w2": a0 / (1 - b)}

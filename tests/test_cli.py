@@ -46,7 +46,7 @@ def test_coefficients_table_and_json(tmp_path):
     assert {r["key"] for r in rows} >= {"23/Dgamma/eps1", "38/const/eps0"}
 
 
-def test_derive_check_passes_in_the_checkout(repo):
+def test_derive_check_passes_in_the_checkout(repo, rendered):
     out = run("derive", "--check", cwd=repo)
     assert out.returncode == 0, out.stdout + out.stderr
     assert "up to date" in out.stdout

@@ -12,10 +12,9 @@ from roughdisks.derivation import cache
 from roughdisks.derivation.config import PAPER
 
 
-def test_generated_is_up_to_date(repo, cold_cache):
+def test_generated_is_up_to_date(repo, rendered):
     """Regenerate from scratch (empty cache) and compare with the committed files."""
-    files = derivation.render_all()
-    diff = derivation.diff_files(files, repo / "generated")
+    diff = derivation.diff_files(rendered, repo / "generated")
     assert diff == "", "generated/ is stale; run `roughdisks derive`:\n" + diff
 
 
@@ -37,9 +36,10 @@ def test_banner_names_command_sympy_and_inputs_hash():
     assert "Operation count" in head
 
 
-@pytest.mark.parametrize("seed", ["1", "12345"])
-def test_bytes_do_not_depend_on_hash_seed(tmp_path, seed, repo):
-    env = {**os.environ, "PYTHONHASHSEED": seed, "ROUGHDISKS_CACHE_DIR": "off"}
+def test_bytes_do_not_depend_on_hash_seed(tmp_path, repo):
+    """A cold derivation under a fixed hash seed; this session's own (random
+    seed) derivation is compared with the same files by test_generated_is_up_to_date."""
+    env = {**os.environ, "PYTHONHASHSEED": "12345", "ROUGHDISKS_CACHE_DIR": "off"}
     out = tmp_path / "gen"
     subprocess.run([sys.executable, "-m", "roughdisks.cli", "derive", "--out", str(out)],
                    check=True, env=env, capture_output=True, cwd=tmp_path)
@@ -47,9 +47,9 @@ def test_bytes_do_not_depend_on_hash_seed(tmp_path, seed, repo):
         assert (out / name).read_bytes() == (repo / "generated" / name).read_bytes()
 
 
-def test_check_reports_a_stale_folder_with_a_diff(tmp_path):
+def test_check_reports_a_stale_folder_with_a_diff(tmp_path, rendered):
     out = tmp_path / "gen"
-    derivation.write_files(derivation.render_all(), out)
+    derivation.write_files(rendered, out)
     ok = subprocess.run([sys.executable, "-m", "roughdisks.cli", "derive", "--check", "--out", str(out)],
                         capture_output=True, text=True, cwd=tmp_path)
     assert ok.returncode == 0, ok.stderr
@@ -62,7 +62,7 @@ def test_check_reports_a_stale_folder_with_a_diff(tmp_path):
     assert "+    dM1_1 = 0.10604287264192971 * eps" in stale.stdout
 
 
-def test_failed_derivation_leaves_output_untouched(tmp_path, monkeypatch):
+def test_failed_derivation_leaves_output_untouched(tmp_path, monkeypatch, rendered):
     out = tmp_path / "gen"
     out.mkdir()
     (out / "paper.py").write_text("old\n")

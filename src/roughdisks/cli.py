@@ -3,6 +3,7 @@
     roughdisks derive [--out DIR] [--check] [--no-cache]
     roughdisks evaluate [--model paper] [--epsilon 0.8] [--concentration 0.5] [--Co 0.906] [--json]
     roughdisks coefficients [--model paper] [--json | --markdown]
+    roughdisks errata [--out docs/errata.md]
 
 Errors print one line to stderr and exit with status 2.
 """
@@ -94,6 +95,17 @@ def cmd_coefficients(args) -> int:
     return 0
 
 
+def cmd_errata(args) -> int:
+    from . import errata
+
+    if args.out:
+        errata.write(Path(args.out))
+        print(f"wrote {args.out}")
+    else:
+        sys.stdout.write(errata.markdown())
+    return 0
+
+
 def build_parser() -> argparse.ArgumentParser:
     p = _Parser(prog="roughdisks", description=__doc__.split("\n\n")[0])
     sub = p.add_subparsers(dest="command", required=True, parser_class=_Parser)
@@ -118,6 +130,10 @@ def build_parser() -> argparse.ArgumentParser:
     fmt.add_argument("--json", action="store_true")
     fmt.add_argument("--markdown", action="store_true")
     c.set_defaults(func=cmd_coefficients)
+
+    er = sub.add_parser("errata", help="errata of the report: printed vs paper vs exact, with verdicts")
+    er.add_argument("--out", help="write the Markdown document here (e.g. docs/errata.md)")
+    er.set_defaults(func=cmd_errata)
     return p
 
 

@@ -26,6 +26,7 @@ class PrintedCoefficient:
     reproduced: bool = True
     derived: str | None = None
     reason: str | None = None
+    verdict: str | None = None
 
     @property
     def eq(self) -> str:

@@ -1,0 +1,41 @@
+"""The errata document: verdicts with evidence, and the consequence for users."""
+
+import subprocess
+import sys
+
+from roughdisks import errata
+
+
+def verdicts():
+    return {r["key"]: r["verdict"] for r in errata.rows()}
+
+
+def test_committed_errata_is_current(repo):
+    assert (repo / "docs" / "errata.md").read_text() == errata.markdown()
+
+
+def test_key_verdicts():
+    v = verdicts()
+    assert v["34/den/eps0"].startswith("misprint")
+    assert v["29/v2_over_D2/eps0"].startswith("truncation artifact")  # 1.024 vs exact 1
+    assert v["32/v2/eps0"].startswith("truncation artifact")  # 0.386 vs exact 7/18
+    assert v["29/gamma2/eps0"] == "exact"  # 0.125 = 1/8, though the method gives 0.1459
+    assert v["6/gamma/eps0"] == "exact"
+    assert v["23/Dgamma/eps1"] == "rounding"  # 0.106 vs 1/(3 pi) = 0.10610
+    assert v["33/num/eps0"].startswith("carried")  # 0.124 - 0.0464
+    assert v["25/Dgamma2/eps1"].startswith("omitted term")
+
+
+def test_consequences_name_every_output_with_its_worst_epsilon():
+    rows = {c["output"]: c for c in errata.consequences()}
+    assert set(rows) == {"v'", "w'", "T21*", "T22*", "Tr/Tt"}
+    assert all(0 < c["max_rel_diff"] < 0.1 and 0 <= c["epsilon"] <= 1 for c in rows.values())
+
+
+def test_cli_writes_the_document(tmp_path):
+    out = tmp_path / "docs" / "errata.md"
+    done = subprocess.run([sys.executable, "-m", "roughdisks.cli", "errata", "--out", str(out)],
+                          capture_output=True, text=True)
+    assert done.returncode == 0, done.stderr
+    assert out.read_text() == errata.markdown()
+    assert [p.name for p in out.parent.iterdir()] == ["errata.md"]  # no temporary left behind

@@ -1,0 +1,177 @@
+"""The exact model, verified independently: 30-digit mpmath quadrature of the
+raw collision integrals, Monte Carlo sampling of collisions, Appendix B."""
+
+import math
+
+import mpmath as mp
+import numpy as np
+import pytest
+import sympy as sp
+
+from roughdisks import evaluate
+from roughdisks.derivation import special
+from roughdisks.derivation.averaging import J_asin, J_sqrt
+from roughdisks.derivation.closure import collision_averages, r
+from roughdisks.derivation.codegen import derive
+from roughdisks.derivation.config import EXACT, MODELS
+from roughdisks.derivation.symbols import epsilon
+
+from . import reference
+
+AVG = collision_averages(EXACT)
+NAMES = ("dM1", "dM2", "dE", "w2")
+
+
+def exact_average(name, R, eps):
+    """The derived exact average at (R, eps), evaluated with mpmath (v' = D = 1)."""
+    f = special.lambdify_mp((r, epsilon), getattr(AVG, name))
+    return f(2 * mp.sqrt(2) * mp.mpf(R), mp.mpf(eps))
+
+
+def test_which_averages_depend_on_R_only_polynomially():
+    """Symbolic, not sampled: the theta -> pi - theta parity removes every
+    asin and square-root term from dM1, dE and w'^2, so they are exact
+    polynomials in R (dM1/(m D gamma), and the coefficients of dE and w'^2,
+    do not depend on R at all); only dM2 keeps the J functions."""
+    for name in ("dM1", "dE", "w2"):
+        assert not getattr(AVG, name).has(J_asin, J_sqrt), name
+    assert AVG.dM2.has(J_asin) and AVG.dM2.has(J_sqrt)
+    assert sp.simplify(AVG.dM1 - r * (epsilon / (3 * sp.pi) + sp.Rational(7, 18) / sp.pi)) == 0
+    assert sp.simplify(AVG.w2 - (1 + r**2 / 8)) == 0
+
+
+@pytest.mark.parametrize("kind,a,b", [("asin", 2, 1), ("asin", 0, 1), ("sqrt", 1, 0)])
+@pytest.mark.parametrize("R", ["0.3", "0.8", "0.999"])
+def test_hypergeometric_J_against_direct_quadrature(kind, a, b, R):
+    mp.mp.dps = 30
+    Rm = mp.mpf(R)
+    g = (lambda t: mp.asin(Rm * mp.sin(2 * t))) if kind == "asin" else (lambda t: mp.sqrt(1 - Rm**2 * mp.sin(2 * t) ** 2))
+    direct = mp.quad(lambda t: mp.sin(t) ** a * mp.cos(t) ** b * g(t), [0, mp.pi / 4, mp.pi / 2, 3 * mp.pi / 4, mp.pi])
+    F = J_asin if kind == "asin" else J_sqrt
+    assert abs(special.evaluate(F(a, b, sp.Symbol("R")), Rm) - direct) < mp.mpf(10) ** -27
+
+
+@pytest.mark.parametrize("eps,R", [(0.8, 0.4), (0.0, 0.8), (0.5, 0.99)])
+def test_exact_averages_against_30_digit_quadrature_of_the_raw_collision_map(eps, R):
+    mp.mp.dps = 30
+    ref = reference.mp_averages(R, eps, dps=30)
+    for name in NAMES:
+        got = exact_average(name, R, eps)
+        assert abs(got / ref[name] - 1) < 1e-13, (name, got, ref[name])
+
+
+def test_generated_exact_model_to_1e13_over_the_whole_domain():
+    """The generated numpy code (Chebyshev block for dM2) against the derived
+    relations evaluated at 30 digits, on a grid of epsilon including both ends."""
+    model = derive(EXACT)
+    poly = {s: e for s, e in model.blocks.items() if not e.has(J_asin, J_sqrt)}
+    (opaque,) = [s for s in model.blocks if s not in poly]
+    exprs = {}
+    for name in ("v_prime", "w_prime", "R", "T21_star", "T22_star", "Tr_over_Tt", "delta_M2"):
+        e = getattr(model.relations, name).subs(poly)
+        e = e.subs(opaque, model.blocks[opaque].subs(r, 1 / model.relations.v_prime.subs(poly)))
+        exprs[name] = special.lambdify_mp((epsilon, sp.Symbol("C", positive=True), sp.Symbol("Co", positive=True)), e)
+    grid = np.concatenate([np.linspace(0, 1, 41), [1e-9, 1 - 1e-9, 0.123456789]])
+    res = evaluate(grid, 0.5, model="exact")
+    mp.mp.dps = 30
+    worst = 0.0
+    for name, f in exprs.items():
+        for i, eps in enumerate(grid):
+            ref = f(mp.mpf(float(eps)), mp.mpf(0.5), mp.mpf(0.906))
+            worst = max(worst, abs(float(getattr(res, name)[i] / ref - 1)))
+    assert worst < 1e-13, worst
+
+
+def _sample_collisions(n, rng, R):
+    """Uniform (theta, alpha) over the collision domain by rejection, v' = D = 1."""
+    theta = rng.uniform(0, np.pi, 3 * n)
+    alpha = rng.uniform(-np.pi, np.pi, 3 * n)
+    keep = np.abs(alpha) < np.arccos(R * np.sin(2 * theta))
+    theta, alpha = theta[keep][:n], alpha[keep][:n]
+    assert theta.size == n
+    return theta, alpha
+
+
+def _monte_carlo(R, eps, n, rng, w2=None):
+    th, al = _sample_collisions(n, rng, R)
+    u = 2 * math.sqrt(2) * R
+    Om = -u / 2
+    VAN = -u * np.sin(th) * np.cos(th) + math.sqrt(2) * np.cos(al)
+    VAP = u * np.sin(th) ** 2 + math.sqrt(2) * np.sin(al)
+    z = np.zeros_like(VAN)
+    vAN, vAP, vBN, vBP, _, _ = reference.collision_map(VAN, VAP, z, z, Om + z, Om + z, eps=eps)
+    samples = {
+        "dM1": -vBN * np.cos(th) + vBP * np.sin(th),
+        "dM2": -vBN * np.sin(th) - vBP * np.cos(th),
+        "dE": (VAN**2 + VAP**2 - vAN**2 - vAP**2 - vBN**2 - vBP**2) / 2,
+    }
+    if w2 is not None:
+        w = math.sqrt(w2)
+        sA, sB = rng.choice([-1.0, 1.0], n), rng.choice([-1.0, 1.0], n)
+        *_, wBs = reference.collision_map(VAN, VAP, z, z, Om + sA * w, Om + sB * w, eps=eps)
+        samples["w2"] = (wBs - Om) ** 2
+    return samples
+
+
+@pytest.mark.parametrize("eps,R", [(0.8, 0.4), (0.2, 0.75)])
+def test_monte_carlo_agrees_within_four_standard_errors(eps, R):
+    rng = np.random.default_rng(20261214)
+    w2 = float(exact_average("w2", R, eps))
+    samples = _monte_carlo(R, eps, 400_000, rng, w2=w2)
+    for name, s in samples.items():
+        se = s.std(ddof=1) / math.sqrt(s.size)
+        exact = float(exact_average(name, R, eps))
+        assert abs(s.mean() - exact) < 4 * se, (name, s.mean(), exact, se)
+        assert se < 5e-3 * abs(exact)  # the test has teeth: a 2 % error would fail
+
+
+def test_appendix_B_iteration_converges_to_eq_9():
+    """B4: start from w' = 0 and feed each generation's spin fluctuation back in;
+    on fixed samples the iteration converges to the eq 9 fixed point."""
+    rng = np.random.default_rng(7)
+    R, eps, n = 0.4, 0.8, 200_000
+    th, al = _sample_collisions(n, rng, R)
+    u = 2 * math.sqrt(2) * R
+    Om = -u / 2
+    VAN = -u * np.sin(th) * np.cos(th) + math.sqrt(2) * np.cos(al)
+    VAP = u * np.sin(th) ** 2 + math.sqrt(2) * np.sin(al)
+    z = np.zeros_like(VAN)
+    sA, sB = rng.choice([-1.0, 1.0], n), rng.choice([-1.0, 1.0], n)
+    w2 = 0.0
+    history = []
+    for _ in range(60):
+        w = math.sqrt(w2)
+        *_, wBs = reference.collision_map(VAN, VAP, z, z, Om + sA * w, Om + sB * w, eps=eps)
+        w2 = float(((wBs - Om) ** 2).mean())
+        history.append(w2)
+    assert abs(history[-1] - history[-2]) < 1e-12 * history[-1]
+    exact = float(exact_average("w2", R, eps))
+    se = 3 * math.sqrt(2 / n) * exact  # generous bound on the sampling error of a mean of squares
+    assert abs(history[-1] - exact) < 4 * se
+    assert history[0] < 0.5 * exact  # it really started from w' = 0
+
+
+def test_only_the_paper_rung_reproduces_the_printed_coefficients():
+    from roughdisks.coefficients import load_printed
+    from roughdisks.models import load_model
+
+    printed = [row for row in load_printed() if row.reproduced]
+    for name in MODELS:
+        coeffs = load_model(name).COEFFICIENTS
+        ok = all(abs(coeffs.get(row.key, 0.0) - row.value) <= row.half_unit + 1e-12 for row in printed)
+        assert ok == (name == "paper"), name
+
+
+def test_ladder_errors_are_committed_for_every_rung_and_output():
+    from roughdisks.errata import ladder_errors
+
+    table = ladder_errors()
+    assert set(table) == set(MODELS)
+    for name, row in table.items():
+        assert set(row) == {"v_prime", "w_prime", "R", "T21_star", "T22_star", "Tr_over_Tt"}
+    assert all(v["max"] < 1e-13 for v in table["exact"].values())
+    # more Maclaurin terms and higher series orders get closer to exact for T22*
+    t22 = [table[n]["T22_star"]["max"] for n in ("series_r2", "series_r4", "series_r6", "series_r8")]
+    assert t22 == sorted(t22, reverse=True)
+    v = [table[n]["v_prime"]["max"] for n in ("paper", "maclaurin5", "maclaurin6", "maclaurin8")]
+    assert v == sorted(v, reverse=True)
