@@ -91,7 +91,7 @@ def energy_balance(avg: Averages) -> sp.Expr:
     eq = sp.Poly(sp.expand(r * avg.dM1 - avg.dE), r)
     if eq.degree() != 2 or eq.coeff_monomial(r) != 0:
         raise NotImplementedError("energy balance must be a quadratic in r without a linear term")
-    return sp.factor(-eq.coeff_monomial(r**2) / eq.coeff_monomial(1))
+    return eq.coeff_monomial(r**2) / (-eq.coeff_monomial(1))
 
 
 def gap_ratio() -> sp.Expr:
@@ -103,9 +103,18 @@ def gap_ratio() -> sp.Expr:
     return (Co - C) / (sp.sqrt(C) * (sp.sqrt(C) + sp.sqrt(Co)))
 
 
+#: (v'/(D gamma)) and D/s, the two intermediates every output is written in
+v_hat = sp.Symbol("v_hat", positive=True)
+inv_gap = sp.Symbol("inv_gap", positive=True)
+
+OUTPUT_NAMES = ("R", "v_prime", "w_prime", "delta_M1", "delta_M2", "delta_E", "T21_star", "T22_star",
+                "Tr_over_Tt")
+
+
 @dataclass(frozen=True)
 class ConstitutiveRelations:
-    """Dimensionless outputs of one model, as SymPy expressions.
+    """Dimensionless outputs of one model, as SymPy expressions in the blocks
+    and two intermediates: ``v_hat`` = v'/(D gamma) (eq 33) and ``inv_gap`` = D/s.
 
     Units: v_prime = v'/(D gamma); w_prime = w'/gamma; delta_M1, delta_M2 per
     m D gamma; delta_E per m (D gamma)^2; T21_star, T22_star per
@@ -113,15 +122,20 @@ class ConstitutiveRelations:
     R = D gamma / (2 sqrt(2) v') (eq 16).
     """
 
-    R: sp.Expr
-    v_prime: sp.Expr
-    w_prime: sp.Expr
-    delta_M1: sp.Expr
-    delta_M2: sp.Expr
-    delta_E: sp.Expr
-    T21_star: sp.Expr
-    T22_star: sp.Expr
-    Tr_over_Tt: sp.Expr
+    intermediates: tuple  # ((symbol, expression), ...) in evaluation order
+    outputs: dict  # name -> expression
+
+    def expanded(self, name: str) -> sp.Expr:
+        """Output ``name`` with the intermediates substituted (blocks remain)."""
+        e = self.outputs[name]
+        for sym, value in reversed(self.intermediates):
+            e = e.subs(sym, value)
+        return e
+
+
+def _in_v_hat(poly_in_r: sp.Expr) -> sp.Expr:
+    """A polynomial in r = D gamma / v' rewritten with r = 1/v_hat."""
+    return sp.expand(poly_in_r.subs(r, 1 / v_hat))
 
 
 def constitutive_relations(avg: Averages, config: ModelConfig) -> ConstitutiveRelations:
@@ -131,24 +145,18 @@ def constitutive_relations(avg: Averages, config: ModelConfig) -> ConstitutiveRe
     m = rho_s pi D^2 d/4) give T21* = (v'/(D gamma)) (dM1/(m D gamma)) / (s/D),
     likewise T22*; Tr/Tt = (I w'^2)/(m v'^2) with I/m = K D^2/4.
     """
-    v_hat2 = energy_balance(avg)  # (v'/(D gamma))^2
-    v_hat = sp.sqrt(v_hat2)
-    at = {r: 1 / v_hat}
-    dM1 = avg.dM1.subs(at) * v_hat  # per m D gamma
-    dM2 = avg.dM2.subs(at) * v_hat
-    w2 = avg.w2.subs(at)
-    gap = sp.Symbol("s_over_D", positive=True)
-    rel = dict(
-        R=1 / (2 * sp.sqrt(2) * v_hat),
-        v_prime=v_hat,
-        w_prime=sp.sqrt(w2 * v_hat2),
-        delta_M1=dM1,
-        delta_M2=dM2,
-        delta_E=avg.dE.subs(at) * v_hat2,
-        T21_star=v_hat * dM1 / gap,
-        T22_star=-v_hat * dM2 / gap,
-        Tr_over_Tt=config.K / 4 * w2,
-    )
-    return ConstitutiveRelations(
-        **{k: sp.factor(sp.simplify(e)).subs(gap, gap_ratio()) for k, e in rel.items()}
-    )
+    dM1 = _in_v_hat(avg.dM1 * v_hat)  # dM1 / (m D gamma)
+    dM2 = _in_v_hat(avg.dM2 * v_hat)
+    outputs = {
+        "R": 1 / (2 * sp.sqrt(2) * v_hat),
+        "v_prime": v_hat,
+        "w_prime": sp.sqrt(_in_v_hat(avg.w2 * v_hat**2)),
+        "delta_M1": dM1,
+        "delta_M2": dM2,
+        "delta_E": _in_v_hat(avg.dE * v_hat**2),
+        "T21_star": _in_v_hat(dM1 * v_hat) * inv_gap,
+        "T22_star": -_in_v_hat(dM2 * v_hat) * inv_gap,
+        "Tr_over_Tt": config.K / 4 * _in_v_hat(avg.w2),
+    }
+    intermediates = ((v_hat, sp.sqrt(energy_balance(avg))), (inv_gap, 1 / gap_ratio()))
+    return ConstitutiveRelations(intermediates=intermediates, outputs=outputs)

@@ -8,10 +8,11 @@ canonical ordering, and nothing depends on set or dict iteration order.
 
 from __future__ import annotations
 
-from dataclasses import asdict, dataclass, fields, replace
+from dataclasses import asdict, dataclass, replace
 
 import sympy as sp
 from sympy.printing.numpy import NumPyPrinter
+from sympy.printing.precedence import precedence
 
 from . import chebyshev, special
 from .averaging import J_asin, J_sqrt
@@ -84,7 +85,7 @@ def opaque_block_series(expr: sp.Expr, blocks: dict, relations: ConstitutiveRela
     """Chebyshev coefficients in 2 eps - 1 of an average with J functions, taken
     at the model's own R(eps) (r = 1/v_prime), computed at 40 digits."""
     polynomial = {s: e for s, e in blocks.items() if not e.has(J_asin, J_sqrt)}
-    v_hat = relations.v_prime.subs(polynomial)
+    v_hat = relations.expanded("v_prime").subs(polynomial)
     f = special.lambdify_mp(epsilon, expr.subs(r, 1 / v_hat))
     return chebyshev.truncated(f, tol=CHEBYSHEV_TOL)
 
@@ -116,6 +117,17 @@ class _Printer(NumPyPrinter):
     def _print_Symbol(self, expr):
         return "concentration" if expr == C else super()._print_Symbol(expr)
 
+    def _print_Add(self, expr, order=None):
+        """Positive terms first, so ``Co - C`` costs one array operation, not two."""
+        terms = expr.as_ordered_terms()
+        pos = [t for t in terms if not t.could_extract_minus_sign()]
+        neg = [-t for t in terms if t.could_extract_minus_sign()]
+        if not pos:
+            return super()._print_Add(expr, order=order)
+        prec = precedence(expr)
+        text = " + ".join(self.parenthesize(t, prec) for t in pos)
+        return text + "".join(f" - {self.parenthesize(t, prec + 1)}" for t in neg)
+
     def _print_Pow(self, expr, rational=False):
         if expr.exp == -1:
             return f"1/{self.parenthesize(expr.base, 1000)}"
@@ -129,27 +141,33 @@ def _formula(expr: sp.Expr) -> str:
     return str(expr.subs(C, _CONCENTRATION))
 
 
-def _args_for(exprs) -> str:
-    free = set().union(*(e.free_symbols for e in exprs))
-    return "epsilon, concentration, Co" if (C in free or Co in free) else "epsilon"
-
-
-def _function(name: str, exprs: list, names: list | None, blocks: dict, doc: str) -> tuple[str, int]:
-    """Source of one generated function: the blocks it needs, CSE temporaries,
-    then the return (a value, or a dict when ``names`` is given)."""
+def _function(name: str, exprs: list, names: list | None, blocks: dict, intermediates: tuple,
+              doc: str) -> tuple[str, int]:
+    """Source of one generated function: the blocks and intermediates it needs,
+    CSE temporaries, then the return (a value, or a dict when ``names`` is given)."""
     printer = _Printer()
-    args = "epsilon, concentration, Co" if names else _args_for(exprs)
-    replacements, reduced = sp.cse(exprs, symbols=sp.numbered_symbols("x"), order="canonical")
     free = set().union(*(e.free_symbols for e in exprs))
+    needed = [(s, e) for s, e in intermediates if s in free]
+    free |= set().union(set(), *(e.free_symbols for _, e in needed))
+    args = "epsilon, concentration, Co" if names or C in free or Co in free else "epsilon"
+    replacements, reduced = sp.cse([e for _, e in needed] + list(exprs), symbols=sp.numbered_symbols("x"),
+                                   order="canonical")
+    reduced_inter, reduced = reduced[:len(needed)], reduced[len(needed):]
     lines = [f"def {name}({args}):", f'    """{doc}', '    """']
     ops = 0
     for sym, (src, n) in blocks.items():
         if sym in free:
             lines.append(f"    {sym} = {src}")
             ops += n
-    for sym, sub in replacements:
-        lines.append(f"    {sym} = {printer.doprint(sub)}")
-        ops += sp.count_ops(sub)
+    # CSE temporaries and intermediates, each emitted once all it uses is defined
+    pending = list(replacements) + [(sym, e) for (sym, _), e in zip(needed, reduced_inter)]
+    defined = set(blocks) | {epsilon, C, Co}
+    while pending:
+        i = next(i for i, (_, e) in enumerate(pending) if e.free_symbols <= defined)
+        sym, e = pending.pop(i)
+        lines.append(f"    {sym} = {printer.doprint(e)}")
+        ops += sp.count_ops(e)
+        defined.add(sym)
     ops += sum(sp.count_ops(e) for e in reduced)
     if names is None:
         lines.append(f"    return {printer.doprint(reduced[0])}")
@@ -166,16 +184,18 @@ def render_model(model: DerivedModel) -> str:
     block_syms = sorted(model.blocks, key=lambda s: s.name)
     blocks = {s: (f"_clenshaw(_{s.name.upper()}, epsilon)", 3 * len(model.chebyshev[s]) + 2)
               if s in model.chebyshev else horner(model.blocks[s]) for s in block_syms}
-    rel = {f.name: getattr(model.relations, f.name) for f in fields(model.relations)}
+    rel = model.relations.outputs
+    inter = model.relations.intermediates
+    where = "".join(f"\n    {s} = {_formula(e)}" for s, e in inter)
     funcs, ops = [], {}
     for name, expr in rel.items():
-        doc = (f"{OUTPUT_DOCS[name]}.\n\n    {name} = {_formula(expr)}\n\n"
+        doc = (f"{OUTPUT_DOCS[name]}.\n\n    {name} = {_formula(expr)}\n\n    with{where}\n\n"
                "    Broadcasts like a numpy ufunc over its array arguments.")
-        src, ops[name] = _function(name, [expr], None, blocks, doc)
+        src, ops[name] = _function(name, [expr], None, blocks, inter, doc)
         funcs.append(src)
     doc = ("All outputs at once, sharing common subexpressions.\n\n"
            "    Returns a dict keyed by output name; see each single-output function.")
-    src, ops["evaluate"] = _function("evaluate", list(rel.values()), list(rel), blocks, doc)
+    src, ops["evaluate"] = _function("evaluate", list(rel.values()), list(rel), blocks, inter, doc)
     funcs.append(src)
 
     block_lines = "\n".join(

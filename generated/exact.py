@@ -1,8 +1,8 @@
 # ---------------------------------------------------------------------------
 # GENERATED FILE -- DO NOT EDIT.  Regenerate with:  roughdisks derive
 # Model: exact (B=0;K=1/2;asin=exact;maclaurin_terms=4;name=exact;r_order=None;trig=exact)
-# SymPy 1.14.0; derivation inputs sha256: 782b7c7141b14e2f95b8d864b71120feb6c6241a833cbbfe823a505f8f246bb5
-# Operation count (after CSE): R: 17, v_prime: 13, w_prime: 15, delta_M1: 2, delta_M2: 88, delta_E: 2, T21_star: 23, T22_star: 94, Tr_over_Tt: 18, evaluate: 119
+# SymPy 1.14.0; derivation inputs sha256: 65ceff52da00df18e28cc62548ec1724e72d229e5d179853e03105a3604ac084
+# Operation count (after CSE): R: 16, v_prime: 12, w_prime: 17, delta_M1: 2, delta_M2: 87, delta_E: 15, T21_star: 22, T22_star: 98, Tr_over_Tt: 17, evaluate: 115
 # ---------------------------------------------------------------------------
 """Constitutive relations of the 'exact' model (Shen & Hopkins, rough disks).
 
@@ -29,8 +29,8 @@ import numpy
 MODEL = 'exact'
 CONFIG = {'name': 'exact', 'asin': 'exact', 'trig': 'exact', 'maclaurin_terms': '4', 'r_order': 'None', 'K': '1/2', 'B': '0'}
 SYMPY_VERSION = '1.14.0'
-INPUTS_SHA256 = '782b7c7141b14e2f95b8d864b71120feb6c6241a833cbbfe823a505f8f246bb5'
-OPERATION_COUNT = {'R': 17, 'v_prime': 13, 'w_prime': 15, 'delta_M1': 2, 'delta_M2': 88, 'delta_E': 2, 'T21_star': 23, 'T22_star': 94, 'Tr_over_Tt': 18, 'evaluate': 119}
+INPUTS_SHA256 = '65ceff52da00df18e28cc62548ec1724e72d229e5d179853e03105a3604ac084'
+OPERATION_COUNT = {'R': 16, 'v_prime': 12, 'w_prime': 17, 'delta_M1': 2, 'delta_M2': 87, 'delta_E': 15, 'T21_star': 22, 'T22_star': 98, 'Tr_over_Tt': 17, 'evaluate': 115}
 OUTPUTS = ('R', 'v_prime', 'w_prime', 'delta_M1', 'delta_M2', 'delta_E', 'T21_star', 'T22_star', 'Tr_over_Tt')
 
 #: the derived coefficients in the report's printed forms (see roughdisks coefficients)
@@ -110,33 +110,47 @@ def _clenshaw(coeffs, epsilon):
 def R(epsilon):
     """R = D gamma / (2 sqrt(2) v') (eq 16), dimensionless.
 
-    R = sqrt(2)/(4*sqrt(-(dE_2 - dM1_1)/dE_0))
+    R = sqrt(2)/(4*v_hat)
+
+    with
+    v_hat = sqrt((-dE_2 + dM1_1)/dE_0)
+    inv_gap = sqrt(concentration)*(sqrt(Co) + sqrt(concentration))/(Co - concentration)
 
     Broadcasts like a numpy ufunc over its array arguments.
     """
     dE_0 = (-0.25 * epsilon) * epsilon + 0.3888888888888889
     dE_2 = (-0.03125 * epsilon) * epsilon + 0.04861111111111111
     dM1_1 = 0.1061032953945969 * epsilon + 0.12378717796036304
-    return (1/4)*numpy.sqrt(2)/numpy.sqrt(-(dE_2 - dM1_1)/dE_0)
+    v_hat = numpy.sqrt((dM1_1 - dE_2)/dE_0)
+    return (1/4)*numpy.sqrt(2)/v_hat
 
 
 def v_prime(epsilon):
     """translational fluctuation v' / (D gamma) (eq 33).
 
-    v_prime = sqrt(-(dE_2 - dM1_1)/dE_0)
+    v_prime = v_hat
+
+    with
+    v_hat = sqrt((-dE_2 + dM1_1)/dE_0)
+    inv_gap = sqrt(concentration)*(sqrt(Co) + sqrt(concentration))/(Co - concentration)
 
     Broadcasts like a numpy ufunc over its array arguments.
     """
     dE_0 = (-0.25 * epsilon) * epsilon + 0.3888888888888889
     dE_2 = (-0.03125 * epsilon) * epsilon + 0.04861111111111111
     dM1_1 = 0.1061032953945969 * epsilon + 0.12378717796036304
-    return numpy.sqrt(-(dE_2 - dM1_1)/dE_0)
+    v_hat = numpy.sqrt((dM1_1 - dE_2)/dE_0)
+    return v_hat
 
 
 def w_prime(epsilon):
     """rotational fluctuation w' / gamma (eq 34).
 
-    w_prime = sqrt(w2_2 - dE_2*w2_0/dE_0 + dM1_1*w2_0/dE_0)
+    w_prime = sqrt(v_hat**2*w2_0 + w2_2)
+
+    with
+    v_hat = sqrt((-dE_2 + dM1_1)/dE_0)
+    inv_gap = sqrt(concentration)*(sqrt(Co) + sqrt(concentration))/(Co - concentration)
 
     Broadcasts like a numpy ufunc over its array arguments.
     """
@@ -145,14 +159,18 @@ def w_prime(epsilon):
     dM1_1 = 0.1061032953945969 * epsilon + 0.12378717796036304
     w2_0 = 1.0
     w2_2 = 0.125
-    x0 = w2_0/dE_0
-    return numpy.sqrt(-dE_2*x0 + dM1_1*x0 + w2_2)
+    v_hat = numpy.sqrt((dM1_1 - dE_2)/dE_0)
+    return numpy.sqrt(v_hat**2*w2_0 + w2_2)
 
 
 def delta_M1(epsilon):
     """momentum transfer per collision dM1 / (m D gamma) (eq 23).
 
     delta_M1 = dM1_1
+
+    with
+    v_hat = sqrt((-dE_2 + dM1_1)/dE_0)
+    inv_gap = sqrt(concentration)*(sqrt(Co) + sqrt(concentration))/(Co - concentration)
 
     Broadcasts like a numpy ufunc over its array arguments.
     """
@@ -163,7 +181,11 @@ def delta_M1(epsilon):
 def delta_M2(epsilon):
     """momentum transfer per collision dM2 / (m D gamma) (eq 25), negative.
 
-    delta_M2 = dM2_R*sqrt(-(dE_2 - dM1_1)/dE_0)
+    delta_M2 = dM2_R*v_hat
+
+    with
+    v_hat = sqrt((-dE_2 + dM1_1)/dE_0)
+    inv_gap = sqrt(concentration)*(sqrt(Co) + sqrt(concentration))/(Co - concentration)
 
     Broadcasts like a numpy ufunc over its array arguments.
     """
@@ -171,24 +193,36 @@ def delta_M2(epsilon):
     dE_2 = (-0.03125 * epsilon) * epsilon + 0.04861111111111111
     dM1_1 = 0.1061032953945969 * epsilon + 0.12378717796036304
     dM2_R = _clenshaw(_DM2_R, epsilon)
-    return dM2_R*numpy.sqrt(-(dE_2 - dM1_1)/dE_0)
+    v_hat = numpy.sqrt((dM1_1 - dE_2)/dE_0)
+    return dM2_R*v_hat
 
 
 def delta_E(epsilon):
     """energy loss per collision dE / (m D^2 gamma^2) (eq 32); equals delta_M1 by eq 14.
 
-    delta_E = dM1_1
+    delta_E = dE_0*v_hat**2 + dE_2
+
+    with
+    v_hat = sqrt((-dE_2 + dM1_1)/dE_0)
+    inv_gap = sqrt(concentration)*(sqrt(Co) + sqrt(concentration))/(Co - concentration)
 
     Broadcasts like a numpy ufunc over its array arguments.
     """
+    dE_0 = (-0.25 * epsilon) * epsilon + 0.3888888888888889
+    dE_2 = (-0.03125 * epsilon) * epsilon + 0.04861111111111111
     dM1_1 = 0.1061032953945969 * epsilon + 0.12378717796036304
-    return dM1_1
+    v_hat = numpy.sqrt((dM1_1 - dE_2)/dE_0)
+    return dE_0*v_hat**2 + dE_2
 
 
 def T21_star(epsilon, concentration, Co):
     """shear stress T21 / (rho_s d C D^2 gamma^2) (eq 36a).
 
-    T21_star = sqrt(concentration)*dM1_1*sqrt(-(dE_2 - dM1_1)/dE_0)*(sqrt(Co) + sqrt(concentration))/(Co - concentration)
+    T21_star = dM1_1*inv_gap*v_hat
+
+    with
+    v_hat = sqrt((-dE_2 + dM1_1)/dE_0)
+    inv_gap = sqrt(concentration)*(sqrt(Co) + sqrt(concentration))/(Co - concentration)
 
     Broadcasts like a numpy ufunc over its array arguments.
     """
@@ -196,13 +230,19 @@ def T21_star(epsilon, concentration, Co):
     dE_2 = (-0.03125 * epsilon) * epsilon + 0.04861111111111111
     dM1_1 = 0.1061032953945969 * epsilon + 0.12378717796036304
     x0 = numpy.sqrt(concentration)
-    return dM1_1*x0*numpy.sqrt(-(dE_2 - dM1_1)/dE_0)*(numpy.sqrt(Co) + x0)/(-concentration + Co)
+    v_hat = numpy.sqrt((dM1_1 - dE_2)/dE_0)
+    inv_gap = x0*(numpy.sqrt(Co) + x0)/(Co - concentration)
+    return dM1_1*inv_gap*v_hat
 
 
 def T22_star(epsilon, concentration, Co):
     """normal stress T22 / (rho_s d C D^2 gamma^2) (eq 36b).
 
-    T22_star = sqrt(concentration)*dM2_R*(sqrt(Co) + sqrt(concentration))*(dE_2 - dM1_1)/(dE_0*(Co - concentration))
+    T22_star = -dM2_R*inv_gap*v_hat**2
+
+    with
+    v_hat = sqrt((-dE_2 + dM1_1)/dE_0)
+    inv_gap = sqrt(concentration)*(sqrt(Co) + sqrt(concentration))/(Co - concentration)
 
     Broadcasts like a numpy ufunc over its array arguments.
     """
@@ -211,13 +251,19 @@ def T22_star(epsilon, concentration, Co):
     dM1_1 = 0.1061032953945969 * epsilon + 0.12378717796036304
     dM2_R = _clenshaw(_DM2_R, epsilon)
     x0 = numpy.sqrt(concentration)
-    return dM2_R*x0*(numpy.sqrt(Co) + x0)*(dE_2 - dM1_1)/(dE_0*(-concentration + Co))
+    v_hat = numpy.sqrt((dM1_1 - dE_2)/dE_0)
+    inv_gap = x0*(numpy.sqrt(Co) + x0)/(Co - concentration)
+    return -dM2_R*inv_gap*v_hat**2
 
 
 def Tr_over_Tt(epsilon):
     """rotational over translational fluctuation energy (eq 37-38).
 
-    Tr_over_Tt = -(dE_0*w2_2 - dE_2*w2_0 + dM1_1*w2_0)/(8*(dE_2 - dM1_1))
+    Tr_over_Tt = w2_0/8 + w2_2/(8*v_hat**2)
+
+    with
+    v_hat = sqrt((-dE_2 + dM1_1)/dE_0)
+    inv_gap = sqrt(concentration)*(sqrt(Co) + sqrt(concentration))/(Co - concentration)
 
     Broadcasts like a numpy ufunc over its array arguments.
     """
@@ -226,7 +272,8 @@ def Tr_over_Tt(epsilon):
     dM1_1 = 0.1061032953945969 * epsilon + 0.12378717796036304
     w2_0 = 1.0
     w2_2 = 0.125
-    return -1/8*(dE_0*w2_2 - dE_2*w2_0 + dM1_1*w2_0)/(dE_2 - dM1_1)
+    v_hat = numpy.sqrt((dM1_1 - dE_2)/dE_0)
+    return (1/8)*w2_0 + (1/8)*w2_2/v_hat**2
 
 
 def evaluate(epsilon, concentration, Co):
@@ -240,22 +287,18 @@ def evaluate(epsilon, concentration, Co):
     dM2_R = _clenshaw(_DM2_R, epsilon)
     w2_0 = 1.0
     w2_2 = 0.125
-    x0 = 1/(dE_0)
-    x1 = dE_2 - dM1_1
-    x2 = x0*x1
-    x3 = numpy.sqrt(-x2)
-    x4 = dM1_1*w2_0
-    x5 = dE_2*w2_0
-    x6 = numpy.sqrt(concentration)
-    x7 = x6*(numpy.sqrt(Co) + x6)/(-concentration + Co)
+    x0 = numpy.sqrt(concentration)
+    v_hat = numpy.sqrt((dM1_1 - dE_2)/dE_0)
+    x1 = v_hat**2
+    inv_gap = x0*(numpy.sqrt(Co) + x0)/(Co - concentration)
     return {
-        'R': (1/4)*numpy.sqrt(2)/x3,
-        'v_prime': x3,
-        'w_prime': numpy.sqrt(w2_2 + x0*x4 - x0*x5),
+        'R': (1/4)*numpy.sqrt(2)/v_hat,
+        'v_prime': v_hat,
+        'w_prime': numpy.sqrt(w2_0*x1 + w2_2),
         'delta_M1': dM1_1,
-        'delta_M2': dM2_R*x3,
-        'delta_E': dM1_1,
-        'T21_star': dM1_1*x3*x7,
-        'T22_star': dM2_R*x2*x7,
-        'Tr_over_Tt': -1/8*(dE_0*w2_2 + x4 - x5)/x1,
+        'delta_M2': dM2_R*v_hat,
+        'delta_E': dE_0*x1 + dE_2,
+        'T21_star': dM1_1*inv_gap*v_hat,
+        'T22_star': -dM2_R*inv_gap*x1,
+        'Tr_over_Tt': (1/8)*w2_0 + (1/8)*w2_2/x1,
     }

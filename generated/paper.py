@@ -1,8 +1,8 @@
 # ---------------------------------------------------------------------------
 # GENERATED FILE -- DO NOT EDIT.  Regenerate with:  roughdisks derive
 # Model: paper (B=0;K=1/2;asin=linear;maclaurin_terms=4;name=paper;r_order=2;trig=maclaurin)
-# SymPy 1.14.0; derivation inputs sha256: 168ce6b2cbbcd31a73b489da59bc1db71b0b73435b7280e2a9c5299b72058665
-# Operation count (after CSE): R: 17, v_prime: 13, w_prime: 15, delta_M1: 2, delta_M2: 25, delta_E: 2, T21_star: 23, T22_star: 28, Tr_over_Tt: 18, evaluate: 58
+# SymPy 1.14.0; derivation inputs sha256: 35f8d68bc0643de156409eb022b55dc075c593df9498324bab5c257b9119ace5
+# Operation count (after CSE): R: 16, v_prime: 12, w_prime: 17, delta_M1: 2, delta_M2: 19, delta_E: 15, T21_star: 22, T22_star: 29, Tr_over_Tt: 17, evaluate: 49
 # ---------------------------------------------------------------------------
 """Constitutive relations of the 'paper' model (Shen & Hopkins, rough disks).
 
@@ -28,8 +28,8 @@ import numpy
 MODEL = 'paper'
 CONFIG = {'name': 'paper', 'asin': 'linear', 'trig': 'maclaurin', 'maclaurin_terms': '4', 'r_order': '2', 'K': '1/2', 'B': '0'}
 SYMPY_VERSION = '1.14.0'
-INPUTS_SHA256 = '168ce6b2cbbcd31a73b489da59bc1db71b0b73435b7280e2a9c5299b72058665'
-OPERATION_COUNT = {'R': 17, 'v_prime': 13, 'w_prime': 15, 'delta_M1': 2, 'delta_M2': 25, 'delta_E': 2, 'T21_star': 23, 'T22_star': 28, 'Tr_over_Tt': 18, 'evaluate': 58}
+INPUTS_SHA256 = '35f8d68bc0643de156409eb022b55dc075c593df9498324bab5c257b9119ace5'
+OPERATION_COUNT = {'R': 16, 'v_prime': 12, 'w_prime': 17, 'delta_M1': 2, 'delta_M2': 19, 'delta_E': 15, 'T21_star': 22, 'T22_star': 29, 'Tr_over_Tt': 17, 'evaluate': 49}
 OUTPUTS = ('R', 'v_prime', 'w_prime', 'delta_M1', 'delta_M2', 'delta_E', 'T21_star', 'T22_star', 'Tr_over_Tt')
 
 #: the derived coefficients in the report's printed forms (see roughdisks coefficients)
@@ -74,33 +74,47 @@ COEFFICIENTS = {
 def R(epsilon):
     """R = D gamma / (2 sqrt(2) v') (eq 16), dimensionless.
 
-    R = sqrt(2)/(4*sqrt(-(dE_2 - dM1_1)/dE_0))
+    R = sqrt(2)/(4*v_hat)
+
+    with
+    v_hat = sqrt((-dE_2 + dM1_1)/dE_0)
+    inv_gap = sqrt(concentration)*(sqrt(Co) + sqrt(concentration))/(Co - concentration)
 
     Broadcasts like a numpy ufunc over its array arguments.
     """
     dE_0 = (-0.24401413357826074 * epsilon) * epsilon + 0.38622850381256035
     dE_2 = (-0.026001646859673114 * epsilon) * epsilon + 0.04625873641583852
     dM1_1 = 0.10604287264192971 * epsilon + 0.12372675520769587
-    return (1/4)*numpy.sqrt(2)/numpy.sqrt(-(dE_2 - dM1_1)/dE_0)
+    v_hat = numpy.sqrt((dM1_1 - dE_2)/dE_0)
+    return (1/4)*numpy.sqrt(2)/v_hat
 
 
 def v_prime(epsilon):
     """translational fluctuation v' / (D gamma) (eq 33).
 
-    v_prime = sqrt(-(dE_2 - dM1_1)/dE_0)
+    v_prime = v_hat
+
+    with
+    v_hat = sqrt((-dE_2 + dM1_1)/dE_0)
+    inv_gap = sqrt(concentration)*(sqrt(Co) + sqrt(concentration))/(Co - concentration)
 
     Broadcasts like a numpy ufunc over its array arguments.
     """
     dE_0 = (-0.24401413357826074 * epsilon) * epsilon + 0.38622850381256035
     dE_2 = (-0.026001646859673114 * epsilon) * epsilon + 0.04625873641583852
     dM1_1 = 0.10604287264192971 * epsilon + 0.12372675520769587
-    return numpy.sqrt(-(dE_2 - dM1_1)/dE_0)
+    v_hat = numpy.sqrt((dM1_1 - dE_2)/dE_0)
+    return v_hat
 
 
 def w_prime(epsilon):
     """rotational fluctuation w' / gamma (eq 34).
 
-    w_prime = sqrt(w2_2 - dE_2*w2_0/dE_0 + dM1_1*w2_0/dE_0)
+    w_prime = sqrt(v_hat**2*w2_0 + w2_2)
+
+    with
+    v_hat = sqrt((-dE_2 + dM1_1)/dE_0)
+    inv_gap = sqrt(concentration)*(sqrt(Co) + sqrt(concentration))/(Co - concentration)
 
     Broadcasts like a numpy ufunc over its array arguments.
     """
@@ -109,14 +123,18 @@ def w_prime(epsilon):
     dM1_1 = 0.10604287264192971 * epsilon + 0.12372675520769587
     w2_0 = 1.023943465686957
     w2_2 = 0.1458510448043909
-    x0 = w2_0/dE_0
-    return numpy.sqrt(-dE_2*x0 + dM1_1*x0 + w2_2)
+    v_hat = numpy.sqrt((dM1_1 - dE_2)/dE_0)
+    return numpy.sqrt(v_hat**2*w2_0 + w2_2)
 
 
 def delta_M1(epsilon):
     """momentum transfer per collision dM1 / (m D gamma) (eq 23).
 
     delta_M1 = dM1_1
+
+    with
+    v_hat = sqrt((-dE_2 + dM1_1)/dE_0)
+    inv_gap = sqrt(concentration)*(sqrt(Co) + sqrt(concentration))/(Co - concentration)
 
     Broadcasts like a numpy ufunc over its array arguments.
     """
@@ -127,7 +145,11 @@ def delta_M1(epsilon):
 def delta_M2(epsilon):
     """momentum transfer per collision dM2 / (m D gamma) (eq 25), negative.
 
-    delta_M2 = -sqrt(-(dE_2 - dM1_1)/dE_0)*(dE_0*dM2_2 - dE_2*dM2_0 + dM1_1*dM2_0)/(dE_2 - dM1_1)
+    delta_M2 = dM2_0*v_hat + dM2_2/v_hat
+
+    with
+    v_hat = sqrt((-dE_2 + dM1_1)/dE_0)
+    inv_gap = sqrt(concentration)*(sqrt(Co) + sqrt(concentration))/(Co - concentration)
 
     Broadcasts like a numpy ufunc over its array arguments.
     """
@@ -136,25 +158,36 @@ def delta_M2(epsilon):
     dM1_1 = 0.10604287264192971 * epsilon + 0.12372675520769587
     dM2_0 = -0.2865346201896966 * epsilon - 0.2865346201896966
     dM2_2 = -0.009509428430266092 * epsilon - 0.011101537230962636
-    x0 = dE_2 - dM1_1
-    return -numpy.sqrt(-x0/dE_0)*(dE_0*dM2_2 - dE_2*dM2_0 + dM1_1*dM2_0)/x0
+    v_hat = numpy.sqrt((dM1_1 - dE_2)/dE_0)
+    return dM2_0*v_hat + dM2_2/v_hat
 
 
 def delta_E(epsilon):
     """energy loss per collision dE / (m D^2 gamma^2) (eq 32); equals delta_M1 by eq 14.
 
-    delta_E = dM1_1
+    delta_E = dE_0*v_hat**2 + dE_2
+
+    with
+    v_hat = sqrt((-dE_2 + dM1_1)/dE_0)
+    inv_gap = sqrt(concentration)*(sqrt(Co) + sqrt(concentration))/(Co - concentration)
 
     Broadcasts like a numpy ufunc over its array arguments.
     """
+    dE_0 = (-0.24401413357826074 * epsilon) * epsilon + 0.38622850381256035
+    dE_2 = (-0.026001646859673114 * epsilon) * epsilon + 0.04625873641583852
     dM1_1 = 0.10604287264192971 * epsilon + 0.12372675520769587
-    return dM1_1
+    v_hat = numpy.sqrt((dM1_1 - dE_2)/dE_0)
+    return dE_0*v_hat**2 + dE_2
 
 
 def T21_star(epsilon, concentration, Co):
     """shear stress T21 / (rho_s d C D^2 gamma^2) (eq 36a).
 
-    T21_star = sqrt(concentration)*dM1_1*sqrt(-(dE_2 - dM1_1)/dE_0)*(sqrt(Co) + sqrt(concentration))/(Co - concentration)
+    T21_star = dM1_1*inv_gap*v_hat
+
+    with
+    v_hat = sqrt((-dE_2 + dM1_1)/dE_0)
+    inv_gap = sqrt(concentration)*(sqrt(Co) + sqrt(concentration))/(Co - concentration)
 
     Broadcasts like a numpy ufunc over its array arguments.
     """
@@ -162,13 +195,19 @@ def T21_star(epsilon, concentration, Co):
     dE_2 = (-0.026001646859673114 * epsilon) * epsilon + 0.04625873641583852
     dM1_1 = 0.10604287264192971 * epsilon + 0.12372675520769587
     x0 = numpy.sqrt(concentration)
-    return dM1_1*x0*numpy.sqrt(-(dE_2 - dM1_1)/dE_0)*(numpy.sqrt(Co) + x0)/(-concentration + Co)
+    v_hat = numpy.sqrt((dM1_1 - dE_2)/dE_0)
+    inv_gap = x0*(numpy.sqrt(Co) + x0)/(Co - concentration)
+    return dM1_1*inv_gap*v_hat
 
 
 def T22_star(epsilon, concentration, Co):
     """normal stress T22 / (rho_s d C D^2 gamma^2) (eq 36b).
 
-    T22_star = -sqrt(concentration)*(sqrt(Co) + sqrt(concentration))*(dE_0*dM2_2 - dE_2*dM2_0 + dM1_1*dM2_0)/(dE_0*(Co - concentration))
+    T22_star = inv_gap*(-dM2_0*v_hat**2 - dM2_2)
+
+    with
+    v_hat = sqrt((-dE_2 + dM1_1)/dE_0)
+    inv_gap = sqrt(concentration)*(sqrt(Co) + sqrt(concentration))/(Co - concentration)
 
     Broadcasts like a numpy ufunc over its array arguments.
     """
@@ -178,13 +217,19 @@ def T22_star(epsilon, concentration, Co):
     dM2_0 = -0.2865346201896966 * epsilon - 0.2865346201896966
     dM2_2 = -0.009509428430266092 * epsilon - 0.011101537230962636
     x0 = numpy.sqrt(concentration)
-    return -x0*(numpy.sqrt(Co) + x0)*(dE_0*dM2_2 - dE_2*dM2_0 + dM1_1*dM2_0)/(dE_0*(-concentration + Co))
+    v_hat = numpy.sqrt((dM1_1 - dE_2)/dE_0)
+    inv_gap = x0*(numpy.sqrt(Co) + x0)/(Co - concentration)
+    return inv_gap*(-dM2_0*v_hat**2 - dM2_2)
 
 
 def Tr_over_Tt(epsilon):
     """rotational over translational fluctuation energy (eq 37-38).
 
-    Tr_over_Tt = -(dE_0*w2_2 - dE_2*w2_0 + dM1_1*w2_0)/(8*(dE_2 - dM1_1))
+    Tr_over_Tt = w2_0/8 + w2_2/(8*v_hat**2)
+
+    with
+    v_hat = sqrt((-dE_2 + dM1_1)/dE_0)
+    inv_gap = sqrt(concentration)*(sqrt(Co) + sqrt(concentration))/(Co - concentration)
 
     Broadcasts like a numpy ufunc over its array arguments.
     """
@@ -193,7 +238,8 @@ def Tr_over_Tt(epsilon):
     dM1_1 = 0.10604287264192971 * epsilon + 0.12372675520769587
     w2_0 = 1.023943465686957
     w2_2 = 0.1458510448043909
-    return -1/8*(dE_0*w2_2 - dE_2*w2_0 + dM1_1*w2_0)/(dE_2 - dM1_1)
+    v_hat = numpy.sqrt((dM1_1 - dE_2)/dE_0)
+    return (1/8)*w2_0 + (1/8)*w2_2/v_hat**2
 
 
 def evaluate(epsilon, concentration, Co):
@@ -208,23 +254,19 @@ def evaluate(epsilon, concentration, Co):
     dM2_2 = -0.009509428430266092 * epsilon - 0.011101537230962636
     w2_0 = 1.023943465686957
     w2_2 = 0.1458510448043909
-    x0 = 1/(dE_0)
-    x1 = dE_2 - dM1_1
-    x2 = numpy.sqrt(-x0*x1)
-    x3 = dM1_1*w2_0
-    x4 = dE_2*w2_0
-    x5 = 1/(x1)
-    x6 = dE_0*dM2_2 - dE_2*dM2_0 + dM1_1*dM2_0
-    x7 = numpy.sqrt(concentration)
-    x8 = x7*(numpy.sqrt(Co) + x7)/(-concentration + Co)
+    x0 = numpy.sqrt(concentration)
+    v_hat = numpy.sqrt((dM1_1 - dE_2)/dE_0)
+    x1 = 1/(v_hat)
+    x2 = v_hat**2
+    inv_gap = x0*(numpy.sqrt(Co) + x0)/(Co - concentration)
     return {
-        'R': (1/4)*numpy.sqrt(2)/x2,
-        'v_prime': x2,
-        'w_prime': numpy.sqrt(w2_2 + x0*x3 - x0*x4),
+        'R': (1/4)*numpy.sqrt(2)*x1,
+        'v_prime': v_hat,
+        'w_prime': numpy.sqrt(w2_0*x2 + w2_2),
         'delta_M1': dM1_1,
-        'delta_M2': -x2*x5*x6,
-        'delta_E': dM1_1,
-        'T21_star': dM1_1*x2*x8,
-        'T22_star': -x0*x6*x8,
-        'Tr_over_Tt': -1/8*x5*(dE_0*w2_2 + x3 - x4),
+        'delta_M2': dM2_0*v_hat + dM2_2*x1,
+        'delta_E': dE_0*x2 + dE_2,
+        'T21_star': dM1_1*inv_gap*v_hat,
+        'T22_star': inv_gap*(-dM2_0*x2 - dM2_2),
+        'Tr_over_Tt': (1/8)*w2_0 + (1/8)*w2_2/x2,
     }

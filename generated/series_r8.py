@@ -1,8 +1,8 @@
 # ---------------------------------------------------------------------------
 # GENERATED FILE -- DO NOT EDIT.  Regenerate with:  roughdisks derive
 # Model: series_r8 (B=0;K=1/2;asin=exact;maclaurin_terms=4;name=series_r8;r_order=8;trig=exact)
-# SymPy 1.14.0; derivation inputs sha256: f58c6a3362ca74057223e2e4dcb758ba76d7e19de299154aa9a78b51277e450f
-# Operation count (after CSE): R: 17, v_prime: 13, w_prime: 15, delta_M1: 2, delta_M2: 77, delta_E: 2, T21_star: 23, T22_star: 82, Tr_over_Tt: 18, evaluate: 110
+# SymPy 1.14.0; derivation inputs sha256: db2dc3ca9d409fd93a2bec9a54416d73b45b5a39340838c0f995fe53d47cbaa6
+# Operation count (after CSE): R: 16, v_prime: 12, w_prime: 17, delta_M1: 2, delta_M2: 34, delta_E: 15, T21_star: 22, T22_star: 43, Tr_over_Tt: 17, evaluate: 73
 # ---------------------------------------------------------------------------
 """Constitutive relations of the 'series_r8' model (Shen & Hopkins, rough disks).
 
@@ -31,8 +31,8 @@ import numpy
 MODEL = 'series_r8'
 CONFIG = {'name': 'series_r8', 'asin': 'exact', 'trig': 'exact', 'maclaurin_terms': '4', 'r_order': '8', 'K': '1/2', 'B': '0'}
 SYMPY_VERSION = '1.14.0'
-INPUTS_SHA256 = 'f58c6a3362ca74057223e2e4dcb758ba76d7e19de299154aa9a78b51277e450f'
-OPERATION_COUNT = {'R': 17, 'v_prime': 13, 'w_prime': 15, 'delta_M1': 2, 'delta_M2': 77, 'delta_E': 2, 'T21_star': 23, 'T22_star': 82, 'Tr_over_Tt': 18, 'evaluate': 110}
+INPUTS_SHA256 = 'db2dc3ca9d409fd93a2bec9a54416d73b45b5a39340838c0f995fe53d47cbaa6'
+OPERATION_COUNT = {'R': 16, 'v_prime': 12, 'w_prime': 17, 'delta_M1': 2, 'delta_M2': 34, 'delta_E': 15, 'T21_star': 22, 'T22_star': 43, 'Tr_over_Tt': 17, 'evaluate': 73}
 OUTPUTS = ('R', 'v_prime', 'w_prime', 'delta_M1', 'delta_M2', 'delta_E', 'T21_star', 'T22_star', 'Tr_over_Tt')
 
 #: the derived coefficients in the report's printed forms (see roughdisks coefficients)
@@ -76,33 +76,47 @@ COEFFICIENTS = {
 def R(epsilon):
     """R = D gamma / (2 sqrt(2) v') (eq 16), dimensionless.
 
-    R = sqrt(2)/(4*sqrt(-(dE_2 - dM1_1)/dE_0))
+    R = sqrt(2)/(4*v_hat)
+
+    with
+    v_hat = sqrt((-dE_2 + dM1_1)/dE_0)
+    inv_gap = sqrt(concentration)*(sqrt(Co) + sqrt(concentration))/(Co - concentration)
 
     Broadcasts like a numpy ufunc over its array arguments.
     """
     dE_0 = (-0.25 * epsilon) * epsilon + 0.3888888888888889
     dE_2 = (-0.03125 * epsilon) * epsilon + 0.04861111111111111
     dM1_1 = 0.1061032953945969 * epsilon + 0.12378717796036304
-    return (1/4)*numpy.sqrt(2)/numpy.sqrt(-(dE_2 - dM1_1)/dE_0)
+    v_hat = numpy.sqrt((dM1_1 - dE_2)/dE_0)
+    return (1/4)*numpy.sqrt(2)/v_hat
 
 
 def v_prime(epsilon):
     """translational fluctuation v' / (D gamma) (eq 33).
 
-    v_prime = sqrt(-(dE_2 - dM1_1)/dE_0)
+    v_prime = v_hat
+
+    with
+    v_hat = sqrt((-dE_2 + dM1_1)/dE_0)
+    inv_gap = sqrt(concentration)*(sqrt(Co) + sqrt(concentration))/(Co - concentration)
 
     Broadcasts like a numpy ufunc over its array arguments.
     """
     dE_0 = (-0.25 * epsilon) * epsilon + 0.3888888888888889
     dE_2 = (-0.03125 * epsilon) * epsilon + 0.04861111111111111
     dM1_1 = 0.1061032953945969 * epsilon + 0.12378717796036304
-    return numpy.sqrt(-(dE_2 - dM1_1)/dE_0)
+    v_hat = numpy.sqrt((dM1_1 - dE_2)/dE_0)
+    return v_hat
 
 
 def w_prime(epsilon):
     """rotational fluctuation w' / gamma (eq 34).
 
-    w_prime = sqrt(w2_2 - dE_2*w2_0/dE_0 + dM1_1*w2_0/dE_0)
+    w_prime = sqrt(v_hat**2*w2_0 + w2_2)
+
+    with
+    v_hat = sqrt((-dE_2 + dM1_1)/dE_0)
+    inv_gap = sqrt(concentration)*(sqrt(Co) + sqrt(concentration))/(Co - concentration)
 
     Broadcasts like a numpy ufunc over its array arguments.
     """
@@ -111,14 +125,18 @@ def w_prime(epsilon):
     dM1_1 = 0.1061032953945969 * epsilon + 0.12378717796036304
     w2_0 = 1.0
     w2_2 = 0.125
-    x0 = w2_0/dE_0
-    return numpy.sqrt(-dE_2*x0 + dM1_1*x0 + w2_2)
+    v_hat = numpy.sqrt((dM1_1 - dE_2)/dE_0)
+    return numpy.sqrt(v_hat**2*w2_0 + w2_2)
 
 
 def delta_M1(epsilon):
     """momentum transfer per collision dM1 / (m D gamma) (eq 23).
 
     delta_M1 = dM1_1
+
+    with
+    v_hat = sqrt((-dE_2 + dM1_1)/dE_0)
+    inv_gap = sqrt(concentration)*(sqrt(Co) + sqrt(concentration))/(Co - concentration)
 
     Broadcasts like a numpy ufunc over its array arguments.
     """
@@ -129,7 +147,11 @@ def delta_M1(epsilon):
 def delta_M2(epsilon):
     """momentum transfer per collision dM2 / (m D gamma) (eq 25), negative.
 
-    delta_M2 = sqrt(-(dE_2 - dM1_1)/dE_0)*(dE_0**4*dM2_8 - dE_0**3*dE_2*dM2_6 + dE_0**3*dM1_1*dM2_6 + dE_0**2*dE_2**2*dM2_4 - 2*dE_0**2*dE_2*dM1_1*dM2_4 + dE_0**2*dM1_1**2*dM2_4 - dE_0*dE_2**3*dM2_2 + 3*dE_0*dE_2**2*dM1_1*dM2_2 - 3*dE_0*dE_2*dM1_1**2*dM2_2 + dE_0*dM1_1**3*dM2_2 + dE_2**4*dM2_0 - 4*dE_2**3*dM1_1*dM2_0 + 6*dE_2**2*dM1_1**2*dM2_0 - 4*dE_2*dM1_1**3*dM2_0 + dM1_1**4*dM2_0)/(dE_2 - dM1_1)**4
+    delta_M2 = dM2_0*v_hat + dM2_2/v_hat + dM2_4/v_hat**3 + dM2_6/v_hat**5 + dM2_8/v_hat**7
+
+    with
+    v_hat = sqrt((-dE_2 + dM1_1)/dE_0)
+    inv_gap = sqrt(concentration)*(sqrt(Co) + sqrt(concentration))/(Co - concentration)
 
     Broadcasts like a numpy ufunc over its array arguments.
     """
@@ -141,34 +163,36 @@ def delta_M2(epsilon):
     dM2_4 = -7.581470479507358e-05 * epsilon - 8.845048892758585e-05
     dM2_6 = -2.3857774236211966e-06 * epsilon - 2.7834069942247293e-06
     dM2_8 = -1.169498737069214e-07 * epsilon - 1.3644151932474163e-07
-    x0 = dE_2 - dM1_1
-    x1 = dM1_1**3
-    x2 = dE_0*dM2_2
-    x3 = dE_0**3*dM2_6
-    x4 = dE_2**3
-    x5 = 4*dM2_0
-    x6 = dE_2**2
-    x7 = dE_0**2*dM2_4
-    x8 = dM1_1**2
-    x9 = 3*x2
-    return numpy.sqrt(-x0/dE_0)*(dE_0**4*dM2_8 + dE_2**4*dM2_0 - 2*dE_2*dM1_1*x7 - dE_2*x1*x5 - dE_2*x3 - dE_2*x8*x9 + dM1_1**4*dM2_0 + dM1_1*x3 - dM1_1*x4*x5 + dM1_1*x6*x9 + 6*dM2_0*x6*x8 + x1*x2 - x2*x4 + x6*x7 + x7*x8)/x0**4
+    v_hat = numpy.sqrt((dM1_1 - dE_2)/dE_0)
+    return dM2_0*v_hat + dM2_2/v_hat + dM2_4/v_hat**3 + dM2_6/v_hat**5 + dM2_8/v_hat**7
 
 
 def delta_E(epsilon):
     """energy loss per collision dE / (m D^2 gamma^2) (eq 32); equals delta_M1 by eq 14.
 
-    delta_E = dM1_1
+    delta_E = dE_0*v_hat**2 + dE_2
+
+    with
+    v_hat = sqrt((-dE_2 + dM1_1)/dE_0)
+    inv_gap = sqrt(concentration)*(sqrt(Co) + sqrt(concentration))/(Co - concentration)
 
     Broadcasts like a numpy ufunc over its array arguments.
     """
+    dE_0 = (-0.25 * epsilon) * epsilon + 0.3888888888888889
+    dE_2 = (-0.03125 * epsilon) * epsilon + 0.04861111111111111
     dM1_1 = 0.1061032953945969 * epsilon + 0.12378717796036304
-    return dM1_1
+    v_hat = numpy.sqrt((dM1_1 - dE_2)/dE_0)
+    return dE_0*v_hat**2 + dE_2
 
 
 def T21_star(epsilon, concentration, Co):
     """shear stress T21 / (rho_s d C D^2 gamma^2) (eq 36a).
 
-    T21_star = sqrt(concentration)*dM1_1*sqrt(-(dE_2 - dM1_1)/dE_0)*(sqrt(Co) + sqrt(concentration))/(Co - concentration)
+    T21_star = dM1_1*inv_gap*v_hat
+
+    with
+    v_hat = sqrt((-dE_2 + dM1_1)/dE_0)
+    inv_gap = sqrt(concentration)*(sqrt(Co) + sqrt(concentration))/(Co - concentration)
 
     Broadcasts like a numpy ufunc over its array arguments.
     """
@@ -176,13 +200,19 @@ def T21_star(epsilon, concentration, Co):
     dE_2 = (-0.03125 * epsilon) * epsilon + 0.04861111111111111
     dM1_1 = 0.1061032953945969 * epsilon + 0.12378717796036304
     x0 = numpy.sqrt(concentration)
-    return dM1_1*x0*numpy.sqrt(-(dE_2 - dM1_1)/dE_0)*(numpy.sqrt(Co) + x0)/(-concentration + Co)
+    v_hat = numpy.sqrt((dM1_1 - dE_2)/dE_0)
+    inv_gap = x0*(numpy.sqrt(Co) + x0)/(Co - concentration)
+    return dM1_1*inv_gap*v_hat
 
 
 def T22_star(epsilon, concentration, Co):
     """normal stress T22 / (rho_s d C D^2 gamma^2) (eq 36b).
 
-    T22_star = sqrt(concentration)*(sqrt(Co) + sqrt(concentration))*(dE_0**4*dM2_8 - dE_0**3*dE_2*dM2_6 + dE_0**3*dM1_1*dM2_6 + dE_0**2*dE_2**2*dM2_4 - 2*dE_0**2*dE_2*dM1_1*dM2_4 + dE_0**2*dM1_1**2*dM2_4 - dE_0*dE_2**3*dM2_2 + 3*dE_0*dE_2**2*dM1_1*dM2_2 - 3*dE_0*dE_2*dM1_1**2*dM2_2 + dE_0*dM1_1**3*dM2_2 + dE_2**4*dM2_0 - 4*dE_2**3*dM1_1*dM2_0 + 6*dE_2**2*dM1_1**2*dM2_0 - 4*dE_2*dM1_1**3*dM2_0 + dM1_1**4*dM2_0)/(dE_0*(Co - concentration)*(dE_2 - dM1_1)**3)
+    T22_star = inv_gap*(-dM2_0*v_hat**2 - dM2_2 - dM2_4/v_hat**2 - dM2_6/v_hat**4 - dM2_8/v_hat**6)
+
+    with
+    v_hat = sqrt((-dE_2 + dM1_1)/dE_0)
+    inv_gap = sqrt(concentration)*(sqrt(Co) + sqrt(concentration))/(Co - concentration)
 
     Broadcasts like a numpy ufunc over its array arguments.
     """
@@ -195,22 +225,20 @@ def T22_star(epsilon, concentration, Co):
     dM2_6 = -2.3857774236211966e-06 * epsilon - 2.7834069942247293e-06
     dM2_8 = -1.169498737069214e-07 * epsilon - 1.3644151932474163e-07
     x0 = numpy.sqrt(concentration)
-    x1 = dM1_1**3
-    x2 = dE_0*dM2_2
-    x3 = dE_0**3*dM2_6
-    x4 = dE_2**3
-    x5 = 4*dM2_0
-    x6 = dE_2**2
-    x7 = dE_0**2*dM2_4
-    x8 = dM1_1**2
-    x9 = 3*x2
-    return x0*(numpy.sqrt(Co) + x0)*(dE_0**4*dM2_8 + dE_2**4*dM2_0 - 2*dE_2*dM1_1*x7 - dE_2*x1*x5 - dE_2*x3 - dE_2*x8*x9 + dM1_1**4*dM2_0 + dM1_1*x3 - dM1_1*x4*x5 + dM1_1*x6*x9 + 6*dM2_0*x6*x8 + x1*x2 - x2*x4 + x6*x7 + x7*x8)/(dE_0*(-concentration + Co)*(dE_2 - dM1_1)**3)
+    v_hat = numpy.sqrt((dM1_1 - dE_2)/dE_0)
+    x1 = v_hat**2
+    inv_gap = x0*(numpy.sqrt(Co) + x0)/(Co - concentration)
+    return inv_gap*(-dM2_0*x1 - dM2_2 - dM2_4/x1 - dM2_6/v_hat**4 - dM2_8/v_hat**6)
 
 
 def Tr_over_Tt(epsilon):
     """rotational over translational fluctuation energy (eq 37-38).
 
-    Tr_over_Tt = -(dE_0*w2_2 - dE_2*w2_0 + dM1_1*w2_0)/(8*(dE_2 - dM1_1))
+    Tr_over_Tt = w2_0/8 + w2_2/(8*v_hat**2)
+
+    with
+    v_hat = sqrt((-dE_2 + dM1_1)/dE_0)
+    inv_gap = sqrt(concentration)*(sqrt(Co) + sqrt(concentration))/(Co - concentration)
 
     Broadcasts like a numpy ufunc over its array arguments.
     """
@@ -219,7 +247,8 @@ def Tr_over_Tt(epsilon):
     dM1_1 = 0.1061032953945969 * epsilon + 0.12378717796036304
     w2_0 = 1.0
     w2_2 = 0.125
-    return -1/8*(dE_0*w2_2 - dE_2*w2_0 + dM1_1*w2_0)/(dE_2 - dM1_1)
+    v_hat = numpy.sqrt((dM1_1 - dE_2)/dE_0)
+    return (1/8)*w2_0 + (1/8)*w2_2/v_hat**2
 
 
 def evaluate(epsilon, concentration, Co):
@@ -237,31 +266,20 @@ def evaluate(epsilon, concentration, Co):
     dM2_8 = -1.169498737069214e-07 * epsilon - 1.3644151932474163e-07
     w2_0 = 1.0
     w2_2 = 0.125
-    x0 = 1/(dE_0)
-    x1 = dE_2 - dM1_1
-    x2 = numpy.sqrt(-x0*x1)
-    x3 = dM1_1*w2_0
-    x4 = dE_2*w2_0
-    x5 = dM1_1**3
-    x6 = dE_0*dM2_2
-    x7 = dE_0**3*dM2_6
-    x8 = dE_2**3
-    x9 = 4*dM2_0
-    x10 = dE_2**2
-    x11 = dE_0**2*dM2_4
-    x12 = dM1_1**2
-    x13 = 3*x6
-    x14 = dE_0**4*dM2_8 + dE_2**4*dM2_0 - 2*dE_2*dM1_1*x11 - dE_2*x12*x13 - dE_2*x5*x9 - dE_2*x7 + dM1_1**4*dM2_0 + dM1_1*x10*x13 + dM1_1*x7 - dM1_1*x8*x9 + 6*dM2_0*x10*x12 + x10*x11 + x11*x12 + x5*x6 - x6*x8
-    x15 = numpy.sqrt(concentration)
-    x16 = x15*(numpy.sqrt(Co) + x15)/(-concentration + Co)
+    x0 = numpy.sqrt(concentration)
+    v_hat = numpy.sqrt((dM1_1 - dE_2)/dE_0)
+    x1 = 1/(v_hat)
+    x2 = v_hat**2
+    x3 = 1/(x2)
+    inv_gap = x0*(numpy.sqrt(Co) + x0)/(Co - concentration)
     return {
-        'R': (1/4)*numpy.sqrt(2)/x2,
-        'v_prime': x2,
-        'w_prime': numpy.sqrt(w2_2 + x0*x3 - x0*x4),
+        'R': (1/4)*numpy.sqrt(2)*x1,
+        'v_prime': v_hat,
+        'w_prime': numpy.sqrt(w2_0*x2 + w2_2),
         'delta_M1': dM1_1,
-        'delta_M2': x14*x2/x1**4,
-        'delta_E': dM1_1,
-        'T21_star': dM1_1*x16*x2,
-        'T22_star': x0*x14*x16/x1**3,
-        'Tr_over_Tt': -1/8*(dE_0*w2_2 + x3 - x4)/x1,
+        'delta_M2': dM2_0*v_hat + dM2_2*x1 + dM2_4/v_hat**3 + dM2_6/v_hat**5 + dM2_8/v_hat**7,
+        'delta_E': dE_0*x2 + dE_2,
+        'T21_star': dM1_1*inv_gap*v_hat,
+        'T22_star': inv_gap*(-dM2_0*x2 - dM2_2 - dM2_4*x3 - dM2_6/v_hat**4 - dM2_8/v_hat**6),
+        'Tr_over_Tt': (1/8)*w2_0 + (1/8)*w2_2*x3,
     }

@@ -13,7 +13,7 @@ from roughdisks.derivation.closure import collision_averages, r
 from roughdisks.derivation.config import PAPER, ModelConfig
 from roughdisks.derivation.symbols import alpha, epsilon, theta
 
-from . import reference
+from roughdisks import references as reference
 
 EXACT_R2 = ModelConfig(name="exact_r2", asin="exact", trig="exact")
 

@@ -9,14 +9,14 @@ import pytest
 import sympy as sp
 
 from roughdisks import evaluate
-from roughdisks.derivation import special
+from roughdisks.derivation import precise, special
 from roughdisks.derivation.averaging import J_asin, J_sqrt
 from roughdisks.derivation.closure import collision_averages, r
 from roughdisks.derivation.codegen import derive
 from roughdisks.derivation.config import EXACT, MODELS
 from roughdisks.derivation.symbols import epsilon
 
-from . import reference
+from roughdisks import references as reference
 
 AVG = collision_averages(EXACT)
 NAMES = ("dM1", "dM2", "dE", "w2")
@@ -63,14 +63,7 @@ def test_exact_averages_against_30_digit_quadrature_of_the_raw_collision_map(eps
 def test_generated_exact_model_to_1e13_over_the_whole_domain():
     """The generated numpy code (Chebyshev block for dM2) against the derived
     relations evaluated at 30 digits, on a grid of epsilon including both ends."""
-    model = derive(EXACT)
-    poly = {s: e for s, e in model.blocks.items() if not e.has(J_asin, J_sqrt)}
-    (opaque,) = [s for s in model.blocks if s not in poly]
-    exprs = {}
-    for name in ("v_prime", "w_prime", "R", "T21_star", "T22_star", "Tr_over_Tt", "delta_M2"):
-        e = getattr(model.relations, name).subs(poly)
-        e = e.subs(opaque, model.blocks[opaque].subs(r, 1 / model.relations.v_prime.subs(poly)))
-        exprs[name] = special.lambdify_mp((epsilon, sp.Symbol("C", positive=True), sp.Symbol("Co", positive=True)), e)
+    exprs = precise.relations_mp(EXACT)
     grid = np.concatenate([np.linspace(0, 1, 41), [1e-9, 1 - 1e-9, 0.123456789]])
     res = evaluate(grid, 0.5, model="exact")
     mp.mp.dps = 30

@@ -11,6 +11,7 @@ and (for arrays) the first bad index and value.
 from __future__ import annotations
 
 import math
+import numbers
 from dataclasses import dataclass
 
 import numpy as np
@@ -24,11 +25,19 @@ CO_MAX = math.pi / (2 * math.sqrt(3))
 
 
 def _as_float_array(name: str, value) -> np.ndarray:
+    """float64 view of a real number or array; ValueError naming ``name`` otherwise."""
+    message = f"{name} must be a real number or an array of real numbers; got {value!r}"
     try:
-        arr = np.asarray(value, dtype=np.float64)
+        raw = np.asarray(value)
+        if raw.dtype.kind not in "iufO":  # rejects strings, bytes, booleans, complex
+            raise TypeError
+        if raw.dtype.kind == "O" and not all(
+            isinstance(x, numbers.Real) and not isinstance(x, bool) for x in raw.ravel()
+        ):
+            raise TypeError
+        return raw.astype(np.float64)
     except (TypeError, ValueError):
-        raise ValueError(f"{name} must be a real number or an array of real numbers; got {value!r}") from None
-    return arr
+        raise ValueError(message) from None
 
 
 def _check_range(name: str, arr: np.ndarray, lo: float, hi: float, lo_open: bool, hi_open: bool,
@@ -45,6 +54,9 @@ def _check_range(name: str, arr: np.ndarray, lo: float, hi: float, lo_open: bool
             raise ValueError(f"{name} must be in {rng}; got {arr.item()!r}")
         idx = tuple(int(i) for i in np.argwhere(bad)[0])
         raise ValueError(f"{name} must be in {rng}; got {arr[idx].item()!r} at index {idx}")
+
+
+_SCALARS = (float, int)
 
 
 def _check_Co(Co) -> float:
@@ -94,11 +106,22 @@ def evaluate(epsilon, concentration, *, model: str = "paper", Co: float = CO_DEF
     """
     mod = load_model(model)
     Co = _check_Co(Co)
+    if type(epsilon) in _SCALARS and type(concentration) in _SCALARS:  # fast path, same checks
+        if not (0.0 <= epsilon <= 1.0 or epsilon != epsilon):
+            _check_range("epsilon", np.float64(epsilon), 0.0, 1.0, False, False)
+        if not (0.0 < concentration < Co or concentration != concentration):
+            _check_range("concentration", np.float64(concentration), 0.0, Co, True, True)
+        out = mod.evaluate(float(epsilon), float(concentration), Co)
+        return Result(**{k: np.float64(v) for k, v in out.items()})
     eps = _as_float_array("epsilon", epsilon)
     conc = _as_float_array("concentration", concentration)
     _check_range("epsilon", eps, 0.0, 1.0, False, False)
     _check_range("concentration", conc, 0.0, Co, True, True)
-    eps, conc = np.broadcast_arrays(eps, conc)
+    try:
+        eps, conc = np.broadcast_arrays(eps, conc)
+    except ValueError:
+        raise ValueError(f"epsilon and concentration must broadcast together; got shapes "
+                         f"{eps.shape} and {conc.shape}") from None
     with np.errstate(invalid="ignore"):  # NaN inputs propagate silently
         out = mod.evaluate(eps, conc, Co)
     if eps.ndim == 0:

@@ -4,6 +4,7 @@
     roughdisks evaluate [--model paper] [--epsilon 0.8] [--concentration 0.5] [--Co 0.906] [--json]
     roughdisks coefficients [--model paper] [--json | --markdown]
     roughdisks errata [--out docs/errata.md]
+    roughdisks report [--out report/] [--quick]
 
 Errors print one line to stderr and exit with status 2.
 """
@@ -106,6 +107,15 @@ def cmd_errata(args) -> int:
     return 0
 
 
+def cmd_report(args) -> int:
+    from . import report
+
+    settings = report.QUICK if args.quick else report.Settings()
+    for path in report.run(Path(args.out), settings, progress=lambda m: print(m, file=sys.stderr)):
+        print(f"wrote {path}")
+    return 0
+
+
 def build_parser() -> argparse.ArgumentParser:
     p = _Parser(prog="roughdisks", description=__doc__.split("\n\n")[0])
     sub = p.add_subparsers(dest="command", required=True, parser_class=_Parser)
@@ -134,6 +144,11 @@ def build_parser() -> argparse.ArgumentParser:
     er = sub.add_parser("errata", help="errata of the report: printed vs paper vs exact, with verdicts")
     er.add_argument("--out", help="write the Markdown document here (e.g. docs/errata.md)")
     er.set_defaults(func=cmd_errata)
+
+    rp = sub.add_parser("report", help="speed against error of every model (Markdown table and PNG plot)")
+    rp.add_argument("--out", default="report", help="output folder (default: report/)")
+    rp.add_argument("--quick", action="store_true", help="small sizes, no derivation timing (smoke test)")
+    rp.set_defaults(func=cmd_report)
     return p
 
 

@@ -11,9 +11,17 @@ def available_models() -> tuple[str, ...]:
     return importlib.import_module("roughdisks.generated").MODELS
 
 
+_LOADED: dict[str, ModuleType] = {}
+
+
 def load_model(model: str) -> ModuleType:
     """The generated module of ``model``; ValueError naming the valid names otherwise."""
+    try:
+        return _LOADED[model]
+    except (KeyError, TypeError):
+        pass
     names = available_models()
     if not isinstance(model, str) or model not in names:
         raise ValueError(f"model must be one of {', '.join(names)}; got {model!r}")
-    return importlib.import_module(f"roughdisks.generated.{model}")
+    _LOADED[model] = importlib.import_module(f"roughdisks.generated.{model}")
+    return _LOADED[model]

@@ -1,9 +1,16 @@
-"""Independent numerical reference for the collision averages.
+"""Independent references for the collision averages and the outputs.
 
-The collision map is A1a-f solved numerically (numpy.linalg.solve at every
-quadrature node), never the SymPy solution; the theta-alpha integrals are
-tensor Gauss-Legendre rules over theta in [0, pi] and alpha in
-[-alpha2, alpha2] with the exact alpha2 = arccos(R sin 2 theta) (eq 15).
+Nothing here uses the SymPy derivation: the collision map is A1a-f solved
+numerically (numpy.linalg.solve, or the mpmath inverse of the A1 matrix) at
+every node or sample, and the theta-alpha integrals are taken over the exact
+collision domain alpha2 = arccos(R sin 2 theta) (eq 15):
+
+* :func:`averages` -- float64 tensor Gauss-Legendre quadrature;
+* :func:`mp_averages` -- mpmath at 30 or more digits;
+* :func:`monte_carlo` -- sampling of collisions.
+
+:func:`outputs` closes any of them with the energy balance (eq 14), found by
+a secant iteration in R, to give v', w', T21*, T22* and Tr/Tt.
 Units: D = 1, v' = 1, so D gamma = 2 sqrt(2) R.
 """
 
@@ -126,3 +133,64 @@ def mp_averages(R, eps, dps=30, K="1/2", B=0, alpha_nodes=40):
         a0 = vals[3] / norm
         b = bA**2 + bB**2  # sign average of (bA sA + bB sB)^2 w'^2
         return {"dM1": vals[0] / norm, "dM2": vals[1] / norm, "dE": vals[2] / norm, "w2": a0 / (1 - b)}
+
+
+
+def monte_carlo(R, eps, n, seed=0, K=0.5, B=0.0):
+    """dM1/m, dM2/m, dE/m and w'^2 at (R, eps) from n sampled collisions, with
+    their standard errors.  theta ~ U[0, pi], alpha = alpha2(theta) u with
+    u ~ U[-1, 1] and weight 2 alpha2(theta) (uniform over the collision
+    domain, and smooth in R for fixed samples, so a secant in R converges)."""
+    rng = np.random.default_rng(seed)
+    th = rng.uniform(0, np.pi, n)
+    un = rng.uniform(-1, 1, n)
+    sA, sB = rng.choice([-1.0, 1.0], n), rng.choice([-1.0, 1.0], n)
+    a2 = np.arccos(R * np.sin(2 * th))
+    al = a2 * un
+    wt = a2 / a2.mean()
+    u = 2 * np.sqrt(2) * R
+    Om = -u / 2
+    VAN = -u * np.sin(th) * np.cos(th) + np.sqrt(2) * np.cos(al)
+    VAP = u * np.sin(th) ** 2 + np.sqrt(2) * np.sin(al)
+    z = np.zeros_like(VAN)
+    vAN, vAP, vBN, vBP, _, wB0 = collision_map(VAN, VAP, z, z, Om + z, Om + z, K, eps, B)
+    *_, wB1 = collision_map(VAN, VAP, z, z, Om + sA, Om + sB, K, eps, B)  # at w' = 1
+    samples = {
+        "dM1": -vBN * np.cos(th) + vBP * np.sin(th),
+        "dM2": -vBN * np.sin(th) - vBP * np.cos(th),
+        "dE": (VAN**2 + VAP**2 - vAN**2 - vAP**2 - vBN**2 - vBP**2) / 2,
+    }
+    out = {k: float((v * wt).mean()) for k, v in samples.items()}
+    se = {k: float((v * wt).std(ddof=1) / np.sqrt(n)) for k, v in samples.items()}
+    a0 = float(((wB0 - Om) ** 2 * wt).mean())
+    b = float(((wB1 - wB0) ** 2 * wt).mean())  # <(omega*_B - Omega)^2> = a0 + b w'^2
+    out["w2"] = a0 / (1 - b)
+    se["w2"] = float(((wB0 - Om) ** 2 * wt).std(ddof=1) / np.sqrt(n)) / (1 - b)
+    return out, se
+
+
+def outputs(averages_at, eps, C=0.5, Co=0.906, R0=0.3, R1=0.5, tol=1e-14, K=0.5):
+    """v', w', R, T21*, T22*, Tr/Tt from an averaging route ``averages_at(R, eps)``.
+
+    The energy balance D gamma dM1 = dE (eq 14) reads 2 sqrt(2) R dM1 = dE in
+    these units; it is solved by a secant iteration in R.
+    """
+    def g(R):
+        a = averages_at(R, eps)
+        return 2 * np.sqrt(2) * R * a["dM1"] - a["dE"]
+
+    g0, g1 = g(R0), g(R1)
+    for _ in range(60):
+        R2 = R1 - g1 * (R1 - R0) / (g1 - g0)
+        R0, g0, R1 = R1, g1, R2
+        g1 = g(R1)
+        if abs(R1 - R0) < tol * abs(R1):
+            break
+    a = averages_at(R1, eps)
+    v_hat = 1 / (2 * np.sqrt(2) * R1)  # v'/(D gamma), with v' = 1
+    gap = (Co / C) ** 0.5 - 1
+    return {
+        "R": R1, "v_prime": v_hat, "w_prime": (a["w2"]) ** 0.5 * v_hat,
+        "T21_star": v_hat * (a["dM1"] * v_hat) / gap, "T22_star": -v_hat * (a["dM2"] * v_hat) / gap,
+        "Tr_over_Tt": K / 4 * a["w2"],
+    }

@@ -1,0 +1,43 @@
+"""Speed benchmarks (pytest-benchmark), not part of the test suite:
+
+    python -m pytest benchmarks --benchmark-only
+
+Each group is measured in one run; pytest-benchmark prints every entry's
+ratio to the fastest of its group in parentheses.  Targets (issue 4): the
+generated `paper` evaluate within 1.5x of the hand-written printed formulas,
+`exact` within 3x of `paper`, one scalar call under 20 us.
+"""
+
+import numpy as np
+import pytest
+
+from roughdisks import evaluate
+from roughdisks.models import load_model
+from roughdisks.report import printed_formulas
+
+N = 10**6
+rng = np.random.default_rng(0)
+EPS = rng.uniform(0, 1, N)
+C = rng.uniform(0.05, 0.85, N)
+
+
+@pytest.mark.benchmark(group="vectorised 1e6 points")
+def test_hand_written_printed_formulas(benchmark):
+    benchmark(printed_formulas, EPS, C)
+
+
+@pytest.mark.benchmark(group="vectorised 1e6 points")
+@pytest.mark.parametrize("model", ["paper", "series_r8", "exact"])
+def test_generated_evaluate(benchmark, model):
+    benchmark(load_model(model).evaluate, EPS, C, 0.906)
+
+
+@pytest.mark.benchmark(group="scalar call")
+@pytest.mark.parametrize("model", ["paper", "exact"])
+def test_scalar_generated(benchmark, model):
+    benchmark(load_model(model).evaluate, 0.8, 0.5, 0.906)
+
+
+@pytest.mark.benchmark(group="scalar call")
+def test_scalar_api(benchmark):
+    benchmark(evaluate, 0.8, 0.5)

@@ -1,0 +1,338 @@
+"""``roughdisks report``: speed against error for every rung and reference.
+
+Writes, atomically, ``report.md`` (tables) and ``speed_vs_error.png`` (error
+against time per point, log-log, Pareto front) into the output folder.
+Accuracy is measured against the exact model's derived relations evaluated
+at 30 digits (themselves checked against 30-digit quadrature of the raw
+collision integrals by the test suite).  Times are medians of repeated
+timeit runs in this process; the machine is stated in the report.
+"""
+
+from __future__ import annotations
+
+import os
+import platform
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+import timeit
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from . import references
+from .api import evaluate
+from .models import available_models, load_model
+
+OUTPUTS = ("v_prime", "w_prime", "T21_star", "T22_star", "Tr_over_Tt")
+CO = 0.906
+
+
+@dataclass(frozen=True)
+class Settings:
+    """How hard the report works (``--quick`` shrinks everything, for smoke tests)."""
+
+    points: int = 10**6
+    repeats: int = 7
+    scalar_calls: int = 2000
+    grid: int = 101
+    concentrations: tuple = (0.1, 0.5, 0.85)
+    mc_sizes: tuple = (10**4, 10**6)
+    quadrature_eps: tuple = (0.8,)
+    derive_repeats: int = 3
+
+
+QUICK = Settings(points=10**4, repeats=3, scalar_calls=200, grid=11, mc_sizes=(10**3, 10**4),
+                 quadrature_eps=(), derive_repeats=0)
+
+
+@dataclass
+class Row:
+    name: str
+    kind: str  # "rung" or "reference"
+    t_vector: dict = field(default_factory=dict)  # output -> s per point (vectorised)
+    t_scalar: dict = field(default_factory=dict)  # output -> s per call
+    err: dict = field(default_factory=dict)  # output -> (max, median, worst point)
+    pareto: bool = False
+
+    @property
+    def t_evaluate(self) -> float:
+        return self.t_vector["evaluate"]
+
+    @property
+    def worst_error(self) -> float:
+        return max(e[0] for e in self.err.values())
+
+
+def median_time(fn, number: int, repeats: int) -> float:
+    return statistics.median(timeit.repeat(fn, number=number, repeat=repeats)) / number
+
+
+def reference_values(s: Settings) -> tuple[np.ndarray, np.ndarray, dict]:
+    """Grid (eps, C) and the exact outputs on it at 30 digits."""
+    import mpmath as mp
+
+    from .derivation import precise
+    from .derivation.config import EXACT
+
+    f = precise.relations_mp(EXACT)
+    eps = np.linspace(0.0, 1.0, s.grid)
+    ref = {}
+    with mp.workdps(30):
+        for name in OUTPUTS:
+            cs = s.concentrations if name.startswith("T2") else (0.5,)
+            ref[name] = {C: np.array([float(f[name](mp.mpf(e), mp.mpf(C), mp.mpf(CO))) for e in eps]) for C in cs}
+    return eps, np.array(s.concentrations), ref
+
+
+def errors(values_at, eps, ref) -> dict:
+    """{output: (max rel err, median rel err, worst (eps, C))} of values_at(name, eps, C)."""
+    out = {}
+    for name, by_c in ref.items():
+        errs, where = [], []
+        for C, r in by_c.items():
+            v = np.asarray(values_at(name, eps, C), dtype=float)
+            e = np.abs(v / r - 1)
+            errs.append(e)
+            where += [(float(x), C) for x in np.broadcast_to(eps, e.shape)]
+        allerr = np.concatenate(errs)
+        i = int(np.argmax(allerr))
+        out[name] = (float(allerr[i]), float(np.median(allerr)), where[i])
+    return out
+
+
+def time_rung(name: str, s: Settings, rng) -> Row:
+    mod = load_model(name)
+    eps = rng.uniform(0, 1, s.points)
+    C = rng.uniform(0.05, 0.85, s.points)
+    row = Row(name, "rung")
+    for out in OUTPUTS + ("evaluate",):
+        fn = getattr(mod, out)
+        args = (eps, C, CO) if out in ("T21_star", "T22_star", "evaluate") else (eps,)
+        sargs = (0.8, 0.5, CO) if len(args) == 3 else (0.8,)
+        row.t_vector[out] = median_time(lambda: fn(*args), 1, s.repeats) / s.points
+        row.t_scalar[out] = median_time(lambda: fn(*sargs), s.scalar_calls, s.repeats)
+    return row
+
+
+def printed_formulas(eps, C, Co=CO):
+    """A hand-written numpy implementation of the printed formulas (the baseline):
+    the same nine outputs as a generated ``evaluate``, from eq 16, 23, 25, 32,
+    33, 34 (with 0.386), 36 and 38."""
+    e2 = eps * eps
+    den = 0.386 - 0.244 * e2
+    v2 = (0.0261 * e2 + 0.106 * eps + 0.0776) / den
+    v = np.sqrt(v2)
+    inv_gap = 1 / (np.sqrt(Co / C) - 1)
+    dM1 = 0.106 * eps + 0.124
+    return {
+        "R": 1 / (2 * np.sqrt(2) * v),
+        "v_prime": v,
+        "w_prime": np.sqrt((-0.0038 * e2 + 0.109 * eps + 0.128) / den),
+        "delta_M1": dM1,
+        "delta_M2": -(0.012 / v + 0.287 * (1 + eps) * v),
+        "delta_E": 0.0464 - 0.0261 * e2 + v2 * den,
+        "T21_star": dM1 * v * inv_gap,
+        "T22_star": (((0.0075 * eps + 0.035) * eps + 0.053) * eps + 0.027) / den * inv_gap,
+        "Tr_over_Tt": (0.06 - 0.04 * e2) / ((0.3 * eps + 1.1) * eps + 0.8) + 0.128,
+    }
+
+
+def reference_rows(s: Settings, eps, ref) -> list[Row]:
+    """Monte Carlo at each size, and 30-digit raw quadrature, closed by eq 14."""
+    rows = []
+    routes = [(f"monte_carlo_{n:.0e}".replace("+0", ""), lambda R, e, n=n: references.monte_carlo(R, e, n, seed=1)[0])
+              for n in s.mc_sizes]
+    if s.quadrature_eps:
+        routes.append(("mpmath_quadrature_30", lambda R, e: {k: float(v) for k, v in
+                                                              references.mp_averages(R, e, dps=30).items()}))
+    for name, route in routes:
+        pts = s.quadrature_eps if name.startswith("mpmath") else (0.2, 0.5, 0.8)
+        t0 = time.perf_counter()
+        vals = [references.outputs(route, e) for e in pts]
+        per_point = (time.perf_counter() - t0) / len(pts)
+        row = Row(name, "reference")
+        for out in OUTPUTS + ("evaluate",):
+            row.t_vector[out] = per_point
+            row.t_scalar[out] = per_point
+        sub = np.array(pts)
+        idx = [int(np.argmin(np.abs(eps - p))) for p in pts]
+        if not np.allclose(eps[idx], sub):  # grid lacks the points: evaluate exact there
+            sub_ref = _exact_at(sub)
+        else:
+            sub_ref = {k: {C: v[C][idx] for C in v} for k, v in ref.items()}
+        scale = {C: ((CO / 0.5) ** 0.5 - 1) / ((CO / C) ** 0.5 - 1) for C in s.concentrations}
+
+        def values_at(out, _eps, C):
+            v = np.array([d[out] for d in vals])
+            return v * scale[C] if out.startswith("T2") else v
+
+        row.err = errors(values_at, sub, sub_ref)
+        rows.append(row)
+    return rows
+
+
+def _exact_at(eps):
+    res = evaluate(eps, 0.5, model="exact")
+    out = {}
+    for name in OUTPUTS:
+        out[name] = {0.5: getattr(res, name)}
+    return out
+
+
+def mark_pareto(rows: list[Row]) -> None:
+    """A row is on the front when no other is both faster and more accurate."""
+    for a in rows:
+        a.pareto = not any(
+            (b.t_evaluate <= a.t_evaluate and b.worst_error <= a.worst_error)
+            and (b.t_evaluate < a.t_evaluate or b.worst_error < a.worst_error)
+            for b in rows if b is not a
+        )
+
+
+def derive_times(s: Settings) -> dict:
+    """Median wall time of `roughdisks derive` (all models), cold and warm cache."""
+    if not s.derive_repeats:
+        return {}
+    cold, warm = [], []
+    for _ in range(s.derive_repeats):
+        with tempfile.TemporaryDirectory() as tmp:
+            env = {**os.environ, "ROUGHDISKS_CACHE_DIR": os.path.join(tmp, "cache")}
+            cmd = [sys.executable, "-m", "roughdisks.cli", "derive", "--out", os.path.join(tmp, "gen")]
+            for bucket in (cold, warm):
+                t0 = time.perf_counter()
+                subprocess.run(cmd, check=True, env=env, capture_output=True)
+                bucket.append(time.perf_counter() - t0)
+    return {"cold": statistics.median(cold), "warm": statistics.median(warm)}
+
+
+def targets(s: Settings, rng) -> dict:
+    eps = rng.uniform(0, 1, s.points)
+    C = rng.uniform(0.05, 0.85, s.points)
+    paper, exact = load_model("paper"), load_model("exact")
+    t_hand = median_time(lambda: printed_formulas(eps, C), 1, s.repeats)
+    t_paper = median_time(lambda: paper.evaluate(eps, C, CO), 1, s.repeats)
+    t_exact = median_time(lambda: exact.evaluate(eps, C, CO), 1, s.repeats)
+    t_api = median_time(lambda: evaluate(0.8, 0.5), s.scalar_calls, s.repeats)
+    t_gen = median_time(lambda: paper.evaluate(0.8, 0.5, CO), s.scalar_calls, s.repeats)
+    return {"paper / hand-written printed formulas (vectorised)": (t_paper / t_hand, 1.5),
+            "exact / paper (vectorised)": (t_exact / t_paper, 3.0),
+            "scalar generated paper.evaluate (us)": (t_gen * 1e6, 20.0),
+            "scalar roughdisks.evaluate (us)": (t_api * 1e6, 20.0)}
+
+
+def machine() -> str:
+    cpu = platform.processor() or platform.machine()
+    try:
+        for line in Path("/proc/cpuinfo").read_text().splitlines():
+            if line.startswith("model name"):
+                cpu = line.split(":", 1)[1].strip()
+                break
+    except OSError:
+        pass
+    import sympy
+
+    return (f"{cpu}, {os.cpu_count()} cores, Python {platform.python_version()}, "
+            f"numpy {np.__version__}, sympy {sympy.__version__}, {time.strftime('%Y-%m-%d')}")
+
+
+def render_markdown(rows, tg, dt, s: Settings) -> str:
+    lines = [
+        "# Speed against error", "",
+        f"Machine: {machine()}.",
+        f"Times: medians of {s.repeats} runs; vectorised over {s.points:.0e} points, scalar over "
+        f"{s.scalar_calls} calls. Error: relative, against the exact model at 30 digits, over "
+        f"{s.grid} values of epsilon in [0, 1] (and C in {list(s.concentrations)} for T21*, T22*). "
+        "Reference rows: time per epsilon (all outputs at once), error at the epsilon values they ran.", "",
+        "| model | output | ns/point (vectorised) | µs/call (scalar) | max error | median error | worst (eps, C) | Pareto |",
+        "|---|---|---|---|---|---|---|---|",
+    ]
+    for row in rows:
+        for out in OUTPUTS:
+            mx, med, (we, wc) = row.err[out]
+            lines.append(f"| `{row.name}` | {out} | {row.t_vector[out] * 1e9:.3g} | {row.t_scalar[out] * 1e6:.3g} "
+                         f"| {mx:.2g} | {med:.2g} | ({we:g}, {wc:g}) | {'yes' if row.pareto else ''} |")
+    lines += ["", "Pareto front over (time of `evaluate` per point, worst error over the outputs).", "",
+              "## Targets", "", "| measure | value | target |", "|---|---|---|"]
+    for k, (v, t) in tg.items():
+        lines.append(f"| {k} | {v:.3g} | ≤ {t:g} |")
+    if dt:
+        lines += ["", "## Cost of the derivation", "",
+                  f"`roughdisks derive` (all models, whole command): cold {dt['cold']:.1f} s, "
+                  f"warm (cached) {dt['warm']:.1f} s, medians of {s.derive_repeats}."]
+    return "\n".join(lines) + "\n"
+
+
+def plot(rows, path: Path) -> None:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(figsize=(8, 5.5))
+    floor = 1e-17
+    for row in rows:
+        x, y = row.t_evaluate, max(row.worst_error, floor)
+        ax.scatter(x, y, marker="o" if row.kind == "rung" else "s", s=50,
+                   edgecolor="k", facecolor="tab:red" if row.pareto else "tab:blue", zorder=3)
+        ax.annotate(row.name, (x, y), textcoords="offset points", xytext=(5, 4), fontsize=8)
+    front = sorted((r for r in rows if r.pareto), key=lambda r: r.t_evaluate)
+    ax.step([r.t_evaluate for r in front], [max(r.worst_error, floor) for r in front],
+            where="post", color="tab:red", lw=1.2, label="Pareto front")
+    ax.set_xscale("log")
+    ax.set_yscale("log")
+    ax.set_xlabel("time per point, vectorised evaluate (s)")
+    ax.set_ylabel("worst relative error over v', w', T21*, T22*, Tr/Tt")
+    ax.set_title("roughdisks: speed against error")
+    ax.grid(True, which="both", alpha=0.3)
+    ax.legend()
+    fig.tight_layout()
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".png")
+    os.close(fd)
+    try:
+        fig.savefig(tmp, dpi=120)
+        os.replace(tmp, path)
+    finally:
+        plt.close(fig)
+        Path(tmp).unlink(missing_ok=True)
+
+
+def _write_text(path: Path, text: str) -> None:
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+    try:
+        with os.fdopen(fd, "w", encoding="utf-8") as fh:
+            fh.write(text)
+        os.replace(tmp, path)
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise
+
+
+def run(out_dir: Path, s: Settings = Settings(), progress=print) -> list[Path]:
+    """Measure everything, then write report.md and speed_vs_error.png into ``out_dir``."""
+    rng = np.random.default_rng(0)
+    progress("reference values at 30 digits ...")
+    eps, _, ref = reference_values(s)
+    rows = []
+    for name in available_models():
+        progress(f"timing {name} ...")
+        row = time_rung(name, s, rng)
+        mod = load_model(name)
+        row.err = errors(lambda out, e, C, mod=mod: getattr(mod, out)(
+            *((e, C, CO) if out.startswith("T2") else (e,))), eps, ref)
+        rows.append(row)
+    progress("references (Monte Carlo, mpmath quadrature) ...")
+    rows += reference_rows(s, eps, ref)
+    mark_pareto(rows)
+    progress("targets ...")
+    tg = targets(s, rng)
+    progress("derivation cost ...")
+    dt = derive_times(s)
+    out_dir.mkdir(parents=True, exist_ok=True)
+    md, png = out_dir / "report.md", out_dir / "speed_vs_error.png"
+    plot(rows, png)
+    _write_text(md, render_markdown(rows, tg, dt, s))
+    return [md, png]

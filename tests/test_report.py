@@ -1,0 +1,39 @@
+"""`roughdisks report --quick`: both files written, every model and reference present."""
+
+import subprocess
+import sys
+
+from roughdisks import report
+from roughdisks.models import available_models
+
+
+def test_quick_report_writes_table_and_plot(tmp_path):
+    out = tmp_path / "rep"
+    done = subprocess.run([sys.executable, "-m", "roughdisks.cli", "report", "--quick", "--out", str(out)],
+                          capture_output=True, text=True)
+    assert done.returncode == 0, done.stderr
+    assert sorted(p.name for p in out.iterdir()) == ["report.md", "speed_vs_error.png"]
+    md = (out / "report.md").read_text()
+    for name in available_models():
+        assert f"| `{name}` | T22_star |" in md
+    assert "| `monte_carlo_1e3` |" in md and "Pareto" in md and "Machine:" in md
+    assert (out / "speed_vs_error.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+def test_pareto_front_marks_non_dominated_rows():
+    rows = [report.Row("a", "rung", {"evaluate": 1.0}, {}, {"x": (1e-3, 0, (0, 0))}),
+            report.Row("b", "rung", {"evaluate": 2.0}, {}, {"x": (1e-6, 0, (0, 0))}),
+            report.Row("c", "rung", {"evaluate": 3.0}, {}, {"x": (1e-3, 0, (0, 0))})]
+    report.mark_pareto(rows)
+    assert [r.pareto for r in rows] == [True, True, False]
+
+
+def test_monte_carlo_reference_converges_like_one_over_sqrt_n():
+    """The Monte Carlo route's error falls with n (its standard error shrinks 10x per 100x)."""
+    from roughdisks import evaluate, references
+
+    exact = float(evaluate(0.8, 0.5, model="exact").T21_star)
+    small = references.outputs(lambda R, e: references.monte_carlo(R, e, 10**3, seed=3)[0], 0.8)
+    big = references.outputs(lambda R, e: references.monte_carlo(R, e, 10**5, seed=3)[0], 0.8)
+    assert abs(big["T21_star"] / exact - 1) < 0.02
+    assert abs(big["T21_star"] / exact - 1) < abs(small["T21_star"] / exact - 1) + 0.005
