@@ -256,7 +256,12 @@ def render_markdown(rows, tg, dt, s: Settings) -> str:
             lines.append(f"| `{row.name}` | {out} | {row.t_vector[out] * 1e9:.3g} | {row.t_scalar[out] * 1e6:.3g} "
                          f"| {mx:.2g} | {med:.2g} | ({we:g}, {wc:g}) | {'yes' if row.pareto else ''} |")
     lines += ["", "Pareto front over (time of `evaluate` per point, worst error over the outputs).", "",
-              "## Targets", "", "| measure | value | target |", "|---|---|---|"]
+              "## Summary", "", "| model | ns/point, all outputs (vectorised `evaluate`) | "
+              "µs/call (scalar `evaluate`) | worst error over the outputs | Pareto |", "|---|---|---|---|---|"]
+    for row in rows:
+        lines.append(f"| `{row.name}` | {row.t_evaluate * 1e9:.3g} | {row.t_scalar['evaluate'] * 1e6:.3g} "
+                     f"| {row.worst_error:.2g} | {'yes' if row.pareto else ''} |")
+    lines += ["", "## Targets", "", "| measure | value | target |", "|---|---|---|"]
     for k, (v, t) in tg.items():
         lines.append(f"| {k} | {v:.3g} | ≤ {t:g} |")
     if dt:
@@ -267,12 +272,10 @@ def render_markdown(rows, tg, dt, s: Settings) -> str:
 
 
 def plot(rows, path: Path) -> None:
-    import matplotlib
+    from matplotlib.figure import Figure  # no pyplot: leaves the caller's backend alone
 
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    fig, ax = plt.subplots(figsize=(8, 5.5))
+    fig = Figure(figsize=(8, 5.5))
+    ax = fig.subplots()
     floor = 1e-17
     for row in rows:
         x, y = row.t_evaluate, max(row.worst_error, floor)
@@ -296,7 +299,6 @@ def plot(rows, path: Path) -> None:
         fig.savefig(tmp, dpi=120)
         os.replace(tmp, path)
     finally:
-        plt.close(fig)
         Path(tmp).unlink(missing_ok=True)
 
 
