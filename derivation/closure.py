@@ -17,36 +17,41 @@ from dataclasses import dataclass, fields
 
 import sympy as sp
 
-from . import averages
-from .cache import cached_step
+from .steps import Pipeline, r
 from .averaging import J_asin, J_sqrt
 from .config import ModelConfig
 from .symbols import C, Co, D, R, epsilon, v
-
-#: r = D gamma / v'
-r = sp.Symbol("r", positive=True)
-
 
 @dataclass(frozen=True)
 class Averages:
     """The four collision averages as polynomials in r = D gamma / v'."""
 
-    dM1: sp.Expr  # dM1 / (m v')
-    dM2: sp.Expr  # dM2 / (m v')
-    dE: sp.Expr  # dE / (m v'^2)
-    w2: sp.Expr  # w'^2 / (v'/D)^2
+    dM1: sp.Expr | None  # dM1 / (m v')
+    dM2: sp.Expr | None  # dM2 / (m v')
+    dE: sp.Expr | None  # dE / (m v'^2)
+    w2: sp.Expr | None  # w'^2 / (v'/D)^2  (None: not derived)
 
 
-@cached_step(Averages)
-def collision_averages(config: ModelConfig) -> Averages:
-    """Steps 1-4 for one configuration, in powers of r = D gamma / v'."""
-    at = {R: r / (2 * sp.sqrt(2))}
-    return Averages(
-        dM1=sp.expand((averages.delta_M1(config) / v).subs(at)),
-        dM2=sp.expand((averages.delta_M2(config) / v).subs(at)),
-        dE=sp.expand((averages.delta_E(config) / v**2).subs(at)),
-        w2=sp.expand((averages.w_prime_squared(config) * D**2 / v**2).subs(at)),
-    )
+AVERAGES = ("dM1", "dM2", "dE", "w2")
+
+#: the averages each output needs; every output needs dM1 and dE for the
+#: energy balance (eq 14) that fixes v'
+NEEDS: dict[str, tuple[str, ...]] = {
+    "R": ("dM1", "dE"), "v_prime": ("dM1", "dE"), "w_prime": ("dM1", "dE", "w2"),
+    "delta_M1": ("dM1", "dE"), "delta_M2": ("dM1", "dE", "dM2"), "delta_E": ("dM1", "dE"),
+    "T21_star": ("dM1", "dE"), "T22_star": ("dM1", "dE", "dM2"), "Tr_over_Tt": ("dM1", "dE", "w2"),
+}
+
+
+def collision_averages(config: ModelConfig, outputs=None, pipeline: Pipeline | None = None) -> Averages:
+    """Steps 1-4 for one configuration, in powers of r = D gamma / v'.
+
+    With ``outputs`` only the averages those outputs need are derived (the
+    others are None); ``pipeline`` lets a caller see which steps ran.
+    """
+    pipeline = pipeline or Pipeline(config)
+    needed = set(AVERAGES) if outputs is None else {a for o in outputs for a in NEEDS[o]}
+    return Averages(**{a: pipeline.get(a) if a in needed else None for a in AVERAGES})
 
 
 def coefficient_blocks(avg: Averages) -> tuple[Averages, dict[sp.Symbol, sp.Expr]]:
@@ -67,6 +72,9 @@ def coefficient_blocks(avg: Averages) -> tuple[Averages, dict[sp.Symbol, sp.Expr
     named = {}
     for f in fields(avg):
         value = getattr(avg, f.name)
+        if value is None:
+            named[f.name] = None
+            continue
         if value.has(J_asin, J_sqrt):
             sym = sp.Symbol(f"{f.name}_R", real=True)
             blocks[sym] = value
@@ -138,25 +146,33 @@ def _in_v_hat(poly_in_r: sp.Expr) -> sp.Expr:
     return sp.expand(poly_in_r.subs(r, 1 / v_hat))
 
 
-def constitutive_relations(avg: Averages, config: ModelConfig) -> ConstitutiveRelations:
+def constitutive_relations(avg: Averages, config: ModelConfig, outputs=None) -> ConstitutiveRelations:
     """v' (eq 33), w' (eq 34), stresses (eq 11, 35-36) and Tr/Tt (eq 37-38).
 
     T21 = p (v'/s) dM1 and T22 = -p (v'/s) dM2 (eq 11a-b, p = 4C/(pi D),
     m = rho_s pi D^2 d/4) give T21* = (v'/(D gamma)) (dM1/(m D gamma)) / (s/D),
     likewise T22*; Tr/Tt = (I w'^2)/(m v'^2) with I/m = K D^2/4.
+    ``outputs`` (default: all the derived averages allow) selects what is built.
     """
-    dM1 = _in_v_hat(avg.dM1 * v_hat)  # dM1 / (m D gamma)
-    dM2 = _in_v_hat(avg.dM2 * v_hat)
-    outputs = {
-        "R": 1 / (2 * sp.sqrt(2) * v_hat),
-        "v_prime": v_hat,
-        "w_prime": sp.sqrt(_in_v_hat(avg.w2 * v_hat**2)),
+
+    def dM1():
+        return _in_v_hat(avg.dM1 * v_hat)  # dM1 / (m D gamma)
+
+    def dM2():
+        return _in_v_hat(avg.dM2 * v_hat)
+
+    formulas = {
+        "R": lambda: 1 / (2 * sp.sqrt(2) * v_hat),
+        "v_prime": lambda: v_hat,
+        "w_prime": lambda: sp.sqrt(_in_v_hat(avg.w2 * v_hat**2)),
         "delta_M1": dM1,
         "delta_M2": dM2,
-        "delta_E": _in_v_hat(avg.dE * v_hat**2),
-        "T21_star": _in_v_hat(dM1 * v_hat) * inv_gap,
-        "T22_star": -_in_v_hat(dM2 * v_hat) * inv_gap,
-        "Tr_over_Tt": config.K / 4 * _in_v_hat(avg.w2),
+        "delta_E": lambda: _in_v_hat(avg.dE * v_hat**2),
+        "T21_star": lambda: _in_v_hat(dM1() * v_hat) * inv_gap,
+        "T22_star": lambda: -_in_v_hat(dM2() * v_hat) * inv_gap,
+        "Tr_over_Tt": lambda: config.K / 4 * _in_v_hat(avg.w2),
     }
+    available = [o for o in OUTPUT_NAMES if all(getattr(avg, a) is not None for a in NEEDS[o])]
+    outputs = {o: formulas[o]() for o in (available if outputs is None else outputs)}
     intermediates = ((v_hat, sp.sqrt(energy_balance(avg))), (inv_gap, 1 / gap_ratio()))
     return ConstitutiveRelations(intermediates=intermediates, outputs=outputs)

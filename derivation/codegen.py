@@ -18,7 +18,8 @@ from . import chebyshev, special
 from .averaging import J_asin, J_sqrt
 from .cache import inputs_hash
 from .closure import (
-    Averages, ConstitutiveRelations, coefficient_blocks, collision_averages, constitutive_relations, r,
+    AVERAGES, Averages, ConstitutiveRelations, coefficient_blocks, collision_averages,
+    constitutive_relations, r,
 )
 from .config import ModelConfig
 from .report_forms import report_coefficients
@@ -62,22 +63,30 @@ class DerivedModel:
     chebyshev: dict  # opaque block Symbol -> Chebyshev coefficients in 2 eps - 1
 
 
-def derive(config: ModelConfig) -> DerivedModel:
-    """Run the whole pipeline (steps 1-5) for one configuration."""
-    avg = collision_averages(config)
+def derive(config: ModelConfig, outputs=None, pipeline=None) -> DerivedModel:
+    """Run the pipeline (steps 1-5) for one configuration: every output, or
+    only ``outputs`` and the steps they need (see :mod:`.steps`)."""
+    avg = collision_averages(config, outputs, pipeline)
     named, blocks = coefficient_blocks(avg)
-    relations = constitutive_relations(named, config)
+    relations = constitutive_relations(named, config, outputs)
+    complete = all(getattr(avg, a) is not None for a in AVERAGES)
     # the printed forms are truncated after R^2 by definition; the exact
     # model's are the exact Taylor coefficients
-    series = avg if config.r_order is not None else collision_averages(replace(config, r_order=2))
+    if complete:
+        series = avg if config.r_order is not None else collision_averages(replace(config, r_order=2))
+        coefficients = report_coefficients(series, config.K)
+    else:
+        coefficients = {}
+    used = set().union(*(e.free_symbols for e in relations.outputs.values()),
+                       *(e.free_symbols for _, e in relations.intermediates))
     return DerivedModel(
         config=config,
         averages=avg,
-        blocks=blocks,
+        blocks={s: e for s, e in blocks.items() if s in used},
         relations=relations,
-        coefficients=report_coefficients(series, config.K),
+        coefficients=coefficients,
         chebyshev={s: opaque_block_series(e, blocks, relations) for s, e in blocks.items()
-                   if e.has(J_asin, J_sqrt)},
+                   if e.has(J_asin, J_sqrt) and s in used},
     )
 
 

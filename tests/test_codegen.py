@@ -79,8 +79,12 @@ def test_failed_derivation_leaves_output_untouched(tmp_path, monkeypatch, render
 
 def test_cache_hit_returns_equal_averages(cold_cache):
     from roughdisks.derivation.closure import collision_averages
+    from roughdisks.derivation.steps import Pipeline
 
-    first = collision_averages(PAPER)
-    assert len(list(cold_cache.glob("*.pkl"))) == 1
-    again = collision_averages(PAPER)
-    assert again == first
+    first_run = Pipeline(PAPER)
+    first = collision_averages(PAPER, pipeline=first_run)
+    assert sorted(first_run.executed) == sorted(
+        ["collision", "mean_spin", "state", "state_spin", "dM1", "dM2", "dE", "w2"])
+    rerun = Pipeline(PAPER)
+    assert collision_averages(PAPER, pipeline=rerun) == first
+    assert rerun.executed == []

@@ -1,0 +1,120 @@
+"""The derivation as a dependency graph of cached steps.
+
+Each step names the steps it needs and the configuration fields it reads;
+:class:`Pipeline` runs only what a requested result depends on, caching every
+step on disk keyed by content: the step's name and parameters, the
+configuration fields it reads, the keys of its inputs, the SymPy version and
+the derivation's source.  So a rerun derives nothing, and a changed
+configuration re-derives only the steps that read what changed.
+
+    collision ──┐
+    mean_spin ──┴─ state ─────── dM1, dM2, dE      (averages, eq 19-32)
+                 └ state_spin ── w2                (eq 9, 26-29)
+"""
+
+from __future__ import annotations
+
+import hashlib
+import os
+import pickle
+import tempfile
+from dataclasses import dataclass
+from typing import Callable
+
+import sympy as sp
+
+from . import averages
+from .cache import cache_dir, source_hash
+from .collision import solve_collision
+from .config import ModelConfig
+from .kinematics import mean_spin
+from .symbols import R, D, v
+
+r = sp.Symbol("r", positive=True)  # D gamma / v' (= 2 sqrt(2) R)
+
+
+@dataclass(frozen=True)
+class Step:
+    name: str
+    deps: tuple[str, ...]
+    fields: tuple[str, ...]  # configuration fields the step reads ("*": all)
+    run: Callable
+    doc: str
+
+
+def _in_r(expr: sp.Expr) -> sp.Expr:
+    return sp.expand(expr.subs(R, r / (2 * sp.sqrt(2))))
+
+
+STEPS: dict[str, Step] = {s.name: s for s in (
+    Step("collision", (), (), lambda cfg: solve_collision(), "A1a-f solved (A2a-f), K, eps, B symbolic"),
+    Step("mean_spin", (), (), lambda cfg: mean_spin(), "Omega from the mean contact slip (eq 4-6)"),
+    Step("state", ("collision", "mean_spin"), ("K", "B"),
+         lambda cfg, sol, spin: averages.post_collision_state(cfg, sol, spin, False),
+         "post-collision state with mean spins (A4, A5)"),
+    Step("state_spin", ("collision", "mean_spin"), ("K", "B"),
+         lambda cfg, sol, spin: averages.post_collision_state(cfg, sol, spin, True),
+         "post-collision state with spins Omega +- w' (eq 8, 28)"),
+    Step("dM1", ("state",), ("*",), lambda cfg, s: _in_r(averages.delta_M1(cfg, s) / v),
+         "dM1 / (m v') in r (eq 19-23)"),
+    Step("dM2", ("state",), ("*",), lambda cfg, s: _in_r(averages.delta_M2(cfg, s) / v),
+         "dM2 / (m v') in r (eq 24-25)"),
+    Step("dE", ("state",), ("*",), lambda cfg, s: _in_r(averages.delta_E(cfg, s) / v**2),
+         "dE / (m v'^2) in r (eq 30-32)"),
+    Step("w2", ("state_spin",), ("*",), lambda cfg, s: _in_r(averages.w_prime_squared(cfg, s) * D**2 / v**2),
+         "w'^2 / (v'/D)^2 in r (eq 9, 29)"),
+)}
+
+
+class Pipeline:
+    """Runs steps for one configuration, each at most once, through the disk cache.
+
+    ``executed`` and ``cached`` list the step names computed and loaded, in order.
+    """
+
+    def __init__(self, config: ModelConfig, progress: Callable[[str], object] | None = None):
+        self.config = config
+        self.progress = progress
+        self.executed: list[str] = []
+        self.cached: list[str] = []
+        self._memo: dict[str, tuple[str, object]] = {}
+
+    def _key(self, step: Step, dep_keys: list[str]) -> str:
+        cfg = self.config
+        fields = sorted(vars(cfg)) if "*" in step.fields else step.fields
+        text = "\n".join([source_hash(), __package__, step.name, *dep_keys,
+                          *(f"{f}={getattr(cfg, f)}" for f in fields if f != "name")])
+        return hashlib.sha256(text.encode()).hexdigest()
+
+    def get(self, name: str):
+        """The result of step ``name`` (computing its inputs first)."""
+        return self._resolve(name)[1]
+
+    def _resolve(self, name: str):
+        if name in self._memo:
+            return self._memo[name]
+        step = STEPS[name]
+        deps = [self._resolve(d) for d in step.deps]
+        key = self._key(step, [k for k, _ in deps])
+        root = cache_dir()
+        path = root / f"step-{name}-{key[:32]}.pkl" if root else None
+        result = None
+        if path is not None:
+            try:
+                result = pickle.loads(path.read_bytes())
+                self.cached.append(name)
+            except Exception:  # missing, truncated or foreign entry: recompute
+                result = None
+        if result is None:
+            if self.progress:
+                self.progress(name)
+            result = step.run(self.config, *(value for _, value in deps))
+            self.executed.append(name)
+            if path is not None:
+                root.mkdir(parents=True, exist_ok=True)
+                fd, tmp = tempfile.mkstemp(dir=root, suffix=".tmp")
+                with os.fdopen(fd, "wb") as fh:
+                    pickle.dump(result, fh)
+                os.replace(tmp, path)
+        self._memo[name] = (key, result)
+        return self._memo[name]
