@@ -21,6 +21,7 @@ from .closure import (
     AVERAGES, Averages, ConstitutiveRelations, coefficient_blocks, collision_averages,
     constitutive_relations, r,
 )
+from .closure import v_hat as v_hat_symbol
 from .config import ModelConfig
 from .report_forms import report_coefficients
 from .symbols import C, Co, epsilon
@@ -94,7 +95,7 @@ def opaque_block_series(expr: sp.Expr, blocks: dict, relations: ConstitutiveRela
     """Chebyshev coefficients in 2 eps - 1 of an average with J functions, taken
     at the model's own R(eps) (r = 1/v_prime), computed at 40 digits."""
     polynomial = {s: e for s, e in blocks.items() if not e.has(J_asin, J_sqrt)}
-    v_hat = relations.expanded("v_prime").subs(polynomial)
+    v_hat = dict(relations.intermediates)[v_hat_symbol].subs(polynomial)
     f = special.lambdify_mp(epsilon, expr.subs(r, 1 / v_hat))
     return chebyshev.truncated(f, tol=CHEBYSHEV_TOL)
 

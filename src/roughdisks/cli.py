@@ -1,5 +1,6 @@
 """The ``roughdisks`` command line.
 
+    roughdisks run [SCENE.toml] [--out DIR]
     roughdisks derive [--out DIR] [--check] [--no-cache]
     roughdisks evaluate [--model paper] [--epsilon 0.8] [--concentration 0.5] [--Co 0.906] [--json]
     roughdisks coefficients [--model paper] [--json | --markdown]
@@ -116,9 +117,27 @@ def cmd_report(args) -> int:
     return 0
 
 
+def cmd_run(args) -> int:
+    from dataclasses import replace
+
+    from .scene import load_scene, run
+
+    scene = load_scene(args.scene)
+    if args.out:
+        scene = replace(scene, out_dir=Path(args.out))
+    run(scene, progress_bar=not args.no_progress)
+    return 0
+
+
 def build_parser() -> argparse.ArgumentParser:
     p = _Parser(prog="roughdisks", description=__doc__.split("\n\n")[0])
     sub = p.add_subparsers(dest="command", required=True, parser_class=_Parser)
+
+    ru = sub.add_parser("run", help="run a scene (TOML); without one, the built-in report comparison")
+    ru.add_argument("scene", nargs="?", help="scene file (default: the built-in scene)")
+    ru.add_argument("--out", help="output folder (default: the scene's output.dir)")
+    ru.add_argument("--no-progress", action="store_true", help="no progress bar")
+    ru.set_defaults(func=cmd_run)
 
     d = sub.add_parser("derive", help="rerun the SymPy derivation and regenerate generated/")
     d.add_argument("--out", help="write into this folder instead of generated/")

@@ -1,0 +1,426 @@
+"""Scenes: what a user wants computed, and `roughdisks run`.
+
+A scene is a TOML file::
+
+    [scene]
+    name = "ice floes on a river"
+    outputs = ["T21", "T22"]       # v_prime w_prime R T21_star T22_star Tr_over_Tt, or T21 T22 (N/m)
+    accuracy = 1e-4                # relative; or  model = "paper"  or  models = ["paper", "exact"]
+
+    [material]
+    epsilon = 0.5                  # a number, a list, or { start = 0, stop = 1, count = 11 }
+
+    [geometry]                     # needed for T21 and T22 only
+    D = 5.0                        # disk diameter (m)
+    d = 0.5                        # thickness (m)
+    rho_s = 917.0                  # density (kg/m^3)
+
+    [flow]
+    concentration = { start = 0.3, stop = 0.8, count = 51 }
+    shear_rate = 1e-3              # du/dx2 (1/s), needed for T21 and T22 only
+    Co = 0.906                     # optional
+
+    [output]
+    dir = "scene-output"           # relative to the scene file (the built-in scene: to the current folder)
+    formats = ["csv", "json", "png"]
+    chunks = 1000000               # optional: evaluate the grid chunked with dask
+
+`run` derives only the steps the outputs need (T21* needs dM1, dE and the
+closure, not dM2 or w'), through the content-keyed step cache, picks the
+cheapest rung whose committed error is within ``accuracy`` over the scene's
+epsilon range, evaluates the epsilon x C grid, and writes the files all at
+once (into a temporary folder, then renamed), or nothing.
+"""
+
+from __future__ import annotations
+
+import csv
+import json
+import math
+import os
+import shutil
+import tempfile
+import tomllib
+import types
+from dataclasses import dataclass, field
+from importlib import resources
+from pathlib import Path
+
+import numpy as np
+
+from .api import CO_DEFAULT, CO_MAX
+
+DIMENSIONLESS = ("v_prime", "w_prime", "R", "T21_star", "T22_star", "Tr_over_Tt")
+DIMENSIONAL = {"T21": "T21_star", "T22": "T22_star"}
+FORMATS = ("csv", "json", "png")
+KEYS = {
+    "scene": {"name", "outputs", "accuracy", "model", "models"},
+    "material": {"epsilon"},
+    "geometry": {"D", "d", "rho_s"},
+    "flow": {"concentration", "shear_rate", "Co"},
+    "output": {"dir", "formats", "chunks"},
+}
+UNITS = {"T21": "N/m", "T22": "N/m"}
+
+
+class SceneError(ValueError):
+    """A scene that cannot be run; the message names the key and what was expected."""
+
+
+@dataclass(frozen=True)
+class Scene:
+    name: str
+    outputs: tuple[str, ...]
+    epsilon: np.ndarray
+    concentration: np.ndarray
+    Co: float = CO_DEFAULT
+    accuracy: float | None = None
+    models: tuple[str, ...] = ()
+    D: float | None = None
+    d: float | None = None
+    rho_s: float | None = None
+    shear_rate: float | None = None
+    out_dir: Path = Path("roughdisks-scene")
+    formats: tuple[str, ...] = FORMATS
+    chunks: int | None = None
+
+    @property
+    def star_outputs(self) -> tuple[str, ...]:
+        """The dimensionless outputs the scene needs derived."""
+        return tuple(dict.fromkeys(DIMENSIONAL.get(o, o) for o in self.outputs))
+
+
+# --------------------------------------------------------------------------- parsing
+
+def _fail(where: str, key: str, expected: str, got) -> SceneError:
+    return SceneError(f"{where}: {key}: expected {expected}; got {got!r}")
+
+
+def _number(where, key, value, lo=-math.inf, hi=math.inf, lo_open=False, hi_open=False):
+    rng = f"{'(' if lo_open else '['}{lo:g}, {hi:g}{')' if hi_open else ']'}"
+    if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
+        raise _fail(where, key, f"a number in {rng}", value)
+    if value < lo or value > hi or (lo_open and value == lo) or (hi_open and value == hi):
+        raise _fail(where, key, f"a number in {rng}", value)
+    return float(value)
+
+
+def _values(where, key, value, lo, hi, lo_open, hi_open) -> np.ndarray:
+    """A number, a list of numbers, or {start, stop, count}, each within the range."""
+    expected = "a number, a list of numbers, or a table {start, stop, count}"
+    if isinstance(value, dict):
+        if set(value) != {"start", "stop", "count"}:
+            raise _fail(where, key, "a table with exactly the keys start, stop, count", value)
+        start = _number(where, f"{key}.start", value["start"], lo, hi, lo_open, hi_open)
+        stop = _number(where, f"{key}.stop", value["stop"], lo, hi, lo_open, hi_open)
+        count = value["count"]
+        if isinstance(count, bool) or not isinstance(count, int) or count < 1:
+            raise _fail(where, f"{key}.count", "a positive integer", count)
+        return np.linspace(start, stop, count)
+    if isinstance(value, list):
+        if not value:
+            raise _fail(where, key, expected + " (the list is empty)", value)
+        return np.array([_number(where, f"{key}[{i}]", v, lo, hi, lo_open, hi_open) for i, v in enumerate(value)])
+    if isinstance(value, (int, float)) and not isinstance(value, bool):
+        return np.array([_number(where, key, value, lo, hi, lo_open, hi_open)])
+    raise _fail(where, key, expected, value)
+
+
+def parse_scene(data: dict, where: str = "scene", base: Path | None = None) -> Scene:
+    """Validate a scene's TOML data; every error names the key and what was expected."""
+    from .models import available_models
+
+    for table, value in data.items():
+        if table not in KEYS:
+            raise _fail(where, table, f"one of the tables [{'], ['.join(KEYS)}]", table)
+        if not isinstance(value, dict):
+            raise _fail(where, table, "a table", value)
+        for key in value:
+            if key not in KEYS[table]:
+                raise _fail(where, f"{table}.{key}", f"one of the keys {', '.join(sorted(KEYS[table]))}", key)
+    sc, mat, geo, flow, out = (data.get(t, {}) for t in ("scene", "material", "geometry", "flow", "output"))
+
+    outputs = sc.get("outputs")
+    allowed = DIMENSIONLESS + tuple(DIMENSIONAL)
+    if not isinstance(outputs, list) or not outputs or not all(isinstance(o, str) for o in outputs):
+        raise _fail(where, "scene.outputs", f"a non-empty list of output names from {', '.join(allowed)}", outputs)
+    for o in outputs:
+        if o not in allowed:
+            raise _fail(where, "scene.outputs", f"output names from {', '.join(allowed)}", o)
+
+    chosen = [k for k in ("accuracy", "model", "models") if k in sc]
+    if len(chosen) != 1:
+        raise _fail(where, "scene", "exactly one of the keys accuracy, model, models", chosen or "none")
+    accuracy, models = None, ()
+    if "accuracy" in sc:
+        accuracy = _number(where, "scene.accuracy", sc["accuracy"], 0.0, 1.0, lo_open=True)
+    else:
+        names = [sc["model"]] if "model" in sc else sc["models"]
+        key = "scene.model" if "model" in sc else "scene.models"
+        if not isinstance(names, list) or not names:
+            raise _fail(where, key, "a model name or a non-empty list of them", names)
+        for m in names:
+            if m not in available_models():
+                raise _fail(where, key, f"model names from {', '.join(available_models())}", m)
+        models = tuple(names)
+
+    if "epsilon" not in mat:
+        raise _fail(where, "material.epsilon", "restitution values in [0, 1]", "missing")
+    epsilon = _values(where, "material.epsilon", mat["epsilon"], 0.0, 1.0, False, False)
+    Co = _number(where, "flow.Co", flow.get("Co", CO_DEFAULT), 0.0, CO_MAX, lo_open=True)
+    if "concentration" not in flow:
+        raise _fail(where, "flow.concentration", f"area concentrations in (0, {Co:g})", "missing")
+    concentration = _values(where, "flow.concentration", flow["concentration"], 0.0, Co, True, True)
+
+    dims = {}
+    needs_dims = any(o in DIMENSIONAL for o in outputs)
+    for table, key in (("geometry", "D"), ("geometry", "d"), ("geometry", "rho_s"), ("flow", "shear_rate")):
+        source = geo if table == "geometry" else flow
+        if key in source:
+            dims[key] = _number(where, f"{table}.{key}", source[key], 0.0, math.inf, lo_open=True, hi_open=True)
+        elif needs_dims:
+            raise _fail(where, f"{table}.{key}", "a positive number (the outputs T21, T22 need it)", "missing")
+
+    formats = out.get("formats", list(FORMATS))
+    if not isinstance(formats, list) or not formats or any(f not in FORMATS for f in formats):
+        raise _fail(where, "output.formats", f"a non-empty list from {', '.join(FORMATS)}", formats)
+    out_dir = out.get("dir", "roughdisks-scene")
+    if not isinstance(out_dir, str) or not out_dir:
+        raise _fail(where, "output.dir", "a folder name", out_dir)
+    chunks = out.get("chunks")
+    if chunks is not None and (isinstance(chunks, bool) or not isinstance(chunks, int) or chunks < 1):
+        raise _fail(where, "output.chunks", "a positive integer (points per dask chunk)", chunks)
+    name = sc.get("name", "scene")
+    if not isinstance(name, str):
+        raise _fail(where, "scene.name", "a string", name)
+    path = Path(out_dir)
+    return Scene(name=name, outputs=tuple(dict.fromkeys(outputs)), epsilon=epsilon, concentration=concentration,
+                 Co=Co, accuracy=accuracy, models=models, out_dir=path if base is None else base / path,
+                 formats=tuple(dict.fromkeys(formats)), chunks=chunks, **dims)
+
+
+def load_scene(path: str | Path | None = None) -> Scene:
+    """Read a scene file; None is the built-in default (its output goes to the current folder)."""
+    if path is None:
+        text = resources.files("roughdisks").joinpath("data/default_scene.toml").read_text()
+        where, base = "built-in scene", None
+    else:
+        path = Path(path)
+        try:
+            text = path.read_text(encoding="utf-8")
+        except OSError as exc:
+            raise SceneError(f"{path}: cannot read the scene file ({exc.strerror})") from None
+        where, base = str(path), path.parent
+    try:
+        data = tomllib.loads(text)
+    except tomllib.TOMLDecodeError as exc:
+        raise SceneError(f"{where}: not valid TOML ({exc})") from None
+    return parse_scene(data, where, base)
+
+
+# --------------------------------------------------------------------------- model choice
+
+def ladder_errors() -> dict:
+    text = resources.files("roughdisks.generated").joinpath("ladder_errors.json").read_text()
+    return json.loads(text)
+
+
+def choose_model(scene: Scene) -> list[tuple[str, str]]:
+    """[(model, why)]: the scene's named models, or the cheapest rung within its accuracy.
+
+    Cost: the generated operation count of the outputs the scene needs.  Error:
+    the committed maximum relative error against `exact` over the epsilon bins
+    that the scene's epsilon range touches, for every output it needs.
+    """
+    if scene.models:
+        return [(m, "named in the scene") for m in scene.models]
+    from .models import available_models, load_model
+
+    data = ladder_errors()
+    nbins = data["grid"]["bins"]
+    lo = min(int(scene.epsilon.min() * nbins), nbins - 1)
+    hi = min(int(scene.epsilon.max() * nbins), nbins - 1)
+    # a point on a bin edge belongs to both bins: include the lower neighbour
+    if scene.epsilon.min() * nbins == lo and lo > 0:
+        lo -= 1
+    fits, best = [], None
+    for name in available_models():
+        rung = data["rungs"][name]
+        err = max(max(rung[o]["bins"][lo:hi + 1]) for o in scene.star_outputs)
+        ops = load_model(name).OPERATION_COUNT
+        cost = sum(ops[o] for o in scene.star_outputs)
+        if best is None or err < best[1]:
+            best = (name, err)
+        if err <= scene.accuracy:
+            fits.append((cost, name, err))
+    span = f"epsilon in [{scene.epsilon.min():g}, {scene.epsilon.max():g}]"
+    if not fits:
+        raise SceneError(
+            f"scene.accuracy: no model reaches {scene.accuracy:g} on {', '.join(scene.star_outputs)} over {span}; "
+            f"the most accurate, {best[0]}, reaches {best[1]:.2g}")
+    cost, err, name = min((c, e, n) for c, n, e in fits)  # ties: the more accurate
+    return [(name, f"cheapest model ({cost} operations) whose error against exact, {err:.2g}, is within "
+                   f"{scene.accuracy:g} on {', '.join(scene.star_outputs)} over {span}")]
+
+
+# --------------------------------------------------------------------------- derivation and evaluation
+
+@dataclass
+class Derived:
+    """The module derived for a scene, and which steps ran or came from the cache."""
+
+    module: types.ModuleType
+    executed: list = field(default_factory=list)
+    cached: list = field(default_factory=list)
+
+
+def derive_for(model: str, outputs, progress=None) -> Derived:
+    """Derive and generate only ``outputs`` of ``model`` (cached steps), as a module."""
+    from .derivation.codegen import derive, render_model
+    from .derivation.config import MODELS
+    from .derivation.steps import Pipeline
+
+    pipeline = Pipeline(MODELS[model], progress=progress)
+    source = render_model(derive(MODELS[model], outputs, pipeline))
+    module = types.ModuleType(f"roughdisks.scene.{model}")
+    exec(compile(source, f"<scene model {model}>", "exec"), module.__dict__)
+    module.SOURCE = source
+    return Derived(module, pipeline.executed, pipeline.cached)
+
+
+def evaluate_grid(module, scene: Scene, xp=np):
+    """{output: array over (epsilon, concentration)}; with dask, a lazy dask array."""
+    if xp is np:
+        E, C = np.meshgrid(scene.epsilon, scene.concentration, indexing="ij")
+    else:
+        n = max(1, int(math.sqrt(scene.chunks)))
+        E = xp.from_array(scene.epsilon, chunks=n)[:, None] + xp.zeros((1, scene.concentration.size), chunks=(1, n))
+        C = xp.from_array(scene.concentration, chunks=n)[None, :] + xp.zeros((scene.epsilon.size, 1), chunks=(n, 1))
+    raw = module.evaluate(E, C, scene.Co)
+    out = {}
+    for o in scene.outputs:
+        value = raw[DIMENSIONAL.get(o, o)]
+        if o in DIMENSIONAL:
+            value = scene.rho_s * scene.d * C * scene.D**2 * scene.shear_rate**2 * value
+        out[o] = value + 0 * E  # broadcast outputs that depend on epsilon only
+    return E, C, out
+
+
+def _write_csv(path: Path, models_results):
+    with open(path, "w", newline="", encoding="utf-8") as fh:
+        w = csv.writer(fh)
+        first = models_results[0][1]
+        w.writerow(["model", "epsilon", "concentration", *first["outputs"]])
+        for model, res in models_results:
+            for block in res["blocks"]():
+                E, C, vals = block
+                for row in zip(E.ravel(), C.ravel(), *(vals[o].ravel() for o in res["outputs"])):
+                    w.writerow([model, *(repr(float(x)) for x in row)])
+
+
+def _plot(path: Path, scene: Scene, models_results):
+    from matplotlib.figure import Figure
+
+    fig = Figure(figsize=(7, 4.5))
+    ax = fig.subplots()
+    stresses = [o for o in scene.outputs if o in ("T21", "T22", "T21_star", "T22_star")] or [scene.outputs[0]]
+    styles = ["-", "--", ":", "-."]
+    for (model, res), ls in zip(models_results, styles * 4):
+        for o in stresses:
+            grid = res["values"][o]
+            for i, e in enumerate(scene.epsilon[:12]):
+                ax.plot(scene.concentration, grid[i], ls, label=f"{o} ε={e:g} ({model})")
+    ax.set_xlabel("area concentration C")
+    unit = UNITS.get(stresses[0], "units of ρs d C D² γ²" if stresses[0].endswith("_star") else "dimensionless")
+    ax.set_ylabel(f"{', '.join(stresses)} [{unit}]")
+    ax.set_yscale("log")
+    ax.set_title(scene.name)
+    ax.grid(True, which="both", alpha=0.3)
+    ax.legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(path, dpi=120)
+
+
+def summary(scene: Scene, models_results) -> str:
+    """A short table: each output at the lowest and highest concentration, per model and epsilon."""
+    lines = [f"{'model':<10} {'epsilon':>8} " + " ".join(f"{o + ' @ C=' + format(c, 'g'):>18}"
+                                                   for o in scene.outputs
+                                                   for c in (scene.concentration[0], scene.concentration[-1]))]
+    for model, res in models_results:
+        if res["values"] is None:
+            continue
+        for i, e in enumerate(scene.epsilon[:10]):
+            cells = " ".join(f"{float(res['values'][o][i][j]):>18.6g}" for o in scene.outputs for j in (0, -1))
+            lines.append(f"{model:<10} {e:>8g} {cells}")
+    return "\n".join(lines)
+
+
+def run(scene: Scene, progress_bar: bool = True, echo=print) -> dict:
+    """Choose, derive, evaluate and write one scene; returns what was done."""
+    from tqdm import tqdm
+
+    choices = choose_model(scene)
+    bar = tqdm(desc="deriving", unit="step", delay=1.0, disable=not progress_bar, leave=False)
+    results, derived = [], {}
+    try:
+        for model, _why in choices:
+            def step(name, model=model):
+                bar.set_postfix_str(f"{model}: {name}")
+                bar.update()
+            derived[model] = derive_for(model, scene.star_outputs, progress=step)
+    finally:
+        bar.close()
+    for model, why in choices:
+        module = derived[model].module
+        if scene.chunks:
+            import dask.array as da
+
+            E, C, lazy = evaluate_grid(module, scene, xp=da)
+
+            def blocks(E=E, C=C, lazy=lazy):  # one band of epsilon rows at a time, row-major
+                for i in range(E.numblocks[0]):
+                    yield (np.asarray(E.blocks[i, :]), np.asarray(C.blocks[i, :]),
+                           {o: np.asarray(v.blocks[i, :]) for o, v in lazy.items()})
+
+            small = E.size <= 10**5
+            values = {o: np.asarray(v) for o, v in lazy.items()} if small else None
+        else:
+            E, C, values = evaluate_grid(module, scene)
+
+            def blocks(E=E, C=C, values=values):
+                yield E, C, values
+        results.append((model, {"why": why, "outputs": list(scene.outputs), "values": values, "blocks": blocks,
+                                "executed": derived[model].executed, "cached": derived[model].cached}))
+
+    # write everything into a temporary folder beside the output, then move the files in
+    out = scene.out_dir
+    out.parent.mkdir(parents=True, exist_ok=True)
+    tmp = Path(tempfile.mkdtemp(prefix=f".{out.name}.", dir=out.parent))
+    try:
+        written = []
+        if "csv" in scene.formats:
+            _write_csv(tmp / "results.csv", results)
+            written.append("results.csv")
+        if "json" in scene.formats:
+            doc = {"scene": scene.name, "epsilon": scene.epsilon.tolist(),
+                   "concentration": scene.concentration.tolist(), "Co": scene.Co,
+                   "units": {o: UNITS.get(o, "dimensionless") for o in scene.outputs},
+                   "models": {m: {"why": r["why"], "steps_derived": r["executed"], "steps_cached": r["cached"],
+                                  "values": None if r["values"] is None else
+                                  {o: np.asarray(v).tolist() for o, v in r["values"].items()}}
+                              for m, r in results}}
+            (tmp / "results.json").write_text(json.dumps(doc, indent=1) + "\n", encoding="utf-8")
+            written.append("results.json")
+        if "png" in scene.formats and all(r["values"] is not None for _, r in results):
+            _plot(tmp / "stresses.png", scene, results)
+            written.append("stresses.png")
+        out.mkdir(parents=True, exist_ok=True)
+        for name in written:
+            os.replace(tmp / name, out / name)
+    finally:
+        shutil.rmtree(tmp, ignore_errors=True)
+    for model, res in results:
+        echo(f"{model}: {res['why']}; steps derived: {', '.join(res['executed']) or 'none (all cached)'}")
+    echo(summary(scene, results))
+    echo(f"wrote {', '.join(str(out / n) for n in written)}")
+    return {"models": [m for m, _ in results], "written": [out / n for n in written], "results": results}

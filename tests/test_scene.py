@@ -1,0 +1,172 @@
+"""Scenes: derive only what the outputs need, cache, rung choice, validation, dask."""
+
+import json
+import subprocess
+import sys
+from dataclasses import replace
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from roughdisks import evaluate
+from roughdisks.scene import Scene, SceneError, choose_model, derive_for, load_scene, parse_scene, run
+
+BASE = {"scene": {"outputs": ["T21_star"], "model": "paper"}, "material": {"epsilon": 0.8},
+        "flow": {"concentration": {"start": 0.2, "stop": 0.6, "count": 5}}}
+
+
+def scene(**changes):
+    data = json.loads(json.dumps(BASE))
+    for dotted, value in changes.items():
+        table, key = dotted.split(".")
+        if value is None:
+            data[table].pop(key, None)
+        else:
+            data.setdefault(table, {})[key] = value
+    return parse_scene(data, "test.toml")
+
+
+@pytest.mark.parametrize("outputs,steps", [
+    (["T21_star"], {"collision", "mean_spin", "state", "dM1", "dE"}),
+    (["v_prime", "R"], {"collision", "mean_spin", "state", "dM1", "dE"}),
+    (["T22_star"], {"collision", "mean_spin", "state", "dM1", "dE", "dM2"}),
+    (["w_prime"], {"collision", "mean_spin", "state", "state_spin", "dM1", "dE", "w2"}),
+    (["Tr_over_Tt", "T22_star"], {"collision", "mean_spin", "state", "state_spin", "dM1", "dE", "dM2", "w2"}),
+])
+def test_only_the_steps_the_outputs_need_are_derived(cold_cache, outputs, steps):
+    derived = derive_for("paper", outputs)
+    assert set(derived.executed) == steps
+    assert len(derived.executed) == len(steps)  # each step once
+    assert {n for n in derived.module.OUTPUTS} >= set(outputs)
+    assert "T22_star" in derived.module.OUTPUTS or "T22_star" not in outputs
+
+
+def test_rerun_derives_nothing_and_a_changed_configuration_only_what_it_touches(cold_cache):
+    first = derive_for("paper", ["T22_star"])
+    again = derive_for("paper", ["T22_star"])
+    assert again.executed == [] and set(again.cached) == set(first.executed)
+    other = derive_for("maclaurin5", ["T22_star"])  # only the Maclaurin terms differ
+    assert set(other.executed) == {"dM1", "dM2", "dE"}  # collision, spin and state are reused
+
+
+def test_scene_values_match_the_public_api(tmp_path, cold_cache):
+    sc = replace(scene(**{"scene.outputs": ["T21_star", "T22_star", "w_prime"]}), out_dir=tmp_path / "out")
+    res = run(sc, progress_bar=False, echo=lambda *a: None)
+    values = res["results"][0][1]["values"]
+    ref = evaluate(0.8, sc.concentration, model="paper")
+    np.testing.assert_array_equal(values["T21_star"][0], ref.T21_star)
+    np.testing.assert_array_equal(values["w_prime"][0], np.full(5, ref.w_prime[0]))
+    assert sorted(p.name for p in (tmp_path / "out").iterdir()) == ["results.csv", "results.json", "stresses.png"]
+    doc = json.loads((tmp_path / "out" / "results.json").read_text())
+    assert doc["models"]["paper"]["values"]["T21_star"][0] == list(ref.T21_star)
+    rows = (tmp_path / "out" / "results.csv").read_text().splitlines()
+    assert rows[0] == "model,epsilon,concentration,T21_star,T22_star,w_prime" and len(rows) == 6
+
+
+def test_dimensional_outputs_are_scaled_stresses(tmp_path):
+    sc = parse_scene({"scene": {"outputs": ["T21", "T22"], "model": "exact"}, "material": {"epsilon": 0.5},
+                      "geometry": {"D": 5.0, "d": 0.5, "rho_s": 917.0},
+                      "flow": {"concentration": [0.3, 0.8], "shear_rate": 1e-3}}, "t")
+    res = run(replace(sc, out_dir=tmp_path), progress_bar=False, echo=lambda *a: None)
+    import roughdisks
+
+    ref = roughdisks.stresses(5.0, 0.5, 917.0, 1e-3, 0.5, np.array([0.3, 0.8]), model="exact")
+    np.testing.assert_allclose(res["results"][0][1]["values"]["T21"][0], ref.T21, rtol=1e-15)
+
+
+def test_accuracy_picks_the_cheapest_rung_that_meets_it():
+    from roughdisks.models import load_model
+
+    loose = scene(**{"scene.model": None, "scene.accuracy": 0.1, "scene.outputs": ["T22_star"]})
+    name = choose_model(loose)[0][0]  # every rung meets 10 %: the cheapest wins, not exact's Clenshaw
+    assert name != "exact"
+    assert load_model(name).OPERATION_COUNT["T22_star"] < load_model("exact").OPERATION_COUNT["T22_star"]
+    tight = scene(**{"scene.model": None, "scene.accuracy": 1e-12, "scene.outputs": ["T22_star"]})
+    assert choose_model(tight)[0][0] == "exact"
+    mid = scene(**{"scene.model": None, "scene.accuracy": 1e-5, "scene.outputs": ["v_prime"]})
+    name, why = choose_model(mid)[0]
+    assert name in {"series_r2", "series_r4", "series_r4_linear_asin", "series_r6", "series_r8", "maclaurin8"}
+    assert "within 1e-05" in why
+
+
+def test_unreachable_accuracy_is_a_clear_error_and_writes_nothing(tmp_path):
+    sc = replace(scene(**{"scene.model": None, "scene.accuracy": 1e-17, "scene.outputs": ["T22_star"]}),
+                 out_dir=tmp_path / "never")
+    with pytest.raises(SceneError, match=r"scene.accuracy: no model reaches 1e-17 .* the most accurate, exact"):
+        run(sc, progress_bar=False, echo=lambda *a: None)
+    assert list(tmp_path.iterdir()) == []
+
+
+@pytest.mark.parametrize("change,match", [
+    ({"scene.outputs": None}, r"scene.outputs: expected a non-empty list"),
+    ({"scene.outputs": ["T33"]}, r"scene.outputs: expected output names .*; got 'T33'"),
+    ({"scene.accuracy": 1e-3}, r"scene: expected exactly one of the keys accuracy, model, models"),
+    ({"scene.model": "nope"}, r"scene.model: expected model names from paper"),
+    ({"material.epsilon": 1.5}, r"material.epsilon: expected a number in \[0, 1\]; got 1.5"),
+    ({"material.epsilon": "high"}, r"material.epsilon: expected a number, a list of numbers, or a table"),
+    ({"material.epsilon": [0.5, -1]}, r"material.epsilon\[1\]: expected a number in \[0, 1\]"),
+    ({"material.epsilon": None}, r"material.epsilon: expected restitution values in \[0, 1\]; got 'missing'"),
+    ({"flow.concentration": {"start": 0.1, "stop": 0.5}}, r"flow.concentration: expected a table with exactly"),
+    ({"flow.concentration": {"start": 0.1, "stop": 0.5, "count": 0}}, r"flow.concentration.count: expected a positive"),
+    ({"flow.concentration": 0.95}, r"flow.concentration: expected a number in \(0, 0.906\)"),
+    ({"flow.Co": 2.0}, r"flow.Co: expected a number in \(0, 0.9069"),
+    ({"scene.outputs": ["T21"]}, r"geometry.D: expected a positive number \(the outputs T21, T22 need it\)"),
+    ({"geometry.D": -5.0}, r"geometry.D: expected a number in \(0, inf\)"),
+    ({"output.formats": ["pdf"]}, r"output.formats: expected a non-empty list from csv, json, png"),
+    ({"output.chunks": 0}, r"output.chunks: expected a positive integer"),
+    ({"flow.speed": 1.0}, r"flow.speed: expected one of the keys Co, concentration, shear_rate"),
+])
+def test_validation_names_the_key_and_what_was_expected(change, match):
+    with pytest.raises(SceneError, match=match):
+        scene(**change)
+
+
+def test_unknown_table_and_bad_toml(tmp_path):
+    with pytest.raises(SceneError, match=r"test.toml: extra: expected one of the tables"):
+        parse_scene({**BASE, "extra": {}}, "test.toml")
+    bad = tmp_path / "bad.toml"
+    bad.write_text("[scene\noutputs = 1\n")
+    with pytest.raises(SceneError, match=r"bad.toml: not valid TOML"):
+        load_scene(bad)
+    with pytest.raises(SceneError, match=r"cannot read the scene file"):
+        load_scene(tmp_path / "missing.toml")
+
+
+def test_dask_chunked_scene_equals_numpy_element_by_element(tmp_path):
+    pytest.importorskip("dask")
+    data = {"scene": {"outputs": ["T21_star", "T22_star", "v_prime"], "model": "exact"},
+            "material": {"epsilon": {"start": 0.0, "stop": 1.0, "count": 37}},
+            "flow": {"concentration": {"start": 0.05, "stop": 0.9, "count": 53}}}
+    plain = replace(parse_scene(data, "t"), out_dir=tmp_path / "np")
+    chunked = replace(plain, chunks=100, out_dir=tmp_path / "dask")
+    a = run(plain, progress_bar=False, echo=lambda *x: None)["results"][0][1]["values"]
+    b = run(chunked, progress_bar=False, echo=lambda *x: None)["results"][0][1]["values"]
+    for name in a:
+        np.testing.assert_array_equal(a[name], b[name])
+    assert (tmp_path / "np" / "results.csv").read_text() == (tmp_path / "dask" / "results.csv").read_text()
+
+
+def test_default_scene_runs_from_an_empty_folder(tmp_path):
+    done = subprocess.run([sys.executable, "-m", "roughdisks.cli", "run", "--no-progress"],
+                          capture_output=True, text=True, cwd=tmp_path)
+    assert done.returncode == 0, done.stderr
+    out = tmp_path / "roughdisks-scene"
+    assert sorted(p.name for p in out.iterdir()) == ["results.csv", "results.json", "stresses.png"]
+    assert "paper" in done.stdout and "exact" in done.stdout
+    assert [p.name for p in tmp_path.iterdir()] == ["roughdisks-scene"]  # no temporary left
+
+
+def test_cli_scene_error_is_one_line(tmp_path):
+    bad = tmp_path / "s.toml"
+    bad.write_text('[scene]\noutputs = ["T21_star"]\nmodel = "paper"\n[material]\nepsilon = 3\n'
+                   '[flow]\nconcentration = 0.5\n')
+    done = subprocess.run([sys.executable, "-m", "roughdisks.cli", "run", str(bad)], capture_output=True, text=True)
+    assert done.returncode == 2 and "Traceback" not in done.stderr
+    assert done.stderr.strip().count("\n") == 0 and "material.epsilon" in done.stderr
+
+
+def test_example_scenes_parse(repo):
+    for path in sorted((repo / "scenes").glob("*.toml")):
+        sc = load_scene(path)
+        assert isinstance(sc, Scene) and sc.out_dir.parent == Path(path).parent
