@@ -96,3 +96,15 @@ ax.set_xlabel("R")
 ax.set_ylabel("ΔM2 / (m v′), ε = 0.8")
 ax.legend()
 fig.tight_layout()
+
+# %% [markdown]
+# ## Every printed coefficient beside the derived one
+# (`roughdisks coefficients`; the "from printed" column recomputes eq 33–38 from
+# the report's own printed eq 23, 25, 29 and 32.)
+
+# %%
+from roughdisks import coefficients
+
+for row in coefficients.table("paper"):
+    print(f"{row['key']:<26} printed {row['printed']:>8}  derived {row['derived']:>10.6g}  "
+          f"from printed {row['from_printed']:>8.4g}  {row['status']}")

@@ -85,13 +85,17 @@ def _sample_collisions(n, rng, R):
     return theta, alpha
 
 
-def _monte_carlo(R, eps, n, rng, w2=None):
-    th, al = _sample_collisions(n, rng, R)
+def _pre_collision(th, al, R):
+    """A4a-b with v' = D = 1: (V_AN, V_AP, mean spin, zeros)."""
     u = 2 * math.sqrt(2) * R
-    Om = -u / 2
     VAN = -u * np.sin(th) * np.cos(th) + math.sqrt(2) * np.cos(al)
     VAP = u * np.sin(th) ** 2 + math.sqrt(2) * np.sin(al)
-    z = np.zeros_like(VAN)
+    return VAN, VAP, -u / 2, np.zeros_like(VAN)
+
+
+def _monte_carlo(R, eps, n, rng, w2=None):
+    th, al = _sample_collisions(n, rng, R)
+    VAN, VAP, Om, z = _pre_collision(th, al, R)
     vAN, vAP, vBN, vBP, _, _ = reference.collision_map(VAN, VAP, z, z, Om + z, Om + z, eps=eps)
     samples = {
         "dM1": -vBN * np.cos(th) + vBP * np.sin(th),
@@ -124,11 +128,7 @@ def test_appendix_B_iteration_converges_to_eq_9():
     rng = np.random.default_rng(7)
     R, eps, n = 0.4, 0.8, 200_000
     th, al = _sample_collisions(n, rng, R)
-    u = 2 * math.sqrt(2) * R
-    Om = -u / 2
-    VAN = -u * np.sin(th) * np.cos(th) + math.sqrt(2) * np.cos(al)
-    VAP = u * np.sin(th) ** 2 + math.sqrt(2) * np.sin(al)
-    z = np.zeros_like(VAN)
+    VAN, VAP, Om, z = _pre_collision(th, al, R)
     sA, sB = rng.choice([-1.0, 1.0], n), rng.choice([-1.0, 1.0], n)
     w2 = 0.0
     history = []

@@ -113,6 +113,7 @@ def time_rung(name: str, s: Settings, rng) -> Row:
         fn = getattr(mod, out)
         args = (eps, C, CO) if out in ("T21_star", "T22_star", "evaluate") else (eps,)
         sargs = (0.8, 0.5, CO) if len(args) == 3 else (0.8,)
+        fn(*args)  # warm-up: first-touch page faults are not the model's cost
         row.t_vector[out] = median_time(lambda: fn(*args), 1, s.repeats) / s.points
         row.t_scalar[out] = median_time(lambda: fn(*sargs), s.scalar_calls, s.repeats)
     return row
