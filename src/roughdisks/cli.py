@@ -130,7 +130,8 @@ def cmd_run(args) -> int:
 
 
 def build_parser() -> argparse.ArgumentParser:
-    p = _Parser(prog="roughdisks", description=__doc__.split("\n\n")[0])
+    p = _Parser(prog="roughdisks", description="Derive, audit and evaluate the Shen & Hopkins constitutive "
+                                                "relations of rapid granular flow of rough disks.")
     sub = p.add_subparsers(dest="command", required=True, parser_class=_Parser)
 
     ru = sub.add_parser("run", help="run a scene (TOML); without one, the built-in report comparison")
