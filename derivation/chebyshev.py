@@ -41,9 +41,9 @@ def truncated(f, tol: float = 1e-17, n: int = 64, dps: int = 40) -> tuple[float,
 
 
 def clenshaw(coeffs, epsilon):
-    """sum c_k T_k(2 eps - 1) by Clenshaw's recurrence (numpy-friendly)."""
-    t = 2.0 * epsilon - 1.0
+    """sum_k coeffs[k] T_k(2 epsilon - 1), by Clenshaw's recurrence."""
+    t2 = 4.0 * epsilon - 2.0
     b1 = b2 = 0.0
     for c in coeffs[:0:-1]:
-        b1, b2 = c + 2.0 * t * b1 - b2, b1
-    return coeffs[0] + t * b1 - b2
+        b1, b2 = c + t2 * b1 - b2, b1
+    return coeffs[0] + 0.5 * t2 * b1 - b2

@@ -8,6 +8,7 @@ canonical ordering, and nothing depends on set or dict iteration order.
 
 from __future__ import annotations
 
+import inspect
 from dataclasses import asdict, dataclass, replace
 
 import sympy as sp
@@ -262,16 +263,8 @@ COEFFICIENTS = {{
     return header + "\n\n".join(funcs)
 
 
-CLENSHAW_SOURCE = '''
-def _clenshaw(coeffs, epsilon):
-    """sum_k coeffs[k] T_k(2 epsilon - 1), by Clenshaw's recurrence."""
-    t2 = 4.0 * epsilon - 2.0
-    b1 = b2 = 0.0
-    for c in coeffs[:0:-1]:
-        b1, b2 = c + t2 * b1 - b2, b1
-    return coeffs[0] + 0.5 * t2 * b1 - b2
-
-'''
+#: the generated modules' copy of chebyshev.clenshaw (one definition, printed)
+CLENSHAW_SOURCE = "\n" + inspect.getsource(chebyshev.clenshaw).replace("def clenshaw(", "def _clenshaw(") + "\n"
 
 
 def render_package_init(names: list[str]) -> str:

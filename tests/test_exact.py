@@ -168,3 +168,12 @@ def test_ladder_errors_are_committed_for_every_rung_and_output():
     assert t22 == sorted(t22, reverse=True)
     v = [table[n]["v_prime"]["max"] for n in ("paper", "maclaurin5", "maclaurin6", "maclaurin8")]
     assert v == sorted(v, reverse=True)
+
+
+def test_clenshaw_matches_numpy_chebval():
+    from roughdisks.derivation.chebyshev import clenshaw
+
+    c = np.random.default_rng(2).normal(size=24)
+    eps = np.linspace(0, 1, 101)
+    np.testing.assert_allclose(clenshaw(tuple(c), eps), np.polynomial.chebyshev.chebval(2 * eps - 1, c),
+                               rtol=0, atol=1e-13)
