@@ -29,7 +29,11 @@ A scene is a TOML file::
 closure, not dM2 or w'), through the content-keyed step cache, picks the
 cheapest rung whose committed error is within ``accuracy`` over the scene's
 epsilon range, evaluates the epsilon x C grid, and writes the files all at
-once (into a temporary folder, then renamed), or nothing.
+once (into a temporary folder, then renamed), or nothing.  With ``chunks``
+the CSV is written one band of epsilon rows at a time, and grids over 10^5
+points keep their values out of the JSON and skip the plot.  The generated
+functions use only numpy ufuncs and arithmetic, which dask (and CuPy, through
+the same ufunc protocol; not tested here, no GPU) dispatch to themselves.
 """
 
 from __future__ import annotations
@@ -306,13 +310,16 @@ def evaluate_grid(module, scene: Scene, xp=np):
     return E, C, out
 
 
-def _write_csv(path: Path, models_results):
+def _write_csv(path: Path, models_results, progress_bar: bool):
+    from tqdm import tqdm
+
     with open(path, "w", newline="", encoding="utf-8") as fh:
         w = csv.writer(fh)
         first = models_results[0][1]
         w.writerow(["model", "epsilon", "concentration", *first["outputs"]])
         for model, res in models_results:
-            for block in res["blocks"]():
+            for block in tqdm(res["blocks"](), desc=f"evaluating and writing {model}", unit="band",
+                              delay=1.0, disable=not progress_bar, leave=False):
                 E, C, vals = block
                 for row in zip(E.ravel(), C.ravel(), *(vals[o].ravel() for o in res["outputs"])):
                     w.writerow([model, *(repr(float(x)) for x in row)])
@@ -348,6 +355,7 @@ def summary(scene: Scene, models_results) -> str:
                                                    for c in (scene.concentration[0], scene.concentration[-1]))]
     for model, res in models_results:
         if res["values"] is None:
+            lines.append(f"{model:<10} (over 10^5 points: see results.csv)")
             continue
         for i, e in enumerate(scene.epsilon[:10]):
             cells = " ".join(f"{float(res['values'][o][i][j]):>18.6g}" for o in scene.outputs for j in (0, -1))
@@ -399,7 +407,7 @@ def run(scene: Scene, progress_bar: bool = True, echo=print) -> dict:
     try:
         written = []
         if "csv" in scene.formats:
-            _write_csv(tmp / "results.csv", results)
+            _write_csv(tmp / "results.csv", results, progress_bar)
             written.append("results.csv")
         if "json" in scene.formats:
             doc = {"scene": scene.name, "epsilon": scene.epsilon.tolist(),
