@@ -134,7 +134,7 @@ def test_unknown_table_and_bad_toml(tmp_path):
 
 
 def test_dask_chunked_scene_equals_numpy_element_by_element(tmp_path):
-    pytest.importorskip("dask")
+    import dask.array  # noqa: F401  (a test dependency: the chunked path must be exercised)
     data = {"scene": {"outputs": ["T21_star", "T22_star", "v_prime"], "model": "exact"},
             "material": {"epsilon": {"start": 0.0, "stop": 1.0, "count": 37}},
             "flow": {"concentration": {"start": 0.05, "stop": 0.9, "count": 53}}}
