@@ -91,7 +91,15 @@ def markdown() -> str:
                      f"| {rel} | {r['verdict']} |")
         if r["reason"]:
             notes.append(f"- `{r['key']}` ({r['printed']}): {r['reason']}")
-    lines += ["", "## Evidence", "", *notes, "",
+    lines += ["", "## Formulas", "",
+              "- Eq 36 (text): the stresses are said to be divided by \"ρs Co D² (du/dx2)²\" (as the OCR reads "
+              "it), which lacks a length and names Co for C. The printed right-hand sides of eq 36a, b are "
+              "T/(ρs d C D² γ²), the normalisation eq 35b's printed prefactor ρs C d (D/s) D² γ² implies; "
+              "`roughdisks.stresses` multiplies by exactly that. Verdict: misprint (or OCR loss of d).",
+              "- Eq 36a repeats the coefficients of eq 23 and 33, eq 36b those of eq 35b: their verdicts above apply.",
+              "- Eq 35a (T21) is not legible in the OCR; T21 = ρs d C D² γ² T21* by eq 11a, 12, 13 and 23.",
+              "- Eq 34's printed denominator 0.372: misprint for 0.386 (see the table).",
+              "", "## Evidence", "", *notes, "",
               "## Consequence for users", "",
               "Largest relative difference between `paper` and `exact` over epsilon in [0, 1]",
               "(1001 points; T21* and T22* differences do not depend on C):", "",
