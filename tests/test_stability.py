@@ -97,5 +97,6 @@ def test_outputs_finite_positive_and_stresses_increase_with_concentration(eps, c
         assert math.isfinite(getattr(a, name)) and getattr(a, name) > 0, name
     assert a.delta_M2 < 0 < a.delta_M1
     # T* = f(eps) / (s/D): s/D falls as C rises (eq 13), so both stresses rise
-    assert b.T21_star >= a.T21_star and b.T22_star >= a.T22_star
+    # (to rounding: two concentrations one ulp apart may round either way)
+    assert b.T21_star >= a.T21_star * (1 - 1e-15) and b.T22_star >= a.T22_star * (1 - 1e-15)
     assert a.v_prime == b.v_prime
