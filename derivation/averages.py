@@ -15,8 +15,7 @@ from .averaging import collision_average
 from .config import ModelConfig
 from .kinematics import pre_collision_state
 from .symbols import (
-    V_AN, V_AN_s, V_AP, V_AP_s, V_BN, V_BN_s, V_BP, V_BP_s, B, D, K, Omega, omega_A, omega_A_s,
-    omega_B, omega_B_s, sA, sB, theta, w,
+    V_AN, V_AP, V_BN, V_BP, B, K, omega_A, omega_B, sA, sB, theta, w,
 )
 
 

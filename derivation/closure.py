@@ -17,10 +17,11 @@ from dataclasses import dataclass, fields
 
 import sympy as sp
 
-from .steps import Pipeline, r
 from .averaging import J_asin, J_sqrt
 from .config import ModelConfig
-from .symbols import C, Co, D, R, epsilon, v
+from .steps import Pipeline, r
+from .symbols import C, Co
+
 
 @dataclass(frozen=True)
 class Averages:

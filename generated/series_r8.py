@@ -1,7 +1,7 @@
 # ---------------------------------------------------------------------------
 # GENERATED FILE -- DO NOT EDIT.  Regenerate with:  roughdisks derive
 # Model: series_r8 (B=0;K=1/2;asin=exact;maclaurin_terms=4;name=series_r8;r_order=8;trig=exact)
-# SymPy 1.14.0; derivation inputs sha256: 2a0fdda20405f9346c803cbb1c04276437d440c81f5e62f2a93854424514ad49
+# SymPy 1.14.0; derivation inputs sha256: 4cae728c7c723ba901d6032a5038f295a905b0a0b13dd5ab02fced4fa1cebefc
 # Operation count (after CSE): R: 16, v_prime: 12, w_prime: 17, delta_M1: 2, delta_M2: 34, delta_E: 15, T21_star: 22, T22_star: 43, Tr_over_Tt: 17, evaluate: 73
 # ---------------------------------------------------------------------------
 """Constitutive relations of the 'series_r8' model (Shen & Hopkins, rough disks).
@@ -31,7 +31,7 @@ import numpy
 MODEL = 'series_r8'
 CONFIG = {'name': 'series_r8', 'asin': 'exact', 'trig': 'exact', 'maclaurin_terms': '4', 'r_order': '8', 'K': '1/2', 'B': '0'}
 SYMPY_VERSION = '1.14.0'
-INPUTS_SHA256 = '2a0fdda20405f9346c803cbb1c04276437d440c81f5e62f2a93854424514ad49'
+INPUTS_SHA256 = '4cae728c7c723ba901d6032a5038f295a905b0a0b13dd5ab02fced4fa1cebefc'
 OPERATION_COUNT = {'R': 16, 'v_prime': 12, 'w_prime': 17, 'delta_M1': 2, 'delta_M2': 34, 'delta_E': 15, 'T21_star': 22, 'T22_star': 43, 'Tr_over_Tt': 17, 'evaluate': 73}
 OUTPUTS = ('R', 'v_prime', 'w_prime', 'delta_M1', 'delta_M2', 'delta_E', 'T21_star', 'T22_star', 'Tr_over_Tt')
 

@@ -4,7 +4,6 @@ independent numerics (mpmath moments, Gauss-Legendre over the raw collision map)
 import math
 
 import mpmath as mp
-import numpy as np
 import pytest
 import sympy as sp
 

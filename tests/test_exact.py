@@ -12,7 +12,6 @@ from roughdisks import evaluate
 from roughdisks.derivation import precise, special
 from roughdisks.derivation.averaging import J_asin, J_sqrt
 from roughdisks.derivation.closure import collision_averages, r
-from roughdisks.derivation.codegen import derive
 from roughdisks.derivation.config import EXACT, MODELS
 from roughdisks.derivation.symbols import epsilon
 
@@ -160,7 +159,7 @@ def test_ladder_errors_are_committed_for_every_rung_and_output():
 
     table = ladder_errors()
     assert set(table) == set(MODELS)
-    for name, row in table.items():
+    for row in table.values():
         assert set(row) == {"v_prime", "w_prime", "R", "T21_star", "T22_star", "Tr_over_Tt"}
     assert all(v["max"] < 1e-13 for v in table["exact"].values())
     # more Maclaurin terms and higher series orders get closer to exact for T22*
