@@ -76,7 +76,7 @@ def coefficient_blocks(avg: Averages) -> tuple[Averages, dict[sp.Symbol, sp.Expr
         if value is None:
             named[f.name] = None
             continue
-        if value.has(J_asin, J_sqrt):
+        if is_opaque(value):
             sym = sp.Symbol(f"{f.name}_R", real=True)
             blocks[sym] = value
             named[f.name] = sym
@@ -177,3 +177,16 @@ def constitutive_relations(avg: Averages, config: ModelConfig, outputs=None) -> 
     outputs = {o: formulas[o]() for o in (available if outputs is None else outputs)}
     intermediates = ((v_hat, sp.sqrt(energy_balance(avg))), (inv_gap, 1 / gap_ratio()))
     return ConstitutiveRelations(intermediates=intermediates, outputs=outputs)
+
+
+def is_opaque(block: sp.Expr) -> bool:
+    """True for a block that keeps the exact model's J functions (see coefficient_blocks)."""
+    return block.has(J_asin, J_sqrt)
+
+
+def at_model_R(block: sp.Expr, blocks: dict, relations: ConstitutiveRelations) -> sp.Expr:
+    """An opaque block (a function of epsilon and r) at the model's own
+    r = 1/v_hat(epsilon), as an expression in epsilon alone."""
+    polynomial = {s: e for s, e in blocks.items() if not is_opaque(e)}
+    v_hat_eps = dict(relations.intermediates)[v_hat].subs(polynomial)
+    return block.subs(r, 1 / v_hat_eps)

@@ -16,13 +16,11 @@ from sympy.printing.numpy import NumPyPrinter
 from sympy.printing.precedence import precedence
 
 from . import chebyshev, special
-from .averaging import J_asin, J_sqrt
 from .cache import inputs_hash
 from .closure import (
-    AVERAGES, Averages, ConstitutiveRelations, coefficient_blocks, collision_averages,
-    constitutive_relations, r,
+    AVERAGES, Averages, ConstitutiveRelations, at_model_R, coefficient_blocks, collision_averages,
+    constitutive_relations, is_opaque,
 )
-from .closure import v_hat as v_hat_symbol
 from .config import ModelConfig
 from .report_forms import report_coefficients
 from .symbols import C, Co, epsilon
@@ -88,16 +86,14 @@ def derive(config: ModelConfig, outputs=None, pipeline=None) -> DerivedModel:
         relations=relations,
         coefficients=coefficients,
         chebyshev={s: opaque_block_series(e, blocks, relations) for s, e in blocks.items()
-                   if e.has(J_asin, J_sqrt) and s in used},
+                   if is_opaque(e) and s in used},
     )
 
 
 def opaque_block_series(expr: sp.Expr, blocks: dict, relations: ConstitutiveRelations) -> tuple:
     """Chebyshev coefficients in 2 eps - 1 of an average with J functions, taken
     at the model's own R(eps) (r = 1/v_prime), computed at 40 digits."""
-    polynomial = {s: e for s, e in blocks.items() if not e.has(J_asin, J_sqrt)}
-    v_hat = dict(relations.intermediates)[v_hat_symbol].subs(polynomial)
-    f = special.lambdify_mp(epsilon, expr.subs(r, 1 / v_hat))
+    f = special.lambdify_mp(epsilon, at_model_R(expr, blocks, relations))
     return chebyshev.truncated(f, tol=CHEBYSHEV_TOL)
 
 

@@ -8,9 +8,7 @@ code, and for the accuracy columns of ``roughdisks report``.
 from __future__ import annotations
 
 from . import special
-from .averaging import J_asin, J_sqrt
-from .closure import r
-from .codegen import derive
+from .closure import at_model_R, coefficient_blocks, collision_averages, constitutive_relations, is_opaque
 from .config import ModelConfig
 from .symbols import C, Co, epsilon
 
@@ -19,14 +17,8 @@ OUTPUTS = ("v_prime", "w_prime", "R", "T21_star", "T22_star", "Tr_over_Tt", "del
 
 def relations_mp(config: ModelConfig) -> dict:
     """{output: f(eps, C, Co)} as mpmath functions, at the caller's working precision."""
-    model = derive(config)
-    poly = {s: e for s, e in model.blocks.items() if not e.has(J_asin, J_sqrt)}
-    v_hat = model.relations.expanded("v_prime").subs(poly)
-    out = {}
-    for name in OUTPUTS:
-        e = model.relations.expanded(name).subs(poly)
-        for s in model.blocks:
-            if s not in poly:
-                e = e.subs(s, model.blocks[s].subs(r, 1 / v_hat))
-        out[name] = special.lambdify_mp((epsilon, C, Co), e)
-    return out
+    named, blocks = coefficient_blocks(collision_averages(config))
+    relations = constitutive_relations(named, config)
+    exact_blocks = {s: at_model_R(e, blocks, relations) if is_opaque(e) else e for s, e in blocks.items()}
+    return {name: special.lambdify_mp((epsilon, C, Co), relations.expanded(name).subs(exact_blocks))
+            for name in OUTPUTS}
