@@ -9,6 +9,7 @@ canonical ordering, and nothing depends on set or dict iteration order.
 from __future__ import annotations
 
 import inspect
+import types
 from dataclasses import asdict, dataclass, replace
 
 import sympy as sp
@@ -261,6 +262,13 @@ COEFFICIENTS = {{
 
 #: the generated modules' copy of chebyshev.clenshaw (one definition, printed)
 CLENSHAW_SOURCE = "\n" + inspect.getsource(chebyshev.clenshaw).replace("def clenshaw(", "def _clenshaw(") + "\n"
+
+
+def load_source(source: str, name: str) -> types.ModuleType:
+    """A module made from generated source, without writing it anywhere."""
+    module = types.ModuleType(f"roughdisks.generated.{name}")
+    exec(compile(source, f"<generated {name}>", "exec"), module.__dict__)
+    return module
 
 
 def render_package_init(names: list[str]) -> str:

@@ -14,16 +14,12 @@ import json
 
 import numpy as np
 
+from .codegen import load_source
+
 OUTPUTS = ("v_prime", "w_prime", "R", "T21_star", "T22_star", "Tr_over_Tt")
 GRID = np.linspace(0.0, 1.0, 1001)
 #: epsilon bins [k/BINS, (k+1)/BINS] for the per-range maxima that scenes read
 BINS = 20
-
-
-def _load(source: str, name: str) -> dict:
-    namespace: dict = {"__name__": f"roughdisks.generated.{name}"}
-    exec(compile(source, f"<generated {name}>", "exec"), namespace)
-    return namespace
 
 
 def _sig(x: float) -> float:
@@ -41,7 +37,7 @@ def _row(grid, err_by_output) -> dict:
     return row
 
 
-def exact_errors(module: dict, points: int = 101) -> dict:
+def exact_errors(module, points: int = 101) -> dict:
     """The exact model's own float64 error against its derived relations at 30 digits."""
     import mpmath as mp
 
@@ -50,7 +46,7 @@ def exact_errors(module: dict, points: int = 101) -> dict:
 
     grid = np.linspace(0.0, 1.0, points)
     ref = relations_mp(EXACT)
-    out = module["evaluate"](grid, 0.5, 0.906)
+    out = module.evaluate(grid, 0.5, 0.906)
     errs = {}
     with mp.workdps(30):
         for key in OUTPUTS:
@@ -63,14 +59,14 @@ def ladder_errors(sources: dict[str, str], reference: str = "exact") -> dict:
     """{rung: {output: {max, median, eps_at_max, bins}}} of |rung/exact - 1| over
     GRID; ``bins`` holds the maximum over each closed epsilon bin of width 1/BINS.
     The exact model's own row is its error against 30-digit evaluation."""
-    ref_module = _load(sources[reference], reference)
-    ref = ref_module["evaluate"](GRID, 0.5, 0.906)
+    ref_module = load_source(sources[reference], reference)
+    ref = ref_module.evaluate(GRID, 0.5, 0.906)
     table = {}
     for name, source in sources.items():
         if name == reference:
             table[name] = exact_errors(ref_module)
             continue
-        out = _load(source, name)["evaluate"](GRID, 0.5, 0.906)
+        out = load_source(source, name).evaluate(GRID, 0.5, 0.906)
         table[name] = _row(GRID, {k: np.abs(np.asarray(out[k]) / ref[k] - 1.0) for k in OUTPUTS})
     return table
 

@@ -155,9 +155,9 @@ def test_only_the_paper_rung_reproduces_the_printed_coefficients():
 
 
 def test_ladder_errors_are_committed_for_every_rung_and_output():
-    from roughdisks.errata import ladder_errors
+    from roughdisks.models import ladder_errors
 
-    table = ladder_errors()
+    table = ladder_errors()["rungs"]
     assert set(table) == set(MODELS)
     for row in table.values():
         assert set(row) == {"v_prime", "w_prime", "R", "T21_star", "T22_star", "Tr_over_Tt"}

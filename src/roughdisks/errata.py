@@ -16,22 +16,15 @@ rewrites the committed copy (atomically).  Verdicts, decided in this order:
 
 from __future__ import annotations
 
-import json
 import os
 import tempfile
-from importlib import resources
 from pathlib import Path
 
 from .coefficients import from_printed, load_printed
-from .models import load_model
+from .models import ladder_errors, load_model
 
 UPSTREAM = {"6", "23", "25", "29", "32"}
 OUTPUTS = {"v_prime": "v'", "w_prime": "w'", "T21_star": "T21*", "T22_star": "T22*", "Tr_over_Tt": "Tr/Tt"}
-
-
-def ladder_errors() -> dict:
-    text = resources.files("roughdisks.generated").joinpath("ladder_errors.json").read_text()
-    return json.loads(text)["rungs"]
 
 
 def rows() -> list[dict]:
@@ -65,7 +58,7 @@ def rows() -> list[dict]:
 
 def consequences() -> list[dict]:
     """Largest relative difference between `paper` and `exact`, per output, over epsilon."""
-    paper = ladder_errors()["paper"]
+    paper = ladder_errors()["rungs"]["paper"]
     return [{"output": label, "max_rel_diff": paper[key]["max"], "epsilon": paper[key]["eps_at_max"]}
             for key, label in OUTPUTS.items()]
 

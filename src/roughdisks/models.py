@@ -3,6 +3,8 @@
 from __future__ import annotations
 
 import importlib
+import json
+from importlib import resources
 from types import ModuleType
 
 
@@ -25,3 +27,8 @@ def load_model(model: str) -> ModuleType:
         raise ValueError(f"model must be one of {', '.join(names)}; got {model!r}")
     _LOADED[model] = importlib.import_module(f"roughdisks.generated.{model}")
     return _LOADED[model]
+
+
+def ladder_errors() -> dict:
+    """The committed ``generated/ladder_errors.json``: every rung's error against exact."""
+    return json.loads(resources.files("roughdisks.generated").joinpath("ladder_errors.json").read_text())

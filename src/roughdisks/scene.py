@@ -224,11 +224,6 @@ def load_scene(path: str | Path | None = None) -> Scene:
 
 # --------------------------------------------------------------------------- model choice
 
-def ladder_errors() -> dict:
-    text = resources.files("roughdisks.generated").joinpath("ladder_errors.json").read_text()
-    return json.loads(text)
-
-
 def choose_model(scene: Scene) -> list[tuple[str, str]]:
     """[(model, why)]: the scene's named models, or the cheapest rung within its accuracy.
 
@@ -238,7 +233,7 @@ def choose_model(scene: Scene) -> list[tuple[str, str]]:
     """
     if scene.models:
         return [(m, "named in the scene") for m in scene.models]
-    from .models import available_models, load_model
+    from .models import available_models, ladder_errors, load_model
 
     data = ladder_errors()
     nbins = data["grid"]["bins"]
@@ -280,15 +275,12 @@ class Derived:
 
 def derive_for(model: str, outputs, progress=None) -> Derived:
     """Derive and generate only ``outputs`` of ``model`` (cached steps), as a module."""
-    from .derivation.codegen import derive, render_model
+    from .derivation.codegen import derive, load_source, render_model
     from .derivation.config import MODELS
     from .derivation.steps import Pipeline
 
     pipeline = Pipeline(MODELS[model], progress=progress)
-    source = render_model(derive(MODELS[model], outputs, pipeline))
-    module = types.ModuleType(f"roughdisks.scene.{model}")
-    exec(compile(source, f"<scene model {model}>", "exec"), module.__dict__)
-    module.SOURCE = source
+    module = load_source(render_model(derive(MODELS[model], outputs, pipeline)), model)
     return Derived(module, pipeline.executed, pipeline.cached)
 
 
