@@ -71,21 +71,24 @@ def median_time(fn, number: int, repeats: int) -> float:
     return statistics.median(timeit.repeat(fn, number=number, repeat=repeats)) / number
 
 
-def reference_values(s: Settings) -> tuple[np.ndarray, np.ndarray, dict]:
-    """Grid (eps, C) and the exact outputs on it at 30 digits."""
-    import mpmath as mp
-
+def exact_relations() -> dict:
+    """The exact model's derived relations as 30-digit-capable mpmath functions."""
     from .derivation import precise
     from .derivation.config import EXACT
 
-    f = precise.relations_mp(EXACT)
-    eps = np.linspace(0.0, 1.0, s.grid)
+    return precise.relations_mp(EXACT)
+
+
+def reference_values(f: dict, eps, concentrations) -> dict:
+    """{output: {C: exact values at eps}} at 30 digits (T21*, T22* at each C, the rest at 0.5)."""
+    import mpmath as mp
+
     ref = {}
     with mp.workdps(30):
         for name in OUTPUTS:
-            cs = s.concentrations if name.startswith("T2") else (0.5,)
+            cs = concentrations if name.startswith("T2") else (0.5,)
             ref[name] = {C: np.array([float(f[name](mp.mpf(e), mp.mpf(C), mp.mpf(CO))) for e in eps]) for C in cs}
-    return eps, np.array(s.concentrations), ref
+    return ref
 
 
 def errors(values_at, eps, ref) -> dict:
@@ -142,7 +145,7 @@ def printed_formulas(eps, C, Co=CO):
     }
 
 
-def reference_rows(s: Settings, eps, ref) -> list[Row]:
+def reference_rows(s: Settings, f: dict) -> list[Row]:
     """Monte Carlo at each size, and 30-digit raw quadrature, closed by eq 14."""
     rows = []
     routes = [(f"monte_carlo_{n:.0e}".replace("+0", ""), lambda R, e, n=n: references.monte_carlo(R, e, n, seed=1)[0])
@@ -160,11 +163,7 @@ def reference_rows(s: Settings, eps, ref) -> list[Row]:
             row.t_vector[out] = per_point
             row.t_scalar[out] = per_point
         sub = np.array(pts)
-        idx = [int(np.argmin(np.abs(eps - p))) for p in pts]
-        if not np.allclose(eps[idx], sub):  # grid lacks the points: evaluate exact there
-            sub_ref = _exact_at(sub)
-        else:
-            sub_ref = {k: {C: v[C][idx] for C in v} for k, v in ref.items()}
+        sub_ref = reference_values(f, sub, s.concentrations)
         scale = {C: ((CO / 0.5) ** 0.5 - 1) / ((CO / C) ** 0.5 - 1) for C in s.concentrations}
 
         def values_at(out, _eps, C):
@@ -174,14 +173,6 @@ def reference_rows(s: Settings, eps, ref) -> list[Row]:
         row.err = errors(values_at, sub, sub_ref)
         rows.append(row)
     return rows
-
-
-def _exact_at(eps):
-    res = evaluate(eps, 0.5, model="exact")
-    out = {}
-    for name in OUTPUTS:
-        out[name] = {0.5: getattr(res, name)}
-    return out
 
 
 def mark_pareto(rows: list[Row]) -> None:
@@ -318,7 +309,9 @@ def run(out_dir: Path, s: Settings = Settings(), progress=print) -> list[Path]:
     """Measure everything, then write report.md and speed_vs_error.png into ``out_dir``."""
     rng = np.random.default_rng(0)
     progress("reference values at 30 digits ...")
-    eps, _, ref = reference_values(s)
+    f = exact_relations()
+    eps = np.linspace(0.0, 1.0, s.grid)
+    ref = reference_values(f, eps, s.concentrations)
     rows = []
     for name in available_models():
         progress(f"timing {name} ...")
@@ -328,7 +321,7 @@ def run(out_dir: Path, s: Settings = Settings(), progress=print) -> list[Path]:
             *((e, C, CO) if out.startswith("T2") else (e,))), eps, ref)
         rows.append(row)
     progress("references (Monte Carlo, mpmath quadrature) ...")
-    rows += reference_rows(s, eps, ref)
+    rows += reference_rows(s, f)
     mark_pareto(rows)
     progress("targets ...")
     tg = targets(s, rng)
