@@ -170,3 +170,18 @@ def test_example_scenes_parse(repo):
     for path in sorted((repo / "scenes").glob("*.toml")):
         sc = load_scene(path)
         assert isinstance(sc, Scene) and sc.out_dir.parent == Path(path).parent
+
+
+def test_dask_grid_too_large_for_memory_is_written_band_by_band(tmp_path, monkeypatch):
+    import roughdisks.scene as scene_module
+
+    data = {"scene": {"outputs": ["T22_star"], "model": "paper"},
+            "material": {"epsilon": {"start": 0.0, "stop": 1.0, "count": 29}},
+            "flow": {"concentration": {"start": 0.05, "stop": 0.9, "count": 31}}}
+    plain = replace(parse_scene(data, "t"), out_dir=tmp_path / "np")
+    run(plain, progress_bar=False, echo=lambda *x: None)
+    monkeypatch.setattr(scene_module, "IN_MEMORY_POINTS", 0)
+    banded = run(replace(plain, chunks=64, out_dir=tmp_path / "dask"), progress_bar=False, echo=lambda *x: None)
+    assert banded["results"][0][1]["values"] is None
+    assert (tmp_path / "np" / "results.csv").read_text() == (tmp_path / "dask" / "results.csv").read_text()
+    assert sorted(p.name for p in (tmp_path / "dask").iterdir()) == ["results.csv", "results.json"]

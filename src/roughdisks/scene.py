@@ -65,6 +65,9 @@ KEYS = {
     "output": {"dir", "formats", "chunks"},
 }
 UNITS = {"T21": "N/m", "T22": "N/m"}
+#: chunked grids up to this size are computed once and kept in memory (JSON values, plot);
+#: larger ones are computed and written one band of epsilon rows at a time
+IN_MEMORY_POINTS = 10**5
 
 
 class SceneError(ValueError):
@@ -347,7 +350,7 @@ def summary(scene: Scene, models_results) -> str:
                                                    for c in (scene.concentration[0], scene.concentration[-1]))]
     for model, res in models_results:
         if res["values"] is None:
-            lines.append(f"{model:<10} (over 10^5 points: see results.csv)")
+            lines.append(f"{model:<10} (over {IN_MEMORY_POINTS:g} points: see results.csv)")
             continue
         for i, e in enumerate(scene.epsilon[:10]):
             cells = " ".join(f"{float(res['values'][o][i][j]):>18.6g}" for o in scene.outputs for j in (0, -1))
@@ -372,23 +375,26 @@ def run(scene: Scene, progress_bar: bool = True, echo=print) -> dict:
         bar.close()
     for model, why in choices:
         module = derived[model].module
+        lazy = None
         if scene.chunks:
             import dask.array as da
 
             E, C, lazy = evaluate_grid(module, scene, xp=da)
-
-            def blocks(E=E, C=C, lazy=lazy):  # one band of epsilon rows at a time, row-major
-                for i in range(E.numblocks[0]):
-                    yield (np.asarray(E.blocks[i, :]), np.asarray(C.blocks[i, :]),
-                           {o: np.asarray(v.blocks[i, :]) for o, v in lazy.items()})
-
-            small = E.size <= 10**5
-            values = {o: np.asarray(v) for o, v in lazy.items()} if small else None
+            if E.size <= IN_MEMORY_POINTS:  # small enough: compute once, write from memory
+                E, C, values, lazy = np.asarray(E), np.asarray(C), {o: np.asarray(v) for o, v in lazy.items()}, None
+            else:
+                values = None
         else:
             E, C, values = evaluate_grid(module, scene)
 
-            def blocks(E=E, C=C, values=values):
+        def blocks(E=E, C=C, values=values, lazy=lazy):
+            if lazy is None:
                 yield E, C, values
+                return
+            for i in range(E.numblocks[0]):  # one band of epsilon rows at a time, row-major
+                yield (np.asarray(E.blocks[i, :]), np.asarray(C.blocks[i, :]),
+                       {o: np.asarray(v.blocks[i, :]) for o, v in lazy.items()})
+
         results.append((model, {"why": why, "outputs": list(scene.outputs), "values": values, "blocks": blocks,
                                 "executed": derived[model].executed, "cached": derived[model].cached}))
 
