@@ -1,16 +1,36 @@
-"""Where the step cache lives, and the hashes that key it (see :mod:`.steps`).
+"""The on-disk step cache (see :mod:`.steps`): where it lives, what an entry
+holds, and the checks made before one is trusted.
 
-Results are pickled (SymPy expressions built from named symbols pickle and
-compare exactly).  Location: ``$ROUGHDISKS_CACHE_DIR``, else
-``~/.cache/roughdisks``.  Set ``ROUGHDISKS_CACHE_DIR=off`` (or pass
-``--no-cache`` to ``roughdisks derive``) to disable it.
+Location: ``$ROUGHDISKS_CACHE_DIR``, else ``~/.cache/roughdisks``; the value
+``off`` (any case), ``--no-cache`` on ``roughdisks derive``/``run``/``report``,
+or a folder that fails the checks below turns caching off.
+
+An entry is a JSON file: the step's name and full key, a sha256 of the stored
+value, and the value itself, each SymPy expression as its ``srepr`` text.
+Loading never runs code: the text is parsed with :mod:`ast` and only a fixed
+set of SymPy constructors is applied, to literal numbers and to what they
+built (strings only as a Symbol's name or a Float's digits).  An entry whose
+key or checksum does not match, or that does not parse, is a miss.
+
+The folder is created 0700; one not owned by the user or writable by group
+or others is refused, and so is one that cannot be created or written (a file
+in its place, a read-only or full disk): the run goes on uncached after one
+:class:`CacheWarning`.  Entries unused for 30 days, entries of other
+versions of the derivation unused for a day, and stray temporary files are
+pruned once per process, at the first write.
 """
 
 from __future__ import annotations
 
+import ast
 import functools
 import hashlib
+import json
 import os
+import stat
+import tempfile
+import time
+import warnings
 from pathlib import Path
 
 import sympy as sp
@@ -18,6 +38,13 @@ import sympy as sp
 from .config import ModelConfig
 
 _SOURCE_DIR = Path(__file__).resolve().parent
+FORMAT = 1
+PRUNE_UNUSED_DAYS = 30
+PRUNE_OTHER_SOURCE_DAYS = 1
+
+
+class CacheWarning(UserWarning):
+    """The derivation cache was refused or failed; the run goes on uncached."""
 
 
 @functools.lru_cache(maxsize=1)
@@ -35,7 +62,207 @@ def inputs_hash(config: ModelConfig) -> str:
 
 
 def cache_dir() -> Path | None:
+    """The configured folder, or None when caching is turned off."""
     env = os.environ.get("ROUGHDISKS_CACHE_DIR")
-    if env == "off":
+    if env is not None and env.strip().lower() == "off":
         return None
     return Path(env) if env else Path.home() / ".cache" / "roughdisks"
+
+
+# --------------------------------------------------------------------------- folder checks
+
+_refused: set[str] = set()  # folders already warned about (and so not used again)
+_pruned: set[str] = set()
+
+
+def _refuse(root: Path, why: str) -> None:
+    if str(root) not in _refused:
+        _refused.add(str(root))
+        warnings.warn(f"derivation cache {root}: {why}; running uncached", CacheWarning, stacklevel=4)
+
+
+def usable_dir() -> Path | None:
+    """The cache folder, created 0700 if missing, or None (off, or refused with a warning)."""
+    root = cache_dir()
+    if root is None or str(root) in _refused:
+        return None
+    try:
+        root.parent.mkdir(parents=True, exist_ok=True)
+        try:
+            root.mkdir(mode=0o700)
+        except FileExistsError:
+            pass
+        st = root.stat()
+    except OSError as exc:
+        _refuse(root, f"cannot create it ({exc.strerror or exc})")
+        return None
+    if not stat.S_ISDIR(st.st_mode):
+        _refuse(root, "not a folder")
+        return None
+    if hasattr(os, "getuid") and st.st_uid != os.getuid():
+        _refuse(root, f"owned by another user (uid {st.st_uid})")
+        return None
+    if st.st_mode & (stat.S_IWGRP | stat.S_IWOTH):
+        _refuse(root, f"writable by others (mode {stat.S_IMODE(st.st_mode):o}); make it 0700")
+        return None
+    return root
+
+
+# --------------------------------------------------------------------------- values as text
+
+def _encode(value):
+    if isinstance(value, sp.Basic):
+        return {"expr": sp.srepr(value)}
+    if isinstance(value, str):
+        return {"str": value}
+    if isinstance(value, dict):
+        return {"dict": [[_encode(k), _encode(v)] for k, v in value.items()]}
+    raise TypeError(f"cannot cache a {type(value).__name__}")
+
+
+def _constructors() -> dict:
+    from .averaging import J_asin, J_sqrt
+
+    names = ("Add", "Mul", "Pow", "Symbol", "Integer", "Rational", "Float", "Tuple", "hyper",
+             "sin", "cos", "tan", "asin", "acos", "atan", "exp", "log", "Abs", "sign")
+    return {**{n: getattr(sp, n) for n in names}, "J_asin": J_asin, "J_sqrt": J_sqrt}
+
+
+_CONSTANTS = {"pi": sp.pi, "E": sp.E, "I": sp.I, "oo": sp.oo, "zoo": sp.zoo, "nan": sp.nan}
+_TAKES_TEXT = {"Symbol", "Float"}  # constructors whose first argument may be a string
+
+
+def parse_srepr(text: str) -> sp.Basic:
+    """Rebuild a SymPy object from its ``srepr`` text without evaluating code.
+
+    Only the constructors of :func:`_constructors` are called; any other node
+    (names, attributes, strings elsewhere, operators) raises ValueError.
+    """
+    ctors = _constructors()
+
+    def build(node):
+        if isinstance(node, ast.Constant) and type(node.value) in (int, bool):
+            return node.value
+        if isinstance(node, ast.UnaryOp) and isinstance(node.op, ast.USub) \
+                and isinstance(node.operand, ast.Constant) and type(node.operand.value) is int:
+            return -node.operand.value
+        if isinstance(node, ast.Name) and node.id in _CONSTANTS:
+            return _CONSTANTS[node.id]
+        if isinstance(node, ast.Call) and isinstance(node.func, ast.Name) and node.func.id in ctors:
+            name = node.func.id
+            args = []
+            for i, a in enumerate(node.args):
+                if isinstance(a, ast.Constant) and isinstance(a.value, str):
+                    if i != 0 or name not in _TAKES_TEXT:
+                        raise ValueError(f"string argument to {name}")
+                    args.append(a.value)
+                else:
+                    args.append(build(a))
+            kwargs = {}
+            for kw in node.keywords:
+                if kw.arg is None or not (isinstance(kw.value, ast.Constant) and type(kw.value.value) in (int, bool)):
+                    raise ValueError(f"keyword argument to {name}")
+                kwargs[kw.arg] = kw.value.value
+            result = ctors[name](*args, **kwargs)
+            if not isinstance(result, sp.Basic):
+                raise ValueError(f"{name} did not build a SymPy object")
+            return result
+        raise ValueError(f"unexpected {type(node).__name__} in a cache entry")
+
+    result = build(ast.parse(text, mode="eval").body)
+    if not isinstance(result, sp.Basic):
+        raise ValueError("a cache entry's expression is not a SymPy object")
+    return result
+
+
+def _decode(data):
+    if not isinstance(data, dict) or len(data) != 1:
+        raise ValueError("malformed cache entry")
+    (kind, body), = data.items()
+    if kind == "expr" and isinstance(body, str):
+        return parse_srepr(body)
+    if kind == "str" and isinstance(body, str):
+        return body
+    if kind == "dict" and isinstance(body, list):
+        return {_decode(k): _decode(v) for k, v in body}
+    raise ValueError("malformed cache entry")
+
+
+def _digest(value_json) -> str:
+    return hashlib.sha256(json.dumps(value_json, sort_keys=True, separators=(",", ":")).encode()).hexdigest()
+
+
+# --------------------------------------------------------------------------- entries
+
+def _path(root: Path, step: str, key: str) -> Path:
+    return root / f"step-{source_hash()[:12]}-{step}-{key[:32]}.json"
+
+
+def load(step: str, key: str):
+    """The cached value of ``step`` under ``key``, or None (a miss)."""
+    root = usable_dir()
+    if root is None:
+        return None
+    path = _path(root, step, key)
+    try:
+        entry = json.loads(path.read_text(encoding="utf-8"))
+        if not (isinstance(entry, dict) and entry.get("format") == FORMAT and entry.get("step") == step
+                and entry.get("key") == key and entry.get("sha256") == _digest(entry.get("value"))):
+            return None
+        value = _decode(entry["value"])
+    except (OSError, ValueError, TypeError, KeyError, RecursionError, SyntaxError, sp.SympifyError):
+        return None
+    try:
+        os.utime(path)  # mark as used, for pruning
+    except OSError:
+        pass
+    return value
+
+
+def store(step: str, key: str, value) -> None:
+    """Write an entry (temporary file and rename); on any failure, warn once and stop caching."""
+    root = usable_dir()
+    if root is None:
+        return
+    value_json = _encode(value)
+    entry = {"format": FORMAT, "step": step, "key": key, "source": source_hash(),
+             "sha256": _digest(value_json), "value": value_json}
+    tmp = None
+    try:
+        _prune(root)
+        fd, tmp = tempfile.mkstemp(dir=root, prefix=".entry-", suffix=".tmp")
+        with os.fdopen(fd, "w", encoding="utf-8") as fh:
+            json.dump(entry, fh)
+        os.replace(tmp, _path(root, step, key))
+        tmp = None
+    except OSError as exc:
+        _refuse(root, f"cannot write to it ({exc.strerror or exc})")
+    finally:
+        if tmp is not None:
+            Path(tmp).unlink(missing_ok=True)
+
+
+def _prune(root: Path) -> None:
+    """Remove unused entries, other derivations' old entries, old pickles and stray temp files."""
+    if str(root) in _pruned:
+        return
+    _pruned.add(str(root))
+    now, day = time.time(), 86400.0
+    mine = f"step-{source_hash()[:12]}-"
+    for path in root.iterdir():
+        try:
+            age = now - path.stat().st_mtime
+            name = path.name
+            if name.endswith(".pkl") and name.startswith("step-"):
+                stale = True  # the old pickle format, never read again
+            elif name.startswith(".entry-") and name.endswith(".tmp"):
+                stale = age > 3600
+            elif name.startswith("step-") and name.endswith(".json"):
+                stale = age > PRUNE_UNUSED_DAYS * day or (
+                    not name.startswith(mine) and age > PRUNE_OTHER_SOURCE_DAYS * day)
+            else:
+                stale = False
+            if stale:
+                path.unlink()
+        except OSError:
+            pass

@@ -15,16 +15,14 @@ configuration re-derives only the steps that read what changed.
 from __future__ import annotations
 
 import hashlib
-import os
-import pickle
-import tempfile
 from dataclasses import dataclass
 from typing import Callable
 
 import sympy as sp
 
 from . import averages
-from .cache import cache_dir, source_hash
+from . import cache
+from .cache import source_hash
 from .collision import solve_collision
 from .config import ModelConfig
 from .kinematics import mean_spin
@@ -96,25 +94,14 @@ class Pipeline:
         step = STEPS[name]
         deps = [self._resolve(d) for d in step.deps]
         key = self._key(step, [k for k, _ in deps])
-        root = cache_dir()
-        path = root / f"step-{name}-{key[:32]}.pkl" if root else None
-        result = None
-        if path is not None:
-            try:
-                result = pickle.loads(path.read_bytes())
-                self.cached.append(name)
-            except Exception:  # missing, truncated or foreign entry: recompute
-                result = None
-        if result is None:
+        result = cache.load(name, key)
+        if result is not None:
+            self.cached.append(name)
+        else:
             if self.progress:
                 self.progress(name)
             result = step.run(self.config, *(value for _, value in deps))
             self.executed.append(name)
-            if path is not None:
-                root.mkdir(parents=True, exist_ok=True)
-                fd, tmp = tempfile.mkstemp(dir=root, suffix=".tmp")
-                with os.fdopen(fd, "wb") as fh:
-                    pickle.dump(result, fh)
-                os.replace(tmp, path)
+            cache.store(name, key, result)
         self._memo[name] = (key, result)
         return self._memo[name]

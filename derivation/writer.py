@@ -3,10 +3,9 @@
 from __future__ import annotations
 
 import difflib
-import os
-import tempfile
 from pathlib import Path
 
+from ..files import OutputFolder, write_file
 from . import ladder
 from .codegen import derive, render_model, render_package_init
 from .config import MODELS, ModelConfig
@@ -23,26 +22,20 @@ def render_all(configs: list[ModelConfig] | None = None) -> dict[str, str]:
     return dict(sorted(files.items()))
 
 
-def write_files(files: dict[str, str], out: Path) -> list[Path]:
-    """Write each file through a temporary file in ``out`` and an atomic rename.
+def write_files(files: dict[str, str], out: Path) -> tuple[list[Path], list[str]]:
+    """Write every file into a new folder built beside ``out`` and swapped in
+    (:class:`roughdisks.files.OutputFolder`); returns the paths written and the
+    names of the old files carried over unchanged.
 
     Everything is rendered before this is called, so a derivation that fails
-    leaves ``out`` untouched; a crash here leaves each file old or new, never
-    half-written.
+    leaves ``out`` untouched, and so does a failure while writing (a full disk):
+    ``out`` is either the old folder or the whole new one.
     """
-    out.mkdir(parents=True, exist_ok=True)
-    written = []
-    for name, text in files.items():
-        fd, tmp = tempfile.mkstemp(dir=out, prefix=f".{name}.", suffix=".tmp")
-        try:
-            with os.fdopen(fd, "w", encoding="utf-8", newline="\n") as fh:
-                fh.write(text)
-            os.replace(tmp, out / name)
-        except BaseException:
-            Path(tmp).unlink(missing_ok=True)
-            raise
-        written.append(out / name)
-    return written
+    folder = OutputFolder(out)
+    with folder as stage:
+        for name, text in files.items():
+            write_file(stage / name, text)
+    return [Path(out) / name for name in files], folder.kept
 
 
 def diff_files(files: dict[str, str], out: Path) -> str:

@@ -1,7 +1,7 @@
 # ---------------------------------------------------------------------------
 # GENERATED FILE -- DO NOT EDIT.  Regenerate with:  roughdisks derive
 # Model: exact (B=0;K=1/2;asin=exact;maclaurin_terms=4;name=exact;r_order=None;trig=exact)
-# SymPy 1.14.0; derivation inputs sha256: 200a1d29e18397f9d475afc12aef3abc92b24aa47af3355f1d0944b596b563a1
+# SymPy 1.14.0; derivation inputs sha256: 721084263b4042bcf103e6795171d729ed67e6fd6b9de52dc9a9eab2e4e9f244
 # Operation count (after CSE): R: 16, v_prime: 12, w_prime: 17, delta_M1: 2, delta_M2: 87, delta_E: 15, T21_star: 22, T22_star: 98, Tr_over_Tt: 17, evaluate: 115
 # ---------------------------------------------------------------------------
 """Constitutive relations of the 'exact' model (Shen & Hopkins, rough disks).
@@ -29,7 +29,7 @@ import numpy
 MODEL = 'exact'
 CONFIG = {'name': 'exact', 'asin': 'exact', 'trig': 'exact', 'maclaurin_terms': '4', 'r_order': 'None', 'K': '1/2', 'B': '0'}
 SYMPY_VERSION = '1.14.0'
-INPUTS_SHA256 = '200a1d29e18397f9d475afc12aef3abc92b24aa47af3355f1d0944b596b563a1'
+INPUTS_SHA256 = '721084263b4042bcf103e6795171d729ed67e6fd6b9de52dc9a9eab2e4e9f244'
 OPERATION_COUNT = {'R': 16, 'v_prime': 12, 'w_prime': 17, 'delta_M1': 2, 'delta_M2': 87, 'delta_E': 15, 'T21_star': 22, 'T22_star': 98, 'Tr_over_Tt': 17, 'evaluate': 115}
 OUTPUTS = ('R', 'v_prime', 'w_prime', 'delta_M1', 'delta_M2', 'delta_E', 'T21_star', 'T22_star', 'Tr_over_Tt')
 

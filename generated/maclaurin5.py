@@ -1,7 +1,7 @@
 # ---------------------------------------------------------------------------
 # GENERATED FILE -- DO NOT EDIT.  Regenerate with:  roughdisks derive
 # Model: maclaurin5 (B=0;K=1/2;asin=linear;maclaurin_terms=5;name=maclaurin5;r_order=2;trig=maclaurin)
-# SymPy 1.14.0; derivation inputs sha256: bc13a91ef28f2a633e135cba6049787618c25f46598d2195910be0746915a42d
+# SymPy 1.14.0; derivation inputs sha256: 5f0175d062b6d8265258849d971d55ec5bfeac66f750f4ddcdbbf90a98028a71
 # Operation count (after CSE): R: 16, v_prime: 12, w_prime: 17, delta_M1: 2, delta_M2: 19, delta_E: 15, T21_star: 22, T22_star: 29, Tr_over_Tt: 17, evaluate: 49
 # ---------------------------------------------------------------------------
 """Constitutive relations of the 'maclaurin5' model (Shen & Hopkins, rough disks).
@@ -28,7 +28,7 @@ import numpy
 MODEL = 'maclaurin5'
 CONFIG = {'name': 'maclaurin5', 'asin': 'linear', 'trig': 'maclaurin', 'maclaurin_terms': '5', 'r_order': '2', 'K': '1/2', 'B': '0'}
 SYMPY_VERSION = '1.14.0'
-INPUTS_SHA256 = 'bc13a91ef28f2a633e135cba6049787618c25f46598d2195910be0746915a42d'
+INPUTS_SHA256 = '5f0175d062b6d8265258849d971d55ec5bfeac66f750f4ddcdbbf90a98028a71'
 OPERATION_COUNT = {'R': 16, 'v_prime': 12, 'w_prime': 17, 'delta_M1': 2, 'delta_M2': 19, 'delta_E': 15, 'T21_star': 22, 'T22_star': 29, 'Tr_over_Tt': 17, 'evaluate': 49}
 OUTPUTS = ('R', 'v_prime', 'w_prime', 'delta_M1', 'delta_M2', 'delta_E', 'T21_star', 'T22_star', 'Tr_over_Tt')
 

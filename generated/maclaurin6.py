@@ -1,7 +1,7 @@
 # ---------------------------------------------------------------------------
 # GENERATED FILE -- DO NOT EDIT.  Regenerate with:  roughdisks derive
 # Model: maclaurin6 (B=0;K=1/2;asin=linear;maclaurin_terms=6;name=maclaurin6;r_order=2;trig=maclaurin)
-# SymPy 1.14.0; derivation inputs sha256: 13af99df0da14df63b5fc6d76e97e0eb6df6a2b708679167db15f67a68cf13d2
+# SymPy 1.14.0; derivation inputs sha256: b944085aac901cabccff2a324c0ecd2a6a22274905b023fe18a4cfb54011e667
 # Operation count (after CSE): R: 16, v_prime: 12, w_prime: 17, delta_M1: 2, delta_M2: 19, delta_E: 15, T21_star: 22, T22_star: 29, Tr_over_Tt: 17, evaluate: 49
 # ---------------------------------------------------------------------------
 """Constitutive relations of the 'maclaurin6' model (Shen & Hopkins, rough disks).
@@ -28,7 +28,7 @@ import numpy
 MODEL = 'maclaurin6'
 CONFIG = {'name': 'maclaurin6', 'asin': 'linear', 'trig': 'maclaurin', 'maclaurin_terms': '6', 'r_order': '2', 'K': '1/2', 'B': '0'}
 SYMPY_VERSION = '1.14.0'
-INPUTS_SHA256 = '13af99df0da14df63b5fc6d76e97e0eb6df6a2b708679167db15f67a68cf13d2'
+INPUTS_SHA256 = 'b944085aac901cabccff2a324c0ecd2a6a22274905b023fe18a4cfb54011e667'
 OPERATION_COUNT = {'R': 16, 'v_prime': 12, 'w_prime': 17, 'delta_M1': 2, 'delta_M2': 19, 'delta_E': 15, 'T21_star': 22, 'T22_star': 29, 'Tr_over_Tt': 17, 'evaluate': 49}
 OUTPUTS = ('R', 'v_prime', 'w_prime', 'delta_M1', 'delta_M2', 'delta_E', 'T21_star', 'T22_star', 'Tr_over_Tt')
 

@@ -1,7 +1,7 @@
 # ---------------------------------------------------------------------------
 # GENERATED FILE -- DO NOT EDIT.  Regenerate with:  roughdisks derive
 # Model: maclaurin8 (B=0;K=1/2;asin=linear;maclaurin_terms=8;name=maclaurin8;r_order=2;trig=maclaurin)
-# SymPy 1.14.0; derivation inputs sha256: d6f1f2a104d3a827ac07a7c129be684f3368a018070a0fd8dd0fe03660b5f786
+# SymPy 1.14.0; derivation inputs sha256: 0b6c48bfe9f437887b759b85ce77f4764d9b978cc8177183a0c9c19939b031e4
 # Operation count (after CSE): R: 16, v_prime: 12, w_prime: 17, delta_M1: 2, delta_M2: 19, delta_E: 15, T21_star: 22, T22_star: 29, Tr_over_Tt: 17, evaluate: 49
 # ---------------------------------------------------------------------------
 """Constitutive relations of the 'maclaurin8' model (Shen & Hopkins, rough disks).
@@ -28,7 +28,7 @@ import numpy
 MODEL = 'maclaurin8'
 CONFIG = {'name': 'maclaurin8', 'asin': 'linear', 'trig': 'maclaurin', 'maclaurin_terms': '8', 'r_order': '2', 'K': '1/2', 'B': '0'}
 SYMPY_VERSION = '1.14.0'
-INPUTS_SHA256 = 'd6f1f2a104d3a827ac07a7c129be684f3368a018070a0fd8dd0fe03660b5f786'
+INPUTS_SHA256 = '0b6c48bfe9f437887b759b85ce77f4764d9b978cc8177183a0c9c19939b031e4'
 OPERATION_COUNT = {'R': 16, 'v_prime': 12, 'w_prime': 17, 'delta_M1': 2, 'delta_M2': 19, 'delta_E': 15, 'T21_star': 22, 'T22_star': 29, 'Tr_over_Tt': 17, 'evaluate': 49}
 OUTPUTS = ('R', 'v_prime', 'w_prime', 'delta_M1', 'delta_M2', 'delta_E', 'T21_star', 'T22_star', 'Tr_over_Tt')
 

@@ -1,7 +1,7 @@
 # ---------------------------------------------------------------------------
 # GENERATED FILE -- DO NOT EDIT.  Regenerate with:  roughdisks derive
 # Model: paper (B=0;K=1/2;asin=linear;maclaurin_terms=4;name=paper;r_order=2;trig=maclaurin)
-# SymPy 1.14.0; derivation inputs sha256: 09a32fd5395602c0025ebc88dd90cab33d6b76035c8544503ac451b575170571
+# SymPy 1.14.0; derivation inputs sha256: 0cc7b3c63f1fe61e5536d4789a9889f11113ca93576de06de5114a61f14f1a8a
 # Operation count (after CSE): R: 16, v_prime: 12, w_prime: 17, delta_M1: 2, delta_M2: 19, delta_E: 15, T21_star: 22, T22_star: 29, Tr_over_Tt: 17, evaluate: 49
 # ---------------------------------------------------------------------------
 """Constitutive relations of the 'paper' model (Shen & Hopkins, rough disks).
@@ -28,7 +28,7 @@ import numpy
 MODEL = 'paper'
 CONFIG = {'name': 'paper', 'asin': 'linear', 'trig': 'maclaurin', 'maclaurin_terms': '4', 'r_order': '2', 'K': '1/2', 'B': '0'}
 SYMPY_VERSION = '1.14.0'
-INPUTS_SHA256 = '09a32fd5395602c0025ebc88dd90cab33d6b76035c8544503ac451b575170571'
+INPUTS_SHA256 = '0cc7b3c63f1fe61e5536d4789a9889f11113ca93576de06de5114a61f14f1a8a'
 OPERATION_COUNT = {'R': 16, 'v_prime': 12, 'w_prime': 17, 'delta_M1': 2, 'delta_M2': 19, 'delta_E': 15, 'T21_star': 22, 'T22_star': 29, 'Tr_over_Tt': 17, 'evaluate': 49}
 OUTPUTS = ('R', 'v_prime', 'w_prime', 'delta_M1', 'delta_M2', 'delta_E', 'T21_star', 'T22_star', 'Tr_over_Tt')
 

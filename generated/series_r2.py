@@ -1,7 +1,7 @@
 # ---------------------------------------------------------------------------
 # GENERATED FILE -- DO NOT EDIT.  Regenerate with:  roughdisks derive
 # Model: series_r2 (B=0;K=1/2;asin=exact;maclaurin_terms=4;name=series_r2;r_order=2;trig=exact)
-# SymPy 1.14.0; derivation inputs sha256: a48c894fbb0525b0ba3cc19dd0a0a04e1b53d1f3f086f2e74ab14e057cb0436c
+# SymPy 1.14.0; derivation inputs sha256: c3dbd5ee0416a191ec67050f8de475a6eccdb76491a4b29de324618fb70623a7
 # Operation count (after CSE): R: 16, v_prime: 12, w_prime: 17, delta_M1: 2, delta_M2: 19, delta_E: 15, T21_star: 22, T22_star: 29, Tr_over_Tt: 17, evaluate: 49
 # ---------------------------------------------------------------------------
 """Constitutive relations of the 'series_r2' model (Shen & Hopkins, rough disks).
@@ -28,7 +28,7 @@ import numpy
 MODEL = 'series_r2'
 CONFIG = {'name': 'series_r2', 'asin': 'exact', 'trig': 'exact', 'maclaurin_terms': '4', 'r_order': '2', 'K': '1/2', 'B': '0'}
 SYMPY_VERSION = '1.14.0'
-INPUTS_SHA256 = 'a48c894fbb0525b0ba3cc19dd0a0a04e1b53d1f3f086f2e74ab14e057cb0436c'
+INPUTS_SHA256 = 'c3dbd5ee0416a191ec67050f8de475a6eccdb76491a4b29de324618fb70623a7'
 OPERATION_COUNT = {'R': 16, 'v_prime': 12, 'w_prime': 17, 'delta_M1': 2, 'delta_M2': 19, 'delta_E': 15, 'T21_star': 22, 'T22_star': 29, 'Tr_over_Tt': 17, 'evaluate': 49}
 OUTPUTS = ('R', 'v_prime', 'w_prime', 'delta_M1', 'delta_M2', 'delta_E', 'T21_star', 'T22_star', 'Tr_over_Tt')
 

@@ -1,7 +1,7 @@
 # ---------------------------------------------------------------------------
 # GENERATED FILE -- DO NOT EDIT.  Regenerate with:  roughdisks derive
 # Model: series_r4 (B=0;K=1/2;asin=exact;maclaurin_terms=4;name=series_r4;r_order=4;trig=exact)
-# SymPy 1.14.0; derivation inputs sha256: 9e53568f405e6ce494abd28a7294dca23cde86c8611401ccacc53b20749d114b
+# SymPy 1.14.0; derivation inputs sha256: 4b8975386815e8282d4503e8d0dd24d65c165c235a93d8718a243cb7fc3caebc
 # Operation count (after CSE): R: 16, v_prime: 12, w_prime: 17, delta_M1: 2, delta_M2: 24, delta_E: 15, T21_star: 22, T22_star: 33, Tr_over_Tt: 17, evaluate: 57
 # ---------------------------------------------------------------------------
 """Constitutive relations of the 'series_r4' model (Shen & Hopkins, rough disks).
@@ -29,7 +29,7 @@ import numpy
 MODEL = 'series_r4'
 CONFIG = {'name': 'series_r4', 'asin': 'exact', 'trig': 'exact', 'maclaurin_terms': '4', 'r_order': '4', 'K': '1/2', 'B': '0'}
 SYMPY_VERSION = '1.14.0'
-INPUTS_SHA256 = '9e53568f405e6ce494abd28a7294dca23cde86c8611401ccacc53b20749d114b'
+INPUTS_SHA256 = '4b8975386815e8282d4503e8d0dd24d65c165c235a93d8718a243cb7fc3caebc'
 OPERATION_COUNT = {'R': 16, 'v_prime': 12, 'w_prime': 17, 'delta_M1': 2, 'delta_M2': 24, 'delta_E': 15, 'T21_star': 22, 'T22_star': 33, 'Tr_over_Tt': 17, 'evaluate': 57}
 OUTPUTS = ('R', 'v_prime', 'w_prime', 'delta_M1', 'delta_M2', 'delta_E', 'T21_star', 'T22_star', 'Tr_over_Tt')
 

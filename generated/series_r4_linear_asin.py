@@ -1,7 +1,7 @@
 # ---------------------------------------------------------------------------
 # GENERATED FILE -- DO NOT EDIT.  Regenerate with:  roughdisks derive
 # Model: series_r4_linear_asin (B=0;K=1/2;asin=linear;maclaurin_terms=4;name=series_r4_linear_asin;r_order=4;trig=exact)
-# SymPy 1.14.0; derivation inputs sha256: 3077d82bde1a66795adb8d747b55318d7d4acbc041b054fc3cd7eaa4b60df579
+# SymPy 1.14.0; derivation inputs sha256: aee7c76f986a02cfd2a4d0957b147e7870ebdd2e8ba231ef608d74173161af1a
 # Operation count (after CSE): R: 16, v_prime: 12, w_prime: 17, delta_M1: 2, delta_M2: 24, delta_E: 15, T21_star: 22, T22_star: 33, Tr_over_Tt: 17, evaluate: 57
 # ---------------------------------------------------------------------------
 """Constitutive relations of the 'series_r4_linear_asin' model (Shen & Hopkins, rough disks).
@@ -29,7 +29,7 @@ import numpy
 MODEL = 'series_r4_linear_asin'
 CONFIG = {'name': 'series_r4_linear_asin', 'asin': 'linear', 'trig': 'exact', 'maclaurin_terms': '4', 'r_order': '4', 'K': '1/2', 'B': '0'}
 SYMPY_VERSION = '1.14.0'
-INPUTS_SHA256 = '3077d82bde1a66795adb8d747b55318d7d4acbc041b054fc3cd7eaa4b60df579'
+INPUTS_SHA256 = 'aee7c76f986a02cfd2a4d0957b147e7870ebdd2e8ba231ef608d74173161af1a'
 OPERATION_COUNT = {'R': 16, 'v_prime': 12, 'w_prime': 17, 'delta_M1': 2, 'delta_M2': 24, 'delta_E': 15, 'T21_star': 22, 'T22_star': 33, 'Tr_over_Tt': 17, 'evaluate': 57}
 OUTPUTS = ('R', 'v_prime', 'w_prime', 'delta_M1', 'delta_M2', 'delta_E', 'T21_star', 'T22_star', 'Tr_over_Tt')
 

@@ -1,7 +1,7 @@
 # ---------------------------------------------------------------------------
 # GENERATED FILE -- DO NOT EDIT.  Regenerate with:  roughdisks derive
 # Model: series_r6 (B=0;K=1/2;asin=exact;maclaurin_terms=4;name=series_r6;r_order=6;trig=exact)
-# SymPy 1.14.0; derivation inputs sha256: a182ab8e8d1e06a03a662768d0b16139fb5cc68b60fc3a3f2faf761ca4908e33
+# SymPy 1.14.0; derivation inputs sha256: 7bac6797198cbafdc6187f909bf724014c74823c206a5cc70d22e89e44d94172
 # Operation count (after CSE): R: 16, v_prime: 12, w_prime: 17, delta_M1: 2, delta_M2: 29, delta_E: 15, T21_star: 22, T22_star: 38, Tr_over_Tt: 17, evaluate: 65
 # ---------------------------------------------------------------------------
 """Constitutive relations of the 'series_r6' model (Shen & Hopkins, rough disks).
@@ -30,7 +30,7 @@ import numpy
 MODEL = 'series_r6'
 CONFIG = {'name': 'series_r6', 'asin': 'exact', 'trig': 'exact', 'maclaurin_terms': '4', 'r_order': '6', 'K': '1/2', 'B': '0'}
 SYMPY_VERSION = '1.14.0'
-INPUTS_SHA256 = 'a182ab8e8d1e06a03a662768d0b16139fb5cc68b60fc3a3f2faf761ca4908e33'
+INPUTS_SHA256 = '7bac6797198cbafdc6187f909bf724014c74823c206a5cc70d22e89e44d94172'
 OPERATION_COUNT = {'R': 16, 'v_prime': 12, 'w_prime': 17, 'delta_M1': 2, 'delta_M2': 29, 'delta_E': 15, 'T21_star': 22, 'T22_star': 38, 'Tr_over_Tt': 17, 'evaluate': 65}
 OUTPUTS = ('R', 'v_prime', 'w_prime', 'delta_M1', 'delta_M2', 'delta_E', 'T21_star', 'T22_star', 'Tr_over_Tt')
 

@@ -1,7 +1,7 @@
 # ---------------------------------------------------------------------------
 # GENERATED FILE -- DO NOT EDIT.  Regenerate with:  roughdisks derive
 # Model: series_r8 (B=0;K=1/2;asin=exact;maclaurin_terms=4;name=series_r8;r_order=8;trig=exact)
-# SymPy 1.14.0; derivation inputs sha256: 903bffff2ac52e04b607a78402a371bfbbbe53268df9b76a6facd6a19de4dc62
+# SymPy 1.14.0; derivation inputs sha256: 9f856d0a8fa84b47f3b1e822d04ccfa50252aa649fe16818daa0a6e9ff2b0622
 # Operation count (after CSE): R: 16, v_prime: 12, w_prime: 17, delta_M1: 2, delta_M2: 34, delta_E: 15, T21_star: 22, T22_star: 43, Tr_over_Tt: 17, evaluate: 73
 # ---------------------------------------------------------------------------
 """Constitutive relations of the 'series_r8' model (Shen & Hopkins, rough disks).
@@ -31,7 +31,7 @@ import numpy
 MODEL = 'series_r8'
 CONFIG = {'name': 'series_r8', 'asin': 'exact', 'trig': 'exact', 'maclaurin_terms': '4', 'r_order': '8', 'K': '1/2', 'B': '0'}
 SYMPY_VERSION = '1.14.0'
-INPUTS_SHA256 = '903bffff2ac52e04b607a78402a371bfbbbe53268df9b76a6facd6a19de4dc62'
+INPUTS_SHA256 = '9f856d0a8fa84b47f3b1e822d04ccfa50252aa649fe16818daa0a6e9ff2b0622'
 OPERATION_COUNT = {'R': 16, 'v_prime': 12, 'w_prime': 17, 'delta_M1': 2, 'delta_M2': 34, 'delta_E': 15, 'T21_star': 22, 'T22_star': 43, 'Tr_over_Tt': 17, 'evaluate': 73}
 OUTPUTS = ('R', 'v_prime', 'w_prime', 'delta_M1', 'delta_M2', 'delta_E', 'T21_star', 'T22_star', 'Tr_over_Tt')
 

@@ -86,7 +86,7 @@ def test_stresses_are_scaled_dimensionless_stresses():
     (dict(epsilon=-0.1, concentration=0.5), r"epsilon must be in \[0, 1\]"),
     (dict(epsilon=0.5, concentration=0.0), r"concentration must be in \(0, 0.906\)"),
     (dict(epsilon=0.5, concentration=0.95), r"concentration must be in \(0, 0.906\)"),
-    (dict(epsilon=0.5, concentration=0.5, Co=1.0), r"Co must be in \(0, 0.9069"),
+    (dict(epsilon=0.5, concentration=0.5, Co=1.0), r"Co must be in \(0, 0.9068996821171089\]"),
     (dict(epsilon=0.5, concentration=0.5, model="nope"), r"model must be one of paper, maclaurin5, .*, exact; got 'nope'"),
     (dict(epsilon="abc", concentration=0.5), r"epsilon must be a real number"),
     (dict(epsilon=[0.5, 0.7, 2.0], concentration=0.5), r"got 2.0 at index \(2,\)"),

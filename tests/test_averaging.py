@@ -41,19 +41,21 @@ def _series_value(expr, R, eps):
 
 @pytest.mark.parametrize("eps", [0.0, 0.6, 1.0])
 def test_exact_trig_series_is_the_taylor_polynomial_of_the_true_average(eps):
-    """The R^2-truncated averages with exact asin and trig differ from
-    quadrature of the raw collision map by O(R^3) or O(R^4): halving R must cut
-    the error by at least 6x (a wrong R^0, R^1 or R^2 coefficient gives 2x or 4x),
-    unless the truncated series is already exact to round-off (dM1 is linear in R)."""
+    """The R^2-truncated averages with exact asin and trig against quadrature of
+    the raw collision map: dM1, dE and w'^2 are exact polynomials of degree <= 2
+    in R, so they must agree to round-off at every R; dM2 is not, so its error
+    is O(R^3) or smaller: above round-off, and halving R cuts it at least 6x
+    (a wrong R^0, R^1 or R^2 coefficient gives 2x or 4x)."""
     avg = collision_averages(EXACT_R2)
     errors = {}
     for R in (0.1, 0.05):
         ref = reference.averages(R, eps)
         for name in ("dM1", "dM2", "dE", "w2"):
             errors.setdefault(name, []).append(abs(_series_value(getattr(avg, name), R, eps) - ref[name]))
-    for name, (e1, e2) in errors.items():
-        assert e1 < 2e-3, name
-        assert e2 < e1 / 6 or e1 < 1e-13, (name, e1, e2)
+    for name in ("dM1", "dE", "w2"):
+        assert max(errors[name]) < 1e-13, (name, errors[name])
+    e1, e2 = errors["dM2"]
+    assert 1e-10 < e1 < 2e-3 and e2 < e1 / 6, (e1, e2)
 
 
 def test_exact_r2_coefficients_are_the_known_rationals():

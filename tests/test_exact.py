@@ -162,11 +162,54 @@ def test_ladder_errors_are_committed_for_every_rung_and_output():
     for row in table.values():
         assert set(row) == {"v_prime", "w_prime", "R", "T21_star", "T22_star", "Tr_over_Tt"}
     assert all(v["max"] < 1e-13 for v in table["exact"].values())
-    # more Maclaurin terms and higher series orders get closer to exact for T22*
-    t22 = [table[n]["T22_star"]["max"] for n in ("series_r2", "series_r4", "series_r6", "series_r8")]
-    assert t22 == sorted(t22, reverse=True)
-    v = [table[n]["v_prime"]["max"] for n in ("paper", "maclaurin5", "maclaurin6", "maclaurin8")]
-    assert v == sorted(v, reverse=True)
+
+
+CLOSED = ("R", "v_prime", "w_prime", "T21_star", "T22_star", "Tr_over_Tt")
+
+
+def _independent_outputs(eps, C=0.5):
+    """The closed outputs from Gauss-Legendre averages of the raw collision map,
+    the energy balance solved by its own secant iteration (no derivation code)."""
+    return reference.outputs(lambda R, e: reference.averages(R, e, n=64), eps, C=C)
+
+
+@pytest.mark.parametrize("eps", [0.0, 0.3, 0.6, 0.8, 0.95, 1.0])
+@pytest.mark.parametrize("C", [0.1, 0.85])
+def test_closed_outputs_of_exact_against_an_independent_closure(eps, C):
+    """v', R, w', T21*, T22*, Tr/Tt of the generated exact model against a closure
+    of independently computed averages, to 1e-12 relative."""
+    ref = _independent_outputs(eps, C)
+    got = evaluate(eps, C, model="exact")
+    for key in CLOSED:
+        assert abs(float(getattr(got, key)) / ref[key] - 1) < 1e-12, key
+
+
+@pytest.mark.parametrize("rung", ["paper", "maclaurin6", "series_r4", "series_r8"])
+def test_committed_ladder_errors_recomputed_independently(rung):
+    """Each committed maximum error, at the epsilon where it was found, recomputed
+    against the independent closure: the committed JSON must be right, not only present."""
+    from roughdisks.models import ladder_errors, load_model
+
+    row = ladder_errors()["rungs"][rung]
+    module = load_model(rung)
+    for key in ("v_prime", "T21_star", "T22_star", "Tr_over_Tt"):
+        eps = row[key]["eps_at_max"]
+        ref = _independent_outputs(eps)
+        value = module.evaluate(eps, 0.5, 0.906)[key]
+        err = abs(float(value) / ref[key] - 1)
+        # committed to 3 significant digits (half a unit of the third); a committed 0 means "equal to exact"
+        committed = row[key]["max"]
+        half_unit = 0.5 * 10 ** (math.floor(math.log10(committed)) - 2) if committed else 0.0
+        assert abs(err - committed) <= half_unit + 1e-12, (key, eps, err, committed)
+
+
+def test_series_rungs_converge_towards_exact_for_T22():
+    from roughdisks.models import load_model
+
+    ref = _independent_outputs(0.0)["T22_star"]  # R is largest at eps = 0
+    errs = [abs(float(load_model(n).evaluate(0.0, 0.5, 0.906)["T22_star"]) / ref - 1)
+            for n in ("series_r2", "series_r4", "series_r6", "series_r8")]
+    assert errs == sorted(errs, reverse=True) and errs[-1] < errs[0] / 10
 
 
 def test_clenshaw_matches_numpy_chebval():

@@ -1,7 +1,11 @@
 """`roughdisks report --quick`: both files written, every model and reference present."""
 
+import os
+import stat
 import subprocess
 import sys
+
+import numpy as np
 
 from roughdisks import report
 from roughdisks.models import available_models
@@ -18,6 +22,34 @@ def test_quick_report_writes_table_and_plot(tmp_path):
         assert f"| `{name}` | T22_star |" in md
     assert "| `monte_carlo_1e3` |" in md and "Pareto" in md and "Machine:" in md
     assert (out / "speed_vs_error.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    umask = os.umask(0)
+    os.umask(umask)
+    assert {stat.S_IMODE(p.stat().st_mode) for p in out.iterdir()} == {0o666 & ~umask}  # not mkstemp's 0600
+
+
+def test_pareto_front_marks_non_dominated_rows():
+    rows = [report.Row("a", "rung", {"evaluate": 1.0}, {}, {"x": (1e-3, 0, (0, 0))}),
+            report.Row("b", "rung", {"evaluate": 2.0}, {}, {"x": (1e-6, 0, (0, 0))}),
+            report.Row("c", "rung", {"evaluate": 3.0}, {}, {"x": (1e-3, 0, (0, 0))})]
+    report.mark_pareto(rows)
+    assert [r.pareto for r in rows] == [True, True, False]
+
+
+def test_monte_carlo_reference_converges_like_one_over_sqrt_n():
+    """The Monte Carlo route's rms error over seeds falls about 10x per 100x
+    collisions (between 5x and 20x; a biased or mis-weighted sampler stalls,
+    one that ignores n does not fall at all)."""
+    from roughdisks import evaluate, references
+
+    exact = float(evaluate(0.8, 0.5, model="exact").T21_star)
+
+    def rms_error(n):
+        errs = [references.outputs(lambda R, e: references.monte_carlo(R, e, n, seed=s)[0], 0.8)["T21_star"]
+                / exact - 1 for s in range(8)]
+        return float(np.sqrt(np.mean(np.square(errs))))
+
+    small, big = rms_error(10**3), rms_error(10**5)
+    assert 5 < small / big < 20, (small, big)
 
 
 def test_pareto_front_marks_non_dominated_rows():

@@ -91,8 +91,11 @@ def test_accuracy_picks_the_cheapest_rung_that_meets_it():
 
 
 def test_unreachable_accuracy_is_a_clear_error_and_writes_nothing(tmp_path):
-    sc = replace(scene(**{"scene.model": None, "scene.accuracy": 1e-17, "scene.outputs": ["T22_star"]}),
-                 out_dir=tmp_path / "never")
+    with pytest.raises(SceneError, match=r"scene.accuracy: expected a number in \[1e-13, 1\]"):
+        scene(**{"scene.model": None, "scene.accuracy": 1e-17})
+    # past the parser (a Scene built directly), the rung choice refuses it too, before writing
+    sc = replace(scene(**{"scene.model": None, "scene.accuracy": 1e-3, "scene.outputs": ["T22_star"]}),
+                 accuracy=1e-17, out_dir=tmp_path / "never")
     with pytest.raises(SceneError, match=r"scene.accuracy: no model reaches 1e-17 .* the most accurate, exact"):
         run(sc, progress_bar=False, echo=lambda *a: None)
     assert list(tmp_path.iterdir()) == []
@@ -108,9 +111,9 @@ def test_unreachable_accuracy_is_a_clear_error_and_writes_nothing(tmp_path):
     ({"material.epsilon": [0.5, -1]}, r"material.epsilon\[1\]: expected a number in \[0, 1\]"),
     ({"material.epsilon": None}, r"material.epsilon: expected restitution values in \[0, 1\]; got 'missing'"),
     ({"flow.concentration": {"start": 0.1, "stop": 0.5}}, r"flow.concentration: expected a table with exactly"),
-    ({"flow.concentration": {"start": 0.1, "stop": 0.5, "count": 0}}, r"flow.concentration.count: expected a positive"),
+    ({"flow.concentration": {"start": 0.1, "stop": 0.5, "count": 0}}, r"flow.concentration.count: expected an integer in \[1, 1e\+07\]"),
     ({"flow.concentration": 0.95}, r"flow.concentration: expected a number in \(0, 0.906\)"),
-    ({"flow.Co": 2.0}, r"flow.Co: expected a number in \(0, 0.9069"),
+    ({"flow.Co": 2.0}, r"flow.Co: expected a number in \(0, 0.9068996821171089\]"),
     ({"scene.outputs": ["T21"]}, r"geometry.D: expected a positive number \(the outputs T21, T22 need it\)"),
     ({"geometry.D": -5.0}, r"geometry.D: expected a number in \(0, inf\)"),
     ({"output.formats": ["pdf"]}, r"output.formats: expected a non-empty list from csv, json, png"),

@@ -25,19 +25,43 @@ CO_MAX = math.pi / (2 * math.sqrt(3))
 
 
 def _as_float_array(name: str, value) -> np.ndarray:
-    """float64 view of a real number or array; ValueError naming ``name`` otherwise."""
+    """float64 view of a real number or array; ValueError naming ``name`` otherwise.
+
+    Refused: strings, bytes, booleans (also inside a list), complex numbers,
+    None, masked arrays (their mask would be lost: fill them first), and
+    integers too large for a float.
+    """
     message = f"{name} must be a real number or an array of real numbers; got {value!r}"
+    if isinstance(value, np.ma.MaskedArray):
+        raise ValueError(f"{name} is a masked array; pass numpy.ma.filled({name}, numpy.nan) so that "
+                         "masked points give NaN")
     try:
         raw = np.asarray(value)
         if raw.dtype.kind not in "iufO":  # rejects strings, bytes, booleans, complex
             raise TypeError
-        if raw.dtype.kind == "O" and not all(
-            isinstance(x, numbers.Real) and not isinstance(x, bool) for x in raw.ravel()
-        ):
-            raise TypeError
+        if raw.dtype.kind == "O" or (raw.dtype.kind in "iuf" and not isinstance(value, np.ndarray)
+                                     and raw.ndim > 0 and _holds_bool(value)):
+            if not all(isinstance(x, numbers.Real) and not isinstance(x, (bool, np.bool_))
+                       for x in np.asarray(value, dtype=object).ravel()):
+                raise TypeError
         return raw.astype(np.float64)
+    except OverflowError:
+        raise ValueError(f"{name} must be a finite real number; got an integer too large for a float") from None
     except (TypeError, ValueError):
         raise ValueError(message) from None
+
+
+def _holds_bool(value) -> bool:
+    """Whether a (nested) list or tuple holds a boolean, which numpy would turn into 0 or 1."""
+    if isinstance(value, (bool, np.bool_)):
+        return True
+    return isinstance(value, (list, tuple)) and any(_holds_bool(v) for v in value)
+
+
+def format_bound(x: float) -> str:
+    """A range bound printed exactly (shortest round-trip form: 0.906, 0.9068996821171089, 1)."""
+    text = repr(float(x))
+    return text[:-2] if text.endswith(".0") else text
 
 
 def _check_range(name: str, arr: np.ndarray, lo: float, hi: float, lo_open: bool, hi_open: bool,
@@ -49,7 +73,7 @@ def _check_range(name: str, arr: np.ndarray, lo: float, hi: float, lo_open: bool
         if not allow_nan:
             bad |= np.isnan(arr)
     if bad.any():
-        rng = f"{'(' if lo_open else '['}{lo:g}, {hi:g}{')' if hi_open else ']'}"
+        rng = f"{'(' if lo_open else '['}{format_bound(lo)}, {format_bound(hi)}{')' if hi_open else ']'}"
         if arr.ndim == 0:
             raise ValueError(f"{name} must be in {rng}; got {arr.item()!r}")
         idx = tuple(int(i) for i in np.argwhere(bad)[0])
@@ -61,10 +85,10 @@ _SCALARS = (float, int)
 
 def _check_Co(Co) -> float:
     if isinstance(Co, bool) or not isinstance(Co, (int, float, np.floating, np.integer)):
-        raise ValueError(f"Co must be a real number in (0, {CO_MAX:.6g}]; got {Co!r}")
+        raise ValueError(f"Co must be a real number in (0, {format_bound(CO_MAX)}]; got {Co!r}")
     Co = float(Co)
     if not (0 < Co <= CO_MAX):
-        raise ValueError(f"Co must be in (0, {CO_MAX:.6g}]; got {Co!r}")
+        raise ValueError(f"Co must be in (0, {format_bound(CO_MAX)}] (hexagonal packing, pi/(2 sqrt 3)); got {Co!r}")
     return Co
 
 
@@ -108,9 +132,9 @@ def evaluate(epsilon, concentration, *, model: str = "paper", Co: float = CO_DEF
     Co = _check_Co(Co)
     if type(epsilon) in _SCALARS and type(concentration) in _SCALARS:  # fast path, same checks
         if not (0.0 <= epsilon <= 1.0 or epsilon != epsilon):
-            _check_range("epsilon", np.float64(epsilon), 0.0, 1.0, False, False)
+            _check_range("epsilon", _as_float_array("epsilon", epsilon), 0.0, 1.0, False, False)
         if not (0.0 < concentration < Co or concentration != concentration):
-            _check_range("concentration", np.float64(concentration), 0.0, Co, True, True)
+            _check_range("concentration", _as_float_array("concentration", concentration), 0.0, Co, True, True)
         out = mod.evaluate(float(epsilon), float(concentration), Co)
         return Result(**{k: np.float64(v) for k, v in out.items()})
     eps = _as_float_array("epsilon", epsilon)
@@ -154,6 +178,13 @@ def stresses(D, d, rho_s, shear_rate, epsilon, concentration, *, model: str = "p
         _check_range(name, arr, 0.0, math.inf, True, True, allow_nan=False)
         dims[name] = arr
     res = evaluate(epsilon, concentration, model=model, Co=Co)
-    conc = np.asarray(concentration, dtype=np.float64)
+    conc = _as_float_array("concentration", concentration)
+    shapes = {"D": dims["D"].shape, "d": dims["d"].shape, "rho_s": dims["rho_s"].shape,
+              "shear_rate": dims["shear_rate"].shape, "epsilon x concentration": np.shape(res.T21_star)}
+    try:
+        np.broadcast_shapes(*shapes.values())
+    except ValueError:
+        raise ValueError("D, d, rho_s, shear_rate, epsilon and concentration must broadcast together; got shapes "
+                         + ", ".join(f"{k} {v}" for k, v in shapes.items())) from None
     scale = dims["rho_s"] * dims["d"] * conc * dims["D"] ** 2 * dims["shear_rate"] ** 2
     return Stresses(T21=scale * res.T21_star, T22=scale * res.T22_star)

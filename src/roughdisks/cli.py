@@ -1,22 +1,26 @@
 """The ``roughdisks`` command line.
 
-    roughdisks run [SCENE.toml] [--out DIR]
+    roughdisks run [SCENE.toml] [--out DIR] [--no-cache]
     roughdisks derive [--out DIR] [--check] [--no-cache]
     roughdisks evaluate [--model paper] [--epsilon 0.8] [--concentration 0.5] [--Co 0.906] [--json]
     roughdisks coefficients [--model paper] [--json | --markdown]
     roughdisks errata [--out docs/errata.md]
-    roughdisks report [--out report/] [--quick]
+    roughdisks report [--out report/] [--quick] [--no-cache]
 
-Errors print one line to stderr and exit with status 2.
+Errors -- bad input, a file-system fault, Ctrl-C -- print one line to stderr
+and exit with status 2 (a closed output pipe, as in ``| head``, exits 2
+silently).  Warnings (a refused derivation cache) print one line each.
 """
 
 from __future__ import annotations
 
 import argparse
 import json
+import math
 import os
 import sys
 import time
+import warnings
 from pathlib import Path
 
 
@@ -42,12 +46,25 @@ def default_generated_dir() -> Path:
     return Path(roughdisks.generated.__file__).parent
 
 
+def _finite(text: str) -> float:
+    """argparse type: a finite real number (NaN and infinities are refused)."""
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"invalid float value: {text!r}") from None
+    if not math.isfinite(value):
+        raise argparse.ArgumentTypeError(f"expected a finite number, got {text!r}")
+    return value
+
+
 def cmd_derive(args) -> int:
-    if args.no_cache:
-        os.environ["ROUGHDISKS_CACHE_DIR"] = "off"
     from .derivation import diff_files, render_all, write_files
 
     out = Path(args.out) if args.out else default_generated_dir()
+    if not args.check:
+        from .files import check_folder
+
+        check_folder(out)  # before any deriving
     t0 = time.perf_counter()
     files = render_all()
     elapsed = time.perf_counter() - t0
@@ -59,8 +76,11 @@ def cmd_derive(args) -> int:
             return 1
         print(f"{out}: up to date ({len(files)} files, derived in {elapsed:.2f} s)")
         return 0
-    for path in write_files(files, out):
+    written, kept = write_files(files, out)
+    for path in written:
         print(f"wrote {path}")
+    if kept:
+        print(f"kept, unchanged, what was already in {out}: {', '.join(kept)}")
     print(f"derived in {elapsed:.2f} s")
     return 0
 
@@ -130,6 +150,9 @@ def cmd_run(args) -> int:
 
 
 def build_parser() -> argparse.ArgumentParser:
+    from .models import available_models
+
+    models = ", ".join(available_models())
     p = _Parser(prog="roughdisks", description="Derive, audit and evaluate the Shen & Hopkins constitutive "
                                                 "relations of rapid granular flow of rough disks.")
     sub = p.add_subparsers(dest="command", required=True, parser_class=_Parser)
@@ -138,6 +161,7 @@ def build_parser() -> argparse.ArgumentParser:
     ru.add_argument("scene", nargs="?", help="scene file (default: the built-in scene)")
     ru.add_argument("--out", help="output folder (default: the scene's output.dir)")
     ru.add_argument("--no-progress", action="store_true", help="no progress bar")
+    ru.add_argument("--no-cache", action="store_true", help="ignore the on-disk derivation cache")
     ru.set_defaults(func=cmd_run)
 
     d = sub.add_parser("derive", help="rerun the SymPy derivation and regenerate generated/")
@@ -147,15 +171,15 @@ def build_parser() -> argparse.ArgumentParser:
     d.set_defaults(func=cmd_derive)
 
     e = sub.add_parser("evaluate", help="evaluate a model at one (epsilon, concentration)")
-    e.add_argument("--model", default="paper")
-    e.add_argument("--epsilon", type=float, default=0.8, help="restitution, in [0, 1] (default 0.8)")
-    e.add_argument("--concentration", type=float, default=0.5, help="area concentration, in (0, Co) (default 0.5)")
-    e.add_argument("--Co", type=float, default=0.906, help="densest concentration (default 0.906)")
+    e.add_argument("--model", default="paper", help=f"one of {models} (default paper)")
+    e.add_argument("--epsilon", type=_finite, default=0.8, help="restitution, in [0, 1] (default 0.8)")
+    e.add_argument("--concentration", type=_finite, default=0.5, help="area concentration, in (0, Co) (default 0.5)")
+    e.add_argument("--Co", type=_finite, default=0.906, help="densest concentration (default 0.906)")
     e.add_argument("--json", action="store_true")
     e.set_defaults(func=cmd_evaluate)
 
     c = sub.add_parser("coefficients", help="derived coefficients beside the report's printed ones")
-    c.add_argument("--model", default="paper")
+    c.add_argument("--model", default="paper", help=f"one of {models} (default paper)")
     fmt = c.add_mutually_exclusive_group()
     fmt.add_argument("--json", action="store_true")
     fmt.add_argument("--markdown", action="store_true")
@@ -168,16 +192,49 @@ def build_parser() -> argparse.ArgumentParser:
     rp = sub.add_parser("report", help="speed against error of every model (Markdown table and PNG plot)")
     rp.add_argument("--out", default="report", help="output folder (default: report/)")
     rp.add_argument("--quick", action="store_true", help="small sizes, no derivation timing (smoke test)")
+    rp.add_argument("--no-cache", action="store_true", help="ignore the on-disk derivation cache")
     rp.set_defaults(func=cmd_report)
     return p
 
 
+def _one_line_warning(message, category, filename, lineno, file=None, line=None):
+    return f"roughdisks: warning: {message}\n"
+
+
+def _first_line(exc: BaseException) -> str:
+    lines = [ln for ln in str(exc).splitlines() if ln.strip()]
+    return lines[0] if lines else type(exc).__name__
+
+
 def main(argv: list[str] | None = None) -> int:
-    args = build_parser().parse_args(argv)
+    warnings.formatwarning = _one_line_warning
     try:
-        return args.func(args)
+        args = build_parser().parse_args(argv)
+        if getattr(args, "no_cache", False):
+            os.environ["ROUGHDISKS_CACHE_DIR"] = "off"
+        status = args.func(args)
+        sys.stdout.flush()  # a closed pipe shows here, not at interpreter exit
+        return status
     except ValueError as exc:
-        _fail(str(exc).splitlines()[0])
+        _fail(_first_line(exc))
+    except OSError as exc:  # a file-system fault: name the path and the reason
+        if isinstance(exc, BrokenPipeError):
+            _quiet_broken_pipe()
+        if exc.strerror:
+            _fail(f"{exc.filename}: {exc.strerror}" if exc.filename else exc.strerror)
+        _fail(_first_line(exc))
+    except KeyboardInterrupt:
+        _fail("interrupted")
+
+
+def _quiet_broken_pipe():
+    """The reader of stdout went away (``| head``): exit 2 without a message or a traceback."""
+    try:
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, sys.stdout.fileno())
+    except OSError:
+        pass
+    raise SystemExit(2)
 
 
 if __name__ == "__main__":

@@ -16,10 +16,9 @@ rewrites the committed copy (atomically).  Verdicts, decided in this order:
 
 from __future__ import annotations
 
-import os
-import tempfile
 from pathlib import Path
 
+from .files import write_file
 from .coefficients import from_printed, load_printed
 from .models import ladder_errors, load_model
 
@@ -104,12 +103,4 @@ def markdown() -> str:
 
 def write(path: Path) -> None:
     """Write the document atomically (temporary file, then rename)."""
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    try:
-        with os.fdopen(fd, "w", encoding="utf-8") as fh:
-            fh.write(markdown())
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
+    write_file(path, markdown())

@@ -25,6 +25,7 @@ import numpy as np
 
 from . import references
 from .api import evaluate
+from .files import OutputFolder, check_folder, write_file
 from .models import available_models, load_model
 
 OUTPUTS = ("v_prime", "w_prime", "T21_star", "T22_star", "Tr_over_Tt")
@@ -285,28 +286,13 @@ def plot(rows, path: Path) -> None:
     ax.grid(True, which="both", alpha=0.3)
     ax.legend()
     fig.tight_layout()
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".png")
-    os.close(fd)
-    try:
-        fig.savefig(tmp, dpi=120)
-        os.replace(tmp, path)
-    finally:
-        Path(tmp).unlink(missing_ok=True)
-
-
-def _write_text(path: Path, text: str) -> None:
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    try:
-        with os.fdopen(fd, "w", encoding="utf-8") as fh:
-            fh.write(text)
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
+    write_file(path, render=lambda tmp: fig.savefig(tmp, dpi=120, format="png"))
 
 
 def run(out_dir: Path, s: Settings = Settings(), progress=print) -> list[Path]:
-    """Measure everything, then write report.md and speed_vs_error.png into ``out_dir``."""
+    """Measure everything, then write report.md and speed_vs_error.png into ``out_dir``
+    (checked before measuring; built beside it and swapped in)."""
+    check_folder(out_dir)
     rng = np.random.default_rng(0)
     progress("reference values at 30 digits ...")
     f = exact_relations()
@@ -327,8 +313,7 @@ def run(out_dir: Path, s: Settings = Settings(), progress=print) -> list[Path]:
     tg = targets(s, rng)
     progress("derivation cost ...")
     dt = derive_times(s)
-    out_dir.mkdir(parents=True, exist_ok=True)
-    md, png = out_dir / "report.md", out_dir / "speed_vs_error.png"
-    plot(rows, png)
-    _write_text(md, render_markdown(rows, tg, dt, s))
-    return [md, png]
+    with OutputFolder(out_dir) as stage:
+        plot(rows, stage / "speed_vs_error.png")
+        write_file(stage / "report.md", render_markdown(rows, tg, dt, s))
+    return [out_dir / "report.md", out_dir / "speed_vs_error.png"]

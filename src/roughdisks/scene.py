@@ -41,9 +41,6 @@ from __future__ import annotations
 import csv
 import json
 import math
-import os
-import shutil
-import tempfile
 import tomllib
 import types
 from dataclasses import dataclass, field
@@ -52,7 +49,8 @@ from pathlib import Path
 
 import numpy as np
 
-from .api import CO_DEFAULT, CO_MAX
+from .api import CO_DEFAULT, CO_MAX, format_bound
+from .files import OutputFolder, check_folder, write_file
 
 DIMENSIONLESS = ("v_prime", "w_prime", "R", "T21_star", "T22_star", "Tr_over_Tt")
 DIMENSIONAL = {"T21": "T21_star", "T22": "T22_star"}
@@ -68,6 +66,18 @@ UNITS = {"T21": "N/m", "T22": "N/m"}
 #: chunked grids up to this size are computed once and kept in memory (JSON values, plot);
 #: larger ones are computed and written one band of epsilon rows at a time
 IN_MEMORY_POINTS = 10**5
+#: the most values one axis may have (10^7: a CSV of 10^7 rows is already ~0.5 GB)
+MAX_COUNT = 10**7
+#: memory an unchunked grid may take; larger ones need output.chunks
+MEMORY_BUDGET = 2**30
+#: bytes per grid point and model when evaluated in memory (inputs, the nine
+#: outputs and their temporaries, the scene's outputs): an upper estimate
+BYTES_PER_POINT = 8 * 40
+#: the smallest accuracy a scene may ask for: the exact model is certified to
+#: 1e-13 relative against 30-digit references by the test suite
+MIN_ACCURACY = 1e-13
+#: epsilon values drawn in the figure and listed in the summary, at most
+SHOWN_EPSILONS = 10
 
 
 class SceneError(ValueError):
@@ -104,7 +114,7 @@ def _fail(where: str, key: str, expected: str, got) -> SceneError:
 
 
 def _number(where, key, value, lo=-math.inf, hi=math.inf, lo_open=False, hi_open=False):
-    rng = f"{'(' if lo_open else '['}{lo:g}, {hi:g}{')' if hi_open else ']'}"
+    rng = f"{'(' if lo_open else '['}{format_bound(lo)}, {format_bound(hi)}{')' if hi_open else ']'}"
     if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
         raise _fail(where, key, f"a number in {rng}", value)
     if value < lo or value > hi or (lo_open and value == lo) or (hi_open and value == hi):
@@ -121,8 +131,8 @@ def _values(where, key, value, lo, hi, lo_open, hi_open) -> np.ndarray:
         start = _number(where, f"{key}.start", value["start"], lo, hi, lo_open, hi_open)
         stop = _number(where, f"{key}.stop", value["stop"], lo, hi, lo_open, hi_open)
         count = value["count"]
-        if isinstance(count, bool) or not isinstance(count, int) or count < 1:
-            raise _fail(where, f"{key}.count", "a positive integer", count)
+        if isinstance(count, bool) or not isinstance(count, int) or not 1 <= count <= MAX_COUNT:
+            raise _fail(where, f"{key}.count", f"an integer in [1, {MAX_COUNT:.0e}]", count)
         return np.linspace(start, stop, count)
     if isinstance(value, list):
         if not value:
@@ -160,7 +170,11 @@ def parse_scene(data: dict, where: str = "scene", base: Path | None = None) -> S
         raise _fail(where, "scene", "exactly one of the keys accuracy, model, models", chosen or "none")
     accuracy, models = None, ()
     if "accuracy" in sc:
-        accuracy = _number(where, "scene.accuracy", sc["accuracy"], 0.0, 1.0, lo_open=True)
+        accuracy = sc["accuracy"]
+        if isinstance(accuracy, (int, float)) and not isinstance(accuracy, bool) and 0 < accuracy < MIN_ACCURACY:
+            raise _fail(where, "scene.accuracy", f"a number in [{MIN_ACCURACY:g}, 1] (the exact model is "
+                        f"certified to {MIN_ACCURACY:g} relative; nothing can promise less)", accuracy)
+        accuracy = _number(where, "scene.accuracy", accuracy, 0.0, 1.0, lo_open=True)
     else:
         names = [sc["model"]] if "model" in sc else sc["models"]
         key = "scene.model" if "model" in sc else "scene.models"
@@ -169,7 +183,7 @@ def parse_scene(data: dict, where: str = "scene", base: Path | None = None) -> S
         for m in names:
             if m not in available_models():
                 raise _fail(where, key, f"model names from {', '.join(available_models())}", m)
-        models = tuple(names)
+        models = tuple(dict.fromkeys(names))  # a model named twice is run once
 
     if "epsilon" not in mat:
         raise _fail(where, "material.epsilon", "restitution values in [0, 1]", "missing")
@@ -200,6 +214,12 @@ def parse_scene(data: dict, where: str = "scene", base: Path | None = None) -> S
     name = sc.get("name", "scene")
     if not isinstance(name, str):
         raise _fail(where, "scene.name", "a string", name)
+    points = epsilon.size * concentration.size
+    need = points * BYTES_PER_POINT * max(1, len(models))
+    if chunks is None and need > MEMORY_BUDGET:
+        raise _fail(where, "output.chunks", f"a chunk size: {epsilon.size} x {concentration.size} = {points} points "
+                    f"need about {need / 2**30:.1f} GiB in memory (limit {MEMORY_BUDGET / 2**30:g} GiB unchunked)",
+                    "missing")
     path = Path(out_dir)
     return Scene(name=name, outputs=tuple(dict.fromkeys(outputs)), epsilon=epsilon, concentration=concentration,
                  Co=Co, accuracy=accuracy, models=models, out_dir=path if base is None else base / path,
@@ -217,6 +237,8 @@ def load_scene(path: str | Path | None = None) -> Scene:
             text = path.read_text(encoding="utf-8")
         except OSError as exc:
             raise SceneError(f"{path}: cannot read the scene file ({exc.strerror})") from None
+        except UnicodeDecodeError as exc:
+            raise SceneError(f"{path}: not UTF-8 text (byte {exc.start}: {exc.reason})") from None
         where, base = str(path), path.parent
     try:
         data = tomllib.loads(text)
@@ -320,27 +342,57 @@ def _write_csv(path: Path, models_results, progress_bar: bool):
                     w.writerow([model, *(repr(float(x)) for x in row)])
 
 
+def shown_epsilons(scene: Scene) -> np.ndarray:
+    """Indices of the epsilon values drawn and listed: all, or SHOWN_EPSILONS spread evenly (ends included)."""
+    n = scene.epsilon.size
+    return np.arange(n) if n <= SHOWN_EPSILONS else np.unique(np.linspace(0, n - 1, SHOWN_EPSILONS).round().astype(int))
+
+
+def _shown_note(scene: Scene) -> str:
+    n, k = scene.epsilon.size, shown_epsilons(scene).size
+    return "" if k == n else f"{k} of {n} epsilon values shown, evenly spread; all are in results.csv"
+
+
 def _plot(path: Path, scene: Scene, models_results):
+    """The stresses against C (log scale), and with two or more models a panel
+    of each model's relative difference from the reference (exact if present)."""
     from matplotlib.figure import Figure
 
-    fig = Figure(figsize=(7, 4.5))
-    ax = fig.subplots()
     stresses = [o for o in scene.outputs if o in ("T21", "T22", "T21_star", "T22_star")] or [scene.outputs[0]]
+    names = [m for m, _ in models_results]
+    reference = "exact" if "exact" in names else names[-1]
+    compare = len(names) > 1
+    fig = Figure(figsize=(7, 7.5 if compare else 4.5))
+    axes = fig.subplots(2, 1, sharex=True, height_ratios=(2, 1)) if compare else [fig.subplots()]
+    ax = axes[0]
+    shown = shown_epsilons(scene)
     styles = ["-", "--", ":", "-."]
+    by_model = dict(models_results)
     for (model, res), ls in zip(models_results, styles * 4):
         for o in stresses:
-            grid = res["values"][o]
-            for i, e in enumerate(scene.epsilon[:12]):
-                ax.plot(scene.concentration, grid[i], ls, label=f"{o} ε={e:g} ({model})")
-    ax.set_xlabel("area concentration C")
+            for i in shown:
+                ax.plot(scene.concentration, res["values"][o][i], ls, label=f"{o} ε={scene.epsilon[i]:g} ({model})")
+                if compare and model != reference:
+                    ref = by_model[reference]["values"][o][i]
+                    axes[1].plot(scene.concentration, 100 * (res["values"][o][i] / ref - 1), ls,
+                                 label=f"{o} ε={scene.epsilon[i]:g}: {model} / {reference} − 1")
     unit = UNITS.get(stresses[0], "units of ρs d C D² γ²" if stresses[0].endswith("_star") else "dimensionless")
     ax.set_ylabel(f"{', '.join(stresses)} [{unit}]")
     ax.set_yscale("log")
-    ax.set_title(scene.name)
+    ax.set_title(scene.name, parse_math=False)  # a scene name is text, never mathtext
     ax.grid(True, which="both", alpha=0.3)
     ax.legend(fontsize=7)
+    note = _shown_note(scene)
+    if note:
+        ax.text(0.01, 0.01, note, transform=ax.transAxes, fontsize=7, parse_math=False)
+    if compare:
+        axes[1].set_ylabel(f"difference from {reference} [%]")
+        axes[1].axhline(0.0, color="k", lw=0.6)
+        axes[1].grid(True, alpha=0.3)
+        axes[1].legend(fontsize=7)
+    axes[-1].set_xlabel("area concentration C")
     fig.tight_layout()
-    fig.savefig(path, dpi=120)
+    fig.savefig(path, dpi=120, format="png")
 
 
 def summary(scene: Scene, models_results) -> str:
@@ -352,10 +404,11 @@ def summary(scene: Scene, models_results) -> str:
         if res["values"] is None:
             lines.append(f"{model:<10} (over {IN_MEMORY_POINTS:g} points: see results.csv)")
             continue
-        for i, e in enumerate(scene.epsilon[:10]):
+        for i in shown_epsilons(scene):
             cells = " ".join(f"{float(res['values'][o][i][j]):>18.6g}" for o in scene.outputs for j in (0, -1))
-            lines.append(f"{model:<10} {e:>8g} {cells}")
-    return "\n".join(lines)
+            lines.append(f"{model:<10} {scene.epsilon[i]:>8g} {cells}")
+    note = _shown_note(scene)
+    return "\n".join(lines + ([f"({note})"] if note else []))
 
 
 def run(scene: Scene, progress_bar: bool = True, echo=print) -> dict:
@@ -363,6 +416,7 @@ def run(scene: Scene, progress_bar: bool = True, echo=print) -> dict:
     from tqdm import tqdm
 
     choices = choose_model(scene)
+    check_folder(scene.out_dir)  # before any computing
     bar = tqdm(desc="deriving", unit="step", delay=1.0, disable=not progress_bar, leave=False)
     results, derived = [], {}
     try:
@@ -398,14 +452,12 @@ def run(scene: Scene, progress_bar: bool = True, echo=print) -> dict:
         results.append((model, {"why": why, "outputs": list(scene.outputs), "values": values, "blocks": blocks,
                                 "executed": derived[model].executed, "cached": derived[model].cached}))
 
-    # write everything into a temporary folder beside the output, then move the files in
-    out = scene.out_dir
-    out.parent.mkdir(parents=True, exist_ok=True)
-    tmp = Path(tempfile.mkdtemp(prefix=f".{out.name}.", dir=out.parent))
-    try:
-        written = []
+    # build the whole output folder beside the target, then swap it in
+    written = []
+    folder = OutputFolder(scene.out_dir)
+    with folder as tmp:
         if "csv" in scene.formats:
-            _write_csv(tmp / "results.csv", results, progress_bar)
+            write_file(tmp / "results.csv", render=lambda path: _write_csv(path, results, progress_bar))
             written.append("results.csv")
         if "json" in scene.formats:
             doc = {"scene": scene.name, "epsilon": scene.epsilon.tolist(),
@@ -415,18 +467,16 @@ def run(scene: Scene, progress_bar: bool = True, echo=print) -> dict:
                                   "values": None if r["values"] is None else
                                   {o: np.asarray(v).tolist() for o, v in r["values"].items()}}
                               for m, r in results}}
-            (tmp / "results.json").write_text(json.dumps(doc, indent=1) + "\n", encoding="utf-8")
+            write_file(tmp / "results.json", json.dumps(doc, indent=1) + "\n")
             written.append("results.json")
         if "png" in scene.formats and all(r["values"] is not None for _, r in results):
-            _plot(tmp / "stresses.png", scene, results)
+            write_file(tmp / "stresses.png", render=lambda path: _plot(path, scene, results))
             written.append("stresses.png")
-        out.mkdir(parents=True, exist_ok=True)
-        for name in written:
-            os.replace(tmp / name, out / name)
-    finally:
-        shutil.rmtree(tmp, ignore_errors=True)
+    out = scene.out_dir
     for model, res in results:
         echo(f"{model}: {res['why']}; steps derived: {', '.join(res['executed']) or 'none (all cached)'}")
     echo(summary(scene, results))
     echo(f"wrote {', '.join(str(out / n) for n in written)}")
+    if folder.kept:
+        echo(f"kept, unchanged, what was already in {out}: {', '.join(folder.kept)}")
     return {"models": [m for m, _ in results], "written": [out / n for n in written], "results": results}

@@ -1,0 +1,149 @@
+"""All-or-nothing output: single files and whole folders.
+
+Every file the project writes (generated code, scene results, the report,
+the errata) goes through here:
+
+* :func:`write_file` -- one file, through a temporary file in the same folder
+  and a rename, so the file is old or new, never half-written;
+* :func:`check_folder` -- before any computing, that a folder can be created
+  and swapped in (a file standing there, a read-only or foreign file system);
+* :class:`OutputFolder` -- a whole folder built in a staging folder beside the
+  target, then swapped in: files of the old folder that the new one does not
+  write are copied across first (and listed in ``kept``), so a failure at any
+  point leaves the old folder exactly as it was.
+
+Files get the permissions the umask gives (``mkstemp`` alone would give 0600).
+Faults are raised as :class:`OutputError` (an OSError) whose message names
+the path and the reason in one line.
+"""
+
+from __future__ import annotations
+
+import os
+import shutil
+import tempfile
+from pathlib import Path
+
+
+class OutputError(OSError):
+    """A file or folder that cannot be written; the message names it and why."""
+
+    def __str__(self):
+        return self.args[0]
+
+
+def _umask() -> int:
+    mask = os.umask(0)
+    os.umask(mask)
+    return mask
+
+
+def _fault(path: Path, exc: OSError, doing: str = "cannot write") -> OutputError:
+    return OutputError(f"{path}: {doing} ({exc.strerror or exc})")
+
+
+def write_file(path: Path, data: str | bytes | None = None, *, render=None) -> Path:
+    """Write ``data`` (or call ``render(tmp_path)``) to ``path`` atomically, umask honoured."""
+    path = Path(path)
+    if path.is_dir():
+        raise OutputError(f"{path}: is a folder, expected a file name")
+    try:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=path.suffix or ".tmp")
+    except OSError as exc:
+        raise _fault(path, exc) from None
+    try:
+        with os.fdopen(fd, "wb") as fh:
+            if data is not None:
+                fh.write(data.encode("utf-8") if isinstance(data, str) else data)
+        if render is not None:
+            render(Path(tmp))
+        os.chmod(tmp, 0o666 & ~_umask())
+        os.replace(tmp, path)
+    except OSError as exc:
+        Path(tmp).unlink(missing_ok=True)
+        raise _fault(path, exc) from None
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise
+    return path
+
+
+def check_folder(out: Path) -> None:
+    """Raise OutputError now if ``out`` could not be built and swapped in later."""
+    out = Path(out)
+    if out.exists() and not out.is_dir():
+        raise OutputError(f"{out}: a file stands there, expected a folder")
+    parent = out.parent
+    try:
+        parent.mkdir(parents=True, exist_ok=True)
+        probe = tempfile.mkdtemp(prefix=f".{out.name}.probe-", dir=parent)
+        os.rmdir(probe)
+    except OSError as exc:
+        raise OutputError(f"{out}: cannot create the output folder in {parent} ({exc.strerror or exc})") from None
+    if out.is_dir() and os.stat(out).st_dev != os.stat(parent).st_dev:
+        raise OutputError(f"{out}: a mount point; write into a folder inside it")
+
+
+class OutputFolder:
+    """Build ``out`` anew in a staging folder, then swap it in on success::
+
+        with OutputFolder(out) as stage:
+            write_file(stage / "results.csv", text)
+        folder.kept  # names of old files carried over unchanged
+    """
+
+    def __init__(self, out: Path):
+        self.out = Path(out)
+        self.kept: list[str] = []
+        self.stage: Path | None = None
+
+    def __enter__(self) -> Path:
+        check_folder(self.out)
+        try:
+            self.stage = Path(tempfile.mkdtemp(prefix=f".{self.out.name}.new-", dir=self.out.parent))
+        except OSError as exc:
+            raise _fault(self.out.parent, exc) from None
+        return self.stage
+
+    def __exit__(self, exc_type, exc, tb):
+        try:
+            if exc_type is None:
+                self._swap()
+            elif issubclass(exc_type, OSError) and not isinstance(exc, BrokenPipeError):
+                message = str(exc).replace(str(self.stage), str(self.out))
+                raise OutputError(f"{message}; {self.out} left as it was") from None
+        finally:
+            if self.stage is not None and self.stage.exists():
+                shutil.rmtree(self.stage, ignore_errors=True)
+        return False
+
+    def _swap(self) -> None:
+        out, stage = self.out, self.stage
+        for new in sorted(stage.iterdir()):
+            if (out / new.name).is_dir() and not new.is_dir():
+                raise OutputError(f"{out / new.name}: a folder stands where this file would go; "
+                                  f"{out} left as it was")
+        try:
+            if out.is_dir():
+                for old in sorted(out.iterdir()):
+                    if not (stage / old.name).exists():
+                        if old.is_dir() and not old.is_symlink():
+                            shutil.copytree(old, stage / old.name, symlinks=True)
+                        else:
+                            shutil.copy2(old, stage / old.name, follow_symlinks=False)
+                        self.kept.append(old.name)
+                os.chmod(stage, os.stat(out).st_mode & 0o7777)
+                backup = Path(tempfile.mkdtemp(prefix=f".{out.name}.old-", dir=out.parent))
+                os.rename(out, backup / out.name)
+                try:
+                    os.rename(stage, out)
+                except OSError:
+                    os.rename(backup / out.name, out)  # put the old folder back
+                    raise
+                shutil.rmtree(backup, ignore_errors=True)
+            else:
+                os.chmod(stage, 0o777 & ~_umask())
+                os.rename(stage, out)
+        except OSError as exc:
+            raise _fault(out, exc) from None
