@@ -13,7 +13,7 @@ import pytest
 
 from roughdisks import evaluate
 from roughdisks.models import load_model
-from roughdisks.report import printed_formulas
+from roughdisks.report import SIX, printed_formulas
 
 N = 10**6
 rng = np.random.default_rng(0)
@@ -30,6 +30,16 @@ def test_hand_written_printed_formulas(benchmark):
 @pytest.mark.parametrize("model", ["paper", "series_r8", "exact"])
 def test_generated_evaluate(benchmark, model):
     benchmark(load_model(model).evaluate, EPS, C, 0.906)
+
+
+@pytest.mark.benchmark(group="six outputs, 1e6 points")
+def test_hand_written_six_printed_formulas(benchmark):
+    benchmark(printed_formulas, EPS, C, nine=False)
+
+
+@pytest.mark.benchmark(group="six outputs, 1e6 points")
+def test_api_six_outputs(benchmark):
+    benchmark(evaluate, EPS, C, model="paper", outputs=SIX)
 
 
 @pytest.mark.benchmark(group="scalar call")

@@ -57,8 +57,14 @@ def source_hash() -> str:
 
 
 def inputs_hash(config: ModelConfig) -> str:
-    """Hash of everything a derivation of ``config`` depends on."""
-    return hashlib.sha256(f"{source_hash()}\n{config.key()}".encode()).hexdigest()
+    """Hash of everything a derivation of ``config`` depends on (for the printed
+    model, also the transcribed coefficients)."""
+    text = f"{source_hash()}\n{config.key()}"
+    if config.averages == "printed":
+        from .printed import transcription_text
+
+        text += "\n" + transcription_text()
+    return hashlib.sha256(text.encode()).hexdigest()
 
 
 def cache_dir() -> Path | None:

@@ -67,6 +67,10 @@ class DerivedModel:
 def derive(config: ModelConfig, outputs=None, pipeline=None) -> DerivedModel:
     """Run the pipeline (steps 1-5) for one configuration: every output, or
     only ``outputs`` and the steps they need (see :mod:`.steps`)."""
+    if config.averages == "printed":
+        from .printed import printed_model
+
+        return printed_model(config)
     avg = collision_averages(config, outputs, pipeline)
     named, blocks = coefficient_blocks(avg)
     relations = constitutive_relations(named, config, outputs)
@@ -150,9 +154,11 @@ def _formula(expr: sp.Expr) -> str:
 
 
 def _function(name: str, exprs: list, names: list | None, blocks: dict, intermediates: tuple,
-              doc: str) -> tuple[str, int]:
+              doc: str) -> tuple[str, int, list]:
     """Source of one generated function: the blocks and intermediates it needs,
-    CSE temporaries, then the return (a value, or a dict when ``names`` is given)."""
+    CSE temporaries, then the return (a value, or a dict when ``names`` is given).
+    Also returns its statements as (target, code, names read) triples, the
+    returned values last with their output names as targets."""
     printer = _Printer()
     free = set().union(*(e.free_symbols for e in exprs))
     needed = [(s, e) for s, e in intermediates if s in free]
@@ -162,10 +168,16 @@ def _function(name: str, exprs: list, names: list | None, blocks: dict, intermed
                                    order="canonical")
     reduced_inter, reduced = reduced[:len(needed)], reduced[len(needed):]
     lines = [f"def {name}({args}):", f'    """{doc}', '    """']
+    statements = []
+
+    def reads(e) -> tuple:
+        return tuple(sorted("concentration" if v == C else str(v) for v in e.free_symbols))
+
     ops = 0
     for sym, (src, n) in blocks.items():
         if sym in free:
             lines.append(f"    {sym} = {src}")
+            statements.append((str(sym), src, ("epsilon",)))  # a polynomial or Chebyshev series in epsilon
             ops += n
     # CSE temporaries and intermediates, each emitted once all it uses is defined
     pending = list(replacements) + [(sym, e) for (sym, _), e in zip(needed, reduced_inter)]
@@ -173,7 +185,9 @@ def _function(name: str, exprs: list, names: list | None, blocks: dict, intermed
     while pending:
         i = next(i for i, (_, e) in enumerate(pending) if e.free_symbols <= defined)
         sym, e = pending.pop(i)
-        lines.append(f"    {sym} = {printer.doprint(e)}")
+        code = printer.doprint(e)
+        lines.append(f"    {sym} = {code}")
+        statements.append((str(sym), code, reads(e)))
         ops += sp.count_ops(e)
         defined.add(sym)
     ops += sum(sp.count_ops(e) for e in reduced)
@@ -183,7 +197,8 @@ def _function(name: str, exprs: list, names: list | None, blocks: dict, intermed
         lines.append("    return {")
         lines += [f"        {n!r}: {printer.doprint(e)}," for n, e in zip(names, reduced)]
         lines.append("    }")
-    return "\n".join(lines) + "\n", int(ops)
+        statements += [(n, printer.doprint(e), reads(e)) for n, e in zip(names, reduced)]
+    return "\n".join(lines) + "\n", int(ops), statements
 
 
 def render_model(model: DerivedModel) -> str:
@@ -199,12 +214,17 @@ def render_model(model: DerivedModel) -> str:
     for name, expr in rel.items():
         doc = (f"{OUTPUT_DOCS[name]}.\n\n    {name} = {_formula(expr)}\n\n    with{where}\n\n"
                "    Broadcasts like a numpy ufunc over its array arguments.")
-        src, ops[name] = _function(name, [expr], None, blocks, inter, doc)
+        src, ops[name], _ = _function(name, [expr], None, blocks, inter, doc)
         funcs.append(src)
     doc = ("All outputs at once, sharing common subexpressions.\n\n"
            "    Returns a dict keyed by output name; see each single-output function.")
-    src, ops["evaluate"] = _function("evaluate", list(rel.values()), list(rel), blocks, inter, doc)
+    src, ops["evaluate"], statements = _function("evaluate", list(rel.values()), list(rel), blocks, inter, doc)
     funcs.append(src)
+    n_out = len(rel)
+    kernel = ("#: the statements of `evaluate` as (target, code, names read), the outputs last:\n"
+              "#: roughdisks.kernels builds from them a function of any subset of outputs\n"
+              "STATEMENTS = (\n" + "".join(f"    {st!r},\n" for st in statements[:-n_out]) + ")\n"
+              "RETURNS = (\n" + "".join(f"    {st!r},\n" for st in statements[-n_out:]) + ")\n")
 
     block_lines = "\n".join(
         f"    {s} = Chebyshev series in 2 epsilon - 1 ({len(model.chebyshev[s])} terms, dropped "
@@ -221,6 +241,11 @@ def render_model(model: DerivedModel) -> str:
     config_items = {k: str(v) for k, v in asdict(cfg).items()}
     coeffs = "\n".join(f"    {k!r}: {_float(v)!r}," for k, v in model.coefficients.items())
     ops_text = ", ".join(f"{k}: {v}" for k, v in ops.items())
+    note = ""
+    if cfg.averages == "printed":
+        from . import printed
+
+        note = "\n" + "\n\n".join(printed.__doc__.strip().split("\n\n")[:2]).replace(" (``printed``)", "") + "\n"
     header = f'''\
 # ---------------------------------------------------------------------------
 # GENERATED FILE -- DO NOT EDIT.  Regenerate with:  {REGENERATE}
@@ -233,7 +258,7 @@ def render_model(model: DerivedModel) -> str:
 All inputs and outputs are dimensionless: epsilon is the coefficient of
 restitution in [0, 1], concentration the area concentration C in (0, Co), Co
 the densest concentration.  See each function for the units of its output.
-
+{note}
 Collision-average blocks (polynomials in epsilon, shown to 6 digits; every
 name is <average>_<j>, the coefficient of (D gamma)^j):
 {block_lines}
@@ -257,7 +282,7 @@ COEFFICIENTS = {{
 
 {series_defs}
 '''
-    return header + "\n\n".join(funcs)
+    return header + "\n\n".join(funcs) + "\n\n" + kernel
 
 
 #: the generated modules' copy of chebyshev.clenshaw (one definition, printed)

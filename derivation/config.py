@@ -41,6 +41,9 @@ class ModelConfig:
     B:
         Tangential coefficient: contact slip after = B * slip before (A1f);
         B = 0 is the report's infinite-friction closure.
+    averages:
+        ``"derived"``: everything above applies.  ``"printed"``: no derivation;
+        the report's printed formulas, transcribed (:mod:`.printed`).
     """
 
     name: str
@@ -50,8 +53,11 @@ class ModelConfig:
     r_order: int | None = 2
     K: sp.Rational = sp.Rational(1, 2)
     B: sp.Rational = sp.Integer(0)
+    averages: Literal["derived", "printed"] = "derived"
 
     def __post_init__(self):
+        if self.averages not in ("derived", "printed"):
+            raise ValueError(f"averages must be 'derived' or 'printed', got {self.averages!r}")
         if self.asin not in ("linear", "exact"):
             raise ValueError(f"asin must be 'linear' or 'exact', got {self.asin!r}")
         if self.trig not in ("maclaurin", "exact"):
@@ -100,4 +106,7 @@ LADDER: tuple[ModelConfig, ...] = (
     EXACT,
 )
 
-MODELS: dict[str, ModelConfig] = {c.name: c for c in LADDER}
+#: The report's printed formulas (eq 33, 34 with 0.386, 36a, 36b, 38), not a derivation.
+PRINTED = ModelConfig(name="printed", averages="printed")
+
+MODELS: dict[str, ModelConfig] = {c.name: c for c in (*LADDER, PRINTED)}

@@ -1,7 +1,7 @@
 # ---------------------------------------------------------------------------
 # GENERATED FILE -- DO NOT EDIT.  Regenerate with:  roughdisks derive
-# Model: exact (B=0;K=1/2;asin=exact;maclaurin_terms=4;name=exact;r_order=None;trig=exact)
-# SymPy 1.14.0; derivation inputs sha256: 721084263b4042bcf103e6795171d729ed67e6fd6b9de52dc9a9eab2e4e9f244
+# Model: exact (B=0;K=1/2;asin=exact;averages=derived;maclaurin_terms=4;name=exact;r_order=None;trig=exact)
+# SymPy 1.14.0; derivation inputs sha256: 42853bc9b2fb9da2aa6ceccb5302eb249a66b72fa656eb3b619f88e229277cc3
 # Operation count (after CSE): R: 16, v_prime: 12, w_prime: 17, delta_M1: 2, delta_M2: 87, delta_E: 15, T21_star: 22, T22_star: 98, Tr_over_Tt: 17, evaluate: 115
 # ---------------------------------------------------------------------------
 """Constitutive relations of the 'exact' model (Shen & Hopkins, rough disks).
@@ -27,9 +27,9 @@ with dM1: dM1/m, coefficient of (D gamma)^j v'^(1-j), dM2: dM2/m, coefficient of
 import numpy
 
 MODEL = 'exact'
-CONFIG = {'name': 'exact', 'asin': 'exact', 'trig': 'exact', 'maclaurin_terms': '4', 'r_order': 'None', 'K': '1/2', 'B': '0'}
+CONFIG = {'name': 'exact', 'asin': 'exact', 'trig': 'exact', 'maclaurin_terms': '4', 'r_order': 'None', 'K': '1/2', 'B': '0', 'averages': 'derived'}
 SYMPY_VERSION = '1.14.0'
-INPUTS_SHA256 = '721084263b4042bcf103e6795171d729ed67e6fd6b9de52dc9a9eab2e4e9f244'
+INPUTS_SHA256 = '42853bc9b2fb9da2aa6ceccb5302eb249a66b72fa656eb3b619f88e229277cc3'
 OPERATION_COUNT = {'R': 16, 'v_prime': 12, 'w_prime': 17, 'delta_M1': 2, 'delta_M2': 87, 'delta_E': 15, 'T21_star': 22, 'T22_star': 98, 'Tr_over_Tt': 17, 'evaluate': 115}
 OUTPUTS = ('R', 'v_prime', 'w_prime', 'delta_M1', 'delta_M2', 'delta_E', 'T21_star', 'T22_star', 'Tr_over_Tt')
 
@@ -302,3 +302,30 @@ def evaluate(epsilon, concentration, Co):
         'T22_star': -dM2_R*inv_gap*x1,
         'Tr_over_Tt': (1/8)*w2_0 + (1/8)*w2_2/x1,
     }
+
+
+#: the statements of `evaluate` as (target, code, names read), the outputs last:
+#: roughdisks.kernels builds from them a function of any subset of outputs
+STATEMENTS = (
+    ('dE_0', '(-0.25 * epsilon) * epsilon + 0.3888888888888889', ('epsilon',)),
+    ('dE_2', '(-0.03125 * epsilon) * epsilon + 0.04861111111111111', ('epsilon',)),
+    ('dM1_1', '0.1061032953945969 * epsilon + 0.12378717796036304', ('epsilon',)),
+    ('dM2_R', '_clenshaw(_DM2_R, epsilon)', ('epsilon',)),
+    ('w2_0', '1.0', ('epsilon',)),
+    ('w2_2', '0.125', ('epsilon',)),
+    ('x0', 'numpy.sqrt(concentration)', ('concentration',)),
+    ('v_hat', 'numpy.sqrt((dM1_1 - dE_2)/dE_0)', ('dE_0', 'dE_2', 'dM1_1')),
+    ('x1', 'v_hat**2', ('v_hat',)),
+    ('inv_gap', 'x0*(numpy.sqrt(Co) + x0)/(Co - concentration)', ('Co', 'concentration', 'x0')),
+)
+RETURNS = (
+    ('R', '(1/4)*numpy.sqrt(2)/v_hat', ('v_hat',)),
+    ('v_prime', 'v_hat', ('v_hat',)),
+    ('w_prime', 'numpy.sqrt(w2_0*x1 + w2_2)', ('w2_0', 'w2_2', 'x1')),
+    ('delta_M1', 'dM1_1', ('dM1_1',)),
+    ('delta_M2', 'dM2_R*v_hat', ('dM2_R', 'v_hat')),
+    ('delta_E', 'dE_0*x1 + dE_2', ('dE_0', 'dE_2', 'x1')),
+    ('T21_star', 'dM1_1*inv_gap*v_hat', ('dM1_1', 'inv_gap', 'v_hat')),
+    ('T22_star', '-dM2_R*inv_gap*x1', ('dM2_R', 'inv_gap', 'x1')),
+    ('Tr_over_Tt', '(1/8)*w2_0 + (1/8)*w2_2/x1', ('w2_0', 'w2_2', 'x1')),
+)

@@ -1,7 +1,7 @@
 # ---------------------------------------------------------------------------
 # GENERATED FILE -- DO NOT EDIT.  Regenerate with:  roughdisks derive
-# Model: maclaurin5 (B=0;K=1/2;asin=linear;maclaurin_terms=5;name=maclaurin5;r_order=2;trig=maclaurin)
-# SymPy 1.14.0; derivation inputs sha256: 5f0175d062b6d8265258849d971d55ec5bfeac66f750f4ddcdbbf90a98028a71
+# Model: maclaurin5 (B=0;K=1/2;asin=linear;averages=derived;maclaurin_terms=5;name=maclaurin5;r_order=2;trig=maclaurin)
+# SymPy 1.14.0; derivation inputs sha256: 1d22580cb6a29bdc90566c0c8a012b68c781996a4d42b2e29094e89df601e754
 # Operation count (after CSE): R: 16, v_prime: 12, w_prime: 17, delta_M1: 2, delta_M2: 19, delta_E: 15, T21_star: 22, T22_star: 29, Tr_over_Tt: 17, evaluate: 49
 # ---------------------------------------------------------------------------
 """Constitutive relations of the 'maclaurin5' model (Shen & Hopkins, rough disks).
@@ -26,9 +26,9 @@ with dM1: dM1/m, coefficient of (D gamma)^j v'^(1-j), dM2: dM2/m, coefficient of
 import numpy
 
 MODEL = 'maclaurin5'
-CONFIG = {'name': 'maclaurin5', 'asin': 'linear', 'trig': 'maclaurin', 'maclaurin_terms': '5', 'r_order': '2', 'K': '1/2', 'B': '0'}
+CONFIG = {'name': 'maclaurin5', 'asin': 'linear', 'trig': 'maclaurin', 'maclaurin_terms': '5', 'r_order': '2', 'K': '1/2', 'B': '0', 'averages': 'derived'}
 SYMPY_VERSION = '1.14.0'
-INPUTS_SHA256 = '5f0175d062b6d8265258849d971d55ec5bfeac66f750f4ddcdbbf90a98028a71'
+INPUTS_SHA256 = '1d22580cb6a29bdc90566c0c8a012b68c781996a4d42b2e29094e89df601e754'
 OPERATION_COUNT = {'R': 16, 'v_prime': 12, 'w_prime': 17, 'delta_M1': 2, 'delta_M2': 19, 'delta_E': 15, 'T21_star': 22, 'T22_star': 29, 'Tr_over_Tt': 17, 'evaluate': 49}
 OUTPUTS = ('R', 'v_prime', 'w_prime', 'delta_M1', 'delta_M2', 'delta_E', 'T21_star', 'T22_star', 'Tr_over_Tt')
 
@@ -270,3 +270,32 @@ def evaluate(epsilon, concentration, Co):
         'T22_star': inv_gap*(-dM2_0*x2 - dM2_2),
         'Tr_over_Tt': (1/8)*w2_0 + (1/8)*w2_2/x2,
     }
+
+
+#: the statements of `evaluate` as (target, code, names read), the outputs last:
+#: roughdisks.kernels builds from them a function of any subset of outputs
+STATEMENTS = (
+    ('dE_0', '(-0.25055109553267446 * epsilon) * epsilon + 0.3891338202367442', ('epsilon',)),
+    ('dE_2', '(-0.03199921756767042 * epsilon) * epsilon + 0.0489446435106052', ('epsilon',)),
+    ('dM1_1', '0.1061049663346778 * epsilon + 0.12378884890044395', ('epsilon',)),
+    ('dM2_0', '-0.2865805993577096 * epsilon - 0.2865805993577096', ('epsilon',)),
+    ('dM2_2', '-0.009554151602035321 * epsilon - 0.011146260402731867', ('epsilon',)),
+    ('w2_0', '0.9977956178693022', ('epsilon',)),
+    ('w2_2', '0.12200706678913037', ('epsilon',)),
+    ('x0', 'numpy.sqrt(concentration)', ('concentration',)),
+    ('v_hat', 'numpy.sqrt((dM1_1 - dE_2)/dE_0)', ('dE_0', 'dE_2', 'dM1_1')),
+    ('x1', '1/(v_hat)', ('v_hat',)),
+    ('x2', 'v_hat**2', ('v_hat',)),
+    ('inv_gap', 'x0*(numpy.sqrt(Co) + x0)/(Co - concentration)', ('Co', 'concentration', 'x0')),
+)
+RETURNS = (
+    ('R', '(1/4)*numpy.sqrt(2)*x1', ('x1',)),
+    ('v_prime', 'v_hat', ('v_hat',)),
+    ('w_prime', 'numpy.sqrt(w2_0*x2 + w2_2)', ('w2_0', 'w2_2', 'x2')),
+    ('delta_M1', 'dM1_1', ('dM1_1',)),
+    ('delta_M2', 'dM2_0*v_hat + dM2_2*x1', ('dM2_0', 'dM2_2', 'v_hat', 'x1')),
+    ('delta_E', 'dE_0*x2 + dE_2', ('dE_0', 'dE_2', 'x2')),
+    ('T21_star', 'dM1_1*inv_gap*v_hat', ('dM1_1', 'inv_gap', 'v_hat')),
+    ('T22_star', 'inv_gap*(-dM2_0*x2 - dM2_2)', ('dM2_0', 'dM2_2', 'inv_gap', 'x2')),
+    ('Tr_over_Tt', '(1/8)*w2_0 + (1/8)*w2_2/x2', ('w2_0', 'w2_2', 'x2')),
+)

@@ -1,7 +1,7 @@
 # ---------------------------------------------------------------------------
 # GENERATED FILE -- DO NOT EDIT.  Regenerate with:  roughdisks derive
-# Model: maclaurin8 (B=0;K=1/2;asin=linear;maclaurin_terms=8;name=maclaurin8;r_order=2;trig=maclaurin)
-# SymPy 1.14.0; derivation inputs sha256: 0b6c48bfe9f437887b759b85ce77f4764d9b978cc8177183a0c9c19939b031e4
+# Model: maclaurin8 (B=0;K=1/2;asin=linear;averages=derived;maclaurin_terms=8;name=maclaurin8;r_order=2;trig=maclaurin)
+# SymPy 1.14.0; derivation inputs sha256: 9c261071b0691fc2ec8020f40054a45b69e41dc32e34607ab2dee2cf9c3b8409
 # Operation count (after CSE): R: 16, v_prime: 12, w_prime: 17, delta_M1: 2, delta_M2: 19, delta_E: 15, T21_star: 22, T22_star: 29, Tr_over_Tt: 17, evaluate: 49
 # ---------------------------------------------------------------------------
 """Constitutive relations of the 'maclaurin8' model (Shen & Hopkins, rough disks).
@@ -26,9 +26,9 @@ with dM1: dM1/m, coefficient of (D gamma)^j v'^(1-j), dM2: dM2/m, coefficient of
 import numpy
 
 MODEL = 'maclaurin8'
-CONFIG = {'name': 'maclaurin8', 'asin': 'linear', 'trig': 'maclaurin', 'maclaurin_terms': '8', 'r_order': '2', 'K': '1/2', 'B': '0'}
+CONFIG = {'name': 'maclaurin8', 'asin': 'linear', 'trig': 'maclaurin', 'maclaurin_terms': '8', 'r_order': '2', 'K': '1/2', 'B': '0', 'averages': 'derived'}
 SYMPY_VERSION = '1.14.0'
-INPUTS_SHA256 = '0b6c48bfe9f437887b759b85ce77f4764d9b978cc8177183a0c9c19939b031e4'
+INPUTS_SHA256 = '9c261071b0691fc2ec8020f40054a45b69e41dc32e34607ab2dee2cf9c3b8409'
 OPERATION_COUNT = {'R': 16, 'v_prime': 12, 'w_prime': 17, 'delta_M1': 2, 'delta_M2': 19, 'delta_E': 15, 'T21_star': 22, 'T22_star': 29, 'Tr_over_Tt': 17, 'evaluate': 49}
 OUTPUTS = ('R', 'v_prime', 'w_prime', 'delta_M1', 'delta_M2', 'delta_E', 'T21_star', 'T22_star', 'Tr_over_Tt')
 
@@ -270,3 +270,32 @@ def evaluate(epsilon, concentration, Co):
         'T22_star': inv_gap*(-dM2_0*x2 - dM2_2),
         'Tr_over_Tt': (1/8)*w2_0 + (1/8)*w2_2/x2,
     }
+
+
+#: the statements of `evaluate` as (target, code, names read), the outputs last:
+#: roughdisks.kernels builds from them a function of any subset of outputs
+STATEMENTS = (
+    ('dE_0', '(-0.24999993850365285 * epsilon) * epsilon + 0.38888886155717906', ('epsilon',)),
+    ('dE_2', '(-0.031249789688399882 * epsilon) * epsilon + 0.04861101763784907', ('epsilon',)),
+    ('dM1_1', '0.10610329539019728 * epsilon + 0.12378717795596343', ('epsilon',)),
+    ('dM2_0', '-0.2865795841236519 * epsilon - 0.2865795841236519', ('epsilon',)),
+    ('dM2_2', '-0.009552652797847963 * epsilon - 0.011144761598544509', ('epsilon',)),
+    ('w2_0', '1.0000002459853887', ('epsilon',)),
+    ('w2_2', '0.12500084123603414', ('epsilon',)),
+    ('x0', 'numpy.sqrt(concentration)', ('concentration',)),
+    ('v_hat', 'numpy.sqrt((dM1_1 - dE_2)/dE_0)', ('dE_0', 'dE_2', 'dM1_1')),
+    ('x1', '1/(v_hat)', ('v_hat',)),
+    ('x2', 'v_hat**2', ('v_hat',)),
+    ('inv_gap', 'x0*(numpy.sqrt(Co) + x0)/(Co - concentration)', ('Co', 'concentration', 'x0')),
+)
+RETURNS = (
+    ('R', '(1/4)*numpy.sqrt(2)*x1', ('x1',)),
+    ('v_prime', 'v_hat', ('v_hat',)),
+    ('w_prime', 'numpy.sqrt(w2_0*x2 + w2_2)', ('w2_0', 'w2_2', 'x2')),
+    ('delta_M1', 'dM1_1', ('dM1_1',)),
+    ('delta_M2', 'dM2_0*v_hat + dM2_2*x1', ('dM2_0', 'dM2_2', 'v_hat', 'x1')),
+    ('delta_E', 'dE_0*x2 + dE_2', ('dE_0', 'dE_2', 'x2')),
+    ('T21_star', 'dM1_1*inv_gap*v_hat', ('dM1_1', 'inv_gap', 'v_hat')),
+    ('T22_star', 'inv_gap*(-dM2_0*x2 - dM2_2)', ('dM2_0', 'dM2_2', 'inv_gap', 'x2')),
+    ('Tr_over_Tt', '(1/8)*w2_0 + (1/8)*w2_2/x2', ('w2_0', 'w2_2', 'x2')),
+)

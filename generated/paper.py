@@ -1,7 +1,7 @@
 # ---------------------------------------------------------------------------
 # GENERATED FILE -- DO NOT EDIT.  Regenerate with:  roughdisks derive
-# Model: paper (B=0;K=1/2;asin=linear;maclaurin_terms=4;name=paper;r_order=2;trig=maclaurin)
-# SymPy 1.14.0; derivation inputs sha256: 0cc7b3c63f1fe61e5536d4789a9889f11113ca93576de06de5114a61f14f1a8a
+# Model: paper (B=0;K=1/2;asin=linear;averages=derived;maclaurin_terms=4;name=paper;r_order=2;trig=maclaurin)
+# SymPy 1.14.0; derivation inputs sha256: a525e09b0a83cd4a74ee741672c6b3b4b7116df3d7c816cc14e665e1480df656
 # Operation count (after CSE): R: 16, v_prime: 12, w_prime: 17, delta_M1: 2, delta_M2: 19, delta_E: 15, T21_star: 22, T22_star: 29, Tr_over_Tt: 17, evaluate: 49
 # ---------------------------------------------------------------------------
 """Constitutive relations of the 'paper' model (Shen & Hopkins, rough disks).
@@ -26,9 +26,9 @@ with dM1: dM1/m, coefficient of (D gamma)^j v'^(1-j), dM2: dM2/m, coefficient of
 import numpy
 
 MODEL = 'paper'
-CONFIG = {'name': 'paper', 'asin': 'linear', 'trig': 'maclaurin', 'maclaurin_terms': '4', 'r_order': '2', 'K': '1/2', 'B': '0'}
+CONFIG = {'name': 'paper', 'asin': 'linear', 'trig': 'maclaurin', 'maclaurin_terms': '4', 'r_order': '2', 'K': '1/2', 'B': '0', 'averages': 'derived'}
 SYMPY_VERSION = '1.14.0'
-INPUTS_SHA256 = '0cc7b3c63f1fe61e5536d4789a9889f11113ca93576de06de5114a61f14f1a8a'
+INPUTS_SHA256 = 'a525e09b0a83cd4a74ee741672c6b3b4b7116df3d7c816cc14e665e1480df656'
 OPERATION_COUNT = {'R': 16, 'v_prime': 12, 'w_prime': 17, 'delta_M1': 2, 'delta_M2': 19, 'delta_E': 15, 'T21_star': 22, 'T22_star': 29, 'Tr_over_Tt': 17, 'evaluate': 49}
 OUTPUTS = ('R', 'v_prime', 'w_prime', 'delta_M1', 'delta_M2', 'delta_E', 'T21_star', 'T22_star', 'Tr_over_Tt')
 
@@ -270,3 +270,32 @@ def evaluate(epsilon, concentration, Co):
         'T22_star': inv_gap*(-dM2_0*x2 - dM2_2),
         'Tr_over_Tt': (1/8)*w2_0 + (1/8)*w2_2/x2,
     }
+
+
+#: the statements of `evaluate` as (target, code, names read), the outputs last:
+#: roughdisks.kernels builds from them a function of any subset of outputs
+STATEMENTS = (
+    ('dE_0', '(-0.24401413357826074 * epsilon) * epsilon + 0.38622850381256035', ('epsilon',)),
+    ('dE_2', '(-0.026001646859673114 * epsilon) * epsilon + 0.04625873641583852', ('epsilon',)),
+    ('dM1_1', '0.10604287264192971 * epsilon + 0.12372675520769587', ('epsilon',)),
+    ('dM2_0', '-0.2865346201896966 * epsilon - 0.2865346201896966', ('epsilon',)),
+    ('dM2_2', '-0.009509428430266092 * epsilon - 0.011101537230962636', ('epsilon',)),
+    ('w2_0', '1.023943465686957', ('epsilon',)),
+    ('w2_2', '0.1458510448043909', ('epsilon',)),
+    ('x0', 'numpy.sqrt(concentration)', ('concentration',)),
+    ('v_hat', 'numpy.sqrt((dM1_1 - dE_2)/dE_0)', ('dE_0', 'dE_2', 'dM1_1')),
+    ('x1', '1/(v_hat)', ('v_hat',)),
+    ('x2', 'v_hat**2', ('v_hat',)),
+    ('inv_gap', 'x0*(numpy.sqrt(Co) + x0)/(Co - concentration)', ('Co', 'concentration', 'x0')),
+)
+RETURNS = (
+    ('R', '(1/4)*numpy.sqrt(2)*x1', ('x1',)),
+    ('v_prime', 'v_hat', ('v_hat',)),
+    ('w_prime', 'numpy.sqrt(w2_0*x2 + w2_2)', ('w2_0', 'w2_2', 'x2')),
+    ('delta_M1', 'dM1_1', ('dM1_1',)),
+    ('delta_M2', 'dM2_0*v_hat + dM2_2*x1', ('dM2_0', 'dM2_2', 'v_hat', 'x1')),
+    ('delta_E', 'dE_0*x2 + dE_2', ('dE_0', 'dE_2', 'x2')),
+    ('T21_star', 'dM1_1*inv_gap*v_hat', ('dM1_1', 'inv_gap', 'v_hat')),
+    ('T22_star', 'inv_gap*(-dM2_0*x2 - dM2_2)', ('dM2_0', 'dM2_2', 'inv_gap', 'x2')),
+    ('Tr_over_Tt', '(1/8)*w2_0 + (1/8)*w2_2/x2', ('w2_0', 'w2_2', 'x2')),
+)

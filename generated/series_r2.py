@@ -1,7 +1,7 @@
 # ---------------------------------------------------------------------------
 # GENERATED FILE -- DO NOT EDIT.  Regenerate with:  roughdisks derive
-# Model: series_r2 (B=0;K=1/2;asin=exact;maclaurin_terms=4;name=series_r2;r_order=2;trig=exact)
-# SymPy 1.14.0; derivation inputs sha256: c3dbd5ee0416a191ec67050f8de475a6eccdb76491a4b29de324618fb70623a7
+# Model: series_r2 (B=0;K=1/2;asin=exact;averages=derived;maclaurin_terms=4;name=series_r2;r_order=2;trig=exact)
+# SymPy 1.14.0; derivation inputs sha256: 36d598f26c0fb9ce4643e423bbbf2dff9445d68ae5620abdad94f2c3d506046f
 # Operation count (after CSE): R: 16, v_prime: 12, w_prime: 17, delta_M1: 2, delta_M2: 19, delta_E: 15, T21_star: 22, T22_star: 29, Tr_over_Tt: 17, evaluate: 49
 # ---------------------------------------------------------------------------
 """Constitutive relations of the 'series_r2' model (Shen & Hopkins, rough disks).
@@ -26,9 +26,9 @@ with dM1: dM1/m, coefficient of (D gamma)^j v'^(1-j), dM2: dM2/m, coefficient of
 import numpy
 
 MODEL = 'series_r2'
-CONFIG = {'name': 'series_r2', 'asin': 'exact', 'trig': 'exact', 'maclaurin_terms': '4', 'r_order': '2', 'K': '1/2', 'B': '0'}
+CONFIG = {'name': 'series_r2', 'asin': 'exact', 'trig': 'exact', 'maclaurin_terms': '4', 'r_order': '2', 'K': '1/2', 'B': '0', 'averages': 'derived'}
 SYMPY_VERSION = '1.14.0'
-INPUTS_SHA256 = 'c3dbd5ee0416a191ec67050f8de475a6eccdb76491a4b29de324618fb70623a7'
+INPUTS_SHA256 = '36d598f26c0fb9ce4643e423bbbf2dff9445d68ae5620abdad94f2c3d506046f'
 OPERATION_COUNT = {'R': 16, 'v_prime': 12, 'w_prime': 17, 'delta_M1': 2, 'delta_M2': 19, 'delta_E': 15, 'T21_star': 22, 'T22_star': 29, 'Tr_over_Tt': 17, 'evaluate': 49}
 OUTPUTS = ('R', 'v_prime', 'w_prime', 'delta_M1', 'delta_M2', 'delta_E', 'T21_star', 'T22_star', 'Tr_over_Tt')
 
@@ -269,3 +269,32 @@ def evaluate(epsilon, concentration, Co):
         'T22_star': inv_gap*(-dM2_0*x2 - dM2_2),
         'Tr_over_Tt': (1/8)*w2_0 + (1/8)*w2_2/x2,
     }
+
+
+#: the statements of `evaluate` as (target, code, names read), the outputs last:
+#: roughdisks.kernels builds from them a function of any subset of outputs
+STATEMENTS = (
+    ('dE_0', '(-0.25 * epsilon) * epsilon + 0.3888888888888889', ('epsilon',)),
+    ('dE_2', '(-0.03125 * epsilon) * epsilon + 0.04861111111111111', ('epsilon',)),
+    ('dM1_1', '0.1061032953945969 * epsilon + 0.12378717796036304', ('epsilon',)),
+    ('dM2_0', '-0.28657958412537815 * epsilon - 0.28657958412537815', ('epsilon',)),
+    ('dM2_2', '-0.009552652804179272 * epsilon - 0.011144761604875816', ('epsilon',)),
+    ('w2_0', '1.0', ('epsilon',)),
+    ('w2_2', '0.125', ('epsilon',)),
+    ('x0', 'numpy.sqrt(concentration)', ('concentration',)),
+    ('v_hat', 'numpy.sqrt((dM1_1 - dE_2)/dE_0)', ('dE_0', 'dE_2', 'dM1_1')),
+    ('x1', '1/(v_hat)', ('v_hat',)),
+    ('x2', 'v_hat**2', ('v_hat',)),
+    ('inv_gap', 'x0*(numpy.sqrt(Co) + x0)/(Co - concentration)', ('Co', 'concentration', 'x0')),
+)
+RETURNS = (
+    ('R', '(1/4)*numpy.sqrt(2)*x1', ('x1',)),
+    ('v_prime', 'v_hat', ('v_hat',)),
+    ('w_prime', 'numpy.sqrt(w2_0*x2 + w2_2)', ('w2_0', 'w2_2', 'x2')),
+    ('delta_M1', 'dM1_1', ('dM1_1',)),
+    ('delta_M2', 'dM2_0*v_hat + dM2_2*x1', ('dM2_0', 'dM2_2', 'v_hat', 'x1')),
+    ('delta_E', 'dE_0*x2 + dE_2', ('dE_0', 'dE_2', 'x2')),
+    ('T21_star', 'dM1_1*inv_gap*v_hat', ('dM1_1', 'inv_gap', 'v_hat')),
+    ('T22_star', 'inv_gap*(-dM2_0*x2 - dM2_2)', ('dM2_0', 'dM2_2', 'inv_gap', 'x2')),
+    ('Tr_over_Tt', '(1/8)*w2_0 + (1/8)*w2_2/x2', ('w2_0', 'w2_2', 'x2')),
+)

@@ -1,7 +1,7 @@
 # ---------------------------------------------------------------------------
 # GENERATED FILE -- DO NOT EDIT.  Regenerate with:  roughdisks derive
-# Model: series_r8 (B=0;K=1/2;asin=exact;maclaurin_terms=4;name=series_r8;r_order=8;trig=exact)
-# SymPy 1.14.0; derivation inputs sha256: 9f856d0a8fa84b47f3b1e822d04ccfa50252aa649fe16818daa0a6e9ff2b0622
+# Model: series_r8 (B=0;K=1/2;asin=exact;averages=derived;maclaurin_terms=4;name=series_r8;r_order=8;trig=exact)
+# SymPy 1.14.0; derivation inputs sha256: 1c910917c9792975e88ab539ccddd761c8c7051c28adce2e84316a702319ca80
 # Operation count (after CSE): R: 16, v_prime: 12, w_prime: 17, delta_M1: 2, delta_M2: 34, delta_E: 15, T21_star: 22, T22_star: 43, Tr_over_Tt: 17, evaluate: 73
 # ---------------------------------------------------------------------------
 """Constitutive relations of the 'series_r8' model (Shen & Hopkins, rough disks).
@@ -29,9 +29,9 @@ with dM1: dM1/m, coefficient of (D gamma)^j v'^(1-j), dM2: dM2/m, coefficient of
 import numpy
 
 MODEL = 'series_r8'
-CONFIG = {'name': 'series_r8', 'asin': 'exact', 'trig': 'exact', 'maclaurin_terms': '4', 'r_order': '8', 'K': '1/2', 'B': '0'}
+CONFIG = {'name': 'series_r8', 'asin': 'exact', 'trig': 'exact', 'maclaurin_terms': '4', 'r_order': '8', 'K': '1/2', 'B': '0', 'averages': 'derived'}
 SYMPY_VERSION = '1.14.0'
-INPUTS_SHA256 = '9f856d0a8fa84b47f3b1e822d04ccfa50252aa649fe16818daa0a6e9ff2b0622'
+INPUTS_SHA256 = '1c910917c9792975e88ab539ccddd761c8c7051c28adce2e84316a702319ca80'
 OPERATION_COUNT = {'R': 16, 'v_prime': 12, 'w_prime': 17, 'delta_M1': 2, 'delta_M2': 34, 'delta_E': 15, 'T21_star': 22, 'T22_star': 43, 'Tr_over_Tt': 17, 'evaluate': 73}
 OUTPUTS = ('R', 'v_prime', 'w_prime', 'delta_M1', 'delta_M2', 'delta_E', 'T21_star', 'T22_star', 'Tr_over_Tt')
 
@@ -283,3 +283,36 @@ def evaluate(epsilon, concentration, Co):
         'T22_star': inv_gap*(-dM2_0*x2 - dM2_2 - dM2_4*x3 - dM2_6/v_hat**4 - dM2_8/v_hat**6),
         'Tr_over_Tt': (1/8)*w2_0 + (1/8)*w2_2*x3,
     }
+
+
+#: the statements of `evaluate` as (target, code, names read), the outputs last:
+#: roughdisks.kernels builds from them a function of any subset of outputs
+STATEMENTS = (
+    ('dE_0', '(-0.25 * epsilon) * epsilon + 0.3888888888888889', ('epsilon',)),
+    ('dE_2', '(-0.03125 * epsilon) * epsilon + 0.04861111111111111', ('epsilon',)),
+    ('dM1_1', '0.1061032953945969 * epsilon + 0.12378717796036304', ('epsilon',)),
+    ('dM2_0', '-0.28657958412537815 * epsilon - 0.28657958412537815', ('epsilon',)),
+    ('dM2_2', '-0.009552652804179272 * epsilon - 0.011144761604875816', ('epsilon',)),
+    ('dM2_4', '-7.581470479507358e-05 * epsilon - 8.845048892758585e-05', ('epsilon',)),
+    ('dM2_6', '-2.3857774236211966e-06 * epsilon - 2.7834069942247293e-06', ('epsilon',)),
+    ('dM2_8', '-1.169498737069214e-07 * epsilon - 1.3644151932474163e-07', ('epsilon',)),
+    ('w2_0', '1.0', ('epsilon',)),
+    ('w2_2', '0.125', ('epsilon',)),
+    ('x0', 'numpy.sqrt(concentration)', ('concentration',)),
+    ('v_hat', 'numpy.sqrt((dM1_1 - dE_2)/dE_0)', ('dE_0', 'dE_2', 'dM1_1')),
+    ('x1', '1/(v_hat)', ('v_hat',)),
+    ('x2', 'v_hat**2', ('v_hat',)),
+    ('x3', '1/(x2)', ('x2',)),
+    ('inv_gap', 'x0*(numpy.sqrt(Co) + x0)/(Co - concentration)', ('Co', 'concentration', 'x0')),
+)
+RETURNS = (
+    ('R', '(1/4)*numpy.sqrt(2)*x1', ('x1',)),
+    ('v_prime', 'v_hat', ('v_hat',)),
+    ('w_prime', 'numpy.sqrt(w2_0*x2 + w2_2)', ('w2_0', 'w2_2', 'x2')),
+    ('delta_M1', 'dM1_1', ('dM1_1',)),
+    ('delta_M2', 'dM2_0*v_hat + dM2_2*x1 + dM2_4/v_hat**3 + dM2_6/v_hat**5 + dM2_8/v_hat**7', ('dM2_0', 'dM2_2', 'dM2_4', 'dM2_6', 'dM2_8', 'v_hat', 'x1')),
+    ('delta_E', 'dE_0*x2 + dE_2', ('dE_0', 'dE_2', 'x2')),
+    ('T21_star', 'dM1_1*inv_gap*v_hat', ('dM1_1', 'inv_gap', 'v_hat')),
+    ('T22_star', 'inv_gap*(-dM2_0*x2 - dM2_2 - dM2_4*x3 - dM2_6/v_hat**4 - dM2_8/v_hat**6)', ('dM2_0', 'dM2_2', 'dM2_4', 'dM2_6', 'dM2_8', 'inv_gap', 'v_hat', 'x2', 'x3')),
+    ('Tr_over_Tt', '(1/8)*w2_0 + (1/8)*w2_2*x3', ('w2_0', 'w2_2', 'x3')),
+)

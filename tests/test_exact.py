@@ -148,7 +148,7 @@ def test_only_the_paper_rung_reproduces_the_printed_coefficients():
     from roughdisks.models import load_model
 
     printed = [row for row in load_printed() if row.reproduced]
-    for name in MODELS:
+    for name in (n for n, c in MODELS.items() if c.averages == "derived"):
         coeffs = load_model(name).COEFFICIENTS
         ok = all(abs(coeffs.get(row.key, 0.0) - row.value) <= row.half_unit + 1e-12 for row in printed)
         assert ok == (name == "paper"), name

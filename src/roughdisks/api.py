@@ -104,32 +104,42 @@ class Result:
     Tr_over_Tt  rotational / translational fluctuation energy (eq 37-38)
     delta_M1, delta_M2   momentum transfer per collision / (m D gamma) (eq 23, 25)
     delta_E     energy loss per collision / (m D^2 gamma^2) (eq 32)
+
+    With ``evaluate(..., outputs=...)`` the outputs not asked for are None
+    (and absent from :meth:`as_dict`).
     """
 
-    v_prime: np.ndarray
-    w_prime: np.ndarray
-    R: np.ndarray
-    T21_star: np.ndarray
-    T22_star: np.ndarray
-    Tr_over_Tt: np.ndarray
-    delta_M1: np.ndarray
-    delta_M2: np.ndarray
-    delta_E: np.ndarray
+    v_prime: np.ndarray | None = None
+    w_prime: np.ndarray | None = None
+    R: np.ndarray | None = None
+    T21_star: np.ndarray | None = None
+    T22_star: np.ndarray | None = None
+    Tr_over_Tt: np.ndarray | None = None
+    delta_M1: np.ndarray | None = None
+    delta_M2: np.ndarray | None = None
+    delta_E: np.ndarray | None = None
 
     def as_dict(self) -> dict:
-        return {k: getattr(self, k) for k in self.__dataclass_fields__}
+        return {k: getattr(self, k) for k in self.__dataclass_fields__ if getattr(self, k) is not None}
 
 
-def evaluate(epsilon, concentration, *, model: str = "paper", Co: float = CO_DEFAULT) -> Result:
-    """Evaluate every output of ``model`` at restitution ``epsilon`` and area concentration.
+def evaluate(epsilon, concentration, *, model: str = "paper", Co: float = CO_DEFAULT,
+             outputs=None) -> Result:
+    """Evaluate the outputs of ``model`` at restitution ``epsilon`` and area concentration.
 
     epsilon: coefficient of restitution, in [0, 1].
     concentration: area concentration C, in (0, Co).
     Co: densest area concentration, in (0, pi/(2 sqrt 3)]; the report uses 0.906.
+    outputs: None (all nine) or names from Result's fields: only those, and the
+    subexpressions they share, are computed (:mod:`roughdisks.kernels`).
     Array arguments broadcast against each other like a numpy ufunc.
     """
     mod = load_model(model)
     Co = _check_Co(Co)
+    if outputs is not None:
+        from .kernels import check_outputs, numpy_kernel
+
+        mod = _Subset(numpy_kernel(model, check_outputs(model, outputs)))
     if type(epsilon) in _SCALARS and type(concentration) in _SCALARS:  # fast path, same checks
         if not (0.0 <= epsilon <= 1.0 or epsilon != epsilon):
             _check_range("epsilon", _as_float_array("epsilon", epsilon), 0.0, 1.0, False, False)
@@ -151,9 +161,20 @@ def evaluate(epsilon, concentration, *, model: str = "paper", Co: float = CO_DEF
     if eps.ndim == 0:
         fields = {k: np.float64(v) for k, v in out.items()}
     else:
-        fields = {k: np.broadcast_to(np.asarray(v, dtype=np.float64), eps.shape).copy()
-                  for k, v in out.items()}
+        fields, seen = {}, {id(eps), id(conc)}
+        for k, v in out.items():
+            if not (isinstance(v, np.ndarray) and v.shape == eps.shape and v.dtype == np.float64) or id(v) in seen:
+                v = np.broadcast_to(np.asarray(v, dtype=np.float64), eps.shape).copy()  # own, full-shape array
+            seen.add(id(v))
+            fields[k] = v
     return Result(**fields)
+
+
+class _Subset:
+    """A kernel of some outputs, called like a generated module's ``evaluate``."""
+
+    def __init__(self, kernel):
+        self.evaluate = kernel
 
 
 @dataclass(frozen=True)

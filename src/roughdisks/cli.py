@@ -6,6 +6,9 @@
     roughdisks coefficients [--model paper] [--json | --markdown]
     roughdisks errata [--out docs/errata.md]
     roughdisks report [--out report/] [--quick] [--no-cache]
+    roughdisks simulate [--epsilon 0.8] [--concentration 0.5] [--mu inf] [--disks 480] [--strain 60]
+                        [--seeds 2] [--json]                   (needs the dem extra: LAMMPS)
+    roughdisks validate [--out docs/validation] [--figures] [--quick]
 
 Errors -- bad input, a file-system fault, Ctrl-C -- print one line to stderr
 and exit with status 2 (a closed output pipe, as in ``| head``, exits 2
@@ -149,6 +152,41 @@ def cmd_run(args) -> int:
     return 0
 
 
+def cmd_simulate(args) -> int:
+    from . import dem
+
+    if args.B != 0:
+        raise ValueError("B must be 0: the simulated contact law is the report's (slip destroyed, measured "
+                         "B ~ 0.002); other slip ratios are not built yet")
+    settings = dem.Settings(args.epsilon, args.concentration, mu=args.mu, disks=args.disks, strain=args.strain)
+    if args.seeds < 1:
+        raise ValueError(f"seeds must be a positive integer; got {args.seeds}")
+    res = dem.simulate(settings, seeds=args.seeds, progress_bar=not args.no_progress)
+    row = {k: res[k] for k in dem.COLUMNS}
+    if args.json:
+        print(json.dumps(row, indent=2))
+    else:
+        for k, v in row.items():
+            print(f"  {k:<15} {v:.6g}" if isinstance(v, float) else f"  {k:<15} {v}")
+        print(f"  (mean spin / shear rate {res['Omega_over_gamma']:.4g}; collision rate, theory v'/s: "
+              f"{res['collision_rate_theory']:.4g}; speed moment ratio {res['speed_moment_ratio']:.3g}; "
+              f"{res['wall_time_s']:.0f} s of LAMMPS)")
+    return 0
+
+
+def cmd_validate(args) -> int:
+    from . import validation
+
+    out = Path(args.out)
+    if args.figures:
+        written = validation.redraw(out)
+    else:
+        written = validation.run(out, progress=lambda m: print(m, file=sys.stderr), quick=args.quick)
+    for path in written:
+        print(f"wrote {path}")
+    return 0
+
+
 def build_parser() -> argparse.ArgumentParser:
     from .models import available_models
 
@@ -189,6 +227,24 @@ def build_parser() -> argparse.ArgumentParser:
     er.add_argument("--out", help="write the Markdown document here (e.g. docs/errata.md)")
     er.set_defaults(func=cmd_errata)
 
+    si = sub.add_parser("simulate", help="LAMMPS simulation of one sheared state point (needs the dem extra)")
+    si.add_argument("--epsilon", type=_finite, default=0.8, help="restitution, in (0, 1] (default 0.8)")
+    si.add_argument("--concentration", type=_finite, default=0.5, help="area concentration, in (0, 0.85)")
+    si.add_argument("--mu", type=float, default=math.inf, help="friction coefficient, > 0 (default inf)")
+    si.add_argument("--B", type=_finite, default=0.0, help="slip ratio of a sticking contact (only 0)")
+    si.add_argument("--disks", type=int, default=480, help="number of disks (default 480)")
+    si.add_argument("--strain", type=_finite, default=60.0, help="total shear strain (default 60)")
+    si.add_argument("--seeds", type=int, default=2, help="independent runs (default 2)")
+    si.add_argument("--json", action="store_true")
+    si.add_argument("--no-progress", action="store_true", help="no progress bar")
+    si.set_defaults(func=cmd_simulate)
+
+    va = sub.add_parser("validate", help="regenerate the simulation dataset and figures (docs/validation/)")
+    va.add_argument("--out", default="docs/validation", help="output folder (default docs/validation)")
+    va.add_argument("--figures", action="store_true", help="only redraw the figures from the folder's dem.csv")
+    va.add_argument("--quick", action="store_true", help="two short points (smoke test)")
+    va.set_defaults(func=cmd_validate)
+
     rp = sub.add_parser("report", help="speed against error of every model (Markdown table and PNG plot)")
     rp.add_argument("--out", default="report", help="output folder (default: report/)")
     rp.add_argument("--quick", action="store_true", help="small sizes, no derivation timing (smoke test)")
@@ -225,6 +281,8 @@ def main(argv: list[str] | None = None) -> int:
         _fail(_first_line(exc))
     except KeyboardInterrupt:
         _fail("interrupted")
+    except RuntimeError as exc:  # SimulationError: LAMMPS missing or failed
+        _fail(_first_line(exc))
 
 
 def _quiet_broken_pipe():

@@ -123,27 +123,31 @@ def time_rung(name: str, s: Settings, rng) -> Row:
     return row
 
 
-def printed_formulas(eps, C, Co=CO):
+def printed_formulas(eps, C, Co=CO, nine: bool = True):
     """A hand-written numpy implementation of the printed formulas (the baseline):
-    the same nine outputs as a generated ``evaluate``, from eq 16, 23, 25, 32,
-    33, 34 (with 0.386), 36 and 38."""
+    the same nine outputs as a generated ``evaluate`` (six with ``nine=False``:
+    R, v', w', T21*, T22*, Tr/Tt), from eq 16, 23, 25, 32, 33, 34 (with 0.386),
+    36 and 38."""
     e2 = eps * eps
     den = 0.386 - 0.244 * e2
     v2 = (0.0261 * e2 + 0.106 * eps + 0.0776) / den
     v = np.sqrt(v2)
     inv_gap = 1 / (np.sqrt(Co / C) - 1)
     dM1 = 0.106 * eps + 0.124
-    return {
+    out = {
         "R": 1 / (2 * np.sqrt(2) * v),
         "v_prime": v,
         "w_prime": np.sqrt((-0.0038 * e2 + 0.109 * eps + 0.128) / den),
-        "delta_M1": dM1,
-        "delta_M2": -(0.012 / v + 0.287 * (1 + eps) * v),
-        "delta_E": 0.0464 - 0.0261 * e2 + v2 * den,
         "T21_star": dM1 * v * inv_gap,
         "T22_star": (((0.0075 * eps + 0.035) * eps + 0.053) * eps + 0.027) / den * inv_gap,
         "Tr_over_Tt": (0.06 - 0.04 * e2) / ((0.3 * eps + 1.1) * eps + 0.8) + 0.128,
     }
+    if nine:
+        out.update(delta_M1=dM1, delta_M2=-(0.012 / v + 0.287 * (1 + eps) * v), delta_E=0.0464 - 0.0261 * e2 + v2 * den)
+    return out
+
+
+SIX = ("R", "v_prime", "w_prime", "T21_star", "T22_star", "Tr_over_Tt")
 
 
 def reference_rows(s: Settings, f: dict) -> list[Row]:
@@ -211,7 +215,10 @@ def targets(s: Settings, rng) -> dict:
     t_exact = median_time(lambda: exact.evaluate(eps, C, CO), 1, s.repeats)
     t_api = median_time(lambda: evaluate(0.8, 0.5), s.scalar_calls, s.repeats)
     t_gen = median_time(lambda: paper.evaluate(0.8, 0.5, CO), s.scalar_calls, s.repeats)
+    t_hand6 = median_time(lambda: printed_formulas(eps, C, nine=False), 1, s.repeats)
+    t_six = median_time(lambda: evaluate(eps, C, model="paper", outputs=SIX), 1, s.repeats)
     return {"paper / hand-written printed formulas (vectorised)": (t_paper / t_hand, 1.5),
+            "roughdisks.evaluate(outputs=six) / hand-written six (vectorised)": (t_six / t_hand6, 1.5),
             "exact / paper (vectorised)": (t_exact / t_paper, 3.0),
             "scalar generated paper.evaluate (us)": (t_gen * 1e6, 20.0),
             "scalar roughdisks.evaluate (us)": (t_api * 1e6, 20.0)}

@@ -269,6 +269,8 @@ def choose_model(scene: Scene) -> list[tuple[str, str]]:
         lo -= 1
     fits, best = [], None
     for name in available_models():
+        if load_model(name).CONFIG.get("averages") == "printed":
+            continue  # a transcription, not a rung of the derivation's ladder
         rung = data["rungs"][name]
         err = max(max(rung[o]["bins"][lo:hi + 1]) for o in scene.star_outputs)
         ops = load_model(name).OPERATION_COUNT
@@ -376,6 +378,7 @@ def _plot(path: Path, scene: Scene, models_results):
                     ref = by_model[reference]["values"][o][i]
                     axes[1].plot(scene.concentration, 100 * (res["values"][o][i] / ref - 1), ls,
                                  label=f"{o} ε={scene.epsilon[i]:g}: {model} / {reference} − 1")
+    _simulation_points(scene, stresses, axes, reference if compare else None)
     unit = UNITS.get(stresses[0], "units of ρs d C D² γ²" if stresses[0].endswith("_star") else "dimensionless")
     ax.set_ylabel(f"{', '.join(stresses)} [{unit}]")
     ax.set_yscale("log")
@@ -393,6 +396,40 @@ def _plot(path: Path, scene: Scene, models_results):
     axes[-1].set_xlabel("area concentration C")
     fig.tight_layout()
     fig.savefig(path, dpi=120, format="png")
+
+
+def _simulation_points(scene: Scene, stresses, axes, reference):
+    """The committed LAMMPS points (collisional stresses, mu = inf) at the scene's epsilon values,
+    and, in the difference panel, their difference from the reference model."""
+    from .validation import infinite_friction, load
+
+    try:
+        rows = infinite_friction(load())
+    except FileNotFoundError:
+        return
+    twin = None
+    for o in stresses:
+        if o not in ("T21_star", "T22_star"):
+            continue
+        for e in scene.epsilon[shown_epsilons(scene)]:
+            sim = [r for r in rows if abs(r["epsilon"] - e) < 1e-9]
+            if not sim:
+                continue
+            C = np.array([r["concentration"] for r in sim])
+            y, err = np.array([r[o] for r in sim]), np.array([r[f"{o}_err"] for r in sim])
+            axes[0].errorbar(C, y, yerr=err, fmt="o", ms=4, capsize=2, color="k",
+                             label=f"{o} ε={e:g} (LAMMPS, collisional)")
+            if reference is not None:
+                from .api import evaluate
+
+                ref = getattr(evaluate(e, C, model=reference), o)
+                if twin is None:  # its own scale: simulation and theory differ by far more than the models
+                    twin = axes[1].twinx()
+                    twin.set_ylabel(f"LAMMPS / {reference} − 1 [%] (points)")
+                twin.errorbar(C, 100 * (y / ref - 1), yerr=100 * err / ref, fmt="o", ms=4, capsize=2,
+                              color="k", label=f"{o} ε={e:g}: LAMMPS / {reference} − 1")
+    if twin is not None:
+        twin.legend(fontsize=7, loc="lower right")
 
 
 def summary(scene: Scene, models_results) -> str:

@@ -1,0 +1,203 @@
+"""The validation dataset: LAMMPS simulations of sheared disks beside the theory.
+
+``roughdisks validate`` runs every state point of :data:`PLAN` (two seeds
+each, two at a time) and writes, all at once, into ``docs/validation/``:
+``dem.csv`` (one row per state point, columns :data:`roughdisks.dem.COLUMNS`),
+``dem.json`` (metadata: LAMMPS version, settings, wall time, the two-disk
+collision table, the hard-disk checks and the per-point distributions) and
+the figures; a copy of ``dem.csv`` is installed with the package
+(``roughdisks/data/dem.csv``) so the main job can draw the points.
+``roughdisks validate --figures`` redraws the figures from the committed
+dataset alone.
+
+Nothing here fits or tunes anything to the data: the theory curves are the
+generated models, evaluated at the simulated epsilon and C.
+"""
+
+from __future__ import annotations
+
+import csv
+import io
+import json
+import math
+import os
+import time
+from concurrent.futures import ProcessPoolExecutor
+from dataclasses import asdict, replace
+from importlib import resources
+from pathlib import Path
+
+import numpy as np
+
+from . import dem
+from .files import OutputFolder, check_folder, write_file
+
+#: (epsilon, concentrations, mu) of the committed dataset
+PLAN: tuple = (
+    (0.8, (0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8), dem.INFINITE_MU),
+    (0.6, (0.2, 0.4, 0.6, 0.8), dem.INFINITE_MU),
+    (0.95, (0.2, 0.4, 0.6, 0.8), dem.INFINITE_MU),
+    *((0.8, (0.3, 0.5, 0.7), mu) for mu in (0.1, 0.3, 0.5, 1.0)),
+)
+SEEDS = 2
+BASE = dem.Settings(0.8, 0.5)  # disks, strain, stiffness of every point
+#: the hard-disk limit at (0.8, 0.5): stiffness halved and doubled, twice the disks
+HARD_DISK = {"kn/2": {"kn": BASE.kn / 2}, "2 kn": {"kn": BASE.kn * 2}, "2 N": {"disks": 2 * BASE.disks}}
+COLLISION_ANGLES = (0.0, 15.0, 30.0, 45.0, 60.0, 75.0)
+THEORY_MODELS = ("paper", "exact")
+
+
+def _point(args):
+    settings, seeds = args
+    return dem.simulate(settings, seeds=seeds, progress_bar=False)
+
+
+def collision_table() -> list[dict]:
+    """Two-disk collisions through LAMMPS against the project's collision solution (A1a-f, B = 0)."""
+    from .references import collision_map
+
+    rows = []
+    for mu in (dem.INFINITE_MU, 0.3):
+        for eps in (0.6, 0.8, 0.95):
+            contact = dem.calibrated(eps, mu)
+            for angle in COLLISION_ANGLES:
+                got = dem.two_disk_collision(contact, angle)
+                phi = math.radians(angle)
+                # A1a-f in the frame of B: A approaches along N = +x with V_AN = cos phi, slip V_AP = sin phi
+                vAN, vAP, vBN, vBP, wA, wB = (float(v) for v in collision_map(
+                    math.cos(phi), math.sin(phi), 0.0, 0.0, 0.0, 0.0, K=dem.K, eps=eps, B=0.0))
+                rows.append({"mu": mu, "epsilon": eps, "angle_deg": angle, "epsilon_measured": got["epsilon"],
+                             "B_measured": got["B"], "vB_normal": got["vB"][0], "vB_normal_theory": vBN,
+                             "wB": got["wB"], "wB_theory": wB})
+    return rows
+
+
+def run(out: Path, progress=print, workers: int = 2, quick: bool = False) -> list[Path]:
+    """Simulate the whole plan and write the dataset, its metadata and the figures into ``out``."""
+    check_folder(out)
+    t0 = time.perf_counter()
+    plan = [(replace(BASE, epsilon=e, concentration=c, mu=mu), SEEDS) for e, cs, mu in PLAN for c in cs]
+    checks = [(replace(BASE, **change), SEEDS) for change in HARD_DISK.values()]
+    if quick:  # a smoke run: two points, short, one seed
+        plan = [(replace(BASE, concentration=c, strain=6.0, disks=120), 1) for c in (0.3, 0.6)]
+        checks = []
+    progress(f"{len(plan) + len(checks)} state points x {plan[0][1]} seeds on {workers} processes ...")
+    results = []
+    with ProcessPoolExecutor(max_workers=workers) as pool:
+        for i, res in enumerate(pool.map(_point, plan + checks)):
+            progress(f"  [{i + 1}/{len(plan) + len(checks)}] eps={res['epsilon']:g} C={res['concentration']:g} "
+                     f"mu={res['mu']:g}: T21*={res['T21_star']:.4g}+-{res['T21_star_err']:.2g} "
+                     f"({res['wall_time_s']:.0f} s)")
+            results.append(res)
+    points, hard = results[:len(plan)], results[len(plan):]
+    progress("two-disk collisions ...")
+    table = collision_table()
+    meta = {
+        "lammps": dem.lammps_version(),
+        "settings": {k: v for k, v in asdict(BASE).items() if k not in ("epsilon", "concentration", "mu", "seed")},
+        "seeds": SEEDS, "contact_time": BASE.contact.contact_time, "dt": BASE.contact.dt,
+        "steps_per_contact": 50, "wall_time_s": time.perf_counter() - t0,
+        "machine_cores": os.cpu_count(), "collisions": table,
+        "hard_disk": [{"change": name, **{k: v for k, v in res.items() if not isinstance(v, list)}}
+                      for name, res in zip(HARD_DISK, hard)],
+        "points": points,
+    }
+    text = render_csv(points)
+    with OutputFolder(out) as stage:
+        write_file(stage / "dem.csv", text)
+        write_file(stage / "dem.json", json.dumps(meta, indent=1) + "\n")
+        figures(points, stage)
+    if not quick:
+        write_file(Path(resources.files("roughdisks").joinpath("data/dem.csv")), text)
+    return sorted(out.iterdir())
+
+
+def render_csv(points: list[dict]) -> str:
+    buf = io.StringIO()
+    w = csv.writer(buf, lineterminator="\n")
+    w.writerow(dem.COLUMNS)
+    for p in points:
+        w.writerow([f"{p[c]:.6g}" if isinstance(p[c], float) else p[c] for c in dem.COLUMNS])
+    return buf.getvalue()
+
+
+def load(path: Path | None = None) -> list[dict]:
+    """The dataset's rows as dicts of floats (default: the copy installed with the package)."""
+    text = (Path(path).read_text() if path else
+            resources.files("roughdisks").joinpath("data/dem.csv").read_text())
+    return [{k: float(v) for k, v in row.items()} for row in csv.DictReader(io.StringIO(text))]
+
+
+def infinite_friction(rows: list[dict]) -> list[dict]:
+    return [r for r in rows if r["mu"] >= dem.INFINITE_MU]
+
+
+def theory(epsilon: float, concentration, model: str) -> dict:
+    from .api import evaluate
+
+    res = evaluate(epsilon, concentration, model=model).as_dict()
+    return {k: np.asarray(v) for k, v in res.items()}
+
+
+def ratio_table(rows: list[dict], model: str = "exact") -> str:
+    """Markdown: simulation over theory for T21*, T22*, v', w', Tr/Tt and the collision rate."""
+    lines = [f"| ε | C | μ | T21* sim / {model} | T22* sim / {model} | v′ sim / {model} | w′ sim / {model} "
+             f"| Tr/Tt sim / {model} | rate sim / (v′/s) |", "|---|---|---|---|---|---|---|---|---|"]
+    for r in rows:
+        t = theory(r["epsilon"], r["concentration"], model)
+        gap = math.sqrt(dem.CO / r["concentration"]) - 1
+        mu = "∞" if r["mu"] >= dem.INFINITE_MU else f"{r['mu']:g}"
+        lines.append(
+            f"| {r['epsilon']:g} | {r['concentration']:g} | {mu} | {r['T21_star'] / t['T21_star']:.3g} "
+            f"± {r['T21_star_err'] / t['T21_star']:.2g} | {r['T22_star'] / t['T22_star']:.3g} "
+            f"± {r['T22_star_err'] / t['T22_star']:.2g} | {r['v_prime'] / t['v_prime']:.3g} "
+            f"| {r['w_prime'] / t['w_prime']:.3g} | {r['Tr_over_Tt'] / t['Tr_over_Tt']:.3g} "
+            f"| {r['collision_rate'] / (r['v_prime'] / gap):.3g} |")
+    return "\n".join(lines) + "\n"
+
+
+def figures(points: list[dict], out: Path) -> list[Path]:
+    """figure7.png (T21*, T22* against C: theory and simulation) and fluctuations.png (v', Tr/Tt)."""
+    from matplotlib.figure import Figure
+
+    rows = infinite_friction(points)
+    eps_values = sorted({r["epsilon"] for r in rows})
+    C = np.linspace(0.05, 0.85, 161)
+    colors = dict(zip(eps_values, ("tab:blue", "tab:orange", "tab:green", "tab:red")))
+    styles = {"paper": "--", "exact": "-"}
+    written = []
+    for name, panels in (("figure7.png", ("T21_star", "T22_star")), ("fluctuations.png", ("v_prime", "Tr_over_Tt"))):
+        fig = Figure(figsize=(10, 4.5))
+        axes = fig.subplots(1, 2)
+        for ax, out_name in zip(axes, panels):
+            for e in eps_values:
+                for model in THEORY_MODELS:
+                    t = theory(e, C, model)[out_name]
+                    ax.plot(C, np.broadcast_to(t, C.shape), styles[model], color=colors[e], lw=1,
+                            label=f"{model}, ε={e:g}")
+                sim = [r for r in rows if r["epsilon"] == e]
+                x = [r["concentration"] for r in sim]
+                y = [r[out_name] for r in sim]
+                yerr = [r.get(f"{out_name}_err", 0.0) for r in sim]
+                ax.errorbar(x, y, yerr=yerr, fmt="o", color=colors[e], ms=4, capsize=2,
+                            label=f"LAMMPS, ε={e:g}")
+                if out_name.startswith("T2"):
+                    ax.plot(x, [r[f"{out_name}_total"] for r in sim], "x", color=colors[e], ms=5)
+            if out_name.startswith("T2"):
+                ax.set_yscale("log")
+            ax.set_xlabel("area concentration C")
+            ax.set_ylabel({"T21_star": "T21* (collisional; × total)", "T22_star": "T22* (collisional; × total)",
+                           "v_prime": "v′ / (D γ)", "Tr_over_Tt": "Tr / Tt"}[out_name])
+            ax.grid(True, which="both", alpha=0.3)
+        axes[0].legend(fontsize=6, ncol=2)
+        fig.suptitle("theory (lines) against LAMMPS simulation (points, μ = ∞, B = 0)")
+        fig.tight_layout()
+        path = out / name
+        write_file(path, render=lambda p, fig=fig: fig.savefig(p, dpi=120, format="png"))
+        written.append(path)
+    return written
+
+
+def redraw(folder: Path) -> list[Path]:
+    """Redraw the figures from a folder's committed ``dem.csv``."""
+    return figures(load(folder / "dem.csv"), folder)

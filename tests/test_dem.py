@@ -1,0 +1,94 @@
+"""The simulation path, through LAMMPS itself (the dem extra is part of the test extra)."""
+
+import csv
+import json
+import math
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+from roughdisks import dem, validation
+
+
+@pytest.mark.parametrize("eps", [0.6, 0.95])
+@pytest.mark.parametrize("angle", [0.0, 30.0, 60.0])
+def test_two_disk_collision_gives_the_asked_restitution_and_no_slip(eps, angle):
+    """One collision through LAMMPS: normal restitution within 1 % of the asked value,
+    slip ratio B within 0.01 of the report's 0, and B's post-collision state as A1a-f give it."""
+    from roughdisks.references import collision_map
+
+    got = dem.two_disk_collision(dem.calibrated(eps), angle)
+    assert abs(got["epsilon"] / eps - 1) < 0.01
+    if angle:
+        assert abs(got["B"]) < 0.01
+    phi = math.radians(angle)
+    _, _, vBN, vBP, _, wB = collision_map(math.cos(phi), math.sin(phi), 0.0, 0.0, 0.0, 0.0, K=0.5, eps=eps, B=0.0)
+    assert got["vB"][0] == pytest.approx(float(vBN), rel=0.01, abs=1e-3)
+    assert got["wB"] == pytest.approx(float(wB), rel=0.01, abs=1e-3)
+
+
+def test_finite_friction_slides_at_a_steep_impact():
+    """mu = 0.3 at 75 degrees: the contact slides (Walton: sticks only while
+    tan(angle) <= mu (1 + eps)(1 + 1/K)), so slip remains: B > 0."""
+    eps, mu, angle = 0.8, 0.3, 75.0
+    assert math.tan(math.radians(angle)) > mu * (1 + eps) * 3
+    got = dem.two_disk_collision(dem.calibrated(eps, mu), angle)
+    predicted = 1 - mu * (1 + eps) * 3 / math.tan(math.radians(angle))  # slip after / before, sliding
+    assert got["B"] == pytest.approx(predicted, abs=0.02)
+
+
+def test_small_sheared_system(tmp_path):
+    """About 100 disks, a few strain units: positive stresses, mean spin near -gamma/2,
+    a linear velocity profile of slope gamma."""
+    s = dem.Settings(0.8, 0.5, disks=100, strain=8.0)
+    run = dem.run_seed(s, tmp_path)
+    res = dem.reduce_runs(s, [run])
+    assert res["N"] == 96
+    assert res["T21_star"] > 0 and res["T22_star"] > 0 and res["T21_star_total"] > res["T21_star"]
+    assert abs(res["Omega_over_gamma"] + 0.5) < 0.05
+    assert abs(res["profile_slope"] - 1) < 0.05 and res["profile_r2"] > 0.9
+    assert res["impacts"] > 100 and 0.5 < res["impact_rate"] / res["collision_rate"] < 2
+    assert list(tmp_path.iterdir()) == []  # the run's folder is removed
+
+
+def test_mser5_finds_the_end_of_a_transient():
+    rng = np.random.default_rng(1)
+    x = np.concatenate([np.linspace(10, 1, 200), np.ones(800)]) + rng.normal(0, 0.1, 1000)
+    assert 150 <= dem.mser5(x) <= 260
+
+
+def test_simulate_cli_errors_are_one_line(tmp_path):
+    env = {"ROUGHDISKS_LMP": str(tmp_path / "no-lmp")}
+    import os
+
+    for args, needle in ((["--epsilon", "0.8"], "ROUGHDISKS_LMP"), (["--B", "0.5"], "B must be 0"),
+                         (["--concentration", "0.95"], "concentration must be in (0, 0.85)")):
+        done = subprocess.run([sys.executable, "-m", "roughdisks.cli", "simulate", *args, "--no-progress"],
+                              capture_output=True, text=True, cwd=tmp_path, env={**os.environ, **env})
+        assert done.returncode == 2 and "Traceback" not in done.stderr, done.stderr
+        assert len(done.stderr.strip().splitlines()) == 1 and needle in done.stderr
+
+
+def test_committed_dataset_schema_and_metadata(repo):
+    folder = repo / "docs" / "validation"
+    rows = list(csv.DictReader((folder / "dem.csv").open()))
+    assert tuple(rows[0]) == dem.COLUMNS
+    assert (folder / "dem.csv").read_text() == (repo / "src" / "roughdisks" / "data" / "dem.csv").read_text()
+    by_eps = {}
+    for r in rows:
+        by_eps.setdefault((float(r["epsilon"]), float(r["mu"]) >= dem.INFINITE_MU), []).append(float(r["concentration"]))
+    assert len(by_eps[(0.8, True)]) >= 7 and {0.6, 0.95} <= {e for e, inf in by_eps if inf}
+    assert {float(r["mu"]) for r in rows} >= {0.1, 0.3, 0.5, 1.0}
+    assert all(int(r["seeds"]) >= 2 for r in rows)
+    meta = json.loads((folder / "dem.json").read_text())
+    assert meta["lammps"].startswith("22 Jul 2025")
+    assert {"settings", "dt", "contact_time", "wall_time_s", "collisions", "hard_disk", "points"} <= set(meta)
+    assert {h["change"] for h in meta["hard_disk"]} == set(validation.HARD_DISK)
+
+
+def test_figures_are_regenerated_from_the_committed_dataset(repo, tmp_path):
+    written = validation.figures(validation.load(repo / "docs" / "validation" / "dem.csv"), tmp_path)
+    assert sorted(p.name for p in written) == ["figure7.png", "fluctuations.png"]
+    assert all(p.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" for p in written)

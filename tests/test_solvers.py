@@ -1,0 +1,68 @@
+"""Into users' solvers (issue 11): only the outputs asked for, the printed formulas as a model."""
+
+import numpy as np
+import pytest
+
+import roughdisks
+from roughdisks.kernels import numpy_kernel
+from roughdisks.report import printed_formulas
+
+EPS = np.linspace(0.0, 1.0, 41)
+C = np.linspace(0.05, 0.9, 41)
+
+
+@pytest.mark.parametrize("model", ["paper", "exact", "series_r4", "printed"])
+@pytest.mark.parametrize("outputs", [("T21_star",), ("T22_star", "v_prime"), ("w_prime", "R", "Tr_over_Tt")])
+def test_a_subset_of_outputs_equals_the_full_evaluation(model, outputs):
+    full = roughdisks.evaluate(EPS, C, model=model)
+    part = roughdisks.evaluate(EPS, C, model=model, outputs=outputs)
+    assert set(part.as_dict()) == set(outputs)
+    for name in outputs:
+        np.testing.assert_array_equal(getattr(part, name), getattr(full, name))
+    others = set(full.as_dict()) - set(outputs)
+    assert all(getattr(part, name) is None for name in others)
+    scalar = roughdisks.evaluate(0.7, 0.4, model=model, outputs=outputs)
+    assert all(float(getattr(scalar, n)) == float(getattr(roughdisks.evaluate(0.7, 0.4, model=model), n))
+               for n in outputs)
+
+
+def test_only_what_the_outputs_need_is_computed():
+    shear = numpy_kernel("paper", ("T21_star",)).source
+    assert "dM1_1" in shear and "inv_gap" in shear
+    assert "dM2" not in shear and "w2_" not in shear  # T21* needs neither dM2 nor w'
+    spin = numpy_kernel("exact", ("w_prime",)).source
+    assert "_clenshaw" not in spin and "concentration" not in spin.split("\n", 1)[1]
+
+
+@pytest.mark.parametrize("bad", [("T33",), "T33", (), [1], None.__class__])
+def test_unknown_outputs_name_the_valid_ones(bad):
+    with pytest.raises(ValueError, match=r"outputs must be names from R, v_prime, w_prime, .*Tr_over_Tt"):
+        roughdisks.evaluate(0.8, 0.5, outputs=bad)
+
+
+def test_printed_model_is_the_printed_formulas():
+    """Against a hand transcription of eq 16, 23, 25, 32, 33, 34 (0.386), 36a, 36b, 38
+    (the report's baseline function, written independently of the generator; it
+    uses the naive (Co/C)^1/2 - 1, which loses about 1.5 digits by C = 0.85)."""
+    E, CC = np.meshgrid(EPS, np.linspace(0.05, 0.85, 33))
+    got = roughdisks.evaluate(E, CC, model="printed").as_dict()
+    ref = printed_formulas(E, CC)
+    for name, value in ref.items():
+        np.testing.assert_allclose(got[name], value, rtol=1e-13, atol=0, err_msg=name)
+
+
+def test_printed_model_says_which_number_it_corrects():
+    from roughdisks.derivation import printed
+    from roughdisks.models import load_model
+
+    doc = load_model("printed").__doc__
+    assert "0.372" in doc and "0.386" in doc and "misprint" in printed.__doc__
+    assert load_model("printed").COEFFICIENTS["34/den/eps0"] == 0.386
+
+
+def test_accuracy_never_picks_the_printed_transcription():
+    from roughdisks.scene import choose_model, parse_scene
+
+    sc = parse_scene({"scene": {"outputs": ["T21_star"], "accuracy": 0.5}, "material": {"epsilon": 0.8},
+                      "flow": {"concentration": 0.5}}, "t")
+    assert choose_model(sc)[0][0] != "printed"
