@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import inspect
 import types
-from dataclasses import asdict, dataclass, replace
+from dataclasses import asdict, dataclass, field, replace
 
 import sympy as sp
 from sympy.printing.numpy import NumPyPrinter
@@ -42,6 +42,10 @@ OUTPUT_DOCS = {
     "T21_star": "shear stress T21 / (rho_s d C D^2 gamma^2) (eq 36a)",
     "T22_star": "normal stress T22 / (rho_s d C D^2 gamma^2) (eq 36b)",
     "Tr_over_Tt": "rotational over translational fluctuation energy (eq 37-38)",
+    "dT21_star_dconcentration": "d T21_star / d concentration",
+    "dT22_star_dconcentration": "d T22_star / d concentration",
+    "dT21_star_depsilon": "d T21_star / d epsilon",
+    "dT22_star_depsilon": "d T22_star / d epsilon",
 }
 
 BLOCK_DOCS = {
@@ -62,11 +66,61 @@ class DerivedModel:
     relations: ConstitutiveRelations  # in terms of the block symbols
     coefficients: dict  # report-form key -> exact number
     chebyshev: dict  # opaque block Symbol -> Chebyshev coefficients in 2 eps - 1
+    derivatives: dict = field(default_factory=dict)  # name -> expression (see with_derivatives)
+    notes: dict = field(default_factory=dict)  # block Symbol -> text shown instead of its formula
+
+
+#: the exact derivatives generated for every complete model: name -> (output, variable)
+DERIVATIVES = {
+    "dT21_star_dconcentration": ("T21_star", C), "dT22_star_dconcentration": ("T22_star", C),
+    "dT21_star_depsilon": ("T21_star", epsilon), "dT22_star_depsilon": ("T22_star", epsilon),
+}
 
 
 def derive(config: ModelConfig, outputs=None, pipeline=None) -> DerivedModel:
     """Run the pipeline (steps 1-5) for one configuration: every output, or
-    only ``outputs`` and the steps they need (see :mod:`.steps`)."""
+    only ``outputs`` and the steps they need (see :mod:`.steps`); with every
+    output, also the exact derivatives of the stresses (:func:`with_derivatives`)."""
+    model = _derive(config, outputs, pipeline)
+    return with_derivatives(model) if outputs is None else model
+
+
+def with_derivatives(model: DerivedModel) -> DerivedModel:
+    """Add dT21*/dC, dT22*/dC, dT21*/deps, dT22*/deps, differentiated symbolically.
+
+    Every block is a function of epsilon alone (a polynomial, or for the exact
+    model a Chebyshev series at the model's own R(epsilon)), so
+    d/deps = sum over blocks of (d/d block) * block' + the explicit part; each
+    block' is a new block: the derivative polynomial, or the Chebyshev series
+    differentiated term by term (``chebder``, times 2 for t = 2 eps - 1).
+    """
+    import numpy as np
+
+    blocks, cheb, notes = dict(model.blocks), dict(model.chebyshev), dict(model.notes)
+    prime = {}
+    for b in sorted(model.blocks, key=lambda s: s.name):
+        db = sp.Symbol(f"{b.name}_deps", real=True)
+        prime[b] = db
+        if b in model.chebyshev:
+            cheb[db] = tuple(float(c) for c in 2 * np.polynomial.chebyshev.chebder(np.array(model.chebyshev[b])))
+            blocks[db] = sp.Symbol(f"d{b.name}/depsilon")
+            notes[db] = f"d {b.name} / d epsilon: its Chebyshev series differentiated term by term"
+        else:
+            blocks[db] = sp.expand(sp.diff(model.blocks[b], epsilon))
+    derivatives = {}
+    for name, (output, var) in DERIVATIVES.items():
+        f = model.relations.expanded(output)
+        d = sp.diff(f, var)
+        if var == epsilon:
+            d += sum((sp.diff(f, b) * prime[b] for b in model.blocks), sp.Integer(0))
+        derivatives[name] = d
+    used = set().union(*(e.free_symbols for e in derivatives.values()))
+    blocks = {s: e for s, e in blocks.items() if s in model.blocks or s in used}
+    cheb = {s: c for s, c in cheb.items() if s in blocks}
+    return replace(model, blocks=blocks, chebyshev=cheb, derivatives=derivatives, notes=notes)
+
+
+def _derive(config: ModelConfig, outputs=None, pipeline=None) -> DerivedModel:
     if config.averages == "printed":
         from .printed import printed_model
 
@@ -153,6 +207,38 @@ def _formula(expr: sp.Expr) -> str:
     return str(expr.subs(C, _CONCENTRATION))
 
 
+@dataclass(frozen=True)
+class Plan:
+    """What one generated function computes, in order, independent of the language:
+    the blocks it needs, then CSE temporaries and intermediates, then the results."""
+
+    blocks: list  # block symbols, in emission order
+    assignments: list  # (symbol, expression), each using only what precedes it
+    results: list  # expressions, one per output
+    uses_concentration: bool
+
+
+def plan(exprs: list, blocks: dict, intermediates: tuple) -> Plan:
+    """CSE over ``exprs`` and the intermediates they need (canonical order: deterministic)."""
+    free = set().union(*(e.free_symbols for e in exprs))
+    needed = [(s, e) for s, e in intermediates if s in free]
+    free |= set().union(set(), *(e.free_symbols for _, e in needed))
+    replacements, reduced = sp.cse([e for _, e in needed] + list(exprs), symbols=sp.numbered_symbols("x"),
+                                   order="canonical")
+    reduced_inter, reduced = reduced[:len(needed)], reduced[len(needed):]
+    # CSE temporaries and intermediates, each emitted once all it uses is defined
+    pending = list(replacements) + [(sym, e) for (sym, _), e in zip(needed, reduced_inter)]
+    defined = set(blocks) | {epsilon, C, Co}
+    ordered = []
+    while pending:
+        i = next(i for i, (_, e) in enumerate(pending) if e.free_symbols <= defined)
+        sym, e = pending.pop(i)
+        ordered.append((sym, e))
+        defined.add(sym)
+    return Plan(blocks=[b for b in blocks if b in free], assignments=ordered, results=list(reduced),
+                uses_concentration=C in free or Co in free)
+
+
 def _function(name: str, exprs: list, names: list | None, blocks: dict, intermediates: tuple,
               doc: str) -> tuple[str, int, list]:
     """Source of one generated function: the blocks and intermediates it needs,
@@ -160,13 +246,8 @@ def _function(name: str, exprs: list, names: list | None, blocks: dict, intermed
     Also returns its statements as (target, code, names read) triples, the
     returned values last with their output names as targets."""
     printer = _Printer()
-    free = set().union(*(e.free_symbols for e in exprs))
-    needed = [(s, e) for s, e in intermediates if s in free]
-    free |= set().union(set(), *(e.free_symbols for _, e in needed))
-    args = "epsilon, concentration, Co" if names or C in free or Co in free else "epsilon"
-    replacements, reduced = sp.cse([e for _, e in needed] + list(exprs), symbols=sp.numbered_symbols("x"),
-                                   order="canonical")
-    reduced_inter, reduced = reduced[:len(needed)], reduced[len(needed):]
+    p = plan(exprs, blocks, intermediates)
+    args = "epsilon, concentration, Co" if names or p.uses_concentration else "epsilon"
     lines = [f"def {name}({args}):", f'    """{doc}', '    """']
     statements = []
 
@@ -174,30 +255,24 @@ def _function(name: str, exprs: list, names: list | None, blocks: dict, intermed
         return tuple(sorted("concentration" if v == C else str(v) for v in e.free_symbols))
 
     ops = 0
-    for sym, (src, n) in blocks.items():
-        if sym in free:
-            lines.append(f"    {sym} = {src}")
-            statements.append((str(sym), src, ("epsilon",)))  # a polynomial or Chebyshev series in epsilon
-            ops += n
-    # CSE temporaries and intermediates, each emitted once all it uses is defined
-    pending = list(replacements) + [(sym, e) for (sym, _), e in zip(needed, reduced_inter)]
-    defined = set(blocks) | {epsilon, C, Co}
-    while pending:
-        i = next(i for i, (_, e) in enumerate(pending) if e.free_symbols <= defined)
-        sym, e = pending.pop(i)
+    for sym in p.blocks:
+        src, n = blocks[sym]
+        lines.append(f"    {sym} = {src}")
+        statements.append((str(sym), src, ("epsilon",)))  # a polynomial or Chebyshev series in epsilon
+        ops += n
+    for sym, e in p.assignments:
         code = printer.doprint(e)
         lines.append(f"    {sym} = {code}")
         statements.append((str(sym), code, reads(e)))
         ops += sp.count_ops(e)
-        defined.add(sym)
-    ops += sum(sp.count_ops(e) for e in reduced)
+    ops += sum(sp.count_ops(e) for e in p.results)
     if names is None:
-        lines.append(f"    return {printer.doprint(reduced[0])}")
+        lines.append(f"    return {printer.doprint(p.results[0])}")
     else:
         lines.append("    return {")
-        lines += [f"        {n!r}: {printer.doprint(e)}," for n, e in zip(names, reduced)]
+        lines += [f"        {n!r}: {printer.doprint(e)}," for n, e in zip(names, p.results)]
         lines.append("    }")
-        statements += [(n, printer.doprint(e), reads(e)) for n, e in zip(names, reduced)]
+        statements += [(n, printer.doprint(e), reads(e)) for n, e in zip(names, p.results)]
     return "\n".join(lines) + "\n", int(ops), statements
 
 
@@ -220,6 +295,14 @@ def render_model(model: DerivedModel) -> str:
            "    Returns a dict keyed by output name; see each single-output function.")
     src, ops["evaluate"], statements = _function("evaluate", list(rel.values()), list(rel), blocks, inter, doc)
     funcs.append(src)
+    if model.derivatives:
+        lines = "".join(f"\n    {n} = {OUTPUT_DOCS[n]}" for n in model.derivatives)
+        doc = ("Exact derivatives of the stresses, differentiated symbolically when the code\n"
+               f"    was generated (for Chebyshev blocks, the series differentiated term by term):{lines}\n\n"
+               "    Returns a dict keyed by name; units of T* per unit of C or of epsilon.")
+        src, ops["derivatives"], _ = _function("derivatives", list(model.derivatives.values()),
+                                               list(model.derivatives), blocks, (), doc)
+        funcs.append(src)
     n_out = len(rel)
     kernel = ("#: the statements of `evaluate` as (target, code, names read), the outputs last:\n"
               "#: roughdisks.kernels builds from them a function of any subset of outputs\n"
@@ -230,7 +313,9 @@ def render_model(model: DerivedModel) -> str:
         f"    {s} = Chebyshev series in 2 epsilon - 1 ({len(model.chebyshev[s])} terms, dropped "
         f"terms below {CHEBYSHEV_TOL:g} relative) of\n"
         f"        {sp.N(model.blocks[s], 6)}\n        at r = D gamma / v' = 1/v_prime(epsilon)"
-        if s in model.chebyshev else f"    {s} = {sp.N(model.blocks[s], 6)}" for s in block_syms
+        if s in model.chebyshev and s not in model.notes else
+        f"    {s} = {model.notes[s]}" if s in model.notes else f"    {s} = {sp.N(model.blocks[s], 6)}"
+        for s in block_syms
     )
     series_defs = "".join(
         f"_{s.name.upper()} = (\n" + "".join(f"    {c!r},\n" for c in model.chebyshev[s]) + ")\n\n"

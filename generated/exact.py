@@ -1,8 +1,8 @@
 # ---------------------------------------------------------------------------
 # GENERATED FILE -- DO NOT EDIT.  Regenerate with:  roughdisks derive
 # Model: exact (B=0;K=1/2;asin=exact;averages=derived;maclaurin_terms=4;name=exact;r_order=None;trig=exact)
-# SymPy 1.14.0; derivation inputs sha256: 42853bc9b2fb9da2aa6ceccb5302eb249a66b72fa656eb3b619f88e229277cc3
-# Operation count (after CSE): R: 16, v_prime: 12, w_prime: 17, delta_M1: 2, delta_M2: 87, delta_E: 15, T21_star: 22, T22_star: 98, Tr_over_Tt: 17, evaluate: 115
+# SymPy 1.14.0; derivation inputs sha256: dc75caed4a885064c4d04905813084f1ee9b7628ae325405428b7923d3f9d4ef
+# Operation count (after CSE): R: 16, v_prime: 12, w_prime: 17, delta_M1: 2, delta_M2: 87, delta_E: 15, T21_star: 22, T22_star: 98, Tr_over_Tt: 17, evaluate: 115, derivatives: 211
 # ---------------------------------------------------------------------------
 """Constitutive relations of the 'exact' model (Shen & Hopkins, rough disks).
 
@@ -13,11 +13,15 @@ the densest concentration.  See each function for the units of its output.
 Collision-average blocks (polynomials in epsilon, shown to 6 digits; every
 name is <average>_<j>, the coefficient of (D gamma)^j):
     dE_0 = 0.388889 - 0.25*epsilon**2
+    dE_0_deps = -0.5*epsilon
     dE_2 = 0.0486111 - 0.03125*epsilon**2
+    dE_2_deps = -0.0625*epsilon
     dM1_1 = 0.106103*epsilon + 0.123787
+    dM1_1_deps = 0.106103
     dM2_R = Chebyshev series in 2 epsilon - 1 (24 terms, dropped terms below 1e-16 relative) of
         -0.101321*epsilon*r*J_asin(2, 1, sqrt(2)*r/4) - 0.14329*epsilon*J_sqrt(1, 0, sqrt(2)*r/4) - 0.0168869*r*J_asin(0, 1, sqrt(2)*r/4) - 0.0675475*r*J_asin(2, 1, sqrt(2)*r/4) - 0.14329*J_sqrt(1, 0, sqrt(2)*r/4)
         at r = D gamma / v' = 1/v_prime(epsilon)
+    dM2_R_deps = d dM2_R / d epsilon: its Chebyshev series differentiated term by term
     w2_0 = 1.00000
     w2_2 = 0.125000
 
@@ -29,8 +33,8 @@ import numpy
 MODEL = 'exact'
 CONFIG = {'name': 'exact', 'asin': 'exact', 'trig': 'exact', 'maclaurin_terms': '4', 'r_order': 'None', 'K': '1/2', 'B': '0', 'averages': 'derived'}
 SYMPY_VERSION = '1.14.0'
-INPUTS_SHA256 = '42853bc9b2fb9da2aa6ceccb5302eb249a66b72fa656eb3b619f88e229277cc3'
-OPERATION_COUNT = {'R': 16, 'v_prime': 12, 'w_prime': 17, 'delta_M1': 2, 'delta_M2': 87, 'delta_E': 15, 'T21_star': 22, 'T22_star': 98, 'Tr_over_Tt': 17, 'evaluate': 115}
+INPUTS_SHA256 = 'dc75caed4a885064c4d04905813084f1ee9b7628ae325405428b7923d3f9d4ef'
+OPERATION_COUNT = {'R': 16, 'v_prime': 12, 'w_prime': 17, 'delta_M1': 2, 'delta_M2': 87, 'delta_E': 15, 'T21_star': 22, 'T22_star': 98, 'Tr_over_Tt': 17, 'evaluate': 115, 'derivatives': 211}
 OUTPUTS = ('R', 'v_prime', 'w_prime', 'delta_M1', 'delta_M2', 'delta_E', 'T21_star', 'T22_star', 'Tr_over_Tt')
 
 #: the derived coefficients in the report's printed forms (see roughdisks coefficients)
@@ -95,6 +99,32 @@ _DM2_R = (
     1.1523241751729082e-15,
     -3.461170046115944e-16,
     1.0469480372683819e-16,
+)
+
+_DM2_R_DEPS = (
+    -0.23980667427004723,
+    0.007595873470772771,
+    -0.0005552122246947359,
+    -5.90116692143548e-05,
+    3.9133142534112544e-05,
+    -1.2560492368533479e-05,
+    3.471170905061204e-06,
+    -9.219248959956377e-07,
+    2.447509722433501e-07,
+    -6.598585395368173e-08,
+    1.8168010237555235e-08,
+    -5.112012160660883e-09,
+    1.467649497076362e-09,
+    -4.288911198085101e-10,
+    1.272552188733553e-10,
+    -3.8244786885239856e-11,
+    1.162131906999628e-11,
+    -3.561404557720548e-12,
+    1.101131771135438e-12,
+    -3.397823007980201e-13,
+    1.064271526573934e-13,
+    -3.045829640582031e-14,
+    9.631921942869113e-15,
 )
 
 
@@ -301,6 +331,52 @@ def evaluate(epsilon, concentration, Co):
         'T21_star': dM1_1*inv_gap*v_hat,
         'T22_star': -dM2_R*inv_gap*x1,
         'Tr_over_Tt': (1/8)*w2_0 + (1/8)*w2_2/x1,
+    }
+
+
+def derivatives(epsilon, concentration, Co):
+    """Exact derivatives of the stresses, differentiated symbolically when the code
+    was generated (for Chebyshev blocks, the series differentiated term by term):
+    dT21_star_dconcentration = d T21_star / d concentration
+    dT22_star_dconcentration = d T22_star / d concentration
+    dT21_star_depsilon = d T21_star / d epsilon
+    dT22_star_depsilon = d T22_star / d epsilon
+
+    Returns a dict keyed by name; units of T* per unit of C or of epsilon.
+    """
+    dE_0 = (-0.25 * epsilon) * epsilon + 0.3888888888888889
+    dE_0_deps = -0.5 * epsilon
+    dE_2 = (-0.03125 * epsilon) * epsilon + 0.04861111111111111
+    dE_2_deps = -0.0625 * epsilon
+    dM1_1 = 0.1061032953945969 * epsilon + 0.12378717796036304
+    dM1_1_deps = 0.1061032953945969
+    dM2_R = _clenshaw(_DM2_R, epsilon)
+    dM2_R_deps = _clenshaw(_DM2_R_DEPS, epsilon)
+    x0 = 1/(dE_0)
+    x1 = dM1_1 - dE_2
+    x2 = x0*x1
+    x3 = numpy.sqrt(x2)
+    x4 = Co - concentration
+    x5 = 1/(x4)
+    x6 = x3*x5
+    x7 = (1/2)*dM1_1*x6
+    x8 = numpy.sqrt(concentration)
+    x9 = numpy.sqrt(Co) + x8
+    x10 = x8*x9
+    x11 = x10/x4**2
+    x12 = x9/x8
+    x13 = dM2_R*x2
+    x14 = (1/2)*x13*x5
+    x15 = x10*x7
+    x16 = x15/x1
+    x17 = x10*x5
+    x18 = dM2_R*x17
+    x19 = x0*x18
+    return {
+        'dT21_star_dconcentration': dM1_1*x11*x3 + x12*x7 + x7,
+        'dT22_star_dconcentration': -x11*x13 - x12*x14 - x14,
+        'dT21_star_depsilon': dM1_1_deps*(x10*x6 + x16) - dE_0_deps*x0*x15 - dE_2_deps*x16,
+        'dT22_star_depsilon': dE_2_deps*x19 + dE_0_deps*x1*x18/dE_0**2 - dM1_1_deps*x19 - dM2_R_deps*x17*x2,
     }
 
 

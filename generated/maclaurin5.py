@@ -1,8 +1,8 @@
 # ---------------------------------------------------------------------------
 # GENERATED FILE -- DO NOT EDIT.  Regenerate with:  roughdisks derive
 # Model: maclaurin5 (B=0;K=1/2;asin=linear;averages=derived;maclaurin_terms=5;name=maclaurin5;r_order=2;trig=maclaurin)
-# SymPy 1.14.0; derivation inputs sha256: 1d22580cb6a29bdc90566c0c8a012b68c781996a4d42b2e29094e89df601e754
-# Operation count (after CSE): R: 16, v_prime: 12, w_prime: 17, delta_M1: 2, delta_M2: 19, delta_E: 15, T21_star: 22, T22_star: 29, Tr_over_Tt: 17, evaluate: 49
+# SymPy 1.14.0; derivation inputs sha256: 20cbe3ad9387f6e300fdc8398a2d4d1de528685f4a93c61947cf114ac5184553
+# Operation count (after CSE): R: 16, v_prime: 12, w_prime: 17, delta_M1: 2, delta_M2: 19, delta_E: 15, T21_star: 22, T22_star: 29, Tr_over_Tt: 17, evaluate: 49, derivatives: 78
 # ---------------------------------------------------------------------------
 """Constitutive relations of the 'maclaurin5' model (Shen & Hopkins, rough disks).
 
@@ -13,10 +13,15 @@ the densest concentration.  See each function for the units of its output.
 Collision-average blocks (polynomials in epsilon, shown to 6 digits; every
 name is <average>_<j>, the coefficient of (D gamma)^j):
     dE_0 = 0.389134 - 0.250551*epsilon**2
+    dE_0_deps = -0.501102*epsilon
     dE_2 = 0.0489447 - 0.0319992*epsilon**2
+    dE_2_deps = -0.0639985*epsilon
     dM1_1 = 0.106105*epsilon + 0.123789
+    dM1_1_deps = 0.106105
     dM2_0 = -0.286581*epsilon - 0.286581
+    dM2_0_deps = -0.286581
     dM2_2 = -0.00955415*epsilon - 0.0111463
+    dM2_2_deps = -0.00955415
     w2_0 = 0.997796
     w2_2 = 0.122007
 
@@ -28,8 +33,8 @@ import numpy
 MODEL = 'maclaurin5'
 CONFIG = {'name': 'maclaurin5', 'asin': 'linear', 'trig': 'maclaurin', 'maclaurin_terms': '5', 'r_order': '2', 'K': '1/2', 'B': '0', 'averages': 'derived'}
 SYMPY_VERSION = '1.14.0'
-INPUTS_SHA256 = '1d22580cb6a29bdc90566c0c8a012b68c781996a4d42b2e29094e89df601e754'
-OPERATION_COUNT = {'R': 16, 'v_prime': 12, 'w_prime': 17, 'delta_M1': 2, 'delta_M2': 19, 'delta_E': 15, 'T21_star': 22, 'T22_star': 29, 'Tr_over_Tt': 17, 'evaluate': 49}
+INPUTS_SHA256 = '20cbe3ad9387f6e300fdc8398a2d4d1de528685f4a93c61947cf114ac5184553'
+OPERATION_COUNT = {'R': 16, 'v_prime': 12, 'w_prime': 17, 'delta_M1': 2, 'delta_M2': 19, 'delta_E': 15, 'T21_star': 22, 'T22_star': 29, 'Tr_over_Tt': 17, 'evaluate': 49, 'derivatives': 78}
 OUTPUTS = ('R', 'v_prime', 'w_prime', 'delta_M1', 'delta_M2', 'delta_E', 'T21_star', 'T22_star', 'Tr_over_Tt')
 
 #: the derived coefficients in the report's printed forms (see roughdisks coefficients)
@@ -269,6 +274,53 @@ def evaluate(epsilon, concentration, Co):
         'T21_star': dM1_1*inv_gap*v_hat,
         'T22_star': inv_gap*(-dM2_0*x2 - dM2_2),
         'Tr_over_Tt': (1/8)*w2_0 + (1/8)*w2_2/x2,
+    }
+
+
+def derivatives(epsilon, concentration, Co):
+    """Exact derivatives of the stresses, differentiated symbolically when the code
+    was generated (for Chebyshev blocks, the series differentiated term by term):
+    dT21_star_dconcentration = d T21_star / d concentration
+    dT22_star_dconcentration = d T22_star / d concentration
+    dT21_star_depsilon = d T21_star / d epsilon
+    dT22_star_depsilon = d T22_star / d epsilon
+
+    Returns a dict keyed by name; units of T* per unit of C or of epsilon.
+    """
+    dE_0 = (-0.25055109553267446 * epsilon) * epsilon + 0.3891338202367442
+    dE_0_deps = -0.5011021910653489 * epsilon
+    dE_2 = (-0.03199921756767042 * epsilon) * epsilon + 0.0489446435106052
+    dE_2_deps = -0.06399843513534084 * epsilon
+    dM1_1 = 0.1061049663346778 * epsilon + 0.12378884890044395
+    dM1_1_deps = 0.1061049663346778
+    dM2_0 = -0.2865805993577096 * epsilon - 0.2865805993577096
+    dM2_0_deps = -0.2865805993577096
+    dM2_2 = -0.009554151602035321 * epsilon - 0.011146260402731867
+    dM2_2_deps = -0.009554151602035321
+    x0 = Co - concentration
+    x1 = 1/(x0)
+    x2 = (1/2)*x1
+    x3 = 1/(dE_0)
+    x4 = dM1_1 - dE_2
+    x5 = x3*x4
+    x6 = numpy.sqrt(x5)
+    x7 = dM1_1*x6
+    x8 = x2*x7
+    x9 = numpy.sqrt(concentration)
+    x10 = numpy.sqrt(Co) + x9
+    x11 = x10*x9
+    x12 = x11/x0**2
+    x13 = x10/x9
+    x14 = -dM2_0*x5 - dM2_2
+    x15 = x14*x2
+    x16 = x11*x8
+    x17 = x16/x4
+    x18 = x1*x11
+    return {
+        'dT21_star_dconcentration': x12*x7 + x13*x8 + x8,
+        'dT22_star_dconcentration': x12*x14 + x13*x15 + x15,
+        'dT21_star_depsilon': dM1_1_deps*(x17 + x18*x6) - dE_0_deps*x16*x3 - dE_2_deps*x17,
+        'dT22_star_depsilon': dE_2_deps*dM2_0*x1*x10*x3*x9 + dE_0_deps*dM2_0*x1*x10*x4*x9/dE_0**2 - dM1_1_deps*dM2_0*x18*x3 - dM2_0_deps*x18*x5 - dM2_2_deps*x18,
     }
 
 

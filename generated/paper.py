@@ -1,8 +1,8 @@
 # ---------------------------------------------------------------------------
 # GENERATED FILE -- DO NOT EDIT.  Regenerate with:  roughdisks derive
 # Model: paper (B=0;K=1/2;asin=linear;averages=derived;maclaurin_terms=4;name=paper;r_order=2;trig=maclaurin)
-# SymPy 1.14.0; derivation inputs sha256: a525e09b0a83cd4a74ee741672c6b3b4b7116df3d7c816cc14e665e1480df656
-# Operation count (after CSE): R: 16, v_prime: 12, w_prime: 17, delta_M1: 2, delta_M2: 19, delta_E: 15, T21_star: 22, T22_star: 29, Tr_over_Tt: 17, evaluate: 49
+# SymPy 1.14.0; derivation inputs sha256: 381fc0ba7564e953e0a5e3d20029ab593be7942285a05e818b10e71793f9232c
+# Operation count (after CSE): R: 16, v_prime: 12, w_prime: 17, delta_M1: 2, delta_M2: 19, delta_E: 15, T21_star: 22, T22_star: 29, Tr_over_Tt: 17, evaluate: 49, derivatives: 78
 # ---------------------------------------------------------------------------
 """Constitutive relations of the 'paper' model (Shen & Hopkins, rough disks).
 
@@ -13,10 +13,15 @@ the densest concentration.  See each function for the units of its output.
 Collision-average blocks (polynomials in epsilon, shown to 6 digits; every
 name is <average>_<j>, the coefficient of (D gamma)^j):
     dE_0 = 0.386228 - 0.244014*epsilon**2
+    dE_0_deps = -0.488028*epsilon
     dE_2 = 0.0462587 - 0.0260017*epsilon**2
+    dE_2_deps = -0.0520033*epsilon
     dM1_1 = 0.106043*epsilon + 0.123727
+    dM1_1_deps = 0.106043
     dM2_0 = -0.286535*epsilon - 0.286535
+    dM2_0_deps = -0.286535
     dM2_2 = -0.00950943*epsilon - 0.0111015
+    dM2_2_deps = -0.00950943
     w2_0 = 1.02394
     w2_2 = 0.145851
 
@@ -28,8 +33,8 @@ import numpy
 MODEL = 'paper'
 CONFIG = {'name': 'paper', 'asin': 'linear', 'trig': 'maclaurin', 'maclaurin_terms': '4', 'r_order': '2', 'K': '1/2', 'B': '0', 'averages': 'derived'}
 SYMPY_VERSION = '1.14.0'
-INPUTS_SHA256 = 'a525e09b0a83cd4a74ee741672c6b3b4b7116df3d7c816cc14e665e1480df656'
-OPERATION_COUNT = {'R': 16, 'v_prime': 12, 'w_prime': 17, 'delta_M1': 2, 'delta_M2': 19, 'delta_E': 15, 'T21_star': 22, 'T22_star': 29, 'Tr_over_Tt': 17, 'evaluate': 49}
+INPUTS_SHA256 = '381fc0ba7564e953e0a5e3d20029ab593be7942285a05e818b10e71793f9232c'
+OPERATION_COUNT = {'R': 16, 'v_prime': 12, 'w_prime': 17, 'delta_M1': 2, 'delta_M2': 19, 'delta_E': 15, 'T21_star': 22, 'T22_star': 29, 'Tr_over_Tt': 17, 'evaluate': 49, 'derivatives': 78}
 OUTPUTS = ('R', 'v_prime', 'w_prime', 'delta_M1', 'delta_M2', 'delta_E', 'T21_star', 'T22_star', 'Tr_over_Tt')
 
 #: the derived coefficients in the report's printed forms (see roughdisks coefficients)
@@ -269,6 +274,53 @@ def evaluate(epsilon, concentration, Co):
         'T21_star': dM1_1*inv_gap*v_hat,
         'T22_star': inv_gap*(-dM2_0*x2 - dM2_2),
         'Tr_over_Tt': (1/8)*w2_0 + (1/8)*w2_2/x2,
+    }
+
+
+def derivatives(epsilon, concentration, Co):
+    """Exact derivatives of the stresses, differentiated symbolically when the code
+    was generated (for Chebyshev blocks, the series differentiated term by term):
+    dT21_star_dconcentration = d T21_star / d concentration
+    dT22_star_dconcentration = d T22_star / d concentration
+    dT21_star_depsilon = d T21_star / d epsilon
+    dT22_star_depsilon = d T22_star / d epsilon
+
+    Returns a dict keyed by name; units of T* per unit of C or of epsilon.
+    """
+    dE_0 = (-0.24401413357826074 * epsilon) * epsilon + 0.38622850381256035
+    dE_0_deps = -0.4880282671565215 * epsilon
+    dE_2 = (-0.026001646859673114 * epsilon) * epsilon + 0.04625873641583852
+    dE_2_deps = -0.05200329371934623 * epsilon
+    dM1_1 = 0.10604287264192971 * epsilon + 0.12372675520769587
+    dM1_1_deps = 0.10604287264192971
+    dM2_0 = -0.2865346201896966 * epsilon - 0.2865346201896966
+    dM2_0_deps = -0.2865346201896966
+    dM2_2 = -0.009509428430266092 * epsilon - 0.011101537230962636
+    dM2_2_deps = -0.009509428430266092
+    x0 = Co - concentration
+    x1 = 1/(x0)
+    x2 = (1/2)*x1
+    x3 = 1/(dE_0)
+    x4 = dM1_1 - dE_2
+    x5 = x3*x4
+    x6 = numpy.sqrt(x5)
+    x7 = dM1_1*x6
+    x8 = x2*x7
+    x9 = numpy.sqrt(concentration)
+    x10 = numpy.sqrt(Co) + x9
+    x11 = x10*x9
+    x12 = x11/x0**2
+    x13 = x10/x9
+    x14 = -dM2_0*x5 - dM2_2
+    x15 = x14*x2
+    x16 = x11*x8
+    x17 = x16/x4
+    x18 = x1*x11
+    return {
+        'dT21_star_dconcentration': x12*x7 + x13*x8 + x8,
+        'dT22_star_dconcentration': x12*x14 + x13*x15 + x15,
+        'dT21_star_depsilon': dM1_1_deps*(x17 + x18*x6) - dE_0_deps*x16*x3 - dE_2_deps*x17,
+        'dT22_star_depsilon': dE_2_deps*dM2_0*x1*x10*x3*x9 + dE_0_deps*dM2_0*x1*x10*x4*x9/dE_0**2 - dM1_1_deps*dM2_0*x18*x3 - dM2_0_deps*x18*x5 - dM2_2_deps*x18,
     }
 
 

@@ -1,8 +1,8 @@
 # ---------------------------------------------------------------------------
 # GENERATED FILE -- DO NOT EDIT.  Regenerate with:  roughdisks derive
 # Model: printed (B=0;K=1/2;asin=linear;averages=printed;maclaurin_terms=4;name=printed;r_order=2;trig=maclaurin)
-# SymPy 1.14.0; derivation inputs sha256: 38e26d0adfb3588b014f6b59d8f8110eefff808d9ad4e215d5d8f5570f85698c
-# Operation count (after CSE): R: 14, v_prime: 10, w_prime: 10, delta_M1: 2, delta_M2: 15, delta_E: 19, T21_star: 22, T22_star: 19, Tr_over_Tt: 9, evaluate: 71
+# SymPy 1.14.0; derivation inputs sha256: 6a5483daf764685331dbfdcaa03c1c2530e2142d092790052445cbfe2289baa9
+# Operation count (after CSE): R: 14, v_prime: 10, w_prime: 10, delta_M1: 2, delta_M2: 15, delta_E: 19, T21_star: 22, T22_star: 19, Tr_over_Tt: 9, evaluate: 71, derivatives: 72
 # ---------------------------------------------------------------------------
 """Constitutive relations of the 'printed' model (Shen & Hopkins, rough disks).
 
@@ -23,17 +23,22 @@ eps^2; see the errata), so 0.386 is used.  R = D gamma / (2 sqrt(2) v')
 Collision-average blocks (polynomials in epsilon, shown to 6 digits; every
 name is <average>_<j>, the coefficient of (D gamma)^j):
     T22_den = 0.386 - 0.244*epsilon**2
+    T22_den_deps = -0.488*epsilon
     T22_num = 0.0075*epsilon**3 + 0.035*epsilon**2 + 0.053*epsilon + 0.027
+    T22_num_deps = 0.0225*epsilon**2 + 0.07*epsilon + 0.053
     Tr_0 = 0.128000
     Tr_den = 0.3*epsilon**2 + 1.1*epsilon + 0.8
     Tr_num = 0.06 - 0.04*epsilon**2
     dE_0 = 0.386 - 0.244*epsilon**2
     dE_2 = 0.0464 - 0.0261*epsilon**2
     dM1_1 = 0.106*epsilon + 0.124
+    dM1_1_deps = 0.106000
     dM2_0 = -0.287*epsilon - 0.287
     dM2_2 = -0.0120000
     v2_den = 0.386 - 0.244*epsilon**2
+    v2_den_deps = -0.488*epsilon
     v2_num = 0.0261*epsilon**2 + 0.106*epsilon + 0.0776
+    v2_num_deps = 0.0522*epsilon + 0.106
     w2_den = 0.386 - 0.244*epsilon**2
     w2_num = -0.0038*epsilon**2 + 0.109*epsilon + 0.128
 
@@ -45,8 +50,8 @@ import numpy
 MODEL = 'printed'
 CONFIG = {'name': 'printed', 'asin': 'linear', 'trig': 'maclaurin', 'maclaurin_terms': '4', 'r_order': '2', 'K': '1/2', 'B': '0', 'averages': 'printed'}
 SYMPY_VERSION = '1.14.0'
-INPUTS_SHA256 = '38e26d0adfb3588b014f6b59d8f8110eefff808d9ad4e215d5d8f5570f85698c'
-OPERATION_COUNT = {'R': 14, 'v_prime': 10, 'w_prime': 10, 'delta_M1': 2, 'delta_M2': 15, 'delta_E': 19, 'T21_star': 22, 'T22_star': 19, 'Tr_over_Tt': 9, 'evaluate': 71}
+INPUTS_SHA256 = '6a5483daf764685331dbfdcaa03c1c2530e2142d092790052445cbfe2289baa9'
+OPERATION_COUNT = {'R': 14, 'v_prime': 10, 'w_prime': 10, 'delta_M1': 2, 'delta_M2': 15, 'delta_E': 19, 'T21_star': 22, 'T22_star': 19, 'Tr_over_Tt': 9, 'evaluate': 71, 'derivatives': 72}
 OUTPUTS = ('R', 'v_prime', 'w_prime', 'delta_M1', 'delta_M2', 'delta_E', 'T21_star', 'T22_star', 'Tr_over_Tt')
 
 #: the derived coefficients in the report's printed forms (see roughdisks coefficients)
@@ -279,6 +284,51 @@ def evaluate(epsilon, concentration, Co):
         'T21_star': dM1_1*inv_gap*v_hat,
         'T22_star': T22_num*inv_gap/T22_den,
         'Tr_over_Tt': Tr_0 + Tr_num/Tr_den,
+    }
+
+
+def derivatives(epsilon, concentration, Co):
+    """Exact derivatives of the stresses, differentiated symbolically when the code
+    was generated (for Chebyshev blocks, the series differentiated term by term):
+    dT21_star_dconcentration = d T21_star / d concentration
+    dT22_star_dconcentration = d T22_star / d concentration
+    dT21_star_depsilon = d T21_star / d epsilon
+    dT22_star_depsilon = d T22_star / d epsilon
+
+    Returns a dict keyed by name; units of T* per unit of C or of epsilon.
+    """
+    T22_den = (-0.244 * epsilon) * epsilon + 0.386
+    T22_den_deps = -0.488 * epsilon
+    T22_num = ((0.0075 * epsilon + 0.035) * epsilon + 0.053) * epsilon + 0.027
+    T22_num_deps = (0.0225 * epsilon + 0.07) * epsilon + 0.053
+    dM1_1 = 0.106 * epsilon + 0.124
+    dM1_1_deps = 0.106
+    v2_den = (-0.244 * epsilon) * epsilon + 0.386
+    v2_den_deps = -0.488 * epsilon
+    v2_num = (0.0261 * epsilon + 0.106) * epsilon + 0.0776
+    v2_num_deps = 0.0522 * epsilon + 0.106
+    x0 = Co - concentration
+    x1 = 1/(x0)
+    x2 = (1/2)*x1
+    x3 = 1/(v2_den)
+    x4 = numpy.sqrt(v2_num*x3)
+    x5 = dM1_1*x4
+    x6 = x2*x5
+    x7 = numpy.sqrt(concentration)
+    x8 = numpy.sqrt(Co) + x7
+    x9 = x7*x8
+    x10 = x9/x0**2
+    x11 = x8/x7
+    x12 = 1/(T22_den)
+    x13 = T22_num*x12
+    x14 = x13*x2
+    x15 = x1*x9
+    x16 = x6*x9
+    return {
+        'dT21_star_dconcentration': x10*x5 + x11*x6 + x6,
+        'dT22_star_dconcentration': x10*x13 + x11*x14 + x14,
+        'dT21_star_depsilon': dM1_1_deps*x15*x4 + v2_num_deps*x16/v2_num - v2_den_deps*x16*x3,
+        'dT22_star_depsilon': T22_num_deps*x12*x15 - T22_den_deps*T22_num*x15/T22_den**2,
     }
 
 

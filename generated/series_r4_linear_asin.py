@@ -1,8 +1,8 @@
 # ---------------------------------------------------------------------------
 # GENERATED FILE -- DO NOT EDIT.  Regenerate with:  roughdisks derive
 # Model: series_r4_linear_asin (B=0;K=1/2;asin=linear;averages=derived;maclaurin_terms=4;name=series_r4_linear_asin;r_order=4;trig=exact)
-# SymPy 1.14.0; derivation inputs sha256: 284a87413ab124006cad23bfbd7f92b372298fde1daaf8ec787477d43c2faac0
-# Operation count (after CSE): R: 16, v_prime: 12, w_prime: 17, delta_M1: 2, delta_M2: 24, delta_E: 15, T21_star: 22, T22_star: 33, Tr_over_Tt: 17, evaluate: 57
+# SymPy 1.14.0; derivation inputs sha256: 0860c1dfbeb803442ecfbdf25217e9d25bb7f4f205e14cc53a4e62463268215d
+# Operation count (after CSE): R: 16, v_prime: 12, w_prime: 17, delta_M1: 2, delta_M2: 24, delta_E: 15, T21_star: 22, T22_star: 33, Tr_over_Tt: 17, evaluate: 57, derivatives: 94
 # ---------------------------------------------------------------------------
 """Constitutive relations of the 'series_r4_linear_asin' model (Shen & Hopkins, rough disks).
 
@@ -13,11 +13,17 @@ the densest concentration.  See each function for the units of its output.
 Collision-average blocks (polynomials in epsilon, shown to 6 digits; every
 name is <average>_<j>, the coefficient of (D gamma)^j):
     dE_0 = 0.388889 - 0.25*epsilon**2
+    dE_0_deps = -0.5*epsilon
     dE_2 = 0.0486111 - 0.03125*epsilon**2
+    dE_2_deps = -0.0625*epsilon
     dM1_1 = 0.106103*epsilon + 0.123787
+    dM1_1_deps = 0.106103
     dM2_0 = -0.28658*epsilon - 0.28658
+    dM2_0_deps = -0.286580
     dM2_2 = -0.00955265*epsilon - 0.0111448
+    dM2_2_deps = -0.00955265
     dM2_4 = -7.58147e-5*epsilon - 7.58147e-5
+    dM2_4_deps = -0.0000758147
     w2_0 = 1.00000
     w2_2 = 0.125000
 
@@ -29,8 +35,8 @@ import numpy
 MODEL = 'series_r4_linear_asin'
 CONFIG = {'name': 'series_r4_linear_asin', 'asin': 'linear', 'trig': 'exact', 'maclaurin_terms': '4', 'r_order': '4', 'K': '1/2', 'B': '0', 'averages': 'derived'}
 SYMPY_VERSION = '1.14.0'
-INPUTS_SHA256 = '284a87413ab124006cad23bfbd7f92b372298fde1daaf8ec787477d43c2faac0'
-OPERATION_COUNT = {'R': 16, 'v_prime': 12, 'w_prime': 17, 'delta_M1': 2, 'delta_M2': 24, 'delta_E': 15, 'T21_star': 22, 'T22_star': 33, 'Tr_over_Tt': 17, 'evaluate': 57}
+INPUTS_SHA256 = '0860c1dfbeb803442ecfbdf25217e9d25bb7f4f205e14cc53a4e62463268215d'
+OPERATION_COUNT = {'R': 16, 'v_prime': 12, 'w_prime': 17, 'delta_M1': 2, 'delta_M2': 24, 'delta_E': 15, 'T21_star': 22, 'T22_star': 33, 'Tr_over_Tt': 17, 'evaluate': 57, 'derivatives': 94}
 OUTPUTS = ('R', 'v_prime', 'w_prime', 'delta_M1', 'delta_M2', 'delta_E', 'T21_star', 'T22_star', 'Tr_over_Tt')
 
 #: the derived coefficients in the report's printed forms (see roughdisks coefficients)
@@ -274,6 +280,58 @@ def evaluate(epsilon, concentration, Co):
         'T21_star': dM1_1*inv_gap*v_hat,
         'T22_star': inv_gap*(-dM2_0*x2 - dM2_2 - dM2_4*x3),
         'Tr_over_Tt': (1/8)*w2_0 + (1/8)*w2_2*x3,
+    }
+
+
+def derivatives(epsilon, concentration, Co):
+    """Exact derivatives of the stresses, differentiated symbolically when the code
+    was generated (for Chebyshev blocks, the series differentiated term by term):
+    dT21_star_dconcentration = d T21_star / d concentration
+    dT22_star_dconcentration = d T22_star / d concentration
+    dT21_star_depsilon = d T21_star / d epsilon
+    dT22_star_depsilon = d T22_star / d epsilon
+
+    Returns a dict keyed by name; units of T* per unit of C or of epsilon.
+    """
+    dE_0 = (-0.25 * epsilon) * epsilon + 0.3888888888888889
+    dE_0_deps = -0.5 * epsilon
+    dE_2 = (-0.03125 * epsilon) * epsilon + 0.04861111111111111
+    dE_2_deps = -0.0625 * epsilon
+    dM1_1 = 0.1061032953945969 * epsilon + 0.12378717796036304
+    dM1_1_deps = 0.1061032953945969
+    dM2_0 = -0.28657958412537815 * epsilon - 0.28657958412537815
+    dM2_0_deps = -0.28657958412537815
+    dM2_2 = -0.009552652804179272 * epsilon - 0.011144761604875816
+    dM2_2_deps = -0.009552652804179272
+    dM2_4 = -7.581470479507358e-05 * epsilon - 7.581470479507358e-05
+    dM2_4_deps = -7.581470479507358e-05
+    x0 = Co - concentration
+    x1 = 1/(x0)
+    x2 = (1/2)*x1
+    x3 = 1/(dE_0)
+    x4 = dM1_1 - dE_2
+    x5 = x3*x4
+    x6 = numpy.sqrt(x5)
+    x7 = dM1_1*x6
+    x8 = x2*x7
+    x9 = numpy.sqrt(concentration)
+    x10 = numpy.sqrt(Co) + x9
+    x11 = x10*x9
+    x12 = x11/x0**2
+    x13 = x10/x9
+    x14 = 1/(x4)
+    x15 = dM2_4*x14
+    x16 = -dE_0*x15 - dM2_0*x5 - dM2_2
+    x17 = x16*x2
+    x18 = x11*x8
+    x19 = x14*x18
+    x20 = x1*x11
+    x21 = dE_0*dM2_4/x4**2 - dM2_0*x3
+    return {
+        'dT21_star_dconcentration': x12*x7 + x13*x8 + x8,
+        'dT22_star_dconcentration': x12*x16 + x13*x17 + x17,
+        'dT21_star_depsilon': dM1_1_deps*(x19 + x20*x6) - dE_0_deps*x18*x3 - dE_2_deps*x19,
+        'dT22_star_depsilon': dE_0_deps*x1*x10*x9*(dM2_0*x4/dE_0**2 - x15) + dM1_1_deps*x1*x10*x21*x9 - dE_0*dM2_4_deps*x14*x20 - dE_2_deps*x1*x10*x21*x9 - dM2_0_deps*x20*x5 - dM2_2_deps*x20,
     }
 
 

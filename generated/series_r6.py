@@ -1,8 +1,8 @@
 # ---------------------------------------------------------------------------
 # GENERATED FILE -- DO NOT EDIT.  Regenerate with:  roughdisks derive
 # Model: series_r6 (B=0;K=1/2;asin=exact;averages=derived;maclaurin_terms=4;name=series_r6;r_order=6;trig=exact)
-# SymPy 1.14.0; derivation inputs sha256: 6513e8e8f2c34bde0e357e74e194c1fcbbd757832278156103a2496891f41729
-# Operation count (after CSE): R: 16, v_prime: 12, w_prime: 17, delta_M1: 2, delta_M2: 29, delta_E: 15, T21_star: 22, T22_star: 38, Tr_over_Tt: 17, evaluate: 65
+# SymPy 1.14.0; derivation inputs sha256: bd81dee38553212f382ee722eacafc6a7ea20c489637cbbfa26c6e597a9567a5
+# Operation count (after CSE): R: 16, v_prime: 12, w_prime: 17, delta_M1: 2, delta_M2: 29, delta_E: 15, T21_star: 22, T22_star: 38, Tr_over_Tt: 17, evaluate: 65, derivatives: 112
 # ---------------------------------------------------------------------------
 """Constitutive relations of the 'series_r6' model (Shen & Hopkins, rough disks).
 
@@ -13,12 +13,19 @@ the densest concentration.  See each function for the units of its output.
 Collision-average blocks (polynomials in epsilon, shown to 6 digits; every
 name is <average>_<j>, the coefficient of (D gamma)^j):
     dE_0 = 0.388889 - 0.25*epsilon**2
+    dE_0_deps = -0.5*epsilon
     dE_2 = 0.0486111 - 0.03125*epsilon**2
+    dE_2_deps = -0.0625*epsilon
     dM1_1 = 0.106103*epsilon + 0.123787
+    dM1_1_deps = 0.106103
     dM2_0 = -0.28658*epsilon - 0.28658
+    dM2_0_deps = -0.286580
     dM2_2 = -0.00955265*epsilon - 0.0111448
+    dM2_2_deps = -0.00955265
     dM2_4 = -7.58147e-5*epsilon - 8.84505e-5
+    dM2_4_deps = -0.0000758147
     dM2_6 = -2.38578e-6*epsilon - 2.78341e-6
+    dM2_6_deps = -0.00000238578
     w2_0 = 1.00000
     w2_2 = 0.125000
 
@@ -30,8 +37,8 @@ import numpy
 MODEL = 'series_r6'
 CONFIG = {'name': 'series_r6', 'asin': 'exact', 'trig': 'exact', 'maclaurin_terms': '4', 'r_order': '6', 'K': '1/2', 'B': '0', 'averages': 'derived'}
 SYMPY_VERSION = '1.14.0'
-INPUTS_SHA256 = '6513e8e8f2c34bde0e357e74e194c1fcbbd757832278156103a2496891f41729'
-OPERATION_COUNT = {'R': 16, 'v_prime': 12, 'w_prime': 17, 'delta_M1': 2, 'delta_M2': 29, 'delta_E': 15, 'T21_star': 22, 'T22_star': 38, 'Tr_over_Tt': 17, 'evaluate': 65}
+INPUTS_SHA256 = 'bd81dee38553212f382ee722eacafc6a7ea20c489637cbbfa26c6e597a9567a5'
+OPERATION_COUNT = {'R': 16, 'v_prime': 12, 'w_prime': 17, 'delta_M1': 2, 'delta_M2': 29, 'delta_E': 15, 'T21_star': 22, 'T22_star': 38, 'Tr_over_Tt': 17, 'evaluate': 65, 'derivatives': 112}
 OUTPUTS = ('R', 'v_prime', 'w_prime', 'delta_M1', 'delta_M2', 'delta_E', 'T21_star', 'T22_star', 'Tr_over_Tt')
 
 #: the derived coefficients in the report's printed forms (see roughdisks coefficients)
@@ -278,6 +285,63 @@ def evaluate(epsilon, concentration, Co):
         'T21_star': dM1_1*inv_gap*v_hat,
         'T22_star': inv_gap*(-dM2_0*x2 - dM2_2 - dM2_4*x3 - dM2_6/v_hat**4),
         'Tr_over_Tt': (1/8)*w2_0 + (1/8)*w2_2*x3,
+    }
+
+
+def derivatives(epsilon, concentration, Co):
+    """Exact derivatives of the stresses, differentiated symbolically when the code
+    was generated (for Chebyshev blocks, the series differentiated term by term):
+    dT21_star_dconcentration = d T21_star / d concentration
+    dT22_star_dconcentration = d T22_star / d concentration
+    dT21_star_depsilon = d T21_star / d epsilon
+    dT22_star_depsilon = d T22_star / d epsilon
+
+    Returns a dict keyed by name; units of T* per unit of C or of epsilon.
+    """
+    dE_0 = (-0.25 * epsilon) * epsilon + 0.3888888888888889
+    dE_0_deps = -0.5 * epsilon
+    dE_2 = (-0.03125 * epsilon) * epsilon + 0.04861111111111111
+    dE_2_deps = -0.0625 * epsilon
+    dM1_1 = 0.1061032953945969 * epsilon + 0.12378717796036304
+    dM1_1_deps = 0.1061032953945969
+    dM2_0 = -0.28657958412537815 * epsilon - 0.28657958412537815
+    dM2_0_deps = -0.28657958412537815
+    dM2_2 = -0.009552652804179272 * epsilon - 0.011144761604875816
+    dM2_2_deps = -0.009552652804179272
+    dM2_4 = -7.581470479507358e-05 * epsilon - 8.845048892758585e-05
+    dM2_4_deps = -7.581470479507358e-05
+    dM2_6 = -2.3857774236211966e-06 * epsilon - 2.7834069942247293e-06
+    dM2_6_deps = -2.3857774236211966e-06
+    x0 = Co - concentration
+    x1 = 1/(x0)
+    x2 = (1/2)*x1
+    x3 = 1/(dE_0)
+    x4 = dM1_1 - dE_2
+    x5 = x3*x4
+    x6 = numpy.sqrt(x5)
+    x7 = dM1_1*x6
+    x8 = x2*x7
+    x9 = numpy.sqrt(concentration)
+    x10 = numpy.sqrt(Co) + x9
+    x11 = x10*x9
+    x12 = x11/x0**2
+    x13 = x10/x9
+    x14 = 1/(x4)
+    x15 = dM2_4*x14
+    x16 = dE_0**2
+    x17 = x4**(-2.0)
+    x18 = dM2_6*x17
+    x19 = -dE_0*x15 - dM2_0*x5 - dM2_2 - x16*x18
+    x20 = x19*x2
+    x21 = x11*x8
+    x22 = x14*x21
+    x23 = x1*x11
+    x24 = dE_0*dM2_4*x17 + 2*dM2_6*x16/x4**3 - dM2_0*x3
+    return {
+        'dT21_star_dconcentration': x12*x7 + x13*x8 + x8,
+        'dT22_star_dconcentration': x12*x19 + x13*x20 + x20,
+        'dT21_star_depsilon': dM1_1_deps*(x22 + x23*x6) - dE_0_deps*x21*x3 - dE_2_deps*x22,
+        'dT22_star_depsilon': dE_0_deps*x1*x10*x9*(dM2_0*x4/x16 - 2*dE_0*x18 - x15) + dM1_1_deps*x1*x10*x24*x9 - dE_0*dM2_4_deps*x14*x23 - dE_2_deps*x1*x10*x24*x9 - dM2_0_deps*x23*x5 - dM2_2_deps*x23 - dM2_6_deps*x16*x17*x23,
     }
 
 

@@ -1,8 +1,8 @@
 # ---------------------------------------------------------------------------
 # GENERATED FILE -- DO NOT EDIT.  Regenerate with:  roughdisks derive
 # Model: series_r8 (B=0;K=1/2;asin=exact;averages=derived;maclaurin_terms=4;name=series_r8;r_order=8;trig=exact)
-# SymPy 1.14.0; derivation inputs sha256: 1c910917c9792975e88ab539ccddd761c8c7051c28adce2e84316a702319ca80
-# Operation count (after CSE): R: 16, v_prime: 12, w_prime: 17, delta_M1: 2, delta_M2: 34, delta_E: 15, T21_star: 22, T22_star: 43, Tr_over_Tt: 17, evaluate: 73
+# SymPy 1.14.0; derivation inputs sha256: c3350bba20fbae2fa3ea82d68f7694ee53f6a7a51934aa27f018083ee617ec7f
+# Operation count (after CSE): R: 16, v_prime: 12, w_prime: 17, delta_M1: 2, delta_M2: 34, delta_E: 15, T21_star: 22, T22_star: 43, Tr_over_Tt: 17, evaluate: 73, derivatives: 131
 # ---------------------------------------------------------------------------
 """Constitutive relations of the 'series_r8' model (Shen & Hopkins, rough disks).
 
@@ -13,13 +13,21 @@ the densest concentration.  See each function for the units of its output.
 Collision-average blocks (polynomials in epsilon, shown to 6 digits; every
 name is <average>_<j>, the coefficient of (D gamma)^j):
     dE_0 = 0.388889 - 0.25*epsilon**2
+    dE_0_deps = -0.5*epsilon
     dE_2 = 0.0486111 - 0.03125*epsilon**2
+    dE_2_deps = -0.0625*epsilon
     dM1_1 = 0.106103*epsilon + 0.123787
+    dM1_1_deps = 0.106103
     dM2_0 = -0.28658*epsilon - 0.28658
+    dM2_0_deps = -0.286580
     dM2_2 = -0.00955265*epsilon - 0.0111448
+    dM2_2_deps = -0.00955265
     dM2_4 = -7.58147e-5*epsilon - 8.84505e-5
+    dM2_4_deps = -0.0000758147
     dM2_6 = -2.38578e-6*epsilon - 2.78341e-6
+    dM2_6_deps = -0.00000238578
     dM2_8 = -1.1695e-7*epsilon - 1.36442e-7
+    dM2_8_deps = -1.16950E-7
     w2_0 = 1.00000
     w2_2 = 0.125000
 
@@ -31,8 +39,8 @@ import numpy
 MODEL = 'series_r8'
 CONFIG = {'name': 'series_r8', 'asin': 'exact', 'trig': 'exact', 'maclaurin_terms': '4', 'r_order': '8', 'K': '1/2', 'B': '0', 'averages': 'derived'}
 SYMPY_VERSION = '1.14.0'
-INPUTS_SHA256 = '1c910917c9792975e88ab539ccddd761c8c7051c28adce2e84316a702319ca80'
-OPERATION_COUNT = {'R': 16, 'v_prime': 12, 'w_prime': 17, 'delta_M1': 2, 'delta_M2': 34, 'delta_E': 15, 'T21_star': 22, 'T22_star': 43, 'Tr_over_Tt': 17, 'evaluate': 73}
+INPUTS_SHA256 = 'c3350bba20fbae2fa3ea82d68f7694ee53f6a7a51934aa27f018083ee617ec7f'
+OPERATION_COUNT = {'R': 16, 'v_prime': 12, 'w_prime': 17, 'delta_M1': 2, 'delta_M2': 34, 'delta_E': 15, 'T21_star': 22, 'T22_star': 43, 'Tr_over_Tt': 17, 'evaluate': 73, 'derivatives': 131}
 OUTPUTS = ('R', 'v_prime', 'w_prime', 'delta_M1', 'delta_M2', 'delta_E', 'T21_star', 'T22_star', 'Tr_over_Tt')
 
 #: the derived coefficients in the report's printed forms (see roughdisks coefficients)
@@ -282,6 +290,68 @@ def evaluate(epsilon, concentration, Co):
         'T21_star': dM1_1*inv_gap*v_hat,
         'T22_star': inv_gap*(-dM2_0*x2 - dM2_2 - dM2_4*x3 - dM2_6/v_hat**4 - dM2_8/v_hat**6),
         'Tr_over_Tt': (1/8)*w2_0 + (1/8)*w2_2*x3,
+    }
+
+
+def derivatives(epsilon, concentration, Co):
+    """Exact derivatives of the stresses, differentiated symbolically when the code
+    was generated (for Chebyshev blocks, the series differentiated term by term):
+    dT21_star_dconcentration = d T21_star / d concentration
+    dT22_star_dconcentration = d T22_star / d concentration
+    dT21_star_depsilon = d T21_star / d epsilon
+    dT22_star_depsilon = d T22_star / d epsilon
+
+    Returns a dict keyed by name; units of T* per unit of C or of epsilon.
+    """
+    dE_0 = (-0.25 * epsilon) * epsilon + 0.3888888888888889
+    dE_0_deps = -0.5 * epsilon
+    dE_2 = (-0.03125 * epsilon) * epsilon + 0.04861111111111111
+    dE_2_deps = -0.0625 * epsilon
+    dM1_1 = 0.1061032953945969 * epsilon + 0.12378717796036304
+    dM1_1_deps = 0.1061032953945969
+    dM2_0 = -0.28657958412537815 * epsilon - 0.28657958412537815
+    dM2_0_deps = -0.28657958412537815
+    dM2_2 = -0.009552652804179272 * epsilon - 0.011144761604875816
+    dM2_2_deps = -0.009552652804179272
+    dM2_4 = -7.581470479507358e-05 * epsilon - 8.845048892758585e-05
+    dM2_4_deps = -7.581470479507358e-05
+    dM2_6 = -2.3857774236211966e-06 * epsilon - 2.7834069942247293e-06
+    dM2_6_deps = -2.3857774236211966e-06
+    dM2_8 = -1.169498737069214e-07 * epsilon - 1.3644151932474163e-07
+    dM2_8_deps = -1.169498737069214e-07
+    x0 = Co - concentration
+    x1 = 1/(x0)
+    x2 = (1/2)*x1
+    x3 = 1/(dE_0)
+    x4 = dM1_1 - dE_2
+    x5 = x3*x4
+    x6 = numpy.sqrt(x5)
+    x7 = dM1_1*x6
+    x8 = x2*x7
+    x9 = numpy.sqrt(concentration)
+    x10 = numpy.sqrt(Co) + x9
+    x11 = x10*x9
+    x12 = x11/x0**2
+    x13 = x10/x9
+    x14 = 1/(x4)
+    x15 = dM2_4*x14
+    x16 = dE_0**2
+    x17 = x4**(-2.0)
+    x18 = dM2_6*x17
+    x19 = dE_0**3
+    x20 = x4**(-3.0)
+    x21 = dM2_8*x20
+    x22 = -dE_0*x15 - dM2_0*x5 - dM2_2 - x16*x18 - x19*x21
+    x23 = x2*x22
+    x24 = x11*x8
+    x25 = x14*x24
+    x26 = x1*x11
+    x27 = dE_0*dM2_4*x17 + 2*dM2_6*x16*x20 + 3*dM2_8*x19/x4**4 - dM2_0*x3
+    return {
+        'dT21_star_dconcentration': x12*x7 + x13*x8 + x8,
+        'dT22_star_dconcentration': x12*x22 + x13*x23 + x23,
+        'dT21_star_depsilon': dM1_1_deps*(x25 + x26*x6) - dE_0_deps*x24*x3 - dE_2_deps*x25,
+        'dT22_star_depsilon': dE_0_deps*x1*x10*x9*(dM2_0*x4/x16 - 2*dE_0*x18 - x15 - 3*x16*x21) + dM1_1_deps*x1*x10*x27*x9 - dE_0*dM2_4_deps*x14*x26 - dE_2_deps*x1*x10*x27*x9 - dM2_0_deps*x26*x5 - dM2_2_deps*x26 - dM2_6_deps*x16*x17*x26 - dM2_8_deps*x19*x20*x26,
     }
 
 

@@ -66,3 +66,58 @@ def test_accuracy_never_picks_the_printed_transcription():
     sc = parse_scene({"scene": {"outputs": ["T21_star"], "accuracy": 0.5}, "material": {"epsilon": 0.8},
                       "flow": {"concentration": 0.5}}, "t")
     assert choose_model(sc)[0][0] != "printed"
+
+
+# --------------------------------------------------------------------------- exact derivatives
+
+def _richardson(f, x, h):
+    """Central difference with one Richardson step: error O(h^4)."""
+    d1 = (f(x + h) - f(x - h)) / (2 * h)
+    d2 = (f(x + h / 2) - f(x - h / 2)) / h
+    return (4 * d2 - d1) / 3
+
+
+@pytest.mark.parametrize("eps,C", [(0.0, 0.3), (0.6, 0.5), (0.95, 0.8), (0.5, 0.9)])
+def test_paper_derivatives_against_30_digit_differences_of_the_relations(eps, C):
+    """Against mpmath differentiation (30 digits) of the paper relations, built from the
+    symbolic derivation without the code generator's differentiation."""
+    import mpmath as mp
+
+    from roughdisks.derivation.config import PAPER
+    from roughdisks.derivation.precise import relations_mp
+
+    f = relations_mp(PAPER)
+    got = roughdisks.derivatives(eps, C, model="paper")
+    with mp.workdps(30):
+        e, c, co = mp.mpf(eps), mp.mpf(C), mp.mpf(0.906)
+        for out in ("T21_star", "T22_star"):
+            d_c = mp.diff(lambda x: f[out](e, x, co), c)
+            d_e = mp.diff(lambda x: f[out](x, c, co), e) if eps > 0 else mp.diff(lambda x: f[out](x, c, co), e, direction=1)
+            assert float(getattr(got, f"d{out}_dconcentration")) == pytest.approx(float(d_c), rel=1e-13)
+            assert float(getattr(got, f"d{out}_depsilon")) == pytest.approx(float(d_e), rel=1e-12)
+
+
+@pytest.mark.parametrize("eps", [0.2, 0.8])
+def test_exact_derivatives_against_differences_of_an_independent_closure(eps):
+    """Against Richardson differences of the Gauss-Legendre closure of the raw
+    collision map (no derivation code), d/deps through the exact model's Chebyshev block."""
+    from roughdisks import references
+
+    C = 0.6
+
+    def ref(e, c):
+        return references.outputs(lambda R, x: references.averages(R, x, n=64), e, C=c)
+
+    got = roughdisks.derivatives(eps, C, model="exact")
+    for out in ("T21_star", "T22_star"):
+        d_c = _richardson(lambda c: ref(eps, c)[out], C, 1e-3)
+        d_e = _richardson(lambda e: ref(e, C)[out], eps, 2.5e-3)  # O(h^4): ~3e-10 here
+        assert float(getattr(got, f"d{out}_dconcentration")) == pytest.approx(d_c, rel=1e-9)
+        assert float(getattr(got, f"d{out}_depsilon")) == pytest.approx(d_e, rel=2e-9)
+
+
+def test_derivatives_broadcast_and_check_input():
+    d = roughdisks.derivatives(EPS[:, None], C[None, :-1], model="printed")
+    assert d.dT21_star_dconcentration.shape == (41, 40) and np.all(d.dT21_star_dconcentration > 0)
+    with pytest.raises(ValueError, match=r"concentration must be in \(0, 0.906\)"):
+        roughdisks.derivatives(0.5, 0.95)

@@ -5,8 +5,9 @@ Derived symbolically (``roughdisks.derivation``) from Shen & Hopkins,
 evaluated through generated numpy code (``roughdisks.generated``).
 """
 
-from .api import CO_DEFAULT, Result, Stresses, evaluate, stresses
+from .api import CO_DEFAULT, Derivatives, Result, Stresses, derivatives, evaluate, stresses
 from .models import available_models, load_model
 
-__all__ = ["CO_DEFAULT", "Result", "Stresses", "available_models", "evaluate", "load_model", "stresses"]
+__all__ = ["CO_DEFAULT", "Derivatives", "Result", "Stresses", "available_models", "derivatives", "evaluate",
+           "load_model", "stresses"]
 __version__ = "0.1.0"

@@ -136,17 +136,51 @@ def evaluate(epsilon, concentration, *, model: str = "paper", Co: float = CO_DEF
     """
     mod = load_model(model)
     Co = _check_Co(Co)
+    fn = mod.evaluate
     if outputs is not None:
         from .kernels import check_outputs, numpy_kernel
 
-        mod = _Subset(numpy_kernel(model, check_outputs(model, outputs)))
+        fn = numpy_kernel(model, check_outputs(model, outputs))
+    return Result(**_call(fn, epsilon, concentration, Co))
+
+
+@dataclass(frozen=True)
+class Derivatives:
+    """Exact derivatives of the dimensionless stresses (numpy float64 scalars or arrays).
+
+    dT21_star_dconcentration, dT22_star_dconcentration   d T* / d C
+    dT21_star_depsilon, dT22_star_depsilon               d T* / d epsilon
+    T* = T / (rho_s d C D^2 gamma^2) (eq 36), C the area concentration, epsilon
+    the restitution; the derivatives are taken with Co fixed.
+    """
+
+    dT21_star_dconcentration: np.ndarray
+    dT22_star_dconcentration: np.ndarray
+    dT21_star_depsilon: np.ndarray
+    dT22_star_depsilon: np.ndarray
+
+    def as_dict(self) -> dict:
+        return {k: getattr(self, k) for k in self.__dataclass_fields__}
+
+
+def derivatives(epsilon, concentration, *, model: str = "paper", Co: float = CO_DEFAULT) -> Derivatives:
+    """dT21*/dC, dT22*/dC, dT21*/deps, dT22*/deps of ``model``, differentiated
+    symbolically when the code was generated (for ``exact``, through its
+    Chebyshev block).  Inputs, ranges and broadcasting as :func:`evaluate`."""
+    mod = load_model(model)
+    return Derivatives(**_call(mod.derivatives, epsilon, concentration, _check_Co(Co)))
+
+
+def _call(fn, epsilon, concentration, Co: float) -> dict:
+    """``fn(epsilon, concentration, Co)`` after the input checks, as float64 scalars
+    or full-shape arrays of the broadcast shape."""
     if type(epsilon) in _SCALARS and type(concentration) in _SCALARS:  # fast path, same checks
         if not (0.0 <= epsilon <= 1.0 or epsilon != epsilon):
             _check_range("epsilon", _as_float_array("epsilon", epsilon), 0.0, 1.0, False, False)
         if not (0.0 < concentration < Co or concentration != concentration):
             _check_range("concentration", _as_float_array("concentration", concentration), 0.0, Co, True, True)
-        out = mod.evaluate(float(epsilon), float(concentration), Co)
-        return Result(**{k: np.float64(v) for k, v in out.items()})
+        out = fn(float(epsilon), float(concentration), Co)
+        return {k: np.float64(v) for k, v in out.items()}
     eps = _as_float_array("epsilon", epsilon)
     conc = _as_float_array("concentration", concentration)
     _check_range("epsilon", eps, 0.0, 1.0, False, False)
@@ -157,24 +191,16 @@ def evaluate(epsilon, concentration, *, model: str = "paper", Co: float = CO_DEF
         raise ValueError(f"epsilon and concentration must broadcast together; got shapes "
                          f"{eps.shape} and {conc.shape}") from None
     with np.errstate(invalid="ignore"):  # NaN inputs propagate silently
-        out = mod.evaluate(eps, conc, Co)
+        out = fn(eps, conc, Co)
     if eps.ndim == 0:
-        fields = {k: np.float64(v) for k, v in out.items()}
-    else:
-        fields, seen = {}, {id(eps), id(conc)}
-        for k, v in out.items():
-            if not (isinstance(v, np.ndarray) and v.shape == eps.shape and v.dtype == np.float64) or id(v) in seen:
-                v = np.broadcast_to(np.asarray(v, dtype=np.float64), eps.shape).copy()  # own, full-shape array
-            seen.add(id(v))
-            fields[k] = v
-    return Result(**fields)
-
-
-class _Subset:
-    """A kernel of some outputs, called like a generated module's ``evaluate``."""
-
-    def __init__(self, kernel):
-        self.evaluate = kernel
+        return {k: np.float64(v) for k, v in out.items()}
+    fields, seen = {}, {id(eps), id(conc)}
+    for k, v in out.items():
+        if not (isinstance(v, np.ndarray) and v.shape == eps.shape and v.dtype == np.float64) or id(v) in seen:
+            v = np.broadcast_to(np.asarray(v, dtype=np.float64), eps.shape).copy()  # own, full-shape array
+        seen.add(id(v))
+        fields[k] = v
+    return fields
 
 
 @dataclass(frozen=True)
