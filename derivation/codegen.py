@@ -160,16 +160,16 @@ def _float(x: sp.Expr) -> float:
     return float(sp.N(x, 30))
 
 
-def horner(poly: sp.Expr) -> tuple[str, int]:
-    """A polynomial in epsilon in Horner form with round-trip float literals,
-    and its operation count."""
+def horner(poly: sp.Expr, literal=repr) -> tuple[str, int]:
+    """A polynomial in epsilon in Horner form with round-trip float literals
+    (``literal`` prints one; Python's repr by default), and its operation count."""
     coeffs = [_float(c) for c in sp.Poly(poly, epsilon).all_coeffs()]
-    text, ops = repr(coeffs[0]), 0
+    text, ops = literal(coeffs[0]), 0
     for c in coeffs[1:]:
         text = f"{text} * epsilon" if ops == 0 else f"({text}) * epsilon"
         ops += 1
         if c:
-            text = f"{text} + {c!r}" if c > 0 else f"{text} - {-c!r}"
+            text = f"{text} + {literal(c)}" if c > 0 else f"{text} - {literal(-c)}"
             ops += 1
     return text, ops
 
@@ -217,6 +217,11 @@ class Plan:
     results: list  # expressions, one per output
     uses_concentration: bool
 
+    def operation_count(self, block_ops: dict) -> int:
+        """Arithmetic operations: the blocks' (Horner or Clenshaw) plus every assignment and result."""
+        return int(sum(block_ops[b] for b in self.blocks) + sum(sp.count_ops(e) for _, e in self.assignments)
+                   + sum(sp.count_ops(e) for e in self.results))
+
 
 def plan(exprs: list, blocks: dict, intermediates: tuple) -> Plan:
     """CSE over ``exprs`` and the intermediates they need (canonical order: deterministic)."""
@@ -254,18 +259,15 @@ def _function(name: str, exprs: list, names: list | None, blocks: dict, intermed
     def reads(e) -> tuple:
         return tuple(sorted("concentration" if v == C else str(v) for v in e.free_symbols))
 
-    ops = 0
+    ops = p.operation_count({b: n for b, (_, n) in blocks.items()})
     for sym in p.blocks:
-        src, n = blocks[sym]
+        src, _ = blocks[sym]
         lines.append(f"    {sym} = {src}")
         statements.append((str(sym), src, ("epsilon",)))  # a polynomial or Chebyshev series in epsilon
-        ops += n
     for sym, e in p.assignments:
         code = printer.doprint(e)
         lines.append(f"    {sym} = {code}")
         statements.append((str(sym), code, reads(e)))
-        ops += sp.count_ops(e)
-    ops += sum(sp.count_ops(e) for e in p.results)
     if names is None:
         lines.append(f"    return {printer.doprint(p.results[0])}")
     else:

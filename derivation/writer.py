@@ -11,9 +11,16 @@ from .codegen import derive, render_model, render_package_init
 from .config import MODELS, ModelConfig
 
 
-def render_all(configs: list[ModelConfig] | None = None) -> dict[str, str]:
-    """File name -> text for every generated file; nothing is written."""
+def render_all(configs: list[ModelConfig] | None = None, lang: str = "python") -> dict[str, str]:
+    """File name -> text for every generated file of ``lang`` (python, c, fortran); nothing is written."""
     configs = list(MODELS.values()) if configs is None else configs
+    if lang != "python":
+        from .native import RENDER
+
+        files = {}
+        for c in configs:
+            files.update(RENDER[lang](derive(c)))
+        return dict(sorted(files.items()))
     sources = {c.name: render_model(derive(c)) for c in configs}
     files = {f"{name}.py": text for name, text in sources.items()}
     files["__init__.py"] = render_package_init(list(sources))
@@ -41,11 +48,12 @@ def write_files(files: dict[str, str], out: Path) -> tuple[list[Path], list[str]
 def diff_files(files: dict[str, str], out: Path) -> str:
     """Unified diff from the files in ``out`` to ``files`` ('' when identical).
 
-    Extra ``*.py`` and ``*.json`` files in ``out`` that the derivation would not
-    write count as differences too.
+    Extra files in ``out`` of the kinds the derivation writes (``.py``, ``.json``;
+    ``.c``, ``.h``; ``.f90``) that it would not write count as differences too.
     """
     chunks = []
-    names = sorted(set(files) | {p.name for p in [*out.glob("*.py"), *out.glob("*.json")]})
+    suffixes = {Path(name).suffix for name in files}
+    names = sorted(set(files) | {p.name for p in out.glob("*") if p.is_file() and p.suffix in suffixes})
     for name in names:
         path = out / name
         old = path.read_text(encoding="utf-8") if path.exists() else ""

@@ -1,7 +1,7 @@
 """The ``roughdisks`` command line.
 
     roughdisks run [SCENE.toml] [--out DIR] [--no-cache]
-    roughdisks derive [--out DIR] [--check] [--no-cache]
+    roughdisks derive [--out DIR] [--check] [--no-cache] [--lang python|c|fortran]
     roughdisks evaluate [--model paper] [--epsilon 0.8] [--concentration 0.5] [--Co 0.906] [--json]
     roughdisks coefficients [--model paper] [--json | --markdown]
     roughdisks errata [--out docs/errata.md]
@@ -64,12 +64,14 @@ def cmd_derive(args) -> int:
     from .derivation import diff_files, render_all, write_files
 
     out = Path(args.out) if args.out else default_generated_dir()
+    if args.lang != "python" and not args.out:
+        out = out / args.lang  # generated/c, generated/fortran
     if not args.check:
         from .files import check_folder
 
         check_folder(out)  # before any deriving
     t0 = time.perf_counter()
-    files = render_all()
+    files = render_all(lang=args.lang)
     elapsed = time.perf_counter() - t0
     if args.check:
         diff = diff_files(files, out)
@@ -206,6 +208,8 @@ def build_parser() -> argparse.ArgumentParser:
     d.add_argument("--out", help="write into this folder instead of generated/")
     d.add_argument("--check", action="store_true", help="exit 1 and print a diff if the folder is stale")
     d.add_argument("--no-cache", action="store_true", help="ignore the on-disk derivation cache")
+    d.add_argument("--lang", choices=("python", "c", "fortran"), default="python",
+                   help="python (generated/), c (C99 .h/.c: generated/c) or fortran (Fortran 2008: generated/fortran)")
     d.set_defaults(func=cmd_derive)
 
     e = sub.add_parser("evaluate", help="evaluate a model at one (epsilon, concentration)")
