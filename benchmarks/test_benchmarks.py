@@ -42,6 +42,27 @@ def test_api_six_outputs(benchmark):
     benchmark(evaluate, EPS, C, model="paper", outputs=SIX)
 
 
+SOURCES = [np.random.default_rng(k).random(N) for k in range(9)]
+TARGETS = [np.empty(N) for _ in range(9)]
+
+
+def copy_nine():
+    for src, dst in zip(SOURCES, TARGETS):
+        np.copyto(dst, src)
+
+
+@pytest.mark.benchmark(group="numba against the memory floor, 1e6 points")
+def test_memory_floor_copyto_nine_arrays(benchmark):
+    benchmark(copy_nine)
+
+
+@pytest.mark.benchmark(group="numba against the memory floor, 1e6 points")
+@pytest.mark.parametrize("model", ["paper", "exact"])
+def test_numba_backend(benchmark, model):
+    evaluate(EPS[:10], C[:10], model=model, backend="numba")  # compile (or load the cached compile) first
+    benchmark(evaluate, EPS, C, model=model, backend="numba")
+
+
 @pytest.mark.benchmark(group="scalar call")
 @pytest.mark.parametrize("model", ["paper", "exact"])
 def test_scalar_generated(benchmark, model):

@@ -121,3 +121,40 @@ def test_derivatives_broadcast_and_check_input():
     assert d.dT21_star_dconcentration.shape == (41, 40) and np.all(d.dT21_star_dconcentration > 0)
     with pytest.raises(ValueError, match=r"concentration must be in \(0, 0.906\)"):
         roughdisks.derivatives(0.5, 0.95)
+
+
+# --------------------------------------------------------------------------- numba backend
+
+@pytest.mark.parametrize("model", ["paper", "exact", "printed", "series_r8"])
+def test_numba_backend_equals_numpy(model):
+    E, CC = np.meshgrid(EPS, C[:-1])
+    fused = roughdisks.evaluate(E, CC, model=model, backend="numba")
+    plain = roughdisks.evaluate(E, CC, model=model)
+    for name, value in plain.as_dict().items():
+        np.testing.assert_allclose(getattr(fused, name), value, rtol=1e-14, atol=0, err_msg=name)
+    one = roughdisks.evaluate(0.3, 0.6, model=model, backend="numba", outputs=("T22_star",))
+    assert float(one.T22_star) == pytest.approx(float(roughdisks.evaluate(0.3, 0.6, model=model).T22_star), rel=1e-14)
+
+
+def test_numba_kernel_is_the_generated_statements_in_one_loop():
+    from roughdisks.kernels import numba_kernel
+
+    k = numba_kernel("exact", ("T21_star", "T22_star"))
+    assert "for i in numba.prange(eps.shape[0]):" in k.source and "@numba.njit(cache=True" in k.source
+    assert "w2_" not in k.source  # only what the outputs need
+    assert k.path.parent.name == "numba" and k.path.read_text() == k.source  # on disk: numba caches beside it
+
+
+def test_unknown_backend_is_refused():
+    with pytest.raises(ValueError, match="backend must be 'numpy' or 'numba'; got 'cuda'"):
+        roughdisks.evaluate(0.5, 0.5, backend="cuda")
+
+
+def test_without_numba_the_error_names_the_extra():
+    import subprocess
+    import sys
+
+    code = ("import sys; sys.modules['numba'] = None\nimport roughdisks\n"
+            "try:\n    roughdisks.evaluate(0.5, 0.5, backend='numba')\nexcept ValueError as e:\n    print(e)")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout
+    assert out.strip() == 'backend="numba" needs numba: pip install "roughdisks[numba]" (the numba extra)'

@@ -44,7 +44,7 @@ def _as_float_array(name: str, value) -> np.ndarray:
             if not all(isinstance(x, numbers.Real) and not isinstance(x, (bool, np.bool_))
                        for x in np.asarray(value, dtype=object).ravel()):
                 raise TypeError
-        return raw.astype(np.float64)
+        return raw.astype(np.float64, copy=False)
     except OverflowError:
         raise ValueError(f"{name} must be a finite real number; got an integer too large for a float") from None
     except (TypeError, ValueError):
@@ -67,6 +67,11 @@ def format_bound(x: float) -> str:
 def _check_range(name: str, arr: np.ndarray, lo: float, hi: float, lo_open: bool, hi_open: bool,
                  allow_nan: bool = True) -> None:
     """Raise ValueError naming ``name``, its range and the first bad entry."""
+    if arr.size:  # fast path: two reductions (NaN makes both comparisons false: the full check then)
+        a, b = arr.min(), arr.max()
+        if (a > lo if lo_open else a >= lo) and (b < hi if hi_open else b <= hi) and math.isfinite(a) \
+                and math.isfinite(b):
+            return
     with np.errstate(invalid="ignore"):
         bad = (arr <= lo if lo_open else arr < lo) | (arr >= hi if hi_open else arr > hi)
         bad |= np.isinf(arr)
@@ -124,7 +129,7 @@ class Result:
 
 
 def evaluate(epsilon, concentration, *, model: str = "paper", Co: float = CO_DEFAULT,
-             outputs=None) -> Result:
+             outputs=None, backend: str = "numpy") -> Result:
     """Evaluate the outputs of ``model`` at restitution ``epsilon`` and area concentration.
 
     epsilon: coefficient of restitution, in [0, 1].
@@ -132,15 +137,21 @@ def evaluate(epsilon, concentration, *, model: str = "paper", Co: float = CO_DEF
     Co: densest area concentration, in (0, pi/(2 sqrt 3)]; the report uses 0.906.
     outputs: None (all nine) or names from Result's fields: only those, and the
     subexpressions they share, are computed (:mod:`roughdisks.kernels`).
+    backend: "numpy" (array operations) or "numba" (the same generated
+    statements in one compiled loop per point; the numba extra; the first call
+    of a model compiles, about a second, cached on disk for later processes).
     Array arguments broadcast against each other like a numpy ufunc.
     """
     mod = load_model(model)
     Co = _check_Co(Co)
     fn = mod.evaluate
-    if outputs is not None:
-        from .kernels import check_outputs, numpy_kernel
+    if backend not in ("numpy", "numba"):
+        raise ValueError(f"backend must be 'numpy' or 'numba'; got {backend!r}")
+    if outputs is not None or backend == "numba":
+        from .kernels import check_outputs, numba_kernel, numpy_kernel, output_names
 
-        fn = numpy_kernel(model, check_outputs(model, outputs))
+        names = output_names(model) if outputs is None else check_outputs(model, outputs)
+        fn = (numba_kernel if backend == "numba" else numpy_kernel)(model, names)
     return Result(**_call(fn, epsilon, concentration, Co))
 
 

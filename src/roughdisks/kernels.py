@@ -1,17 +1,34 @@
-"""Functions that compute only some outputs of a generated model.
+"""Functions that compute only some outputs of a generated model, with numpy or numba.
 
 Every generated module lists the statements of its ``evaluate`` (blocks, CSE
 temporaries, intermediates) as ``STATEMENTS`` and its returned values as
-``RETURNS``, each with the names it reads.  :func:`numpy_kernel` keeps the
-statements the requested outputs need, transitively, and compiles them once
-per (model, outputs) into a plain function of (epsilon, concentration, Co)
-returning a dict of just those outputs.  No SymPy is involved: the code is the
-generated code, pruned.
+``RETURNS``, each with the names it reads.  :func:`pruned` keeps the
+statements the requested outputs need, transitively; from them
+
+* :func:`numpy_kernel` compiles once per (model, outputs) a plain function of
+  (epsilon, concentration, Co) returning a dict of just those outputs;
+* :func:`numba_kernel` writes a module with the same statements inside one
+  loop over the points, compiled by numba (``njit(cache=True, parallel=True)``:
+  the points are split over numba's threads, ``NUMBA_NUM_THREADS``, and the
+  loop is vectorised; each point's arithmetic is the numpy backend's, so the
+  results do not depend on the thread count; the machine code is cached on
+  disk beside the module, in the derivation cache folder or, with the cache
+  off, a temporary folder for this process only).
+
+No SymPy is involved and nothing is hand-written: the code is the generated code.
 """
 
 from __future__ import annotations
 
 import functools
+import hashlib
+import importlib.util
+import re
+import sys
+import tempfile
+from pathlib import Path
+
+import numpy as np
 
 from .models import load_model
 
@@ -34,24 +51,106 @@ def check_outputs(model: str, outputs) -> tuple[str, ...]:
     return names
 
 
-@functools.lru_cache(maxsize=512)
-def numpy_kernel(model: str, outputs: tuple[str, ...]):
-    """kernel(epsilon, concentration, Co) -> {output: value} for just ``outputs``."""
+def pruned(model: str, outputs: tuple[str, ...]) -> tuple[list, list]:
+    """([(target, code)] the outputs need, in order; [(output, code)] in the order asked)."""
     mod = load_model(model)
     statements = {target: (code, reads) for target, code, reads in mod.STATEMENTS}
-    wanted = [(name, code, reads) for name, code, reads in mod.RETURNS if name in outputs]
-    wanted.sort(key=lambda r: outputs.index(r[0]))
-    needed, stack = set(), [n for _, _, reads in wanted for n in reads]
+    returns = {name: (code, reads) for name, code, reads in mod.RETURNS}
+    needed, stack = set(), [n for o in outputs for n in returns[o][1]]
     while stack:
         name = stack.pop()
         if name in statements and name not in needed:
             needed.add(name)
             stack.extend(statements[name][1])
-    lines = ["def kernel(epsilon, concentration, Co):"]
-    lines += [f"    {t} = {code}" for t, (code, _) in statements.items() if t in needed]
-    lines += ["    return {", *(f"        {name!r}: {code}," for name, code, _ in wanted), "    }"]
-    namespace = dict(vars(mod))
-    exec(compile("\n".join(lines) + "\n", f"<roughdisks.kernels {model}: {', '.join(outputs)}>", "exec"), namespace)
+    return ([(t, code) for t, (code, _) in statements.items() if t in needed],
+            [(o, returns[o][0]) for o in outputs])
+
+
+@functools.lru_cache(maxsize=512)
+def numpy_kernel(model: str, outputs: tuple[str, ...]):
+    """kernel(epsilon, concentration, Co) -> {output: value} for just ``outputs``."""
+    body, results = pruned(model, outputs)
+    lines = ["def kernel(epsilon, concentration, Co):", *(f"    {t} = {code}" for t, code in body),
+             "    return {", *(f"        {name!r}: {code}," for name, code in results), "    }"]
+    source = "\n".join(lines) + "\n"
+    namespace = dict(vars(load_model(model)))
+    exec(compile(source, f"<roughdisks.kernels {model}: {', '.join(outputs)}>", "exec"), namespace)
     kernel = namespace["kernel"]
-    kernel.source = "\n".join(lines) + "\n"
+    kernel.source = source
     return kernel
+
+
+# --------------------------------------------------------------------------- numba
+
+def numba_source(model: str, outputs: tuple[str, ...]) -> str:
+    """A module: the pruned statements inside one loop per point, for numba.
+
+    A Chebyshev block ``_clenshaw(_NAME, epsilon)`` is written out as its
+    recurrence with the coefficients inline (straight-line code, so the loop
+    over points can use SIMD)."""
+    mod = load_model(model)
+    body, results = pruned(model, outputs)
+    lines = [f"# roughdisks numba kernel: model {model} ({mod.INPUTS_SHA256}), outputs {', '.join(outputs)}",
+             "# written from the generated module's STATEMENTS by roughdisks.kernels; do not edit", "",
+             "import numba", "import numpy", "", "",
+             "@numba.njit(cache=True, parallel=True)", "def kernel(eps, conc, Co, out):",
+             "    for i in numba.prange(eps.shape[0]):", "        epsilon = eps[i]", "        concentration = conc[i]"]
+    for target, code in body:
+        match = re.fullmatch(r"_clenshaw\((_[A-Z0-9_]+), epsilon\)", code)
+        lines += _clenshaw_lines(target, getattr(mod, match[1])) if match else [f"        {target} = {code}"]
+    lines += [f"        out[{k}, i] = {code}" for k, (_, code) in enumerate(results)]
+    return "\n".join(lines) + "\n"
+
+
+def _clenshaw_lines(target: str, coeffs: tuple) -> list[str]:
+    """``target`` = sum_k coeffs[k] T_k(2 epsilon - 1), the recurrence of chebyshev.clenshaw unrolled."""
+    lines = [f"        {target}_t2 = 4.0 * epsilon - 2.0", f"        {target}_b1 = 0.0", f"        {target}_b2 = 0.0"]
+    for c in coeffs[:0:-1]:
+        lines.append(f"        {target}_b1, {target}_b2 = {c!r} + {target}_t2 * {target}_b1 - {target}_b2, {target}_b1")
+    lines.append(f"        {target} = {coeffs[0]!r} + 0.5 * {target}_t2 * {target}_b1 - {target}_b2")
+    return lines
+
+
+@functools.lru_cache(maxsize=64)
+def numba_kernel(model: str, outputs: tuple[str, ...]):
+    """evaluate(epsilon, concentration, Co) -> {output: array}, one compiled loop."""
+    try:
+        import numba  # noqa: F401
+    except ImportError:
+        raise ValueError('backend="numba" needs numba: pip install "roughdisks[numba]" (the numba extra)') from None
+    source = numba_source(model, outputs)
+    digest = hashlib.sha256(source.encode()).hexdigest()[:16]
+    folder = _kernel_folder()
+    path = folder / f"kernel_{model}_{digest}.py"
+    if not path.exists() or path.read_text() != source:
+        from .files import write_file
+
+        write_file(path, source)
+    name = f"roughdisks_numba_{model}_{digest}"
+    spec = importlib.util.spec_from_file_location(name, path)
+    module = importlib.util.module_from_spec(spec)
+    sys.modules[name] = module
+    spec.loader.exec_module(module)
+    loop = module.kernel
+
+    def evaluate(epsilon, concentration, Co):
+        e, c = np.broadcast_arrays(np.asarray(epsilon, dtype=np.float64), np.asarray(concentration, dtype=np.float64))
+        shape = e.shape
+        e, c = np.ascontiguousarray(e).reshape(-1), np.ascontiguousarray(c).reshape(-1)
+        out = np.empty((len(outputs), e.size))
+        loop(e, c, float(Co), out)
+        return {o: out[k].reshape(shape) for k, o in enumerate(outputs)}
+
+    evaluate.source = source
+    evaluate.path = path
+    return evaluate
+
+
+@functools.lru_cache(maxsize=1)
+def _kernel_folder() -> Path:
+    from .derivation.cache import usable_dir
+
+    root = usable_dir()
+    folder = root / "numba" if root else Path(tempfile.mkdtemp(prefix="roughdisks-numba-"))
+    folder.mkdir(mode=0o700, exist_ok=True)
+    return folder

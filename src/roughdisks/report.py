@@ -217,7 +217,18 @@ def targets(s: Settings, rng) -> dict:
     t_gen = median_time(lambda: paper.evaluate(0.8, 0.5, CO), s.scalar_calls, s.repeats)
     t_hand6 = median_time(lambda: printed_formulas(eps, C, nine=False), 1, s.repeats)
     t_six = median_time(lambda: evaluate(eps, C, model="paper", outputs=SIX), 1, s.repeats)
-    return {"paper / hand-written printed formulas (vectorised)": (t_paper / t_hand, 1.5),
+    sources, targets = [rng.random(s.points) for _ in range(9)], [np.empty(s.points) for _ in range(9)]
+    t_floor = median_time(lambda: [np.copyto(d, x) for x, d in zip(sources, targets)], 1, s.repeats)
+    numba_rows = {}
+    for model in ("paper", "exact"):
+        t0 = time.perf_counter()
+        evaluate(eps[:10], C[:10], model=model, backend="numba")
+        compile_s = time.perf_counter() - t0
+        t_numba = median_time(lambda m=model: evaluate(eps, C, model=m, backend="numba"), 1, s.repeats)
+        numba_rows[f"numba {model} / memory floor (np.copyto of nine arrays)"] = (t_numba / t_floor, 2.5)
+        numba_rows[f"numba {model}: first call in this process, compile or cached load (s)"] = (compile_s, None)
+    return {**numba_rows,
+            "paper / hand-written printed formulas (vectorised)": (t_paper / t_hand, 1.5),
             "roughdisks.evaluate(outputs=six) / hand-written six (vectorised)": (t_six / t_hand6, 1.5),
             "exact / paper (vectorised)": (t_exact / t_paper, 3.0),
             "scalar generated paper.evaluate (us)": (t_gen * 1e6, 20.0),
@@ -263,7 +274,7 @@ def render_markdown(rows, tg, dt, s: Settings) -> str:
                      f"| {row.worst_error:.2g} | {'yes' if row.pareto else ''} |")
     lines += ["", "## Targets", "", "| measure | value | target |", "|---|---|---|"]
     for k, (v, t) in tg.items():
-        lines.append(f"| {k} | {v:.3g} | ≤ {t:g} |")
+        lines.append(f"| {k} | {v:.3g} | {'' if t is None else f'≤ {t:g}'} |")
     if dt:
         lines += ["", "## Cost of the derivation", "",
                   f"`roughdisks derive` (all models, whole command): cold {dt['cold']:.1f} s, "
