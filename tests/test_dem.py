@@ -45,7 +45,7 @@ def test_small_sheared_system(tmp_path):
     s = dem.Settings(0.8, 0.5, disks=100, strain=8.0)
     run = dem.run_seed(s, tmp_path)
     res = dem.reduce_runs(s, [run])
-    assert res["N"] == 96
+    assert res["N"] == 100
     assert res["T21_star"] > 0 and res["T22_star"] > 0 and res["T21_star_total"] > res["T21_star"]
     assert abs(res["Omega_over_gamma"] + 0.5) < 0.05
     assert abs(res["profile_slope"] - 1) < 0.05 and res["profile_r2"] > 0.9
@@ -73,7 +73,7 @@ def test_simulate_cli_errors_are_one_line(tmp_path):
 
 def test_committed_dataset_schema_and_metadata(repo):
     folder = repo / "docs" / "validation"
-    rows = list(csv.DictReader((folder / "dem.csv").open()))
+    rows = list(csv.DictReader((folder / "dem.csv").read_text().splitlines()))
     assert tuple(rows[0]) == dem.COLUMNS
     assert (folder / "dem.csv").read_text() == (repo / "src" / "roughdisks" / "data" / "dem.csv").read_text()
     by_eps = {}
@@ -92,3 +92,10 @@ def test_figures_are_regenerated_from_the_committed_dataset(repo, tmp_path):
     written = validation.figures(validation.load(repo / "docs" / "validation" / "dem.csv"), tmp_path)
     assert sorted(p.name for p in written) == ["figure7.png", "fluctuations.png"]
     assert all(p.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" for p in written)
+
+
+def test_validation_document_quotes_the_current_dataset(repo):
+    """The ratio table in docs/validation.md is the one the committed dataset gives."""
+    doc = (repo / "docs" / "validation.md").read_text()
+    table = doc.split("a test keeps it current -->\n", 1)[1].split("<!-- end of ratio table -->", 1)[0]
+    assert table == validation.ratio_table(validation.load(repo / "docs" / "validation" / "dem.csv"), "exact")

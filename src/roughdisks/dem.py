@@ -148,14 +148,14 @@ def calibrated(epsilon: float, mu: float = INFINITE_MU, kn: float = 2e5) -> Cont
 def _run_lmp(script: str, folder: Path, progress=None, total_steps: int | None = None) -> None:
     (folder / "in.lmp").write_text(script)
     cmd = [lmp_executable(), "-in", "in.lmp", "-log", "log.lammps", "-echo", "none", "-nocite"]
-    proc = subprocess.Popen(cmd, cwd=folder, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
     tail = []
-    for line in proc.stdout:
-        tail = (tail + [line])[-20:]
-        words = line.split()
-        if progress and total_steps and len(words) == 3 and words[0].isdigit():  # thermo: step T21 temp
-            progress(int(words[0]))
-    if proc.wait() != 0:
+    with subprocess.Popen(cmd, cwd=folder, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True) as proc:
+        for line in proc.stdout:
+            tail = (tail + [line])[-20:]
+            words = line.split()
+            if progress and total_steps and len(words) == 3 and words[0].isdigit():  # thermo: step T21 temp
+                progress(int(words[0]))
+    if proc.returncode != 0:
         error = next((ln.strip() for ln in tail if ln.startswith("ERROR")), tail[-1].strip() if tail else "")
         raise SimulationError(f"LAMMPS failed in {folder}: {error}")
 
@@ -454,8 +454,8 @@ def simulate(s: Settings, seeds: int = 2, progress_bar: bool = True, folder: Pat
 
 def lammps_version() -> str:
     text = subprocess.run([lmp_executable(), "-h"], capture_output=True, text=True).stdout
-    for line in text.splitlines():
-        if "LAMMPS" in line and "Simulator" in line:
-            return line.split("-", 1)[1].strip()
+    for line in text.splitlines():  # "Large-scale Atomic/Molecular Massively Parallel Simulator - 22 Jul 2025 - Update 4"
+        if "Parallel Simulator" in line and " - " in line:
+            return line.split(" - ", 1)[1].strip()
     return "unknown"
 

@@ -417,17 +417,19 @@ def _simulation_points(scene: Scene, stresses, axes, reference):
                 continue
             C = np.array([r["concentration"] for r in sim])
             y, err = np.array([r[o] for r in sim]), np.array([r[f"{o}_err"] for r in sim])
-            axes[0].errorbar(C, y, yerr=err, fmt="o", ms=4, capsize=2, color="k",
+            marker = "o" if o == "T21_star" else "s"
+            axes[0].errorbar(C, y, yerr=err, fmt=marker, ms=4, capsize=2, color="k",
                              label=f"{o} ε={e:g} (LAMMPS, collisional)")
             if reference is not None:
                 from .api import evaluate
 
                 ref = getattr(evaluate(e, C, model=reference), o)
-                if twin is None:  # its own scale: simulation and theory differ by far more than the models
+                if twin is None:  # its own (log) scale: simulation and theory differ by far more than the models
                     twin = axes[1].twinx()
-                    twin.set_ylabel(f"LAMMPS / {reference} − 1 [%] (points)")
-                twin.errorbar(C, 100 * (y / ref - 1), yerr=100 * err / ref, fmt="o", ms=4, capsize=2,
-                              color="k", label=f"{o} ε={e:g}: LAMMPS / {reference} − 1")
+                    twin.set_yscale("log")
+                    twin.set_ylabel(f"LAMMPS / {reference} (points, log scale)")
+                twin.errorbar(C, y / ref, yerr=err / ref, fmt=marker, ms=4, capsize=2,
+                              color="k", label=f"{o} ε={e:g}: LAMMPS / {reference}")
     if twin is not None:
         twin.legend(fontsize=7, loc="lower right")
 

@@ -107,6 +107,7 @@ def run(out: Path, progress=print, workers: int = 2, quick: bool = False) -> lis
         write_file(stage / "dem.csv", text)
         write_file(stage / "dem.json", json.dumps(meta, indent=1) + "\n")
         figures(points, stage)
+        distributions(points, stage)
     if not quick:
         write_file(Path(resources.files("roughdisks").joinpath("data/dem.csv")), text)
     return sorted(out.iterdir())
@@ -198,6 +199,62 @@ def figures(points: list[dict], out: Path) -> list[Path]:
     return written
 
 
+#: the state points whose distributions are drawn
+DRAWN = ((0.8, 0.2), (0.8, 0.5), (0.8, 0.7), (0.95, 0.4))
+
+
+def distributions(points: list[dict], out: Path) -> Path:
+    """distributions.png: the theory's assumptions against the simulation, at a few
+    state points (mu = inf): fluctuation speed (the report: constant magnitude),
+    spin fluctuation (the report: +-w'), contact angle theta and approach angle
+    alpha / alpha2(theta) at impact (the report: uniform over the collision domain)."""
+    from matplotlib.figure import Figure
+
+    fig = Figure(figsize=(11, 8))
+    axes = fig.subplots(2, 2).ravel()
+    x_speed = np.linspace(0, 3, 31)
+    x_spin = np.linspace(-3, 3, 31)
+    x_theta = np.linspace(0, math.pi, 19)
+    x_alpha = np.linspace(-1.5, 1.5, 21)
+    for p in infinite_friction(points):
+        if (p["epsilon"], p["concentration"]) not in DRAWN:
+            continue
+        label = f"ε={p['epsilon']:g}, C={p['concentration']:g}"
+        for ax, key, edges in ((axes[0], "speed_hist", x_speed), (axes[1], "spin_hist", x_spin),
+                               (axes[2], "theta_hist", x_theta), (axes[3], "alpha_over_alpha2_hist", x_alpha)):
+            counts = np.asarray(p[key], dtype=float)
+            density = counts / (counts.sum() * np.diff(edges))
+            ax.stairs(density, edges, label=label)
+    s = np.linspace(0, 3, 200)
+    axes[0].plot(s, 2 * s * np.exp(-s**2), "k--", label="2-D Maxwellian (Rayleigh)")
+    axes[0].axvline(1.0, color="k", lw=2, label="report: constant magnitude")
+    axes[0].set_xlabel("fluctuation speed |v − u(y)| / rms")
+    w = np.linspace(-3, 3, 200)
+    axes[1].plot(w, np.exp(-w**2 / 2) / math.sqrt(2 * math.pi), "k--", label="Gaussian")
+    for x in (-1, 1):
+        axes[1].axvline(x, color="k", lw=2)
+    axes[1].set_xlabel("spin fluctuation (ω − Ω) / rms  (report: ±w′, the bars)")
+    t = np.linspace(0, math.pi, 200)
+    for p in infinite_friction(points):
+        if (p["epsilon"], p["concentration"]) == DRAWN[1]:
+            R = 1 / (2 * math.sqrt(2) * p["v_prime"])
+            a2 = np.arccos(np.clip(R * np.sin(2 * t), -1, 1))
+            axes[2].plot(t, a2 / np.trapezoid(a2, t), "k--", label=f"report at ε={p['epsilon']:g}, C={p['concentration']:g}")
+    axes[2].set_xlabel("contact angle θ at impact (A above B; θ < π/2: extensional quadrant)")
+    axes[3].plot([-1, -1, 1, 1], [0, 0.5, 0.5, 0], "k--", label="report: uniform in [−α2, α2]")
+    axes[3].set_xlabel("approach angle α / α2(θ) at impact (|α| > α2: outside the report's domain)")
+    for ax in axes:
+        ax.set_ylabel("probability density")
+        ax.grid(True, alpha=0.3)
+        ax.legend(fontsize=7)
+    fig.suptitle("the theory's assumptions against LAMMPS (μ = ∞, B = 0)")
+    fig.tight_layout()
+    path = out / "distributions.png"
+    write_file(path, render=lambda p: fig.savefig(p, dpi=110, format="png"))
+    return path
+
+
 def redraw(folder: Path) -> list[Path]:
-    """Redraw the figures from a folder's committed ``dem.csv``."""
-    return figures(load(folder / "dem.csv"), folder)
+    """Redraw the figures from a folder's committed ``dem.csv`` and ``dem.json``."""
+    points = json.loads((folder / "dem.json").read_text())["points"]
+    return [*figures(load(folder / "dem.csv"), folder), distributions(points, folder)]
