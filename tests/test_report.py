@@ -50,22 +50,3 @@ def test_monte_carlo_reference_converges_like_one_over_sqrt_n():
 
     small, big = rms_error(10**3), rms_error(10**5)
     assert 5 < small / big < 20, (small, big)
-
-
-def test_pareto_front_marks_non_dominated_rows():
-    rows = [report.Row("a", "rung", {"evaluate": 1.0}, {}, {"x": (1e-3, 0, (0, 0))}),
-            report.Row("b", "rung", {"evaluate": 2.0}, {}, {"x": (1e-6, 0, (0, 0))}),
-            report.Row("c", "rung", {"evaluate": 3.0}, {}, {"x": (1e-3, 0, (0, 0))})]
-    report.mark_pareto(rows)
-    assert [r.pareto for r in rows] == [True, True, False]
-
-
-def test_monte_carlo_reference_converges_like_one_over_sqrt_n():
-    """The Monte Carlo route's error falls with n (its standard error shrinks 10x per 100x)."""
-    from roughdisks import evaluate, references
-
-    exact = float(evaluate(0.8, 0.5, model="exact").T21_star)
-    small = references.outputs(lambda R, e: references.monte_carlo(R, e, 10**3, seed=3)[0], 0.8)
-    big = references.outputs(lambda R, e: references.monte_carlo(R, e, 10**5, seed=3)[0], 0.8)
-    assert abs(big["T21_star"] / exact - 1) < 0.02
-    assert abs(big["T21_star"] / exact - 1) < abs(small["T21_star"] / exact - 1) + 0.005
