@@ -35,6 +35,25 @@ def collision_map(VAN, VAP, VBN, VBP, wA, wB, K=0.5, eps=0.8, B=0.0, D=1.0):
     return np.moveaxis(np.linalg.solve(M, rhs[..., None])[..., 0], -1, 0)
 
 
+def walton_map(VAN, VAP, wA, wB, K=0.5, eps=0.8, B=0.0, mu=np.inf, D=1.0):
+    """Post-collision (V*_AN, V*_AP, V*_BN, V*_BP, w*_A, w*_B) of Walton's law, B at rest before.
+
+    Its own code path (impulses, not the A1 matrix): normal impulse
+    J_n/m = (1 + eps) V_AN / 2; contact slip g = V_AP + (D/2)(w_A + w_B); the
+    contact sticks, leaving slip B g with J_t/m = (1 - B) g K / (2 (1 + K)), when
+    (1 - B)|g| <= mu (1 + eps)(1 + 1/K) V_AN, and otherwise slides with
+    J_t/m = sign(g) mu J_n/m.  Returns also whether each collision stuck.
+    """
+    g = VAP + D / 2 * (wA + wB)
+    Jn = (1 + eps) * VAN / 2
+    stick = (1 - B) * np.abs(g) <= mu * (1 + eps) * (1 + 1 / K) * VAN
+    with np.errstate(invalid="ignore"):  # mu = inf: inf * 0 where V_AN = 0 (a grazing contact sticks)
+        slide = np.sign(g) * mu * Jn
+    Jt = np.where(stick, (1 - B) * g * K / (2 * (1 + K)), slide)
+    h = K * D / 2
+    return VAN - Jn, VAP - Jt, Jn, Jt, wA - Jt / h, wB - Jt / h, stick
+
+
 def _nodes(n):
     x, w = np.polynomial.legendre.leggauss(n)
     return x, w
