@@ -15,7 +15,7 @@ from .averaging import collision_average
 from .config import ModelConfig
 from .kinematics import pre_collision_state
 from .symbols import (
-    V_AN, V_AP, V_BN, V_BP, B, K, omega_A, omega_B, sA, sB, theta, w,
+    V_AN, V_AP, V_BN, V_BP, B, K, omega_A, omega_B, sA, sB, theta, v, w,
 )
 
 
@@ -35,14 +35,25 @@ def _sign_average(expr: sp.Expr) -> sp.Expr:
     return sp.expand(sum(expr.subs({sA: a, sB: b}) for a, b in product((1, -1), repeat=2)) / 4)
 
 
+def weight(config: ModelConfig, s: dict) -> sp.Expr:
+    """How each collision counts in an average: 1 (the report), or its approach speed
+    V_AN, in units of sqrt(2) v' (a constant factor, so the averages are unchanged
+    and free of v')."""
+    if config.weighting == "flux":
+        return sp.expand(s["V_AN"] / (sp.sqrt(2) * v))
+    return sp.Integer(1)
+
+
 def delta_M1(config: ModelConfig, s: dict) -> sp.Expr:
     """dM1/m = <V*_B . i> = <-V*_BN cos(theta) + V*_BP sin(theta)> (eq 19-21, 23)."""
-    return collision_average(-s["V_BN_star"] * sp.cos(theta) + s["V_BP_star"] * sp.sin(theta), config)
+    return collision_average(-s["V_BN_star"] * sp.cos(theta) + s["V_BP_star"] * sp.sin(theta), config,
+                             weight(config, s))
 
 
 def delta_M2(config: ModelConfig, s: dict) -> sp.Expr:
     """dM2/m = <V*_B . j> = <-V*_BN sin(theta) - V*_BP cos(theta)> (eq 24-25)."""
-    return collision_average(-s["V_BN_star"] * sp.sin(theta) - s["V_BP_star"] * sp.cos(theta), config)
+    return collision_average(-s["V_BN_star"] * sp.sin(theta) - s["V_BP_star"] * sp.cos(theta), config,
+                             weight(config, s))
 
 
 def delta_E(config: ModelConfig, s: dict) -> sp.Expr:
@@ -50,13 +61,13 @@ def delta_E(config: ModelConfig, s: dict) -> sp.Expr:
     mean spins of A5a-d (the rotational energy is steady, eq 7)."""
     loss = (s["V_AN"] ** 2 + s["V_AP"] ** 2 - s["V_AN_star"] ** 2 - s["V_AP_star"] ** 2
             - s["V_BN_star"] ** 2 - s["V_BP_star"] ** 2) / 2
-    return collision_average(loss, config)
+    return collision_average(loss, config, weight(config, s))
 
 
 def w_prime_squared(config: ModelConfig, s: dict) -> sp.Expr:
     """w'^2 from eq 9: <(omega*_B - Omega)^2>, averaged over theta, alpha and the
     four sign choices of eq 28, equals w'^2; solved for w'^2 (eq 29, B5)."""
     fluct = _sign_average(sp.expand((s["omega_B_star"] - s["Omega"]) ** 2))
-    lhs = collision_average(fluct, config)
+    lhs = collision_average(fluct, config, weight(config, s))
     (sol,) = sp.solve(sp.Eq(lhs, w**2), w**2)
     return sp.expand(sol)

@@ -170,6 +170,8 @@ def collision_integral(expr: sp.Expr, config: ModelConfig) -> sp.Expr:
     return sp.expand(_theta_integral(after_alpha))
 
 
-def collision_average(expr: sp.Expr, config: ModelConfig) -> sp.Expr:
-    """<expr> over the collision domain (the denominator is pi**2 for both asin choices)."""
-    return sp.expand(collision_integral(expr, config) / collision_integral(sp.Integer(1), config))
+def collision_average(expr: sp.Expr, config: ModelConfig, weight: sp.Expr = sp.Integer(1)) -> sp.Expr:
+    """<expr> over the collision domain, each collision counted with ``weight``
+    (1: the report's uniform measure, whose denominator is pi**2 for both asin
+    choices; V_AN for the flux weighting)."""
+    return sp.expand(collision_integral(expr * weight, config) / collision_integral(weight, config))

@@ -20,7 +20,7 @@ import sympy as sp
 from .averaging import J_asin, J_sqrt
 from .config import ModelConfig
 from .steps import Pipeline, r
-from .symbols import C, Co
+from .symbols import C, Co, epsilon
 
 
 @dataclass(frozen=True)
@@ -175,8 +175,43 @@ def constitutive_relations(avg: Averages, config: ModelConfig, outputs=None) -> 
     }
     available = [o for o in OUTPUT_NAMES if all(getattr(avg, a) is not None for a in NEEDS[o])]
     outputs = {o: formulas[o]() for o in (available if outputs is None else outputs)}
-    intermediates = ((v_hat, sp.sqrt(energy_balance(avg))), (inv_gap, 1 / gap_ratio()))
+    if balance_in_closed_form(avg):
+        intermediates = ((v_hat, sp.sqrt(energy_balance(avg))), (inv_gap, 1 / gap_ratio()))
+    else:  # v_hat is then a block of its own, the root of eq 14 (see implicit_r)
+        intermediates = ((inv_gap, 1 / gap_ratio()),)
     return ConstitutiveRelations(intermediates=intermediates, outputs=outputs)
+
+
+def balance_in_closed_form(avg: Averages) -> bool:
+    """Whether eq 14 is a polynomial in r (all uniform-weight models); with the flux
+    weighting dM1 and dE are ratios of J functions and it is solved numerically."""
+    return not (isinstance(avg.dM1, sp.Symbol) or isinstance(avg.dE, sp.Symbol))
+
+
+def implicit_r(named: Averages, blocks: dict):
+    """r(epsilon) = D gamma / v' as an mpmath function: the root of eq 14,
+    r dM1(r) = dE(r), by the secant method from r = 1.2, 1.8 (R = 0.42, 0.64)."""
+    import mpmath as mp
+
+    from . import special
+
+    balance = sp.expand(r * named.dM1 - named.dE).subs(blocks)
+    F = special.lambdify_mp((r, epsilon), balance, cse=True)
+    memo = {}
+
+    def r_of(eps):
+        key = (mp.mp.dps, eps)
+        if key not in memo:
+            # start from the root found nearest in epsilon (the Chebyshev nodes come in order)
+            near = min(memo.items(), key=lambda kv: abs(kv[0][1] - eps), default=None)
+            start = (mp.mpf("1.2"), mp.mpf("1.8")) if near is None else (near[1], near[1] * (1 + mp.mpf(10) ** -4))
+            root = mp.findroot(lambda x: F(x, eps), start, solver="secant", tol=mp.mpf(10) ** (-mp.mp.dps + 3))
+            if not 0 < root < 2 * mp.sqrt(2):
+                raise ArithmeticError(f"eq 14 has no root with R < 1 at epsilon = {eps}")
+            memo[key] = root
+        return memo[key]
+
+    return r_of
 
 
 def is_opaque(block: sp.Expr) -> bool:

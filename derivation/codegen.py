@@ -19,8 +19,8 @@ from sympy.printing.precedence import precedence
 from . import chebyshev, special
 from .cache import inputs_hash
 from .closure import (
-    AVERAGES, Averages, ConstitutiveRelations, at_model_R, coefficient_blocks, collision_averages,
-    constitutive_relations, is_opaque,
+    AVERAGES, Averages, ConstitutiveRelations, at_model_R, balance_in_closed_form, coefficient_blocks,
+    collision_averages, constitutive_relations, implicit_r, inv_gap, is_opaque, r, v_hat,
 )
 from .config import ModelConfig
 from .report_forms import report_coefficients
@@ -131,22 +131,39 @@ def _derive(config: ModelConfig, outputs=None, pipeline=None) -> DerivedModel:
     complete = all(getattr(avg, a) is not None for a in AVERAGES)
     # the printed forms are truncated after R^2 by definition; the exact
     # model's are the exact Taylor coefficients
-    if complete:
+    if complete and config.weighting == "uniform":
         series = avg if config.r_order is not None else collision_averages(replace(config, r_order=2))
         coefficients = report_coefficients(series, config.K)
     else:
         coefficients = {}
     used = set().union(*(e.free_symbols for e in relations.outputs.values()),
                        *(e.free_symbols for _, e in relations.intermediates))
+    notes = {}
+    if balance_in_closed_form(named):
+        tables = {s: opaque_block_series(e, blocks, relations) for s, e in blocks.items() if is_opaque(e) and s in used}
+    else:  # eq 14 solved numerically at every Chebyshev node; v_hat a series of its own
+        r_of = implicit_r(named, blocks)
+        tables = {s: chebyshev.truncated(_at_root(e, r_of), tol=CHEBYSHEV_TOL) for s, e in blocks.items()
+                  if is_opaque(e) and s in used}
+        tables[v_hat] = chebyshev.truncated(lambda eps: 1 / r_of(eps), tol=CHEBYSHEV_TOL)
+        blocks = {**blocks, v_hat: sp.Symbol("v_hat_root")}
+        notes[v_hat] = "v' / (D gamma): the root of eq 14, D gamma dM1 = dE, tabulated as a Chebyshev series"
+        used.add(v_hat)
     return DerivedModel(
         config=config,
         averages=avg,
         blocks={s: e for s, e in blocks.items() if s in used},
         relations=relations,
         coefficients=coefficients,
-        chebyshev={s: opaque_block_series(e, blocks, relations) for s, e in blocks.items()
-                   if is_opaque(e) and s in used},
+        chebyshev=tables,
+        notes=notes,
     )
+
+
+def _at_root(expr: sp.Expr, r_of):
+    """An opaque block (a function of r and epsilon) at r = r_of(epsilon), as an mpmath function."""
+    f = special.lambdify_mp((r, epsilon), expr, cse=True)
+    return lambda eps: f(r_of(eps), eps)
 
 
 def opaque_block_series(expr: sp.Expr, blocks: dict, relations: ConstitutiveRelations) -> tuple:
@@ -384,9 +401,15 @@ def load_source(source: str, name: str) -> types.ModuleType:
 
 
 def render_package_init(names: list[str]) -> str:
-    """``generated/__init__.py``: the list of generated models."""
+    """``generated/__init__.py``: the generated models, and which of them are rungs
+    of the approximation ladder (what an accuracy-driven scene may choose from)."""
+    from .config import LADDER
+
+    ladder = tuple(n for n in names if n in {c.name for c in LADDER})
     return (
         f"# GENERATED FILE -- DO NOT EDIT.  Regenerate with:  {REGENERATE}\n"
         '"""Generated constitutive-relation modules, one per model."""\n\n'
         f"MODELS = {tuple(names)!r}\n"
+        "#: the approximation ladder from the report's method to the exact model\n"
+        f"LADDER = {ladder!r}\n"
     )

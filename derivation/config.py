@@ -44,6 +44,11 @@ class ModelConfig:
     averages:
         ``"derived"``: everything above applies.  ``"printed"``: no derivation;
         the report's printed formulas, transcribed (:mod:`.printed`).
+    weighting:
+        How collisions are counted in every average.  ``"uniform"`` (the
+        report): the measure d theta d alpha over the approaching pairs.
+        ``"flux"``: the same measure times the approach speed V_AN, as a
+        collision integral counts collisions (exact averages only).
     """
 
     name: str
@@ -54,8 +59,14 @@ class ModelConfig:
     K: sp.Rational = sp.Rational(1, 2)
     B: sp.Rational = sp.Integer(0)
     averages: Literal["derived", "printed"] = "derived"
+    weighting: Literal["uniform", "flux"] = "uniform"
 
     def __post_init__(self):
+        if self.weighting not in ("uniform", "flux"):
+            raise ValueError(f"weighting must be 'uniform' or 'flux', got {self.weighting!r}")
+        if self.weighting == "flux" and self.r_order is not None:
+            raise ValueError("weighting='flux' is derived exactly only (r_order=None): its averages are ratios "
+                             "of series in R, which are not truncated here")
         if self.averages not in ("derived", "printed"):
             raise ValueError(f"averages must be 'derived' or 'printed', got {self.averages!r}")
         if self.asin not in ("linear", "exact"):
@@ -109,4 +120,7 @@ LADDER: tuple[ModelConfig, ...] = (
 #: The report's printed formulas (eq 33, 34 with 0.386, 36a, 36b, 38), not a derivation.
 PRINTED = ModelConfig(name="printed", averages="printed")
 
-MODELS: dict[str, ModelConfig] = {c.name: c for c in (*LADDER, PRINTED)}
+#: The exact averages with each collision weighted by its approach speed V_AN.
+EXACT_FLUX = ModelConfig(name="exact_flux", asin="exact", trig="exact", r_order=None, weighting="flux")
+
+MODELS: dict[str, ModelConfig] = {c.name: c for c in (*LADDER, PRINTED, EXACT_FLUX)}

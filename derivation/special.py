@@ -79,11 +79,12 @@ def evaluate(func: sp.Function, R) -> mp.mpf:
     return value * R if kind == "asin" else value
 
 
-def lambdify_mp(args, expr):
-    """``sympy.lambdify`` to mpmath, with J_asin and J_sqrt summed by :func:`evaluate`."""
+def lambdify_mp(args, expr, cse: bool = False):
+    """``sympy.lambdify`` to mpmath, with J_asin and J_sqrt summed by :func:`evaluate`
+    (``cse``: each repeated subexpression, a J function above all, evaluated once)."""
     R = sp.Symbol("R")
     J = {
         "J_asin": lambda a, b, x: evaluate(J_asin(a, b, R), x),
         "J_sqrt": lambda a, b, x: evaluate(J_sqrt(a, b, R), x),
     }
-    return sp.lambdify(args, expr, modules=[J, "mpmath"])
+    return sp.lambdify(args, expr, modules=[J, "mpmath"], cse=cse)

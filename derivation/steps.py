@@ -41,7 +41,10 @@ class Step:
 
 
 def _in_r(expr: sp.Expr) -> sp.Expr:
-    return sp.expand(expr.subs(R, r / (2 * sp.sqrt(2))))
+    e = sp.expand(expr.subs(R, r / (2 * sp.sqrt(2))))
+    if e.has(D) or e.has(v):  # a ratio of averages (flux weighting): let the scales cancel
+        e = sp.expand(sp.cancel(e))
+    return e
 
 
 STEPS: dict[str, Step] = {s.name: s for s in (

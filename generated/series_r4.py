@@ -1,7 +1,7 @@
 # ---------------------------------------------------------------------------
 # GENERATED FILE -- DO NOT EDIT.  Regenerate with:  roughdisks derive
-# Model: series_r4 (B=0;K=1/2;asin=exact;averages=derived;maclaurin_terms=4;name=series_r4;r_order=4;trig=exact)
-# SymPy 1.14.0; derivation inputs sha256: a445ae873f66ea2f1b48e35182e06f9f6283653b66e36ca4ce88a237fba96374
+# Model: series_r4 (B=0;K=1/2;asin=exact;averages=derived;maclaurin_terms=4;name=series_r4;r_order=4;trig=exact;weighting=uniform)
+# SymPy 1.14.0; derivation inputs sha256: 4560aa22e23e0e15713d9a81b90f755c5644fba1b311fbcd30edde9d147083b7
 # Operation count (after CSE): R: 16, v_prime: 12, w_prime: 17, delta_M1: 2, delta_M2: 24, delta_E: 15, T21_star: 22, T22_star: 33, Tr_over_Tt: 17, evaluate: 57, derivatives: 94
 # ---------------------------------------------------------------------------
 """Constitutive relations of the 'series_r4' model (Shen & Hopkins, rough disks).
@@ -33,9 +33,9 @@ with dM1: dM1/m, coefficient of (D gamma)^j v'^(1-j), dM2: dM2/m, coefficient of
 import numpy
 
 MODEL = 'series_r4'
-CONFIG = {'name': 'series_r4', 'asin': 'exact', 'trig': 'exact', 'maclaurin_terms': '4', 'r_order': '4', 'K': '1/2', 'B': '0', 'averages': 'derived'}
+CONFIG = {'name': 'series_r4', 'asin': 'exact', 'trig': 'exact', 'maclaurin_terms': '4', 'r_order': '4', 'K': '1/2', 'B': '0', 'averages': 'derived', 'weighting': 'uniform'}
 SYMPY_VERSION = '1.14.0'
-INPUTS_SHA256 = 'a445ae873f66ea2f1b48e35182e06f9f6283653b66e36ca4ce88a237fba96374'
+INPUTS_SHA256 = '4560aa22e23e0e15713d9a81b90f755c5644fba1b311fbcd30edde9d147083b7'
 OPERATION_COUNT = {'R': 16, 'v_prime': 12, 'w_prime': 17, 'delta_M1': 2, 'delta_M2': 24, 'delta_E': 15, 'T21_star': 22, 'T22_star': 33, 'Tr_over_Tt': 17, 'evaluate': 57, 'derivatives': 94}
 OUTPUTS = ('R', 'v_prime', 'w_prime', 'delta_M1', 'delta_M2', 'delta_E', 'T21_star', 'T22_star', 'Tr_over_Tt')
 

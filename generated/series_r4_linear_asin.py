@@ -1,7 +1,7 @@
 # ---------------------------------------------------------------------------
 # GENERATED FILE -- DO NOT EDIT.  Regenerate with:  roughdisks derive
-# Model: series_r4_linear_asin (B=0;K=1/2;asin=linear;averages=derived;maclaurin_terms=4;name=series_r4_linear_asin;r_order=4;trig=exact)
-# SymPy 1.14.0; derivation inputs sha256: 182589b822c4a7578ef67f9f9d4e14eed5a844b14ad3ae5bd3c141cc15120eb6
+# Model: series_r4_linear_asin (B=0;K=1/2;asin=linear;averages=derived;maclaurin_terms=4;name=series_r4_linear_asin;r_order=4;trig=exact;weighting=uniform)
+# SymPy 1.14.0; derivation inputs sha256: 0a6ee9007a25f76be4d6eff5fe73aba55c67a31c7cade34e55126d4a010ba87f
 # Operation count (after CSE): R: 16, v_prime: 12, w_prime: 17, delta_M1: 2, delta_M2: 24, delta_E: 15, T21_star: 22, T22_star: 33, Tr_over_Tt: 17, evaluate: 57, derivatives: 94
 # ---------------------------------------------------------------------------
 """Constitutive relations of the 'series_r4_linear_asin' model (Shen & Hopkins, rough disks).
@@ -33,9 +33,9 @@ with dM1: dM1/m, coefficient of (D gamma)^j v'^(1-j), dM2: dM2/m, coefficient of
 import numpy
 
 MODEL = 'series_r4_linear_asin'
-CONFIG = {'name': 'series_r4_linear_asin', 'asin': 'linear', 'trig': 'exact', 'maclaurin_terms': '4', 'r_order': '4', 'K': '1/2', 'B': '0', 'averages': 'derived'}
+CONFIG = {'name': 'series_r4_linear_asin', 'asin': 'linear', 'trig': 'exact', 'maclaurin_terms': '4', 'r_order': '4', 'K': '1/2', 'B': '0', 'averages': 'derived', 'weighting': 'uniform'}
 SYMPY_VERSION = '1.14.0'
-INPUTS_SHA256 = '182589b822c4a7578ef67f9f9d4e14eed5a844b14ad3ae5bd3c141cc15120eb6'
+INPUTS_SHA256 = '0a6ee9007a25f76be4d6eff5fe73aba55c67a31c7cade34e55126d4a010ba87f'
 OPERATION_COUNT = {'R': 16, 'v_prime': 12, 'w_prime': 17, 'delta_M1': 2, 'delta_M2': 24, 'delta_E': 15, 'T21_star': 22, 'T22_star': 33, 'Tr_over_Tt': 17, 'evaluate': 57, 'derivatives': 94}
 OUTPUTS = ('R', 'v_prime', 'w_prime', 'delta_M1', 'delta_M2', 'delta_E', 'T21_star', 'T22_star', 'Tr_over_Tt')
 

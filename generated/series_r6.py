@@ -1,7 +1,7 @@
 # ---------------------------------------------------------------------------
 # GENERATED FILE -- DO NOT EDIT.  Regenerate with:  roughdisks derive
-# Model: series_r6 (B=0;K=1/2;asin=exact;averages=derived;maclaurin_terms=4;name=series_r6;r_order=6;trig=exact)
-# SymPy 1.14.0; derivation inputs sha256: a1cea593bb54f0406b5d79855d4f3d44e09146aa639e59167888aec6fd4d357b
+# Model: series_r6 (B=0;K=1/2;asin=exact;averages=derived;maclaurin_terms=4;name=series_r6;r_order=6;trig=exact;weighting=uniform)
+# SymPy 1.14.0; derivation inputs sha256: c4cfe55ba0875ee169667a99bdf74990dbd5fe658a0fdda49f4d2b4d0f2962de
 # Operation count (after CSE): R: 16, v_prime: 12, w_prime: 17, delta_M1: 2, delta_M2: 29, delta_E: 15, T21_star: 22, T22_star: 38, Tr_over_Tt: 17, evaluate: 65, derivatives: 112
 # ---------------------------------------------------------------------------
 """Constitutive relations of the 'series_r6' model (Shen & Hopkins, rough disks).
@@ -35,9 +35,9 @@ with dM1: dM1/m, coefficient of (D gamma)^j v'^(1-j), dM2: dM2/m, coefficient of
 import numpy
 
 MODEL = 'series_r6'
-CONFIG = {'name': 'series_r6', 'asin': 'exact', 'trig': 'exact', 'maclaurin_terms': '4', 'r_order': '6', 'K': '1/2', 'B': '0', 'averages': 'derived'}
+CONFIG = {'name': 'series_r6', 'asin': 'exact', 'trig': 'exact', 'maclaurin_terms': '4', 'r_order': '6', 'K': '1/2', 'B': '0', 'averages': 'derived', 'weighting': 'uniform'}
 SYMPY_VERSION = '1.14.0'
-INPUTS_SHA256 = 'a1cea593bb54f0406b5d79855d4f3d44e09146aa639e59167888aec6fd4d357b'
+INPUTS_SHA256 = 'c4cfe55ba0875ee169667a99bdf74990dbd5fe658a0fdda49f4d2b4d0f2962de'
 OPERATION_COUNT = {'R': 16, 'v_prime': 12, 'w_prime': 17, 'delta_M1': 2, 'delta_M2': 29, 'delta_E': 15, 'T21_star': 22, 'T22_star': 38, 'Tr_over_Tt': 17, 'evaluate': 65, 'derivatives': 112}
 OUTPUTS = ('R', 'v_prime', 'w_prime', 'delta_M1', 'delta_M2', 'delta_E', 'T21_star', 'T22_star', 'Tr_over_Tt')
 

@@ -87,7 +87,7 @@ def test_stresses_are_scaled_dimensionless_stresses():
     (dict(epsilon=0.5, concentration=0.0), r"concentration must be in \(0, 0.906\)"),
     (dict(epsilon=0.5, concentration=0.95), r"concentration must be in \(0, 0.906\)"),
     (dict(epsilon=0.5, concentration=0.5, Co=1.0), r"Co must be in \(0, 0.9068996821171089\]"),
-    (dict(epsilon=0.5, concentration=0.5, model="nope"), r"model must be one of paper, maclaurin5, .*, exact, printed; got 'nope'"),
+    (dict(epsilon=0.5, concentration=0.5, model="nope"), r"model must be one of paper, maclaurin5, .*, exact, printed, exact_flux; got 'nope'"),
     (dict(epsilon="abc", concentration=0.5), r"epsilon must be a real number"),
     (dict(epsilon=[0.5, 0.7, 2.0], concentration=0.5), r"got 2.0 at index \(2,\)"),
 ])
@@ -112,6 +112,6 @@ def test_nan_propagates_silently():
 
 def test_public_names():
     assert roughdisks.available_models()[0] == "paper"
-    assert roughdisks.available_models()[-2:] == ("exact", "printed")
+    assert {"exact", "printed", "exact_flux"} <= set(roughdisks.available_models())
     for name in ("v_prime", "w_prime", "R", "T21_star", "T22_star", "Tr_over_Tt"):
         assert hasattr(evaluate(0.5, 0.5), name)

@@ -97,5 +97,9 @@ def test_figures_are_regenerated_from_the_committed_dataset(repo, tmp_path):
 def test_validation_document_quotes_the_current_dataset(repo):
     """The ratio table in docs/validation.md is the one the committed dataset gives."""
     doc = (repo / "docs" / "validation.md").read_text()
-    table = doc.split("a test keeps it current -->\n", 1)[1].split("<!-- end of ratio table -->", 1)[0]
-    assert table == validation.ratio_table(validation.load(repo / "docs" / "validation" / "dem.csv"), "exact")
+    rows = validation.load(repo / "docs" / "validation" / "dem.csv")
+    table = doc.split("ratio table: written", 1)[1].split("-->\n", 1)[1].split("<!-- end of ratio table -->", 1)[0]
+    assert table == validation.ratio_table(rows, "exact")
+    flux = doc.split("flux ratio table: written", 1)[1].split("-->\n", 1)[1].split("<!-- end of flux ratio table -->")[0]
+    assert flux == validation.ratio_table([r for r in rows if r["mu"] >= 1e6 and r["concentration"] <= 0.7],
+                                          "exact_flux")

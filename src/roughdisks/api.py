@@ -128,8 +128,25 @@ class Result:
         return {k: getattr(self, k) for k in self.__dataclass_fields__ if getattr(self, k) is not None}
 
 
+#: models derived with a closure choice other than the report's: (model, weighting) -> generated name
+VARIANTS = {("exact", "flux"): "exact_flux"}
+
+
+def _model_name(model: str, weighting: str) -> str:
+    """The generated model of ``model`` under ``weighting``; ValueError naming what accepts it."""
+    if weighting == "uniform":
+        return model
+    if not isinstance(weighting, str) or weighting not in {w for _, w in VARIANTS}:
+        raise ValueError(f"weighting must be 'uniform' or 'flux'; got {weighting!r}")
+    name = VARIANTS.get((model, weighting))
+    if name is None:
+        accepted = ", ".join(m for m, w in VARIANTS if w == weighting)
+        raise ValueError(f"weighting={weighting!r} is derived for model {accepted} only; got model {model!r}")
+    return name
+
+
 def evaluate(epsilon, concentration, *, model: str = "paper", Co: float = CO_DEFAULT,
-             outputs=None, backend: str = "numpy") -> Result:
+             outputs=None, backend: str = "numpy", weighting: str = "uniform") -> Result:
     """Evaluate the outputs of ``model`` at restitution ``epsilon`` and area concentration.
 
     epsilon: coefficient of restitution, in [0, 1].
@@ -140,8 +157,12 @@ def evaluate(epsilon, concentration, *, model: str = "paper", Co: float = CO_DEF
     backend: "numpy" (array operations) or "numba" (the same generated
     statements in one compiled loop per point; the numba extra; the first call
     of a model compiles, about a second, cached on disk for later processes).
+    weighting: "uniform" (the report: every collision of the domain counts
+    alike) or "flux" (each counts with its approach speed, as a collision
+    integral does; derived for the exact model: model="exact").
     Array arguments broadcast against each other like a numpy ufunc.
     """
+    model = _model_name(model, weighting)
     mod = load_model(model)
     Co = _check_Co(Co)
     fn = mod.evaluate
@@ -174,11 +195,12 @@ class Derivatives:
         return {k: getattr(self, k) for k in self.__dataclass_fields__}
 
 
-def derivatives(epsilon, concentration, *, model: str = "paper", Co: float = CO_DEFAULT) -> Derivatives:
+def derivatives(epsilon, concentration, *, model: str = "paper", Co: float = CO_DEFAULT,
+                weighting: str = "uniform") -> Derivatives:
     """dT21*/dC, dT22*/dC, dT21*/deps, dT22*/deps of ``model``, differentiated
     symbolically when the code was generated (for ``exact``, through its
-    Chebyshev block).  Inputs, ranges and broadcasting as :func:`evaluate`."""
-    mod = load_model(model)
+    Chebyshev block).  Inputs, ranges, weighting and broadcasting as :func:`evaluate`."""
+    mod = load_model(_model_name(model, weighting))
     return Derivatives(**_call(mod.derivatives, epsilon, concentration, _check_Co(Co)))
 
 

@@ -59,8 +59,9 @@ def _nodes(n):
     return x, w
 
 
-def averages(R, eps, n=48, K=0.5, B=0.0):
-    """dM1/m, dM2/m, dE/m and w'^2 at (R, eps), by quadrature (v' = D = 1)."""
+def averages(R, eps, n=48, K=0.5, B=0.0, weighting="uniform"):
+    """dM1/m, dM2/m, dE/m and w'^2 at (R, eps), by quadrature (v' = D = 1); with
+    ``weighting="flux"`` every collision counts with its approach speed V_AN."""
     x, wq = _nodes(n)
     theta = np.pi / 2 * (x + 1)
     wt = np.pi / 2 * wq
@@ -74,6 +75,8 @@ def averages(R, eps, n=48, K=0.5, B=0.0):
     VAN = -u * np.sin(th) * np.cos(th) + np.sqrt(2) * np.cos(alpha)
     VAP = u * np.sin(th) ** 2 + np.sqrt(2) * np.sin(alpha)
     zero = np.zeros_like(VAN)
+    if weighting == "flux":
+        weight = weight * VAN
 
     def avg(f):
         return (f * weight).sum() / weight.sum()
@@ -155,7 +158,7 @@ def mp_averages(R, eps, dps=30, K="1/2", B=0, alpha_nodes=40):
 
 
 
-def monte_carlo(R, eps, n, seed=0, K=0.5, B=0.0):
+def monte_carlo(R, eps, n, seed=0, K=0.5, B=0.0, weighting="uniform"):
     """dM1/m, dM2/m, dE/m and w'^2 at (R, eps) from n sampled collisions, with
     their standard errors.  theta ~ U[0, pi], alpha = alpha2(theta) u with
     u ~ U[-1, 1] and weight 2 alpha2(theta) (uniform over the collision
@@ -171,6 +174,8 @@ def monte_carlo(R, eps, n, seed=0, K=0.5, B=0.0):
     Om = -u / 2
     VAN = -u * np.sin(th) * np.cos(th) + np.sqrt(2) * np.cos(al)
     VAP = u * np.sin(th) ** 2 + np.sqrt(2) * np.sin(al)
+    if weighting == "flux":  # each sampled collision counts with its approach speed
+        wt = wt * VAN / np.mean(wt * VAN)
     z = np.zeros_like(VAN)
     vAN, vAP, vBN, vBP, _, wB0 = collision_map(VAN, VAP, z, z, Om + z, Om + z, K, eps, B)
     *_, wB1 = collision_map(VAN, VAP, z, z, Om + sA, Om + sB, K, eps, B)  # at w' = 1

@@ -268,9 +268,9 @@ def choose_model(scene: Scene) -> list[tuple[str, str]]:
     if scene.epsilon.min() * nbins == lo and lo > 0:
         lo -= 1
     fits, best = [], None
-    for name in available_models():
-        if load_model(name).CONFIG.get("averages") == "printed":
-            continue  # a transcription, not a rung of the derivation's ladder
+    import roughdisks.generated
+
+    for name in roughdisks.generated.LADDER:  # not the printed transcription, not other closure choices
         rung = data["rungs"][name]
         err = max(max(rung[o]["bins"][lo:hi + 1]) for o in scene.star_outputs)
         ops = load_model(name).OPERATION_COUNT

@@ -44,7 +44,7 @@ BASE = dem.Settings(0.8, 0.5)  # disks, strain, stiffness of every point
 #: the hard-disk limit at (0.8, 0.5): stiffness halved and doubled, twice the disks
 HARD_DISK = {"kn/2": {"kn": BASE.kn / 2}, "2 kn": {"kn": BASE.kn * 2}, "2 N": {"disks": 2 * BASE.disks}}
 COLLISION_ANGLES = (0.0, 15.0, 30.0, 45.0, 60.0, 75.0)
-THEORY_MODELS = ("paper", "exact")
+THEORY_MODELS = ("paper", "exact", "exact_flux")
 
 
 def _point(args):
@@ -165,7 +165,7 @@ def figures(points: list[dict], out: Path) -> list[Path]:
     eps_values = sorted({r["epsilon"] for r in rows})
     C = np.linspace(0.05, 0.85, 161)
     colors = dict(zip(eps_values, ("tab:blue", "tab:orange", "tab:green", "tab:red")))
-    styles = {"paper": "--", "exact": "-"}
+    styles = {"paper": "--", "exact": "-", "exact_flux": ":"}
     written = []
     for name, panels in (("figure7.png", ("T21_star", "T22_star")), ("fluctuations.png", ("v_prime", "Tr_over_Tt"))):
         fig = Figure(figsize=(10, 4.5))

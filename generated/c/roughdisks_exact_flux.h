@@ -1,0 +1,74 @@
+/*
+ * ---------------------------------------------------------------------------
+ * GENERATED FILE -- DO NOT EDIT.  Regenerate with:  roughdisks derive --lang c
+ * Model: exact_flux (B=0;K=1/2;asin=exact;averages=derived;maclaurin_terms=4;name=exact_flux;r_order=None;trig=exact;weighting=flux)
+ * SymPy 1.14.0; derivation inputs sha256: 1a49527dda2fecf10cb92b54db39fb2555c0743be105a23f03e021d9068f6c01
+ * Operation count (after CSE): R: 159, v_prime: 155, w_prime: 229, delta_M1: 293, delta_M2: 224, delta_E: 228, T21_star: 303, T22_star: 235, Tr_over_Tt: 72, dT21_star_dconcentration: 310, dT22_star_dconcentration: 242, dT21_star_depsilon: 594, dT22_star_depsilon: 457, evaluate: 905
+ * ---------------------------------------------------------------------------
+ * Constitutive relations of the 'exact_flux' model (Shen & Hopkins, rough disks).
+ * All inputs and outputs are dimensionless: epsilon the restitution in [0, 1],
+ * concentration the area concentration C in (0, Co), Co the densest concentration
+ * (0.906 in the report).  Outputs: v_prime = v'/(D gamma), w_prime = w'/gamma,
+ * R = D gamma/(2 sqrt(2) v'), T21_star and T22_star = T/(rho_s d C D^2 gamma^2),
+ * Tr_over_Tt, delta_M1 and delta_M2 per m D gamma, delta_E per m (D gamma)^2.
+ * Inputs are not checked here: the caller keeps them in range (roughdisks.evaluate checks).
+ */
+#ifndef ROUGHDISKS_EXACT_FLUX_H
+#define ROUGHDISKS_EXACT_FLUX_H
+
+#include <stddef.h>
+
+/* R = D gamma / (2 sqrt(2) v') (eq 16), dimensionless: R = sqrt(2)/(4*v_hat); inv_gap =
+   sqrt(concentration)*(sqrt(Co) + sqrt(concentration))/(Co - concentration) */
+double roughdisks_exact_flux_R(double epsilon, double concentration, double Co);
+
+/* translational fluctuation v' / (D gamma) (eq 33): v_prime = v_hat; inv_gap =
+   sqrt(concentration)*(sqrt(Co) + sqrt(concentration))/(Co - concentration) */
+double roughdisks_exact_flux_v_prime(double epsilon, double concentration, double Co);
+
+/* rotational fluctuation w' / gamma (eq 34): w_prime = v_hat*sqrt(w2_R); inv_gap =
+   sqrt(concentration)*(sqrt(Co) + sqrt(concentration))/(Co - concentration) */
+double roughdisks_exact_flux_w_prime(double epsilon, double concentration, double Co);
+
+/* momentum transfer per collision dM1 / (m D gamma) (eq 23): delta_M1 = dM1_R*v_hat; inv_gap =
+   sqrt(concentration)*(sqrt(Co) + sqrt(concentration))/(Co - concentration) */
+double roughdisks_exact_flux_delta_M1(double epsilon, double concentration, double Co);
+
+/* momentum transfer per collision dM2 / (m D gamma) (eq 25), negative: delta_M2 = dM2_R*v_hat;
+   inv_gap = sqrt(concentration)*(sqrt(Co) + sqrt(concentration))/(Co - concentration) */
+double roughdisks_exact_flux_delta_M2(double epsilon, double concentration, double Co);
+
+/* energy loss per collision dE / (m D^2 gamma^2) (eq 32); equals delta_M1 by eq 14: delta_E =
+   dE_R*v_hat**2; inv_gap = sqrt(concentration)*(sqrt(Co) + sqrt(concentration))/(Co -
+   concentration) */
+double roughdisks_exact_flux_delta_E(double epsilon, double concentration, double Co);
+
+/* shear stress T21 / (rho_s d C D^2 gamma^2) (eq 36a): T21_star = dM1_R*inv_gap*v_hat**2; inv_gap
+   = sqrt(concentration)*(sqrt(Co) + sqrt(concentration))/(Co - concentration) */
+double roughdisks_exact_flux_T21_star(double epsilon, double concentration, double Co);
+
+/* normal stress T22 / (rho_s d C D^2 gamma^2) (eq 36b): T22_star = -dM2_R*inv_gap*v_hat**2;
+   inv_gap = sqrt(concentration)*(sqrt(Co) + sqrt(concentration))/(Co - concentration) */
+double roughdisks_exact_flux_T22_star(double epsilon, double concentration, double Co);
+
+/* rotational over translational fluctuation energy (eq 37-38): Tr_over_Tt = w2_R/8; inv_gap =
+   sqrt(concentration)*(sqrt(Co) + sqrt(concentration))/(Co - concentration) */
+double roughdisks_exact_flux_Tr_over_Tt(double epsilon, double concentration, double Co);
+
+/* d T21_star / d concentration */
+double roughdisks_exact_flux_dT21_star_dconcentration(double epsilon, double concentration, double Co);
+
+/* d T22_star / d concentration */
+double roughdisks_exact_flux_dT22_star_dconcentration(double epsilon, double concentration, double Co);
+
+/* d T21_star / d epsilon */
+double roughdisks_exact_flux_dT21_star_depsilon(double epsilon, double concentration, double Co);
+
+/* d T22_star / d epsilon */
+double roughdisks_exact_flux_dT22_star_depsilon(double epsilon, double concentration, double Co);
+
+/* Every output at n points (arrays of length n; a NULL output is skipped),
+   sharing common subexpressions. */
+void roughdisks_exact_flux_evaluate(size_t n, const double *epsilon_, const double *concentration_, double Co, double *R, double *v_prime, double *w_prime, double *delta_M1, double *delta_M2, double *delta_E, double *T21_star, double *T22_star, double *Tr_over_Tt, double *dT21_star_dconcentration, double *dT22_star_dconcentration, double *dT21_star_depsilon, double *dT22_star_depsilon);
+
+#endif /* ROUGHDISKS_EXACT_FLUX_H */
