@@ -18,8 +18,11 @@ def test_quick_report_writes_table_and_plot(tmp_path):
     assert done.returncode == 0, done.stderr
     assert sorted(p.name for p in out.iterdir()) == ["report.md", "speed_vs_error.png"]
     md = (out / "report.md").read_text()
-    for name in available_models():
+    import roughdisks.generated
+
+    for name in (*roughdisks.generated.LADDER, "printed"):
         assert f"| `{name}` | T22_star |" in md
+    assert "## Other closure choices" in md and "| `exact_flux` |" in md
     assert "| `monte_carlo_1e3` |" in md and "Pareto" in md and "Machine:" in md
     assert (out / "speed_vs_error.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     umask = os.umask(0)

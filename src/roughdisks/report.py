@@ -250,7 +250,7 @@ def machine() -> str:
             f"numpy {np.__version__}, sympy {sympy.__version__}, {time.strftime('%Y-%m-%d')}")
 
 
-def render_markdown(rows, tg, dt, s: Settings) -> str:
+def render_markdown(rows, tg, dt, s: Settings, others=()) -> str:
     lines = [
         "# Speed against error", "",
         f"Machine: {machine()}.",
@@ -272,6 +272,16 @@ def render_markdown(rows, tg, dt, s: Settings) -> str:
     for row in rows:
         lines.append(f"| `{row.name}` | {row.t_evaluate * 1e9:.3g} | {row.t_scalar['evaluate'] * 1e6:.3g} "
                      f"| {row.worst_error:.2g} | {'yes' if row.pareto else ''} |")
+    if others:
+        lines += ["", "## Other closure choices", "",
+                  "Models of other physics than the report's (a different assumption, not an approximation of "
+                  "`exact`): their speed only.", "",
+                  "| model | ns/point, all outputs (vectorised `evaluate`) | µs/call (scalar `evaluate`) | "
+                  "× `exact` (vectorised) |", "|---|---|---|---|"]
+        t_exact = next((r.t_evaluate for r in rows if r.name == "exact"), float("nan"))
+        for row in others:
+            lines.append(f"| `{row.name}` | {row.t_evaluate * 1e9:.3g} | {row.t_scalar['evaluate'] * 1e6:.3g} "
+                         f"| {row.t_evaluate / t_exact:.2g} |")
     lines += ["", "## Targets", "", "| measure | value | target |", "|---|---|---|"]
     for k, (v, t) in tg.items():
         lines.append(f"| {k} | {v:.3g} | {'' if t is None else f'≤ {t:g}'} |")
@@ -316,10 +326,15 @@ def run(out_dir: Path, s: Settings = Settings(), progress=print) -> list[Path]:
     f = exact_relations()
     eps = np.linspace(0.0, 1.0, s.grid)
     ref = reference_values(f, eps, s.concentrations)
-    rows = []
+    import roughdisks.generated
+
+    rows, others = [], []
     for name in available_models():
         progress(f"timing {name} ...")
         row = time_rung(name, s, rng)
+        if name not in roughdisks.generated.LADDER and name != "printed":
+            others.append(row)  # another closure choice: other physics, no error against exact
+            continue
         mod = load_model(name)
         row.err = errors(lambda out, e, C, mod=mod: getattr(mod, out)(
             *((e, C, CO) if out.startswith("T2") else (e,))), eps, ref)
@@ -333,5 +348,5 @@ def run(out_dir: Path, s: Settings = Settings(), progress=print) -> list[Path]:
     dt = derive_times(s)
     with OutputFolder(out_dir) as stage:
         plot(rows, stage / "speed_vs_error.png")
-        write_file(stage / "report.md", render_markdown(rows, tg, dt, s))
+        write_file(stage / "report.md", render_markdown(rows, tg, dt, s, others))
     return [out_dir / "report.md", out_dir / "speed_vs_error.png"]
