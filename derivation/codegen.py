@@ -8,6 +8,7 @@ canonical ordering, and nothing depends on set or dict iteration order.
 
 from __future__ import annotations
 
+import hashlib
 import inspect
 import types
 from dataclasses import asdict, dataclass, field, replace
@@ -16,7 +17,7 @@ import sympy as sp
 from sympy.printing.numpy import NumPyPrinter
 from sympy.printing.precedence import precedence
 
-from . import chebyshev, special
+from . import cache, chebyshev, special
 from .cache import inputs_hash
 from .closure import (
     AVERAGES, Averages, ConstitutiveRelations, at_model_R, balance_in_closed_form, coefficient_blocks,
@@ -139,16 +140,12 @@ def _derive(config: ModelConfig, outputs=None, pipeline=None) -> DerivedModel:
     used = set().union(*(e.free_symbols for e in relations.outputs.values()),
                        *(e.free_symbols for _, e in relations.intermediates))
     notes = {}
-    if balance_in_closed_form(named):
-        tables = {s: opaque_block_series(e, blocks, relations) for s, e in blocks.items() if is_opaque(e) and s in used}
-    else:  # eq 14 solved numerically at every Chebyshev node; v_hat a series of its own
-        r_of = implicit_r(named, blocks)
-        tables = {s: chebyshev.truncated(_at_root(e, r_of), tol=CHEBYSHEV_TOL) for s, e in blocks.items()
-                  if is_opaque(e) and s in used}
-        tables[v_hat] = chebyshev.truncated(lambda eps: 1 / r_of(eps), tol=CHEBYSHEV_TOL)
+    closed = balance_in_closed_form(named)
+    if not closed:
         blocks = {**blocks, v_hat: sp.Symbol("v_hat_root")}
         notes[v_hat] = "v' / (D gamma): the root of eq 14, D gamma dM1 = dE, tabulated as a Chebyshev series"
         used.add(v_hat)
+    tables = _chebyshev_tables(config, named, blocks, relations, used, closed)
     return DerivedModel(
         config=config,
         averages=avg,
@@ -158,6 +155,25 @@ def _derive(config: ModelConfig, outputs=None, pipeline=None) -> DerivedModel:
         chebyshev=tables,
         notes=notes,
     )
+
+
+def _chebyshev_tables(config, named, blocks, relations, used, closed: bool) -> dict:
+    """Chebyshev coefficients of every opaque block at the model's own R(eps) (and, when
+    eq 14 has no closed form, of v_hat itself), through the derivation cache: they take
+    seconds at 40 digits and depend only on the derivation's inputs and the blocks used."""
+    opaque = sorted((s for s, e in blocks.items() if s in used and (is_opaque(e) or s == v_hat)), key=str)
+    key = hashlib.sha256(f"{inputs_hash(config)}\nchebyshev\n{','.join(map(str, opaque))}".encode()).hexdigest()
+    stored = cache.load("chebyshev", key)
+    if stored is not None:
+        return {s: tuple(float(c) for c in stored[str(s)]) for s in opaque}
+    if closed:
+        tables = {s: opaque_block_series(blocks[s], blocks, relations) for s in opaque}
+    else:  # eq 14 solved numerically at every Chebyshev node; v_hat a series of its own
+        r_of = implicit_r(named, blocks)
+        tables = {s: chebyshev.truncated(_at_root(blocks[s], r_of), tol=CHEBYSHEV_TOL) for s in opaque if s != v_hat}
+        tables[v_hat] = chebyshev.truncated(lambda eps: 1 / r_of(eps), tol=CHEBYSHEV_TOL)
+    cache.store("chebyshev", key, {str(s): sp.Tuple(*(sp.Float(c, precision=53) for c in tables[s])) for s in opaque})
+    return tables
 
 
 def _at_root(expr: sp.Expr, r_of):

@@ -1,7 +1,7 @@
 # ---------------------------------------------------------------------------
 # GENERATED FILE -- DO NOT EDIT.  Regenerate with:  roughdisks derive
 # Model: series_r4_linear_asin (B=0;K=1/2;asin=linear;averages=derived;maclaurin_terms=4;name=series_r4_linear_asin;r_order=4;trig=exact;weighting=uniform)
-# SymPy 1.14.0; derivation inputs sha256: 0a6ee9007a25f76be4d6eff5fe73aba55c67a31c7cade34e55126d4a010ba87f
+# SymPy 1.14.0; derivation inputs sha256: 8a780d2e242ac314921c12260683ba76ec7e2f45a53f7bd2d8a774f93c55de01
 # Operation count (after CSE): R: 16, v_prime: 12, w_prime: 17, delta_M1: 2, delta_M2: 24, delta_E: 15, T21_star: 22, T22_star: 33, Tr_over_Tt: 17, evaluate: 57, derivatives: 94
 # ---------------------------------------------------------------------------
 """Constitutive relations of the 'series_r4_linear_asin' model (Shen & Hopkins, rough disks).
@@ -35,7 +35,7 @@ import numpy
 MODEL = 'series_r4_linear_asin'
 CONFIG = {'name': 'series_r4_linear_asin', 'asin': 'linear', 'trig': 'exact', 'maclaurin_terms': '4', 'r_order': '4', 'K': '1/2', 'B': '0', 'averages': 'derived', 'weighting': 'uniform'}
 SYMPY_VERSION = '1.14.0'
-INPUTS_SHA256 = '0a6ee9007a25f76be4d6eff5fe73aba55c67a31c7cade34e55126d4a010ba87f'
+INPUTS_SHA256 = '8a780d2e242ac314921c12260683ba76ec7e2f45a53f7bd2d8a774f93c55de01'
 OPERATION_COUNT = {'R': 16, 'v_prime': 12, 'w_prime': 17, 'delta_M1': 2, 'delta_M2': 24, 'delta_E': 15, 'T21_star': 22, 'T22_star': 33, 'Tr_over_Tt': 17, 'evaluate': 57, 'derivatives': 94}
 OUTPUTS = ('R', 'v_prime', 'w_prime', 'delta_M1', 'delta_M2', 'delta_E', 'T21_star', 'T22_star', 'Tr_over_Tt')
 

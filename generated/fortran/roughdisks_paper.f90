@@ -1,7 +1,7 @@
 ! ---------------------------------------------------------------------------
 ! GENERATED FILE -- DO NOT EDIT.  Regenerate with:  roughdisks derive --lang fortran
 ! Model: paper (B=0;K=1/2;asin=linear;averages=derived;maclaurin_terms=4;name=paper;r_order=2;trig=maclaurin;weighting=uniform)
-! SymPy 1.14.0; derivation inputs sha256: 42febd641f0bd8e73e6611a4c7e3bb5c81575793b641d122c6b3c888c81c1c60
+! SymPy 1.14.0; derivation inputs sha256: e4bec9aea101e861978f63f83dfc72216ef7875ec7621d573e6dceea22adcbc3
 ! Operation count (after CSE): R: 16, v_prime: 12, w_prime: 17, delta_M1: 2, delta_M2: 19, delta_E: 15, T21_star: 22, T22_star: 29, Tr_over_Tt: 17, dT21_star_dconcentration: 29, dT22_star_dconcentration: 33, dT21_star_depsilon: 34, dT22_star_depsilon: 45, evaluate: 104
 ! ---------------------------------------------------------------------------
 ! Constitutive relations of the 'paper' model (Shen & Hopkins, rough disks).
