@@ -21,7 +21,7 @@ from . import cache, chebyshev, special
 from .cache import inputs_hash
 from .closure import (
     AVERAGES, Averages, ConstitutiveRelations, at_model_R, balance_in_closed_form, coefficient_blocks,
-    collision_averages, constitutive_relations, implicit_r, inv_gap, is_opaque, r, v_hat,
+    collision_averages, constitutive_relations, implicit_r, is_opaque, r, v_hat,
 )
 from .config import ModelConfig
 from .report_forms import report_coefficients
@@ -301,13 +301,14 @@ def _function(name: str, exprs: list, names: list | None, blocks: dict, intermed
         code = printer.doprint(e)
         lines.append(f"    {sym} = {code}")
         statements.append((str(sym), code, reads(e)))
+    results = [printer.doprint(e) for e in p.results]
     if names is None:
-        lines.append(f"    return {printer.doprint(p.results[0])}")
+        lines.append(f"    return {results[0]}")
     else:
         lines.append("    return {")
-        lines += [f"        {n!r}: {printer.doprint(e)}," for n, e in zip(names, p.results)]
+        lines += [f"        {n!r}: {code}," for n, code in zip(names, results)]
         lines.append("    }")
-        statements += [(n, printer.doprint(e), reads(e)) for n, e in zip(names, p.results)]
+        statements += [(n, code, reads(e)) for n, code, e in zip(names, results, p.results)]
     return "\n".join(lines) + "\n", int(ops), statements
 
 

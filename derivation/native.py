@@ -58,14 +58,25 @@ class _F(FCodePrinter):
         return _f_literal(float(expr))
 
 
-def _functions(model: DerivedModel) -> dict:
-    """name -> (expression, doc) for every output and derivative, in order."""
+def _plans(model: DerivedModel, blocks: dict):
+    """One plan per output and derivative (with its doc), the plan of the all-outputs
+    ``evaluate``, and every operation count: what the C and Fortran files share."""
     rel = model.relations
     where = "".join(f"; {s} = {_formula(e)}" for s, e in rel.intermediates)
-    out = {name: (expr, f"{OUTPUT_DOCS[name]}: {name} = {_formula(expr)}{where}")
-           for name, expr in rel.outputs.items()}
-    out.update({name: (expr, OUTPUT_DOCS[name]) for name, expr in model.derivatives.items()})
-    return out
+    funcs = {name: (expr, f"{OUTPUT_DOCS[name]}: {name} = {_formula(expr)}{where}")
+             for name, expr in rel.outputs.items()}
+    funcs.update({name: (expr, OUTPUT_DOCS[name]) for name, expr in model.derivatives.items()})
+    block_ops = {b: n for b, (_, n) in blocks.items()}
+    per_output = {out: (plan([expr], blocks, rel.intermediates if out in rel.outputs else ()), doc)
+                  for out, (expr, doc) in funcs.items()}
+    everything = plan([e for e, _ in funcs.values()], blocks, rel.intermediates)
+    ops = {out: p.operation_count(block_ops) for out, (p, _) in per_output.items()}
+    ops["evaluate"] = everything.operation_count(block_ops)
+    return per_output, everything, ops
+
+
+def _code(printer, expr: sp.Expr) -> str:
+    return printer.doprint(expr.subs({C: _CONC}))
 
 
 def _blocks(model: DerivedModel, lang: str) -> dict:
@@ -160,12 +171,17 @@ F_CLENSHAW = """\
 
 def _body(p, blocks: dict, printer, lang: str, indent: str) -> list[str]:
     """Declarations and assignments of a plan (C: const locals; Fortran: after the declarations)."""
-    conc = {C: _CONC}
     if lang == "c":
         return ([f"{indent}const double {s} = {blocks[s][0]};" for s in p.blocks]
-                + [f"{indent}const double {s} = {printer.doprint(e.subs(conc))};" for s, e in p.assignments])
+                + [f"{indent}const double {s} = {_code(printer, e)};" for s, e in p.assignments])
     return [f"{indent}{s} = {blocks[s][0]}" for s in p.blocks] + \
-        [f"{indent}{s} = {_wrap(printer.doprint(e.subs(conc)))}" for s, e in p.assignments]
+        [f"{indent}{s} = {_wrap(_code(printer, e))}" for s, e in p.assignments]
+
+
+def _f_locals(p) -> list[str]:
+    """Fortran declarations of a plan's blocks and temporaries, eight names a line."""
+    names = [str(s) for s in p.blocks] + [str(s) for s, _ in p.assignments]
+    return [f"    real(c_double) :: {', '.join(names[i:i + 8])}" for i in range(0, len(names), 8)]
 
 
 def _wrap(text: str) -> str:
@@ -177,22 +193,15 @@ def render_c(model: DerivedModel) -> dict[str, str]:
     """{'roughdisks_<model>.h': ..., 'roughdisks_<model>.c': ...}."""
     name = model.config.name
     printer, blocks = _C(), _blocks(model, "c")
-    funcs = _functions(model)
-    inter = model.relations.intermediates
-    ops, defs, protos = {}, [], []
-    for out, (expr, doc) in funcs.items():
-        p = plan([expr], blocks, inter if out in model.relations.outputs else ())
-        ops[out] = p.operation_count({b: n for b, (_, n) in blocks.items()})
+    per_output, p, ops = _plans(model, blocks)
+    defs, protos = [], []
+    for out, (q, doc) in per_output.items():
         sig = f"double roughdisks_{name}_{out}(double epsilon, double concentration, double Co)"
         protos.append("/* " + "\n   ".join(textwrap.wrap(doc, 96)) + f" */\n{sig};\n")
-        unused = [f"    (void){v};" for v, used in (("concentration", p.uses_concentration),
-                                                     ("Co", p.uses_concentration)) if not used]
-        defs.append(f"{sig}\n{{\n" + "\n".join(unused + _body(p, blocks, printer, "c", "    "))
-                    + f"\n    return {printer.doprint(p.results[0].subs({C: _CONC}))};\n}}\n")
-    names = list(funcs)
-    p = plan([e for e, _ in funcs.values()], blocks,
-             inter)
-    ops["evaluate"] = p.operation_count({b: n for b, (_, n) in blocks.items()})
+        unused = [] if q.uses_concentration else ["    (void)concentration;", "    (void)Co;"]
+        defs.append(f"{sig}\n{{\n" + "\n".join(unused + _body(q, blocks, printer, "c", "    "))
+                    + f"\n    return {_code(printer, q.results[0])};\n}}\n")
+    names = list(per_output)
     args = ", ".join(f"double *{n}" for n in names)
     sig = (f"void roughdisks_{name}_evaluate(size_t n, const double *epsilon_, const double *concentration_, "
            f"double Co, {args})")
@@ -201,7 +210,7 @@ def render_c(model: DerivedModel) -> dict[str, str]:
     loop = ["    for (size_t i = 0; i < n; ++i) {", "        const double epsilon = epsilon_[i];",
             "        const double concentration = concentration_[i];",
             *_body(p, blocks, printer, "c", "        "),
-            *(f"        if ({o}) {o}[i] = {printer.doprint(e.subs({C: _CONC}))};" for o, e in zip(names, p.results)),
+            *(f"        if ({o}) {o}[i] = {_code(printer, e)};" for o, e in zip(names, p.results)),
             "    }"]
     defs.append(f"{sig}\n{{\n" + "\n".join(loop) + "\n}\n")
     guard = f"ROUGHDISKS_{name.upper()}_H"
@@ -218,34 +227,24 @@ def render_fortran(model: DerivedModel) -> dict[str, str]:
     """{'roughdisks_<model>.f90': module roughdisks_<model>}."""
     name = model.config.name
     printer, blocks = _F(), _blocks(model, "fortran")
-    funcs = _functions(model)
-    inter = model.relations.intermediates
-    ops, defs = {}, []
-    for out, (expr, doc) in funcs.items():
-        p = plan([expr], blocks, inter if out in model.relations.outputs else ())
-        ops[out] = p.operation_count({b: n for b, (_, n) in blocks.items()})
-        args = "epsilon, concentration, Co" if p.uses_concentration else "epsilon"
-        locals_ = [str(s) for s in p.blocks] + [str(s) for s, _ in p.assignments]
-        decl = [f"    real(c_double), intent(in) :: {args}", "    real(c_double) :: res"]
-        decl += [f"    real(c_double) :: {', '.join(locals_[i:i + 8])}" for i in range(0, len(locals_), 8)]
-        result = _wrap(printer.doprint(p.results[0].subs({C: _CONC})))
+    per_output, p, ops = _plans(model, blocks)
+    defs = []
+    for out, (q, doc) in per_output.items():
+        args = "epsilon, concentration, Co" if q.uses_concentration else "epsilon"
+        decl = [f"    real(c_double), intent(in) :: {args}", "    real(c_double) :: res", *_f_locals(q)]
         comment = "".join(f"  ! {ln}\n" for ln in textwrap.wrap(doc, 96))
         defs.append(f"{comment}  elemental function {out}({args}) result(res)\n" + "\n".join(decl) + "\n"
-                    + "\n".join(_body(p, blocks, printer, "fortran", "    ")) + f"\n    res = {result}\n"
-                    f"  end function {out}\n")
-    names = list(funcs)
-    p = plan([e for e, _ in funcs.values()], blocks, inter)
-    ops["evaluate"] = p.operation_count({b: n for b, (_, n) in blocks.items()})
-    locals_ = [str(s) for s in p.blocks] + [str(s) for s, _ in p.assignments]
+                    + "\n".join(_body(q, blocks, printer, "fortran", "    "))
+                    + f"\n    res = {_wrap(_code(printer, q.results[0]))}\n  end function {out}\n")
+    names = list(per_output)
     decl = ["    real(c_double), intent(in) :: epsilon, concentration, Co",
-            *(f"    real(c_double), intent(out) :: {n}" for n in names)]
-    decl += [f"    real(c_double) :: {', '.join(locals_[i:i + 8])}" for i in range(0, len(locals_), 8)]
+            *(f"    real(c_double), intent(out) :: {n}" for n in names), *_f_locals(p)]
     arglist = ", &\n      ".join(["epsilon, concentration, Co", *(", ".join(names[i:i + 4])
                                                                for i in range(0, len(names), 4))])
     defs.append("  ! Every output at once, sharing common subexpressions.\n"
                 f"  elemental subroutine evaluate({arglist})\n" + "\n".join(decl) + "\n"
                 + "\n".join(_body(p, blocks, printer, "fortran", "    ")) + "\n"
-                + "".join(f"    {o} = {_wrap(printer.doprint(e.subs({C: _CONC})))}\n" for o, e in zip(names, p.results))
+                + "".join(f"    {o} = {_wrap(_code(printer, e))}\n" for o, e in zip(names, p.results))
                 + "  end subroutine evaluate\n")
     series = _series(model, "fortran")
     public = ", &\n    ".join(", ".join(names[i:i + 5]) for i in range(0, len(names), 5))

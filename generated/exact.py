@@ -1,7 +1,7 @@
 # ---------------------------------------------------------------------------
 # GENERATED FILE -- DO NOT EDIT.  Regenerate with:  roughdisks derive
 # Model: exact (B=0;K=1/2;asin=exact;averages=derived;maclaurin_terms=4;name=exact;r_order=None;trig=exact;weighting=uniform)
-# SymPy 1.14.0; derivation inputs sha256: ff62574a0e9d88c8fc7853e7f9aed55abe1b04cdbe144f8f728013857900c918
+# SymPy 1.14.0; derivation inputs sha256: 1727df59ff85f8e31e186ba24febcb9bbc922e723f50330efb8790921fba9757
 # Operation count (after CSE): R: 16, v_prime: 12, w_prime: 17, delta_M1: 2, delta_M2: 87, delta_E: 15, T21_star: 22, T22_star: 98, Tr_over_Tt: 17, evaluate: 115, derivatives: 211
 # ---------------------------------------------------------------------------
 """Constitutive relations of the 'exact' model (Shen & Hopkins, rough disks).
@@ -33,7 +33,7 @@ import numpy
 MODEL = 'exact'
 CONFIG = {'name': 'exact', 'asin': 'exact', 'trig': 'exact', 'maclaurin_terms': '4', 'r_order': 'None', 'K': '1/2', 'B': '0', 'averages': 'derived', 'weighting': 'uniform'}
 SYMPY_VERSION = '1.14.0'
-INPUTS_SHA256 = 'ff62574a0e9d88c8fc7853e7f9aed55abe1b04cdbe144f8f728013857900c918'
+INPUTS_SHA256 = '1727df59ff85f8e31e186ba24febcb9bbc922e723f50330efb8790921fba9757'
 OPERATION_COUNT = {'R': 16, 'v_prime': 12, 'w_prime': 17, 'delta_M1': 2, 'delta_M2': 87, 'delta_E': 15, 'T21_star': 22, 'T22_star': 98, 'Tr_over_Tt': 17, 'evaluate': 115, 'derivatives': 211}
 OUTPUTS = ('R', 'v_prime', 'w_prime', 'delta_M1', 'delta_M2', 'delta_E', 'T21_star', 'T22_star', 'Tr_over_Tt')
 

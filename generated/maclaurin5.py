@@ -1,7 +1,7 @@
 # ---------------------------------------------------------------------------
 # GENERATED FILE -- DO NOT EDIT.  Regenerate with:  roughdisks derive
 # Model: maclaurin5 (B=0;K=1/2;asin=linear;averages=derived;maclaurin_terms=5;name=maclaurin5;r_order=2;trig=maclaurin;weighting=uniform)
-# SymPy 1.14.0; derivation inputs sha256: e3edb6f99e6f21fdf4f7093eee44e072d536e1ba15c2e5da6886fee870013988
+# SymPy 1.14.0; derivation inputs sha256: 3cdf4c1a57162d6090c3d50f565c828622e4ce5a8d8bd79c0bff0c47e7af154b
 # Operation count (after CSE): R: 16, v_prime: 12, w_prime: 17, delta_M1: 2, delta_M2: 19, delta_E: 15, T21_star: 22, T22_star: 29, Tr_over_Tt: 17, evaluate: 49, derivatives: 78
 # ---------------------------------------------------------------------------
 """Constitutive relations of the 'maclaurin5' model (Shen & Hopkins, rough disks).
@@ -33,7 +33,7 @@ import numpy
 MODEL = 'maclaurin5'
 CONFIG = {'name': 'maclaurin5', 'asin': 'linear', 'trig': 'maclaurin', 'maclaurin_terms': '5', 'r_order': '2', 'K': '1/2', 'B': '0', 'averages': 'derived', 'weighting': 'uniform'}
 SYMPY_VERSION = '1.14.0'
-INPUTS_SHA256 = 'e3edb6f99e6f21fdf4f7093eee44e072d536e1ba15c2e5da6886fee870013988'
+INPUTS_SHA256 = '3cdf4c1a57162d6090c3d50f565c828622e4ce5a8d8bd79c0bff0c47e7af154b'
 OPERATION_COUNT = {'R': 16, 'v_prime': 12, 'w_prime': 17, 'delta_M1': 2, 'delta_M2': 19, 'delta_E': 15, 'T21_star': 22, 'T22_star': 29, 'Tr_over_Tt': 17, 'evaluate': 49, 'derivatives': 78}
 OUTPUTS = ('R', 'v_prime', 'w_prime', 'delta_M1', 'delta_M2', 'delta_E', 'T21_star', 'T22_star', 'Tr_over_Tt')
 

@@ -1,7 +1,7 @@
 # ---------------------------------------------------------------------------
 # GENERATED FILE -- DO NOT EDIT.  Regenerate with:  roughdisks derive
 # Model: paper (B=0;K=1/2;asin=linear;averages=derived;maclaurin_terms=4;name=paper;r_order=2;trig=maclaurin;weighting=uniform)
-# SymPy 1.14.0; derivation inputs sha256: e4bec9aea101e861978f63f83dfc72216ef7875ec7621d573e6dceea22adcbc3
+# SymPy 1.14.0; derivation inputs sha256: 9fc6d01d925295cab9605469f8b172e170e7398e8d8fc5dd175eb98f5eb1d120
 # Operation count (after CSE): R: 16, v_prime: 12, w_prime: 17, delta_M1: 2, delta_M2: 19, delta_E: 15, T21_star: 22, T22_star: 29, Tr_over_Tt: 17, evaluate: 49, derivatives: 78
 # ---------------------------------------------------------------------------
 """Constitutive relations of the 'paper' model (Shen & Hopkins, rough disks).
@@ -33,7 +33,7 @@ import numpy
 MODEL = 'paper'
 CONFIG = {'name': 'paper', 'asin': 'linear', 'trig': 'maclaurin', 'maclaurin_terms': '4', 'r_order': '2', 'K': '1/2', 'B': '0', 'averages': 'derived', 'weighting': 'uniform'}
 SYMPY_VERSION = '1.14.0'
-INPUTS_SHA256 = 'e4bec9aea101e861978f63f83dfc72216ef7875ec7621d573e6dceea22adcbc3'
+INPUTS_SHA256 = '9fc6d01d925295cab9605469f8b172e170e7398e8d8fc5dd175eb98f5eb1d120'
 OPERATION_COUNT = {'R': 16, 'v_prime': 12, 'w_prime': 17, 'delta_M1': 2, 'delta_M2': 19, 'delta_E': 15, 'T21_star': 22, 'T22_star': 29, 'Tr_over_Tt': 17, 'evaluate': 49, 'derivatives': 78}
 OUTPUTS = ('R', 'v_prime', 'w_prime', 'delta_M1', 'delta_M2', 'delta_E', 'T21_star', 'T22_star', 'Tr_over_Tt')
 

@@ -1,7 +1,7 @@
 # ---------------------------------------------------------------------------
 # GENERATED FILE -- DO NOT EDIT.  Regenerate with:  roughdisks derive
 # Model: series_r4_linear_asin (B=0;K=1/2;asin=linear;averages=derived;maclaurin_terms=4;name=series_r4_linear_asin;r_order=4;trig=exact;weighting=uniform)
-# SymPy 1.14.0; derivation inputs sha256: 8a780d2e242ac314921c12260683ba76ec7e2f45a53f7bd2d8a774f93c55de01
+# SymPy 1.14.0; derivation inputs sha256: abdf28886875494f7fc27eab36a9f77f345e45cce7d0400971a2f77b1ec28c2b
 # Operation count (after CSE): R: 16, v_prime: 12, w_prime: 17, delta_M1: 2, delta_M2: 24, delta_E: 15, T21_star: 22, T22_star: 33, Tr_over_Tt: 17, evaluate: 57, derivatives: 94
 # ---------------------------------------------------------------------------
 """Constitutive relations of the 'series_r4_linear_asin' model (Shen & Hopkins, rough disks).
@@ -35,7 +35,7 @@ import numpy
 MODEL = 'series_r4_linear_asin'
 CONFIG = {'name': 'series_r4_linear_asin', 'asin': 'linear', 'trig': 'exact', 'maclaurin_terms': '4', 'r_order': '4', 'K': '1/2', 'B': '0', 'averages': 'derived', 'weighting': 'uniform'}
 SYMPY_VERSION = '1.14.0'
-INPUTS_SHA256 = '8a780d2e242ac314921c12260683ba76ec7e2f45a53f7bd2d8a774f93c55de01'
+INPUTS_SHA256 = 'abdf28886875494f7fc27eab36a9f77f345e45cce7d0400971a2f77b1ec28c2b'
 OPERATION_COUNT = {'R': 16, 'v_prime': 12, 'w_prime': 17, 'delta_M1': 2, 'delta_M2': 24, 'delta_E': 15, 'T21_star': 22, 'T22_star': 33, 'Tr_over_Tt': 17, 'evaluate': 57, 'derivatives': 94}
 OUTPUTS = ('R', 'v_prime', 'w_prime', 'delta_M1', 'delta_M2', 'delta_E', 'T21_star', 'T22_star', 'Tr_over_Tt')
 

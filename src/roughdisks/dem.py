@@ -215,6 +215,12 @@ class Settings:
     def contact(self) -> Contact:
         return calibrated(self.epsilon, self.mu, self.kn)
 
+    @property
+    def n_disks(self) -> int:
+        """The number of disks the hexagonal start holds (2 nx ny)."""
+        nx, ny, _ = self.lattice()
+        return 2 * nx * ny
+
     def lattice(self) -> tuple[int, int, float]:
         """(nx, ny, a): a hexagonal lattice of 2 nx ny disks at concentration C in a near-square box."""
         rho = 4 * self.concentration / math.pi  # disks per unit area
@@ -232,7 +238,7 @@ def input_script(s: Settings) -> tuple[str, dict]:
     steps_frames = int(round(s.frames_strain / c.dt))
     steps_main = int(round((s.strain - s.frames_strain) / c.dt / row_every)) * row_every
     frame_every = max(1, int(0.4 * c.contact_time / c.dt))  # every contact seen at least once
-    params = dict(disks=2 * nx * ny, number_density=repr(4 * s.concentration / math.pi), nx=nx, ny=ny,
+    params = dict(disks=s.n_disks, number_density=repr(4 * s.concentration / math.pi), nx=nx, ny=ny,
                   Ly=repr(ny * a * math.sqrt(3)), initial_temperature=0.1, seed=1000 + s.seed,
                   contact_law=c.pair_coeff(), thermo_every=row_every * 20, sample_every=10,
                   samples_per_row=row_every // 10, row_every=row_every, dt=repr(c.dt),
@@ -387,7 +393,7 @@ def reduce_runs(s: Settings, runs: list[Run]) -> dict:
     a2 = np.arccos(np.clip(R * np.sin(2 * theta), -1, 1))
     out = {
         "epsilon": s.epsilon, "concentration": s.concentration, "mu": s.mu, "B": None,
-        "N": input_script(s)[1]["disks"], "strain": s.strain, "seeds": len(runs),
+        "N": s.n_disks, "strain": s.strain, "seeds": len(runs),
         "T21_star": mean["T21_star"], "T21_star_err": err["T21_star"],
         "T22_star": mean["T22_star"], "T22_star_err": err["T22_star"],
         "T21_star_total": mean["T21_star"] + mean["T21_kin"], "T22_star_total": mean["T22_star"] + mean["T22_kin"],
