@@ -417,9 +417,10 @@ def load_source(source: str, name: str) -> types.ModuleType:
     return module
 
 
-def render_package_init(names: list[str]) -> str:
-    """``generated/__init__.py``: the generated models, and which of them are rungs
-    of the approximation ladder (what an accuracy-driven scene may choose from)."""
+def render_package_init(names: list[str], contact: list[str] = ()) -> str:
+    """``generated/__init__.py``: the generated models, which of them are rungs
+    of the approximation ladder (what an accuracy-driven scene may choose from),
+    and the contact-law modules used by roughdisks.friction."""
     from .config import LADDER
 
     ladder = tuple(n for n in names if n in {c.name for c in LADDER})
@@ -429,4 +430,6 @@ def render_package_init(names: list[str]) -> str:
         f"MODELS = {tuple(names)!r}\n"
         "#: the approximation ladder from the report's method to the exact model\n"
         f"LADDER = {ladder!r}\n"
+        "#: Walton's contact law with mu, B, K at run time (alpha integrals for roughdisks.friction)\n"
+        f"CONTACT = {tuple(contact)!r}\n"
     )

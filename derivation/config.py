@@ -49,6 +49,12 @@ class ModelConfig:
         report): the measure d theta d alpha over the approaching pairs.
         ``"flux"``: the same measure times the approach speed V_AN, as a
         collision integral counts collisions (exact averages only).
+    contact:
+        ``"rough"``: the report's law, slip after = B x slip before (A1f), K and B
+        fixed at derivation time.  ``"walton"``: Walton's law, sticking with slip
+        B g unless that needs more than mu times the normal impulse, else sliding;
+        mu, B and K are run-time inputs (:mod:`.friction`; exact averages only,
+        K and B fields unused).
     """
 
     name: str
@@ -60,8 +66,13 @@ class ModelConfig:
     B: sp.Rational = sp.Integer(0)
     averages: Literal["derived", "printed"] = "derived"
     weighting: Literal["uniform", "flux"] = "uniform"
+    contact: Literal["rough", "walton"] = "rough"
 
     def __post_init__(self):
+        if self.contact not in ("rough", "walton"):
+            raise ValueError(f"contact must be 'rough' or 'walton', got {self.contact!r}")
+        if self.contact == "walton" and self.r_order is not None:
+            raise ValueError("contact='walton' is derived exactly only (r_order=None)")
         if self.weighting not in ("uniform", "flux"):
             raise ValueError(f"weighting must be 'uniform' or 'flux', got {self.weighting!r}")
         if self.weighting == "flux" and self.r_order is not None:
@@ -123,4 +134,9 @@ PRINTED = ModelConfig(name="printed", averages="printed")
 #: The exact averages with each collision weighted by its approach speed V_AN.
 EXACT_FLUX = ModelConfig(name="exact_flux", asin="exact", trig="exact", r_order=None, weighting="flux")
 
-MODELS: dict[str, ModelConfig] = {c.name: c for c in (*LADDER, PRINTED, EXACT_FLUX)}
+#: Walton's law with mu, B, K at run time (exact averages), for each weighting.
+WALTON = ModelConfig(name="walton", asin="exact", trig="exact", r_order=None, contact="walton")
+WALTON_FLUX = ModelConfig(name="walton_flux", asin="exact", trig="exact", r_order=None, contact="walton",
+                          weighting="flux")
+
+MODELS: dict[str, ModelConfig] = {c.name: c for c in (*LADDER, PRINTED, EXACT_FLUX, WALTON, WALTON_FLUX)}

@@ -9,6 +9,8 @@ import sympy as sp
 epsilon = sp.Symbol("epsilon", nonnegative=True)  # coefficient of restitution
 K = sp.Symbol("K", positive=True)  # (radius of gyration / radius)**2
 B = sp.Symbol("B", real=True)  # tangential coefficient, slip after = B * slip before
+mu = sp.Symbol("mu", nonnegative=True)  # Coulomb friction coefficient (Walton's law)
+slip_sign = sp.Symbol("s_g", real=True)  # sign of the contact slip g of a sliding contact
 D = sp.Symbol("D", positive=True)  # disk diameter
 C = sp.Symbol("C", positive=True)  # area concentration
 Co = sp.Symbol("Co", positive=True)  # densest area concentration

@@ -6,7 +6,7 @@ import difflib
 from pathlib import Path
 
 from ..files import OutputFolder, write_file
-from . import ladder
+from . import friction, ladder
 from .codegen import derive, render_model, render_package_init
 from .config import MODELS, ModelConfig
 
@@ -19,11 +19,13 @@ def render_all(configs: list[ModelConfig] | None = None, lang: str = "python") -
 
         files = {}
         for c in configs:
-            files.update(RENDER[lang](derive(c)))
+            if c.contact == "rough":  # the Walton modules need roughdisks.friction: Python only
+                files.update(RENDER[lang](derive(c)))
         return dict(sorted(files.items()))
-    sources = {c.name: render_model(derive(c)) for c in configs}
-    files = {f"{name}.py": text for name, text in sources.items()}
-    files["__init__.py"] = render_package_init(list(sources))
+    sources = {c.name: render_model(derive(c)) for c in configs if c.contact == "rough"}
+    contact = {c.name: friction.render(c) for c in configs if c.contact == "walton"}
+    files = {f"{name}.py": text for name, text in {**sources, **contact}.items()}
+    files["__init__.py"] = render_package_init(list(sources), list(contact))
     if "exact" in sources:
         files["ladder_errors.json"] = ladder.render(sources)
     return dict(sorted(files.items()))

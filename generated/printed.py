@@ -1,7 +1,7 @@
 # ---------------------------------------------------------------------------
 # GENERATED FILE -- DO NOT EDIT.  Regenerate with:  roughdisks derive
-# Model: printed (B=0;K=1/2;asin=linear;averages=printed;maclaurin_terms=4;name=printed;r_order=2;trig=maclaurin;weighting=uniform)
-# SymPy 1.14.0; derivation inputs sha256: dc5a3d5475374cf82bfc24ac21d011ad1dad8b29212172ce17a0d341ec40a074
+# Model: printed (B=0;K=1/2;asin=linear;averages=printed;contact=rough;maclaurin_terms=4;name=printed;r_order=2;trig=maclaurin;weighting=uniform)
+# SymPy 1.14.0; derivation inputs sha256: b529b7fc633abf41b93da93f06dac41debf5c44c93ba5e5fe610b8da7f8b5af4
 # Operation count (after CSE): R: 14, v_prime: 10, w_prime: 10, delta_M1: 2, delta_M2: 15, delta_E: 19, T21_star: 22, T22_star: 19, Tr_over_Tt: 9, evaluate: 71, derivatives: 72
 # ---------------------------------------------------------------------------
 """Constitutive relations of the 'printed' model (Shen & Hopkins, rough disks).
@@ -48,9 +48,9 @@ with dM1: dM1/m, coefficient of (D gamma)^j v'^(1-j), dM2: dM2/m, coefficient of
 import numpy
 
 MODEL = 'printed'
-CONFIG = {'name': 'printed', 'asin': 'linear', 'trig': 'maclaurin', 'maclaurin_terms': '4', 'r_order': '2', 'K': '1/2', 'B': '0', 'averages': 'printed', 'weighting': 'uniform'}
+CONFIG = {'name': 'printed', 'asin': 'linear', 'trig': 'maclaurin', 'maclaurin_terms': '4', 'r_order': '2', 'K': '1/2', 'B': '0', 'averages': 'printed', 'weighting': 'uniform', 'contact': 'rough'}
 SYMPY_VERSION = '1.14.0'
-INPUTS_SHA256 = 'dc5a3d5475374cf82bfc24ac21d011ad1dad8b29212172ce17a0d341ec40a074'
+INPUTS_SHA256 = 'b529b7fc633abf41b93da93f06dac41debf5c44c93ba5e5fe610b8da7f8b5af4'
 OPERATION_COUNT = {'R': 14, 'v_prime': 10, 'w_prime': 10, 'delta_M1': 2, 'delta_M2': 15, 'delta_E': 19, 'T21_star': 22, 'T22_star': 19, 'Tr_over_Tt': 9, 'evaluate': 71, 'derivatives': 72}
 OUTPUTS = ('R', 'v_prime', 'w_prime', 'delta_M1', 'delta_M2', 'delta_E', 'T21_star', 'T22_star', 'Tr_over_Tt')
 

@@ -1,8 +1,8 @@
 /*
  * ---------------------------------------------------------------------------
  * GENERATED FILE -- DO NOT EDIT.  Regenerate with:  roughdisks derive --lang c
- * Model: series_r8 (B=0;K=1/2;asin=exact;averages=derived;maclaurin_terms=4;name=series_r8;r_order=8;trig=exact;weighting=uniform)
- * SymPy 1.14.0; derivation inputs sha256: 0e1daf822fc9a1fc3c3c4a2204e50e904459b57afc2766daa0b4d94c83d8d82a
+ * Model: series_r8 (B=0;K=1/2;asin=exact;averages=derived;contact=rough;maclaurin_terms=4;name=series_r8;r_order=8;trig=exact;weighting=uniform)
+ * SymPy 1.14.0; derivation inputs sha256: 44529697af6c36af8a1d130ae6aa7c16a12e55553192a591f76fc054d6727084
  * Operation count (after CSE): R: 16, v_prime: 12, w_prime: 17, delta_M1: 2, delta_M2: 34, delta_E: 15, T21_star: 22, T22_star: 43, Tr_over_Tt: 17, dT21_star_dconcentration: 29, dT22_star_dconcentration: 52, dT21_star_depsilon: 34, dT22_star_depsilon: 89, evaluate: 177
  * ---------------------------------------------------------------------------
  * Constitutive relations of the 'series_r8' model (Shen & Hopkins, rough disks).

@@ -1,7 +1,7 @@
 ! ---------------------------------------------------------------------------
 ! GENERATED FILE -- DO NOT EDIT.  Regenerate with:  roughdisks derive --lang fortran
-! Model: exact_flux (B=0;K=1/2;asin=exact;averages=derived;maclaurin_terms=4;name=exact_flux;r_order=None;trig=exact;weighting=flux)
-! SymPy 1.14.0; derivation inputs sha256: b0063c1d68d000b528f6d382a2bffd0151adc099109b2429a94478f1372acc27
+! Model: exact_flux (B=0;K=1/2;asin=exact;averages=derived;contact=rough;maclaurin_terms=4;name=exact_flux;r_order=None;trig=exact;weighting=flux)
+! SymPy 1.14.0; derivation inputs sha256: f36908c687c517354f8140d91e9c898778f31abb3ffeee78777da7b71df060e3
 ! Operation count (after CSE): R: 159, v_prime: 155, w_prime: 229, delta_M1: 293, delta_M2: 224, delta_E: 228, T21_star: 303, T22_star: 235, Tr_over_Tt: 72, dT21_star_dconcentration: 310, dT22_star_dconcentration: 242, dT21_star_depsilon: 594, dT22_star_depsilon: 457, evaluate: 905
 ! ---------------------------------------------------------------------------
 ! Constitutive relations of the 'exact_flux' model (Shen & Hopkins, rough disks).

@@ -65,16 +65,17 @@ def format_bound(x: float) -> str:
 
 
 def _check_range(name: str, arr: np.ndarray, lo: float, hi: float, lo_open: bool, hi_open: bool,
-                 allow_nan: bool = True) -> None:
+                 allow_nan: bool = True, allow_inf: bool = False) -> None:
     """Raise ValueError naming ``name``, its range and the first bad entry."""
     if arr.size:  # fast path: two reductions (NaN makes both comparisons false: the full check then)
         a, b = arr.min(), arr.max()
-        if (a > lo if lo_open else a >= lo) and (b < hi if hi_open else b <= hi) and math.isfinite(a) \
-                and math.isfinite(b):
+        if (a > lo if lo_open else a >= lo) and (b < hi if hi_open else b <= hi) and (
+                allow_inf or (math.isfinite(a) and math.isfinite(b))):
             return
     with np.errstate(invalid="ignore"):
         bad = (arr <= lo if lo_open else arr < lo) | (arr >= hi if hi_open else arr > hi)
-        bad |= np.isinf(arr)
+        if not allow_inf:
+            bad |= np.isinf(arr)
         if not allow_nan:
             bad |= np.isnan(arr)
     if bad.any():
@@ -145,8 +146,57 @@ def _model_name(model: str, weighting: str) -> str:
     return name
 
 
+#: the report's contact law: mu = inf (no sliding), B = 0, K = 1/2
+REPORT_CONTACT = {"mu": math.inf, "B": 0.0, "K": 0.5}
+#: the models whose contact law is chosen at run time (Walton's law, roughdisks.friction)
+CONTACT_MODELS = ("exact",)
+
+
+def _contact(model: str, mu, B, K):
+    """The checked (mu, B, K) arrays, or None when they are the report's everywhere
+    (then the generated model applies as it is)."""
+    values = {}
+    for name, value, lo, hi, lo_open, note in (("mu", mu, 0.0, math.inf, False, " (inf: no sliding)"),
+                                               ("B", B, -1.0, 1.0, False, ""), ("K", K, 0.0, 1.0, True, "")):
+        arr = _as_float_array(name, value)
+        _check_range(name, arr, lo, hi, lo_open, False, allow_inf=name == "mu")
+        values[name] = arr
+    if all(np.all(values[k] == v) for k, v in REPORT_CONTACT.items()):
+        return None
+    if model not in CONTACT_MODELS:
+        raise ValueError(f"mu, B and K other than the report's (mu=inf, B=0, K=0.5) need model "
+                         f"{' or '.join(map(repr, CONTACT_MODELS))}; model {model!r} is derived for the report's only")
+    return values["mu"], values["B"], values["K"]
+
+
+def _walton(epsilon, concentration, Co: float, contact, weighting: str, outputs) -> Result:
+    """evaluate() with Walton's law (:mod:`roughdisks.friction`)."""
+    from . import friction
+
+    if weighting not in ("uniform", "flux"):
+        raise ValueError(f"weighting must be 'uniform' or 'flux'; got {weighting!r}")
+    eps = _as_float_array("epsilon", epsilon)
+    conc = _as_float_array("concentration", concentration)
+    _check_range("epsilon", eps, 0.0, 1.0, False, False)
+    _check_range("concentration", conc, 0.0, Co, True, True)
+    arrays = {"epsilon": eps, "concentration": conc, "mu": contact[0], "B": contact[1], "K": contact[2]}
+    try:
+        shape = np.broadcast_shapes(*(a.shape for a in arrays.values()))
+    except ValueError:
+        raise ValueError("epsilon, concentration, mu, B and K must broadcast together; got shapes "
+                         + ", ".join(f"{k} {a.shape}" for k, a in arrays.items())) from None
+    with np.errstate(invalid="ignore", divide="ignore", over="ignore"):
+        out = friction.outputs(eps, conc, Co, *contact, weighting=weighting)
+    names = list(out) if outputs is None else list(outputs)
+    unknown = [n for n in names if n not in out]
+    if unknown:
+        raise ValueError(f"outputs must be names from {', '.join(out)}; got {unknown[0]!r}")
+    return Result(**{k: (np.float64(out[k]) if shape == () else out[k].reshape(shape)) for k in names})
+
+
 def evaluate(epsilon, concentration, *, model: str = "paper", Co: float = CO_DEFAULT,
-             outputs=None, backend: str = "numpy", weighting: str = "uniform") -> Result:
+             outputs=None, backend: str = "numpy", weighting: str = "uniform",
+             mu=math.inf, B=0.0, K=0.5) -> Result:
     """Evaluate the outputs of ``model`` at restitution ``epsilon`` and area concentration.
 
     epsilon: coefficient of restitution, in [0, 1].
@@ -160,8 +210,20 @@ def evaluate(epsilon, concentration, *, model: str = "paper", Co: float = CO_DEF
     weighting: "uniform" (the report: every collision of the domain counts
     alike) or "flux" (each counts with its approach speed, as a collision
     integral does; derived for the exact model: model="exact").
+    mu, B, K: the contact law (Walton's): Coulomb friction coefficient mu in
+    [0, inf], tangential restitution B in [-1, 1] (slip after a sticking
+    contact = B x slip before) and K = (radius of gyration / radius)^2 in
+    (0, 1].  The report's law is mu = inf, B = 0, K = 1/2, the only one the
+    other models are derived for; other values need model="exact" and are
+    evaluated by :mod:`roughdisks.friction` (numpy backend; w_prime and
+    Tr_over_Tt are NaN where collisions exert no torque, mu = 0 or B = 1).
     Array arguments broadcast against each other like a numpy ufunc.
     """
+    contact = _contact(model, mu, B, K)
+    if contact is not None:
+        if backend != "numpy":
+            raise ValueError(f"backend must be 'numpy' with mu, B, K other than the report's; got {backend!r}")
+        return _walton(epsilon, concentration, _check_Co(Co), contact, weighting, outputs)
     model = _model_name(model, weighting)
     mod = load_model(model)
     Co = _check_Co(Co)

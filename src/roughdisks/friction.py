@@ -1,0 +1,313 @@
+"""Walton's contact law at run time: friction mu, roughness B and inertia K as inputs.
+
+The generated module (``generated/walton.py``, or ``walton_flux.py``) holds the
+closed-form alpha integrals of every average over each piece of the collision
+arc (derivation/friction.py).  What depends on the numbers is done here:
+
+1. :func:`pieces` -- plane geometry: at each theta the sticking cone
+   |g| <= k V_AN cuts the collision arc into a sliding piece (slip sign s_lo),
+   the sticking piece and a second sliding piece (s_hi); each piece as its
+   midpoint and half-width, the sliding half-widths found from chords so that
+   they keep their digits when mu is large and the pieces are thin.
+2. :func:`mean_averages` -- dM1, dM2, dE with the mean spins (A5): the
+   theta integrand is analytic (the cone's apex R(sin 2theta, cos 2theta) lies
+   inside the unit circle for R < 1), so one Gauss-Legendre rule on [0, pi].
+3. :func:`spin_average` -- the eq 9 average <(omega*_B - Omega)^2> for the
+   four spin-sign pairs.  For s_A = s_B the apex moves by -/+ w and may leave
+   the circle: the piece ends then switch formula at angles theta known in
+   closed form (apex on the circle; a cone edge tangent to it), which split
+   the theta range into Gauss-Legendre panels.
+4. :func:`solve` -- the energy balance D gamma dM1 = dE (eq 14) by a
+   bracketed secant (Illinois) in R, then eq 9 for w by a secant in w^2; once
+   per distinct (epsilon, mu, B, K).
+
+Units inside: sqrt(2) v' = 1 and D = 1, so D gamma = 2 R and w = w' D / (sqrt(2) v').
+"""
+
+from __future__ import annotations
+
+import importlib
+from functools import lru_cache
+from math import comb
+
+import numpy as np
+
+#: Gauss-Legendre nodes on [0, pi] for the mean-spin averages (relative error < 1e-13 for R <= 0.9)
+THETA_NODES = 64
+#: Gauss-Legendre nodes per panel of the same-sign spin averages
+PANEL_NODES = 32
+TOL = 1e-14
+#: half-width below which a sliding piece's moments come from its own 5-point rule
+#: (relative error < 1e-15 for the degree-3 trigonometric integrands)
+THIN = 0.05
+#: mu above which mu is taken as this (the sliding contribution is O(1/mu))
+MU_CAP = 1e100
+
+
+@lru_cache(maxsize=None)
+def _rule(n: int) -> tuple[np.ndarray, np.ndarray]:
+    return np.polynomial.legendre.leggauss(n)
+
+
+def cone(gen, eps, mu, K, B):
+    """(cos phi, sin phi): the direction of the sticking cone's upper edge, slope
+    tan phi = mu b / a; phi = pi/2 (sticking everywhere) for mu = inf."""
+    a, b = gen.contact(eps, K, B)
+    kb = mu * b
+    with np.errstate(invalid="ignore", divide="ignore"):
+        hyp = np.hypot(a, kb)
+        c, s = a / hyp, kb / hyp
+    vertical = np.isinf(kb) | (hyp == 0)  # mu = inf; or B = 1 with mu = 0 (no torque either way)
+    return np.where(vertical, 0.0, c), np.where(vertical, 1.0, s)
+
+
+def _roots(x0, y0, cphi, tsphi, q):
+    """The crossings t > 0 of the ray p + t e, e = (cphi, tsphi), with the unit circle:
+    (far, near) roots, each NaN where it is not a crossing."""
+    pe = x0 * cphi + y0 * tsphi
+    disc = pe * pe - q
+    sq = np.sqrt(np.maximum(disc, 0.0))
+    far = np.where(pe > 0, -q / np.where(pe + sq > 0, pe + sq, 1.0), sq - pe)  # the larger root
+    with np.errstate(invalid="ignore", divide="ignore"):
+        near = q / far  # the product of the roots is q
+    real = disc >= 0
+    return np.where(real & (far > 0), far, np.nan), np.where(real & (q > 0) & (pe < 0), near, np.nan)
+
+
+def _offsets(x0, s0, y0, a2, cphi, tsphi, t):
+    """(ccw angle from E_lo = (x0, -s0) to Q = p + t e, ccw angle from Q to E_hi = (x0, s0)).
+
+    Each from the chord Q - E, whose x part t cphi keeps its digits, so a thin
+    piece next to a collision edge has an accurate width."""
+    dx = t * cphi
+    qx, qy = x0 + dx, y0 + t * tsphi
+    root = s0 + np.sqrt(np.maximum(1 - qx * qx, 0.0))
+    dy = np.where(qy < 0, dx * (qx + x0) / root, qy + s0)  # Q - E_lo
+    coarse = np.mod(np.arctan2(qy, qx) + a2, 2 * np.pi)
+    # near the edge (or just short of it, rounded to near 2 pi): the chord form, signed
+    near_edge = (coarse < 1) | (coarse > a2 + np.pi)
+    from_lo = np.where(near_edge, np.arctan2(x0 * dy + s0 * dx, 1 + x0 * dx - s0 * dy), coarse)
+    dy = np.where(qy > 0, -dx * (qx + x0) / root, qy - s0)  # Q - E_hi
+    coarse = np.mod(a2 - np.arctan2(qy, qx), 2 * np.pi)
+    near_edge = (coarse < 1) | (coarse > a2 + np.pi)
+    to_hi = np.where(near_edge, np.arctan2(s0 * dx - x0 * dy, 1 + x0 * dx + s0 * dy), coarse)
+    return from_lo, to_hi
+
+
+def pieces(x0, y0, cphi, sphi):
+    """The collision arc [-a2, a2] (a2 = arccos x0) cut by the sticking cone with apex
+    (x0, y0) and edges along (cphi, +-sphi): five pieces (some empty), each as
+    (m, h, sticks, slip sign), m its midpoint and h its half-width."""
+    s0 = np.sqrt(np.maximum(1 - x0 * x0, 0.0))
+    a2 = np.arctan2(s0, x0)
+    q = x0 * x0 + y0 * y0 - 1
+    crossings = []
+    for tsphi in (sphi, -sphi):
+        for t in _roots(x0, y0, cphi, tsphi, q):
+            lo, hi = _offsets(x0, s0, y0, a2, cphi, tsphi, np.nan_to_num(t))
+            ok = ~np.isnan(t)
+            crossings.append((np.where(ok, np.clip(lo, 0, 2 * a2), 2 * a2), np.where(ok, np.clip(hi, 0, 2 * a2), 0.0)))
+    lo = np.stack([c[0] for c in crossings], axis=-1)
+    hi = np.stack([c[1] for c in crossings], axis=-1)
+    order = np.argsort(lo, axis=-1, kind="stable")
+    lo, hi = np.take_along_axis(lo, order, -1), np.take_along_axis(hi, order, -1)
+    a2e = a2[..., None] * np.ones_like(lo[..., :1])
+    start = np.concatenate([np.zeros_like(a2e), lo], axis=-1)  # offsets of the piece starts from E_lo
+    end = np.concatenate([lo, 2 * a2e], axis=-1)
+    to_hi = np.concatenate([2 * a2e, hi], axis=-1)  # from each start to E_hi
+    last = end >= 2 * a2e  # the piece ending at E_hi (and empty ones after it)
+    width = np.where(last, np.where(start >= 2 * a2e, 0.0, to_hi), end - start)
+    half = np.maximum(width, 0.0) / 2
+    mid = np.where(last, a2e - half, -a2e + start + half)
+    c, s = np.cos(mid), np.sin(mid)
+    g, van = s - y0[..., None], c - x0[..., None]
+    sticks = np.abs(g) * cphi[..., None] <= sphi[..., None] * van
+    return mid, half, sticks, np.sign(g)
+
+
+def _shifted_moments(monomials, M, mid, half, x0, y0):
+    """int V_AN^p g^q dalpha over each piece, V_AN = cos - x0, g = sin - y0: on thin
+    pieces (h < THIN) by Gauss-Legendre on the piece (no cancellation), on the others
+    from the moments M of cos^p sin^q by the binomial theorem."""
+    x, wq = _rule(5)
+    alpha = mid[..., None] + half[..., None] * x
+    V, G = np.cos(alpha) - x0[..., None], np.sin(alpha) - y0[..., None]
+    index = {pq: i for i, pq in enumerate(monomials)}
+    out = []
+    for p, q in monomials:
+        thin = (V**p * G**q) @ wq * half
+        wide = sum(comb(p, i) * comb(q, j) * (-x0) ** (p - i) * (-y0) ** (q - j) * M[index[(i, j)]]
+                   for i in range(p + 1) for j in range(q + 1))
+        out.append(np.where(half < THIN, thin, wide))
+    return np.stack(out, axis=0)
+
+
+def _integrands(gen, kind, theta, R, eps, mu, K, B, cphi, sphi, w=0.0, sA=0, sB=0):
+    """The generated alpha integrals at every theta node (arrays broadcast together)."""
+    st, ct = np.sin(theta), np.cos(theta)
+    x0, y0 = gen.apex(st, ct, R, w, sA, sB)
+    shape = np.broadcast_shapes(np.shape(x0), np.shape(y0), np.shape(cphi))
+    mid, half, sticks, sign = pieces(*(np.broadcast_to(a, shape) for a in (x0, y0, cphi, sphi)))
+    M = np.stack(gen.moments(mid, half), axis=0)  # (monomial, ..., piece)
+    N = _shifted_moments(gen.MONOMIALS, M, mid, half, x0[..., None] + 0 * mid, y0[..., None] + 0 * mid)
+    slides = ~sticks
+    # the sliding contribution is O(1/mu): beyond MU_CAP it is below 1e-100, and
+    # capping keeps mu^2 finite
+    mu_s = np.minimum(mu, MU_CAP)
+    args = (tuple((M * sticks).sum(-1)), tuple((N * slides).sum(-1)), tuple((N * (slides * sign)).sum(-1)),
+            st, ct, R, eps, mu_s, K, B)
+    return gen.mean(*args) if kind == "mean" else gen.spin(*args, w, sA, sB)
+
+
+def mean_averages(gen, R, eps, mu, K, B, n: int = THETA_NODES) -> dict:
+    """dM1/m, dM2/m, dE/m (mean spins, units sqrt(2) v' = D = 1) at R; 1-D parameter arrays."""
+    x, wq = _rule(n)
+    theta = np.pi / 2 * (x + 1)
+    p = [np.asarray(a, dtype=float)[..., None] for a in (R, eps, mu, K, B)]
+    cphi, sphi = cone(gen, p[1], p[2], p[3], p[4])
+    f = _integrands(gen, "mean", theta, *p, cphi, sphi)
+    norm = f["norm"] @ wq
+    return {k: (f[k] @ wq) / norm for k in ("dM1", "dM2", "dE")}
+
+
+def _panels(R, w, phi, sigma, k: int):
+    """theta nodes and weights (shape (..., panels * k)) on panels split where the pieces of
+    the sign pair s_A + s_B = sigma change formula: the apex on the circle
+    (cos 2theta = (R^2 + w^2 sigma^2/4 - 1)/(sigma w R)) and a cone edge tangent
+    to it (cos(2theta + tau phi) = (sigma w cos(phi)/2 + rho)/R, tau, rho = +-1)."""
+    cands = []
+    with np.errstate(invalid="ignore", divide="ignore"):
+        c2 = (R * R + (sigma * w / 2) ** 2 - 1) / (sigma * w * R)
+        for c, shift in [(c2, 0.0)] + [((sigma * w * np.cos(phi) / 2 + rho) / R, tau * phi)
+                                        for tau in (1, -1) for rho in (1, -1)]:
+            a = np.arccos(c)
+            cands += [np.mod((a - shift) / 2, np.pi), np.mod((-a - shift) / 2, np.pi)]
+    cands = np.stack(cands, axis=-1)
+    # a candidate that does not occur still splits the range: evenly, so that every
+    # panel stays short
+    spread = np.pi * np.arange(1, cands.shape[-1] + 1) / (cands.shape[-1] + 1)
+    cands = np.sort(np.where(np.isnan(cands), spread, cands), axis=-1)
+    edges = np.concatenate([np.zeros_like(cands[..., :1]), cands, np.full_like(cands[..., :1], np.pi)], axis=-1)
+    a, b = edges[..., :-1, None], edges[..., 1:, None]
+    x, wq = _rule(k)
+    # theta = a + (b - a) u^2 (3 - 2u): at a breakpoint a piece appears with a width
+    # growing like a square root; in u that is analytic again, so Gauss-Legendre in u
+    # converges geometrically
+    u = (x + 1) / 2
+    theta = (a + (b - a) * u * u * (3 - 2 * u)).reshape(*edges.shape[:-1], -1)
+    weights = ((b - a) * 3 * u * (1 - u) * wq).reshape(theta.shape)
+    return theta, weights
+
+
+def spin_average(gen, R, w, eps, mu, K, B) -> np.ndarray:
+    """<(omega*_B - Omega)^2> over theta, alpha and the four sign pairs (eq 9, 28),
+    units (sqrt(2) v'/D)^2, at R and w (1-D parameter arrays).
+
+    The mirror alpha -> -alpha, theta -> pi/2 - theta, (s_A, s_B) -> (-s_A, -s_B)
+    maps the collision domain onto itself and g onto -g, leaving (omega*_B - Omega)^2
+    unchanged: the pair (-1, -1) averages as (1, 1), and (-1, 1) as (1, -1)."""
+    p = [np.asarray(a, dtype=float)[..., None] for a in (R, eps, mu, K, B)]
+    w = np.asarray(w, dtype=float)[..., None]
+    cphi, sphi = cone(gen, p[1], p[2], p[3], p[4])
+    x, wq = _rule(THETA_NODES)
+    f = _integrands(gen, "spin", np.pi / 2 * (x + 1), *p, cphi, sphi, w, 1, -1)
+    opposite = (f["spin"] @ wq) / (f["norm"] @ wq)
+    theta, weights = _panels(p[0][..., 0], w[..., 0], np.arctan2(sphi, cphi)[..., 0], 2, PANEL_NODES)
+    f = _integrands(gen, "spin", theta, *p, cphi, sphi, w, 1, 1)
+    same = (f["spin"] * weights).sum(axis=-1) / (f["norm"] * weights).sum(axis=-1)
+    return (opposite + same) / 2
+
+
+def _illinois(f, lo, hi, tol=TOL, iters=100):
+    """Root of f in [lo, hi] (f(lo) < 0 < f(hi)) for every entry, by regula falsi (Illinois)."""
+    flo, fhi = f(lo), f(hi)
+    ok = (flo < 0) & (fhi > 0)
+    x = np.where(ok, lo, np.nan)
+    side = np.zeros_like(lo)
+    for _ in range(iters):
+        x_new = np.where(ok, (lo * fhi - hi * flo) / (fhi - flo), np.nan)
+        done = ~ok | (np.abs(x_new - x) <= tol * np.abs(x_new))
+        x = x_new
+        if done.all():
+            break
+        fx = f(x)
+        left = fx < 0
+        lo, flo = np.where(left, x, lo), np.where(left, fx, flo)
+        hi, fhi = np.where(left, hi, x), np.where(left, fhi, fx)
+        # Illinois: halve the function value at an end kept twice in a row
+        fhi = np.where(left & (side == -1), fhi / 2, fhi)
+        flo = np.where(~left & (side == 1), flo / 2, flo)
+        side = np.where(left, -1, 1)
+    return x
+
+
+def _spin_fixed_point(gen, R, eps, mu, K, B, tol=1e-13, iters=40) -> np.ndarray:
+    """W = w^2 solving S(W) = W, S the eq 9 average (:func:`spin_average`), by a secant
+    from W = 0 and W = S(0) (exact in two steps for mu = inf, where S is linear in W);
+    each point stops once converged."""
+    def S(W, i):
+        return spin_average(gen, R[i], np.sqrt(W), eps[i], mu[i], K[i], B[i]) - W
+
+    everywhere = np.arange(R.size)
+    W0 = np.zeros(R.shape)
+    F0 = S(W0, everywhere)
+    W1 = F0.copy()
+    F1 = S(W1, everywhere)
+    active = everywhere[W1 != W0]
+    for _ in range(iters):
+        if active.size == 0:
+            break
+        slope = (F1[active] - F0[active]) / (W1[active] - W0[active])
+        W2 = np.maximum(W1[active] - F1[active] / np.where(slope != 0, slope, np.nan), 0.0)
+        W0[active], F0[active] = W1[active], F1[active]
+        W1[active] = np.where(np.isfinite(W2), W2, W1[active])
+        moving = np.abs(W1[active] - W0[active]) > tol * np.abs(W1[active])
+        active = active[moving]
+        if active.size:
+            F1[active] = S(W1[active], active)
+    return W1
+
+
+def solve(gen, eps, mu, K, B) -> dict:
+    """R, w and the averages at R for 1-D arrays of distinct (eps, mu, K, B).
+
+    R: the root of 2 R dM1 - dE (eq 14 with D gamma = 2 R) in (0, 1); NaN where
+    there is none (collisions that dissipate nothing: eps = 1 with mu = 0 or B = 1).
+    w: the root of <(omega*_B - Omega)^2>(w) = w^2 (eq 9); NaN where collisions
+    exert no torque (mu = 0 or B = 1), since eq 9 then leaves w' free.
+    """
+    eps, mu, K, B = (np.asarray(a, dtype=float) for a in (eps, mu, K, B))
+
+    def balance(R):
+        a = mean_averages(gen, R, eps, mu, K, B)
+        return 2 * R * a["dM1"] - a["dE"]
+
+    lo, hi = np.full(eps.shape, 1e-6), np.full(eps.shape, 0.999)
+    R = _illinois(balance, lo, hi)
+    Rs = np.where(np.isnan(R), 0.5, R)
+    avg = mean_averages(gen, Rs, eps, mu, K, B)
+    torque = (mu > 0) & (B < 1)
+    W = _spin_fixed_point(gen, Rs, eps, mu, K, B)
+    W = np.where(torque & ~np.isnan(R), W, np.nan)
+    return {"R": R, "w": np.sqrt(W), **{k: np.where(np.isnan(R), np.nan, v) for k, v in avg.items()}}
+
+
+def outputs(eps, C, Co, mu, B, K, weighting="uniform") -> dict:
+    """The constitutive relations with Walton's law (units of roughdisks.evaluate);
+    arrays already broadcast to one shape."""
+    gen = importlib.import_module(f"roughdisks.generated.{'walton_flux' if weighting == 'flux' else 'walton'}")
+    eps, C, mu, B, K = np.broadcast_arrays(*(np.asarray(a, dtype=float) for a in (eps, C, mu, B, K)))
+    keys = np.stack([eps.ravel(), mu.ravel(), K.ravel(), B.ravel()], axis=-1)
+    unique, inverse = np.unique(keys, axis=0, return_inverse=True)
+    sol = solve(gen, *unique.T)
+    at = {k: v[inverse.ravel()].reshape(eps.shape) for k, v in sol.items()}
+    R = at["R"]
+    v_hat = 1 / (2 * np.sqrt(2) * R)  # v' / (D gamma)
+    gap = np.sqrt(Co / C) - 1
+    dM1, dM2 = at["dM1"] / (2 * R), at["dM2"] / (2 * R)  # per m D gamma
+    return {
+        "R": R, "v_prime": v_hat, "w_prime": at["w"] / (2 * R),
+        "delta_M1": dM1, "delta_M2": dM2, "delta_E": at["dE"] / (4 * R * R),
+        "T21_star": v_hat * dM1 / gap, "T22_star": -v_hat * dM2 / gap,
+        "Tr_over_Tt": K * at["w"] ** 2 / 2,
+    }
