@@ -139,4 +139,7 @@ WALTON = ModelConfig(name="walton", asin="exact", trig="exact", r_order=None, co
 WALTON_FLUX = ModelConfig(name="walton_flux", asin="exact", trig="exact", r_order=None, contact="walton",
                           weighting="flux")
 
-MODELS: dict[str, ModelConfig] = {c.name: c for c in (*LADDER, PRINTED, EXACT_FLUX, WALTON, WALTON_FLUX)}
+#: the models roughdisks.evaluate loads by name
+MODELS: dict[str, ModelConfig] = {c.name: c for c in (*LADDER, PRINTED, EXACT_FLUX)}
+#: the contact-law modules behind model="exact" with mu, B, K (roughdisks.friction)
+CONTACT: dict[str, ModelConfig] = {c.name: c for c in (WALTON, WALTON_FLUX)}

@@ -8,12 +8,12 @@ from pathlib import Path
 from ..files import OutputFolder, write_file
 from . import friction, ladder
 from .codegen import derive, render_model, render_package_init
-from .config import MODELS, ModelConfig
+from .config import CONTACT, MODELS, ModelConfig
 
 
 def render_all(configs: list[ModelConfig] | None = None, lang: str = "python") -> dict[str, str]:
     """File name -> text for every generated file of ``lang`` (python, c, fortran); nothing is written."""
-    configs = list(MODELS.values()) if configs is None else configs
+    configs = [*MODELS.values(), *CONTACT.values()] if configs is None else configs
     if lang != "python":
         from .native import RENDER
 

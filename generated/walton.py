@@ -1,7 +1,7 @@
 # ---------------------------------------------------------------------------
 # GENERATED FILE -- DO NOT EDIT.  Regenerate with:  roughdisks derive
 # Model: walton (B=0;K=1/2;asin=exact;averages=derived;contact=walton;maclaurin_terms=4;name=walton;r_order=None;trig=exact;weighting=uniform)
-# SymPy 1.14.0; derivation inputs sha256: 3a1358ee3bde87d3b13468605b4580274e764c4327eb6b748dfa5b33bd674e0b
+# SymPy 1.14.0; derivation inputs sha256: 44acb422439977f440d2ff9ccc32128fe995787172f5112a318aaae1ed2ba967
 # ---------------------------------------------------------------------------
 """Walton's contact law (friction mu, roughness B, inertia K) in the collision averages.
 
@@ -16,7 +16,7 @@ import numpy
 MODEL = 'walton'
 CONFIG = {'name': 'walton', 'asin': 'exact', 'trig': 'exact', 'maclaurin_terms': '4', 'r_order': 'None', 'K': '1/2', 'B': '0', 'averages': 'derived', 'weighting': 'uniform', 'contact': 'walton'}
 SYMPY_VERSION = '1.14.0'
-INPUTS_SHA256 = '3a1358ee3bde87d3b13468605b4580274e764c4327eb6b748dfa5b33bd674e0b'
+INPUTS_SHA256 = '44acb422439977f440d2ff9ccc32128fe995787172f5112a318aaae1ed2ba967'
 MONOMIALS = ((0, 0), (0, 1), (0, 2), (0, 3), (1, 0), (1, 1), (1, 2), (2, 0), (2, 1), (3, 0))
 
 

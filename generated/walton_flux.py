@@ -1,7 +1,7 @@
 # ---------------------------------------------------------------------------
 # GENERATED FILE -- DO NOT EDIT.  Regenerate with:  roughdisks derive
 # Model: walton_flux (B=0;K=1/2;asin=exact;averages=derived;contact=walton;maclaurin_terms=4;name=walton_flux;r_order=None;trig=exact;weighting=flux)
-# SymPy 1.14.0; derivation inputs sha256: 3f0eee155f5661bfe055cc2c4b9e079323e368bea43e8fe2b0c8904544658906
+# SymPy 1.14.0; derivation inputs sha256: df0e545cb04fb8bc5457f689a43a1ff4b63cce387435a79cb671c85b8f457612
 # ---------------------------------------------------------------------------
 """Walton's contact law (friction mu, roughness B, inertia K) in the collision averages.
 
@@ -16,7 +16,7 @@ import numpy
 MODEL = 'walton_flux'
 CONFIG = {'name': 'walton_flux', 'asin': 'exact', 'trig': 'exact', 'maclaurin_terms': '4', 'r_order': 'None', 'K': '1/2', 'B': '0', 'averages': 'derived', 'weighting': 'flux', 'contact': 'walton'}
 SYMPY_VERSION = '1.14.0'
-INPUTS_SHA256 = '3f0eee155f5661bfe055cc2c4b9e079323e368bea43e8fe2b0c8904544658906'
+INPUTS_SHA256 = 'df0e545cb04fb8bc5457f689a43a1ff4b63cce387435a79cb671c85b8f457612'
 MONOMIALS = ((0, 0), (0, 1), (0, 2), (0, 3), (1, 0), (1, 1), (1, 2), (2, 0), (2, 1), (3, 0))
 
 

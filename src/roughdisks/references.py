@@ -218,3 +218,107 @@ def outputs(averages_at, eps, C=0.5, Co=0.906, R0=0.3, R1=0.5, tol=1e-14, K=0.5)
         "T21_star": v_hat * (a["dM1"] * v_hat) / gap, "T22_star": -v_hat * (a["dM2"] * v_hat) / gap,
         "Tr_over_Tt": K / 4 * a["w2"],
     }
+
+
+def mp_walton_averages(R, eps, mu, B=0, K="1/2", w=0, signs=(1, -1), dps=20):
+    """dM1/m, dM2/m, dE/m (mean spins) and <(omega*_B - Omega)^2> for one spin-sign
+    pair, under Walton's law, at (R, w), to ~dps digits with mpmath.
+
+    Units sqrt(2) v' = D = 1 (so D gamma = 2R, Omega = -R, w = w' D/(sqrt(2) v')).
+    Its own route: the impulses of :func:`walton_map` in mpmath; at each theta the
+    alpha range [-alpha2, alpha2] is split where (1 - B)|g| = mu (1 + eps)(1 + 1/K) V_AN,
+    the roots of sin(alpha) -+ k cos(alpha) = c (k the cone slope), and each
+    piece integrated by a 30-point Gauss-Legendre rule (exact to far below 1e-20 for
+    these degree-3 trigonometric integrands); theta by tanh-sinh, split where the
+    roots of either edge appear or vanish (located by bisection).
+    """
+    import mpmath as mp
+
+    with mp.workdps(dps + 10):
+        R, eps, B, K, w = (mp.mpf(mp.mpmathify(x)) for x in (R, eps, B, K, w))
+        mu = mp.inf if mu == np.inf else mp.mpf(mp.mpmathify(mu))
+        gx, gw = mp.gauss_quadrature(30, "legendre")
+        sA, sB = signs
+
+        def law(VAN, g):
+            Jn = (1 + eps) * VAN / 2
+            if mu == mp.inf or (1 - B) * abs(g) <= mu * (1 + eps) * (1 + 1 / K) * VAN:
+                return Jn, (1 - B) * g * K / (2 * (1 + K))
+            return Jn, mp.sign(g) * mu * Jn
+
+        def breaks(t, y_shift):
+            x0, y0 = R * mp.sin(2 * t), R * mp.cos(2 * t) - y_shift
+            a2 = mp.acos(x0)
+            if mu == mp.inf or B == 1:
+                return a2, [], ()
+            k = mu * (1 + eps) * (1 + 1 / K) / (1 - B)
+            roots, tags = [], []
+            for sgn in (1, -1):  # sin a - y0 = sgn k (cos a - x0): sin a - sgn k cos a = y0 - sgn k x0
+                amp = mp.sqrt(1 + k * k)
+                c = (y0 - sgn * k * x0) / amp
+                if abs(c) <= 1:
+                    phase = mp.atan2(-sgn * k, 1)  # sin a - sgn k cos a = amp sin(a + phase)
+                    for base in (mp.asin(c), mp.pi - mp.asin(c)):
+                        a = base - phase
+                        a = a - 2 * mp.pi * mp.floor((a + mp.pi) / (2 * mp.pi))
+                        if -a2 < a < a2:
+                            roots.append(a)
+                            tags.append(sgn)
+            return a2, sorted(roots), tuple(sorted(tags))
+
+        def inner(t, spin):
+            st, ct = mp.sin(t), mp.cos(t)
+            y_shift = (sA + sB) * w / 2 if spin else 0
+            a2, roots, _ = breaks(t, y_shift)
+            edges = [-a2, *roots, a2]
+            acc = [mp.mpf(0)] * 5
+            for lo, hi in zip(edges[:-1], edges[1:]):
+                for x, wg in zip(gx, gw):
+                    a = (lo + hi) / 2 + (hi - lo) / 2 * x
+                    wt = wg * (hi - lo) / 2
+                    VAN = mp.cos(a) - R * 2 * st * ct
+                    VAP = 2 * R * st**2 + mp.sin(a)
+                    wA, wB = -R + (sA * w if spin else 0), -R + (sB * w if spin else 0)
+                    g = VAP + (wA + wB) / 2
+                    Jn, Jt = law(VAN, g)
+                    vAN, vAP, vBN, vBP = VAN - Jn, VAP - Jt, Jn, Jt
+                    acc[0] += wt
+                    if spin:
+                        acc[1] += wt * (wB - Jt / (K / 2) + R) ** 2
+                    else:
+                        acc[1] += wt * (-vBN * ct + vBP * st)
+                        acc[2] += wt * (-vBN * st - vBP * ct)
+                        acc[3] += wt * (VAN**2 + VAP**2 - vAN**2 - vAP**2 - vBN**2 - vBP**2) / 2
+            return acc
+
+        def theta_splits(spin):
+            y_shift = (sA + sB) * w / 2 if spin else 0
+            grid = [mp.pi * i / 400 for i in range(401)]
+            count = [breaks(t, y_shift)[2] for t in grid]  # which cone edges cut the arc
+            pts = [mp.mpf(0)]
+            for (t0, c0), (t1, c1) in zip(zip(grid, count), zip(grid[1:], count[1:])):
+                if c0 != c1:
+                    lo, hi = t0, t1
+                    for _ in range(80):
+                        mid = (lo + hi) / 2
+                        lo, hi = (mid, hi) if breaks(mid, y_shift)[2] == c0 else (lo, mid)
+                    pts.append((lo + hi) / 2)
+            return [*pts, mp.pi]
+
+        out = {}
+        for spin in (False, True):
+            memo = {}
+
+            def part(t, i, spin=spin, memo=memo):
+                if t not in memo:
+                    memo[t] = inner(t, spin)
+                return memo[t][i]
+
+            pts = theta_splits(spin)
+            norm = mp.quad(lambda t: part(t, 0), pts)
+            if spin:
+                out["spin"] = mp.quad(lambda t: part(t, 1), pts) / norm
+            else:
+                for i, k in ((1, "dM1"), (2, "dM2"), (3, "dE")):
+                    out[k] = mp.quad(lambda t, i=i: part(t, i), pts) / norm
+        return {k: float(v) for k, v in out.items()}

@@ -1,0 +1,180 @@
+"""Walton's contact law at run time (roughdisks.friction, evaluate(mu=, B=, K=)).
+
+References, each its own code path: the generated exact model (mu = inf, B = 0,
+K = 1/2); references.averages, the A1a-f matrix at every quadrature node (mu = inf,
+any B, K); a Monte Carlo of raw Walton collisions (references.walton_map); and an
+mpmath quadrature with its own alpha breakpoints (references.mp_walton_averages).
+"""
+
+import importlib
+import math
+
+import numpy as np
+import pytest
+
+import roughdisks
+from roughdisks import friction
+from roughdisks.references import averages, mp_walton_averages, outputs, walton_map
+
+OUTPUTS = ("v_prime", "w_prime", "T21_star", "T22_star", "Tr_over_Tt", "delta_M1", "delta_M2", "delta_E", "R")
+GEN = importlib.import_module("roughdisks.generated.walton")
+EPS = np.array([0.0, 0.3, 0.6, 0.8, 0.95, 1.0])
+
+
+def _one(*values):
+    return [np.array([float(v)]) for v in values]
+
+
+def spin_pair(R, w, eps, mu, K, B, signs):
+    """The eq 9 average of one sign pair, by the module's own quadrature."""
+    a = _one(R, eps, mu, K, B)
+    p = [x[..., None] for x in a]
+    cphi, sphi = friction.cone(GEN, p[1], p[2], p[3], p[4])
+    if signs[0] != signs[1]:
+        x, wq = friction._rule(friction.THETA_NODES)
+        theta, weights = np.pi / 2 * (x + 1), np.pi / 2 * wq
+    else:
+        theta, weights = friction._panels(a[0], np.array([w]), np.arctan2(sphi, cphi)[..., 0], sum(signs),
+                                          friction.PANEL_NODES)
+    f = friction._integrands(GEN, "spin", theta, *p, cphi, sphi, np.array([[w]]), *signs)
+    return float(((f["spin"] * weights).sum(-1) / (f["norm"] * weights).sum(-1))[0])
+
+
+@pytest.mark.parametrize("mu", [1e300, math.inf])
+def test_infinite_friction_reproduces_the_exact_model(mu):
+    ref = roughdisks.evaluate(EPS, 0.5, model="exact")
+    got = roughdisks.evaluate(EPS, 0.5, model="exact", mu=mu, B=1e-300)  # B != 0: the run-time path
+    for k in OUTPUTS:
+        np.testing.assert_allclose(getattr(got, k), getattr(ref, k), rtol=1e-12, err_msg=k)
+
+
+@pytest.mark.parametrize("B,K", [(-1.0, 0.5), (0.6, 0.5), (0.0, 0.2), (-0.4, 1.0)])
+def test_infinite_friction_with_B_and_K_is_the_constant_roughness_law(B, K):
+    """mu = inf, any B, K: references.outputs over the A1a-f quadrature (Lun & Savage's law)."""
+    eps = 0.7
+    ref = outputs(lambda R, e: averages(R, e, n=80, K=K, B=B), eps, C=0.5, K=K)
+    got = roughdisks.evaluate(eps, 0.5, model="exact", B=B, K=K)
+    for k in ("v_prime", "w_prime", "T21_star", "T22_star", "Tr_over_Tt"):
+        assert getattr(got, k) == pytest.approx(ref[k], rel=1e-11), k
+
+
+def monte_carlo(R, eps, mu, B, K, w, n, seed):
+    """Raw Walton collisions: theta uniform, alpha uniform over the collision domain,
+    spin signs drawn; units sqrt(2) v' = D = 1 (D gamma = 2R, Omega = -R)."""
+    rng = np.random.default_rng(seed)
+    th = rng.uniform(0, np.pi, n)
+    a2 = np.arccos(R * np.sin(2 * th))
+    al = a2 * rng.uniform(-1, 1, n)
+    wt = a2 / a2.mean()
+    VAN = np.cos(al) - R * np.sin(2 * th)
+    VAP = 2 * R * np.sin(th) ** 2 + np.sin(al)
+    Om = -R + 0 * VAN
+    vAN, vAP, vBN, vBP, _, _, _ = walton_map(VAN, VAP, Om, Om, K, eps, B, mu)
+    sA, sB = rng.choice([-1.0, 1.0], n), rng.choice([-1.0, 1.0], n)
+    *_, wBs, _ = walton_map(VAN, VAP, Om + sA * w, Om + sB * w, K, eps, B, mu)
+    samples = {"dM1": -vBN * np.cos(th) + vBP * np.sin(th), "dM2": -vBN * np.sin(th) - vBP * np.cos(th),
+               "dE": (VAN**2 + VAP**2 - vAN**2 - vAP**2 - vBN**2 - vBP**2) / 2, "spin": (wBs - Om) ** 2}
+    return {k: ((v * wt).mean(), (v * wt).std() / np.sqrt(n)) for k, v in samples.items()}
+
+
+# (R, eps, mu, B, K, w): sliding and sticking mixed; thin cone (small mu); apex of the
+# same-sign pairs outside the circle (large w); reversal B = -1; light and heavy K
+CASES = [(0.6, 0.8, 0.3, 0.0, 0.5, 0.9), (0.7, 0.4, 0.05, -0.5, 0.3, 1.5), (0.3, 0.9, 2.0, 0.5, 1.0, 2.5),
+         (0.8, 0.2, 0.01, -1.0, 0.1, 0.3), (0.5, 1.0, 0.5, 0.9, 0.7, 1.1)]
+
+
+@pytest.mark.parametrize("case", CASES)
+def test_averages_agree_with_a_monte_carlo_of_raw_collisions(case):
+    R, eps, mu, B, K, w = case
+    ref = monte_carlo(R, eps, mu, B, K, w, 400_000, seed=hash(case) % 2**32)
+    got = friction.mean_averages(GEN, *_one(R, eps, mu, K, B))
+    got["spin"] = friction.spin_average(GEN, *_one(R, w, eps, mu, K, B))
+    for k, (mean, se) in ref.items():
+        assert abs(float(np.ravel(got[k])[0]) - mean) < 4 * se, (k, got[k], mean, se)
+
+
+@pytest.mark.parametrize("case,signs", [((0.6, 0.8, 0.3, 0.0, 0.5, 0.9), (1, 1)),
+                                        ((0.7, 0.4, 0.05, -0.5, 0.3, 1.5), (1, -1))])
+def test_averages_agree_with_high_precision_quadrature(case, signs):
+    R, eps, mu, B, K, w = case
+    ref = mp_walton_averages(R, eps, mu, B, K, w, signs, dps=15)
+    got = friction.mean_averages(GEN, *_one(R, eps, mu, K, B))
+    for k in ("dM1", "dM2", "dE"):
+        assert float(got[k][0]) == pytest.approx(ref[k], rel=1e-10), k
+    assert spin_pair(R, w, eps, mu, K, B, signs) == pytest.approx(ref["spin"], rel=1e-10)
+
+
+def test_the_mirrored_sign_pairs_average_alike():
+    """spin_average uses (-1, -1) = (1, 1) and (-1, 1) = (1, -1) (alpha -> -alpha,
+    theta -> pi/2 - theta); check it on the quadrature of each pair."""
+    R, eps, mu, B, K, w = CASES[1]
+    for a, b in (((1, 1), (-1, -1)), ((1, -1), (-1, 1))):
+        assert spin_pair(R, w, eps, mu, K, B, a) == pytest.approx(spin_pair(R, w, eps, mu, K, B, b), rel=1e-12)
+
+
+def test_pieces_cover_the_arc_and_classify_like_the_law():
+    """Five pieces per theta: their widths sum to the arc; a dense sampling of the
+    sticking condition gives the same sticking measure (apex inside and outside)."""
+    rng = np.random.default_rng(5)
+    x0, y0 = rng.uniform(-0.95, 0.95, 300), rng.uniform(-2.5, 2.5, 300)
+    phi = rng.uniform(0, np.pi / 2, 300)
+    mid, half, sticks, sign = friction.pieces(x0, y0, np.cos(phi), np.sin(phi))
+    a2 = np.arccos(x0)
+    np.testing.assert_allclose((2 * half).sum(-1), 2 * a2, rtol=1e-12)
+    al = np.linspace(-1, 1, 20001)[None, :] * a2[:, None]
+    stick = np.abs(np.sin(al) - y0[:, None]) * np.cos(phi)[:, None] <= np.sin(phi)[:, None] * (np.cos(al) - x0[:, None])
+    np.testing.assert_allclose((2 * half * sticks).sum(-1), stick.mean(-1) * 2 * a2, atol=2e-3)
+
+
+def test_thin_sliding_pieces_keep_their_digits():
+    """Large mu: the sliding pieces next to the collision edges are O(1/mu) thin and
+    contribute O(1/mu); the outputs approach the exact model's like 1/mu."""
+    ref = roughdisks.evaluate(0.8, 0.5, model="exact")
+    gaps = [abs(roughdisks.evaluate(0.8, 0.5, model="exact", mu=mu).T22_star / ref.T22_star - 1)
+            for mu in (1e4, 1e6, 1e8)]
+    assert gaps[0] / gaps[1] == pytest.approx(100, rel=0.05)
+    assert gaps[1] / gaps[2] == pytest.approx(100, rel=0.05)
+
+
+@pytest.mark.parametrize("kw", [{"mu": 0.0}, {"B": 1.0}, {"B": 1.0, "mu": 0.0}])
+def test_no_torque_leaves_w_prime_free(kw):
+    res = roughdisks.evaluate([0.5, 0.8], 0.5, model="exact", **kw)
+    assert np.isnan(res.w_prime).all() and np.isnan(res.Tr_over_Tt).all()
+    for k in ("v_prime", "T21_star", "T22_star", "delta_M1", "delta_M2", "delta_E", "R"):
+        assert np.isfinite(getattr(res, k)).all(), k
+
+
+def test_smooth_disks_match_the_smooth_closure():
+    """mu = 0: no tangential impulse, so dM1 and dE follow from the normal impulse
+    alone; check against the A1a-f quadrature with B = 1 (also torque-free)."""
+    got = roughdisks.evaluate(0.8, 0.5, model="exact", mu=0.0)
+    with np.errstate(divide="ignore", invalid="ignore"):  # the reference's w'^2 is 0/0 there
+        ref = outputs(lambda R, e: averages(R, e, n=80, B=1.0), 0.8, C=0.5)
+    for k in ("v_prime", "T21_star", "T22_star"):
+        assert getattr(got, k) == pytest.approx(ref[k], rel=1e-11), k
+
+
+def test_broadcasting_and_distinct_combinations():
+    eps = np.array([0.6, 0.8, 1.0])
+    mu = np.array([[0.1], [0.5]])
+    res = roughdisks.evaluate(eps, 0.5, model="exact", mu=mu, B=-0.2, K=0.4)
+    assert res.T21_star.shape == (2, 3)
+    for i in range(2):
+        for j in range(3):
+            one = roughdisks.evaluate(float(eps[j]), 0.5, model="exact", mu=float(mu[i, 0]), B=-0.2, K=0.4)
+            assert res.T21_star[i, j] == pytest.approx(float(one.T21_star), rel=1e-13)
+    conc = roughdisks.evaluate(0.8, np.array([0.3, 0.6]), model="exact", mu=0.3)
+    gap = np.sqrt(0.906 / np.array([0.3, 0.6])) - 1
+    np.testing.assert_allclose(conc.T21_star * gap, conc.T21_star[0] * gap[0], rtol=1e-13)
+
+
+@pytest.mark.parametrize("kw,message", [
+    ({"mu": -0.1}, "mu must be in [0, inf]"), ({"B": 1.5}, "B must be in [-1, 1]"),
+    ({"K": 0.0}, "K must be in (0, 1]"), ({"K": 1.2}, "K must be in (0, 1]"),
+    ({"mu": "x"}, "mu must be a real number"), ({"mu": 0.3, "model": "paper"}, "need model 'exact'"),
+    ({"mu": 0.3, "backend": "numba"}, "backend must be 'numpy'"),
+])
+def test_bad_contact_input_names_the_parameter(kw, message):
+    with pytest.raises(ValueError, match=None) as err:
+        roughdisks.evaluate(0.8, 0.5, **{"model": "exact", **kw})
+    assert message in str(err.value)
