@@ -17,9 +17,9 @@ arc (derivation/friction.py).  What depends on the numbers is done here:
    the circle: the piece ends then switch formula at angles theta known in
    closed form (apex on the circle; a cone edge tangent to it), which split
    the theta range into Gauss-Legendre panels.
-4. :func:`solve` -- the energy balance D gamma dM1 = dE (eq 14) by a
-   bracketed secant (Illinois) in R, then eq 9 for w by a secant in w^2; once
-   per distinct (epsilon, mu, B, K).
+4. :func:`solve` -- the energy balance D gamma dM1 = dE (eq 14) by
+   Chandrupatla's bracketing method in R, then eq 9 for w by a secant in w^2;
+   once per distinct (epsilon, mu, B, K).
 
 Units inside: sqrt(2) v' = 1 and D = 1, so D gamma = 2 R and w = w' D / (sqrt(2) v').
 """
@@ -36,7 +36,10 @@ import numpy as np
 THETA_NODES = 64
 #: Gauss-Legendre nodes per panel of the same-sign spin averages
 PANEL_NODES = 32
-TOL = 1e-14
+#: relative step at which the root iterations stop: R (Chandrupatla's bracket) and
+#: W = w^2 (secant, superlinear: its last iterate is far closer; see the mu -> inf tests)
+R_STEP_TOL = 1e-13
+W_STEP_TOL = 1e-10
 #: half-width below which a sliding piece's moments come from its own 5-point rule
 #: (relative error < 1e-15 for the degree-3 trigonometric integrands)
 THIN = 0.05
@@ -96,17 +99,20 @@ def _offsets(x0, s0, y0, a2, cphi, tsphi, t):
 
 def pieces(x0, y0, cphi, sphi):
     """The collision arc [-a2, a2] (a2 = arccos x0) cut by the sticking cone with apex
-    (x0, y0) and edges along (cphi, +-sphi): five pieces (some empty), each as
+    (x0, y0) and edges along (cphi, +-sphi): up to five pieces (some empty), each as
     (m, h, sticks, slip sign), m its midpoint and h its half-width."""
     s0 = np.sqrt(np.maximum(1 - x0 * x0, 0.0))
     a2 = np.arctan2(s0, x0)
     q = x0 * x0 + y0 * y0 - 1
-    crossings = []
+    crossings, roots = [], []
     for tsphi in (sphi, -sphi):
         for t in _roots(x0, y0, cphi, tsphi, q):
+            roots.append(t)
             lo, hi = _offsets(x0, s0, y0, a2, cphi, tsphi, np.nan_to_num(t))
             ok = ~np.isnan(t)
             crossings.append((np.where(ok, np.clip(lo, 0, 2 * a2), 2 * a2), np.where(ok, np.clip(hi, 0, 2 * a2), 0.0)))
+    # crossings that occur nowhere (near roots, when every apex is inside) add no piece
+    crossings = [c for c, t in zip(crossings, roots) if not np.isnan(t).all()] or crossings[:1]
     lo = np.stack([c[0] for c in crossings], axis=-1)
     hi = np.stack([c[1] for c in crossings], axis=-1)
     order = np.argsort(lo, axis=-1, kind="stable")
@@ -125,21 +131,24 @@ def pieces(x0, y0, cphi, sphi):
     return mid, half, sticks, np.sign(g)
 
 
-def _shifted_moments(monomials, M, mid, half, x0, y0):
-    """int V_AN^p g^q dalpha over each piece, V_AN = cos - x0, g = sin - y0: on thin
-    pieces (h < THIN) by Gauss-Legendre on the piece (no cancellation), on the others
-    from the moments M of cos^p sin^q by the binomial theorem."""
-    x, wq = _rule(5)
-    alpha = mid[..., None] + half[..., None] * x
-    V, G = np.cos(alpha) - x0[..., None], np.sin(alpha) - y0[..., None]
+def _shifted_moments(monomials, M, mid, half, x0, y0, use):
+    """int V_AN^p g^q dalpha over each piece where ``use``, V_AN = cos - x0,
+    g = sin - y0: from the moments M of cos^p sin^q by the binomial theorem, except on
+    thin pieces (h < THIN), where a Gauss-Legendre rule on the piece avoids the
+    cancellation."""
     index = {pq: i for i, pq in enumerate(monomials)}
-    out = []
-    for p, q in monomials:
-        thin = (V**p * G**q) @ wq * half
-        wide = sum(comb(p, i) * comb(q, j) * (-x0) ** (p - i) * (-y0) ** (q - j) * M[index[(i, j)]]
-                   for i in range(p + 1) for j in range(q + 1))
-        out.append(np.where(half < THIN, thin, wide))
-    return np.stack(out, axis=0)
+    X = [np.ones_like(x0), -x0, x0 * x0, -x0 * x0 * x0]
+    Y = [np.ones_like(y0), -y0, y0 * y0, -y0 * y0 * y0]
+    N = np.stack([sum(comb(p, i) * comb(q, j) * X[p - i] * Y[q - j] * M[index[(i, j)]]
+                      for i in range(p + 1) for j in range(q + 1)) for p, q in monomials])
+    thin = np.nonzero(use & (half < THIN) & (half > 0))
+    if thin[0].size:
+        x, wq = _rule(5)
+        alpha = mid[thin][:, None] + half[thin][:, None] * x
+        V, G = np.cos(alpha) - x0[thin][:, None], np.sin(alpha) - y0[thin][:, None]
+        for k, (p, q) in enumerate(monomials):
+            N[(k, *thin)] = (V**p * G**q) @ wq * half[thin]
+    return N
 
 
 def _integrands(gen, kind, theta, R, eps, mu, K, B, cphi, sphi, w=0.0, sA=0, sB=0):
@@ -149,8 +158,8 @@ def _integrands(gen, kind, theta, R, eps, mu, K, B, cphi, sphi, w=0.0, sA=0, sB=
     shape = np.broadcast_shapes(np.shape(x0), np.shape(y0), np.shape(cphi))
     mid, half, sticks, sign = pieces(*(np.broadcast_to(a, shape) for a in (x0, y0, cphi, sphi)))
     M = np.stack(gen.moments(mid, half), axis=0)  # (monomial, ..., piece)
-    N = _shifted_moments(gen.MONOMIALS, M, mid, half, x0[..., None] + 0 * mid, y0[..., None] + 0 * mid)
     slides = ~sticks
+    N = _shifted_moments(gen.MONOMIALS, M, mid, half, x0[..., None] + 0 * mid, y0[..., None] + 0 * mid, slides)
     # the sliding contribution is O(1/mu): beyond MU_CAP it is below 1e-100, and
     # capping keeps mu^2 finite
     mu_s = np.minimum(mu, MU_CAP)
@@ -218,30 +227,49 @@ def spin_average(gen, R, w, eps, mu, K, B) -> np.ndarray:
     return (opposite + same) / 2
 
 
-def _illinois(f, lo, hi, tol=TOL, iters=100):
-    """Root of f in [lo, hi] (f(lo) < 0 < f(hi)) for every entry, by regula falsi (Illinois)."""
-    flo, fhi = f(lo), f(hi)
-    ok = (flo < 0) & (fhi > 0)
-    x = np.where(ok, lo, np.nan)
-    side = np.zeros_like(lo)
+def _chandrupatla(f, lo, hi, tol=R_STEP_TOL, iters=100):
+    """Root of f(x, i) (f at the points i) in [lo, hi] with f(lo) < 0 < f(hi), for every
+    point, by Chandrupatla's bracketing method (inverse quadratic interpolation, with
+    bisection where it would not be safe); NaN where f does not change sign.
+    Each point stops once its bracket is below tol relative."""
+    everywhere = np.arange(lo.size)
+    a, b = lo.copy(), hi.copy()
+    fa, fb = f(a, everywhere), f(b, everywhere)
+    c, fc = a.copy(), fa.copy()
+    ok = (fa < 0) & (fb > 0)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        t = np.clip(np.where(ok, fa / (fa - fb), 0.5), 0.01, 0.99)  # first step: the secant
+    root = np.full(lo.shape, np.nan)
+    active = everywhere[ok]
     for _ in range(iters):
-        x_new = np.where(ok, (lo * fhi - hi * flo) / (fhi - flo), np.nan)
-        done = ~ok | (np.abs(x_new - x) <= tol * np.abs(x_new))
-        x = x_new
-        if done.all():
+        if active.size == 0:
             break
-        fx = f(x)
-        left = fx < 0
-        lo, flo = np.where(left, x, lo), np.where(left, fx, flo)
-        hi, fhi = np.where(left, hi, x), np.where(left, fhi, fx)
-        # Illinois: halve the function value at an end kept twice in a row
-        fhi = np.where(left & (side == -1), fhi / 2, fhi)
-        flo = np.where(~left & (side == 1), flo / 2, flo)
-        side = np.where(left, -1, 1)
-    return x
+        i = active
+        xt = a[i] + t[i] * (b[i] - a[i])
+        ft = f(xt, i)
+        same = np.sign(ft) == np.sign(fa[i])
+        c[i] = np.where(same, a[i], b[i])
+        fc[i] = np.where(same, fa[i], fb[i])
+        b[i] = np.where(same, b[i], a[i])
+        fb[i] = np.where(same, fb[i], fa[i])
+        a[i], fa[i] = xt, ft
+        best = np.abs(fa[i]) < np.abs(fb[i])
+        xm = np.where(best, a[i], b[i])
+        root[i] = xm
+        tl = tol * np.abs(xm) / np.abs(b[i] - c[i])
+        done = (tl > 0.5) | (ft == 0)
+        with np.errstate(invalid="ignore", divide="ignore"):
+            xi = (a[i] - b[i]) / (c[i] - b[i])
+            phi = (fa[i] - fb[i]) / (fc[i] - fb[i])
+            iqi = (fa[i] / (fb[i] - fa[i]) * fc[i] / (fb[i] - fc[i])
+                   + (c[i] - a[i]) / (b[i] - a[i]) * fa[i] / (fc[i] - fa[i]) * fb[i] / (fc[i] - fb[i]))
+        safe = (phi**2 < xi) & ((1 - phi) ** 2 < 1 - xi)
+        t[i] = np.clip(np.where(safe, iqi, 0.5), tl, 1 - tl)
+        active = i[~done]
+    return root
 
 
-def _spin_fixed_point(gen, R, eps, mu, K, B, tol=1e-13, iters=40) -> np.ndarray:
+def _spin_fixed_point(gen, R, eps, mu, K, B, tol=W_STEP_TOL, iters=40) -> np.ndarray:
     """W = w^2 solving S(W) = W, S the eq 9 average (:func:`spin_average`), by a secant
     from W = 0 and W = S(0) (exact in two steps for mu = inf, where S is linear in W);
     each point stops once converged."""
@@ -278,12 +306,12 @@ def solve(gen, eps, mu, K, B) -> dict:
     """
     eps, mu, K, B = (np.asarray(a, dtype=float) for a in (eps, mu, K, B))
 
-    def balance(R):
-        a = mean_averages(gen, R, eps, mu, K, B)
+    def balance(R, i):
+        a = mean_averages(gen, R, eps[i], mu[i], K[i], B[i])
         return 2 * R * a["dM1"] - a["dE"]
 
-    lo, hi = np.full(eps.shape, 1e-6), np.full(eps.shape, 0.999)
-    R = _illinois(balance, lo, hi)
+    lo, hi = np.full(eps.shape, 1e-3), np.full(eps.shape, 0.9)
+    R = _chandrupatla(balance, lo, hi)
     Rs = np.where(np.isnan(R), 0.5, R)
     avg = mean_averages(gen, Rs, eps, mu, K, B)
     torque = (mu > 0) & (B < 1)
