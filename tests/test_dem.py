@@ -90,7 +90,8 @@ def test_committed_dataset_schema_and_metadata(repo):
 
 def test_figures_are_regenerated_from_the_committed_dataset(repo, tmp_path):
     written = validation.figures(validation.load(repo / "docs" / "validation" / "dem.csv"), tmp_path)
-    assert sorted(p.name for p in written) == ["figure7.png", "fluctuations.png"]
+    written.append(validation.friction_figure(validation.load(repo / "docs" / "validation" / "dem.csv"), tmp_path))
+    assert sorted(p.name for p in written) == ["figure7.png", "fluctuations.png", "friction.png"]
     assert all(p.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" for p in written)
 
 
@@ -103,3 +104,6 @@ def test_validation_document_quotes_the_current_dataset(repo):
     flux = doc.split("flux ratio table: written", 1)[1].split("-->\n", 1)[1].split("<!-- end of flux ratio table -->")[0]
     assert flux == validation.ratio_table([r for r in rows if r["mu"] >= 1e6 and r["concentration"] <= 0.7],
                                           "exact_flux")
+    walton = doc.split("friction ratio table: written", 1)[1].split("-->\n", 1)[1].split(
+        "<!-- end of friction ratio table -->")[0]
+    assert walton == validation.ratio_table([r for r in rows if r["mu"] < 1e6], "exact", at_mu=True)

@@ -60,6 +60,17 @@ def _finite(text: str) -> float:
     return value
 
 
+def _nonnegative_or_inf(text: str) -> float:
+    """A number or 'inf' (the range itself is checked by evaluate, which names it)."""
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"must be a number or inf; got {text!r}") from None
+    if value != value:
+        raise argparse.ArgumentTypeError(f"must be a number or inf; got {text!r}")
+    return value
+
+
 def cmd_derive(args) -> int:
     from .derivation import diff_files, render_all, write_files
 
@@ -93,13 +104,17 @@ def cmd_derive(args) -> int:
 def cmd_evaluate(args) -> int:
     from .api import evaluate
 
-    res = evaluate(args.epsilon, args.concentration, model=args.model, Co=args.Co).as_dict()
+    res = evaluate(args.epsilon, args.concentration, model=args.model, Co=args.Co,
+                   mu=args.mu, B=args.B, K=args.K).as_dict()
     values = {k: float(v) for k, v in res.items()}
+    contact = {"mu": args.mu, "B": args.B, "K": args.K}
     if args.json:
-        print(json.dumps({"model": args.model, "epsilon": args.epsilon,
-                          "concentration": args.concentration, "Co": args.Co, **values}, indent=2))
+        print(json.dumps({"model": args.model, "epsilon": args.epsilon, "concentration": args.concentration,
+                          "Co": args.Co, **{k: (v if math.isfinite(v) else str(v)) for k, v in contact.items()},
+                          **{k: (v if math.isfinite(v) else None) for k, v in values.items()}}, indent=2))
     else:
-        print(f"model {args.model}, epsilon {args.epsilon}, concentration {args.concentration}, Co {args.Co}")
+        print(f"model {args.model}, epsilon {args.epsilon}, concentration {args.concentration}, Co {args.Co}, "
+              f"mu {args.mu:g}, B {args.B:g}, K {args.K:g}")
         for k, v in values.items():
             print(f"  {k:<11} {v:.10g}")
     return 0
@@ -217,6 +232,10 @@ def build_parser() -> argparse.ArgumentParser:
     e.add_argument("--epsilon", type=_finite, default=0.8, help="restitution, in [0, 1] (default 0.8)")
     e.add_argument("--concentration", type=_finite, default=0.5, help="area concentration, in (0, Co) (default 0.5)")
     e.add_argument("--Co", type=_finite, default=0.906, help="densest concentration (default 0.906)")
+    e.add_argument("--mu", type=_nonnegative_or_inf, default=math.inf,
+                   help="friction coefficient, in [0, inf] (default inf; other values need --model exact)")
+    e.add_argument("--B", type=_finite, default=0.0, help="slip after / before a sticking contact, in [-1, 1] (default 0)")
+    e.add_argument("--K", type=_finite, default=0.5, help="(radius of gyration / radius)^2, in (0, 1] (default 0.5)")
     e.add_argument("--json", action="store_true")
     e.set_defaults(func=cmd_evaluate)
 

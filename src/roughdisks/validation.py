@@ -107,6 +107,7 @@ def run(out: Path, progress=print, workers: int = 2, quick: bool = False) -> lis
         write_file(stage / "dem.csv", text)
         write_file(stage / "dem.json", json.dumps(meta, indent=1) + "\n")
         figures(points, stage)
+        friction_figure(points, stage)
         distributions(points, stage)
     if not quick:
         write_file(Path(resources.files("roughdisks").joinpath("data/dem.csv")), text)
@@ -133,19 +134,21 @@ def infinite_friction(rows: list[dict]) -> list[dict]:
     return [r for r in rows if r["mu"] >= dem.INFINITE_MU]
 
 
-def theory(epsilon: float, concentration, model: str) -> dict:
+def theory(epsilon: float, concentration, model: str, mu: float = math.inf) -> dict:
+    """The outputs of ``model``; with a finite ``mu``, ``exact`` under Walton's law."""
     from .api import evaluate
 
-    res = evaluate(epsilon, concentration, model=model).as_dict()
+    res = evaluate(epsilon, concentration, model=model, **({"mu": mu} if mu < dem.INFINITE_MU else {})).as_dict()
     return {k: np.asarray(v) for k, v in res.items()}
 
 
-def ratio_table(rows: list[dict], model: str = "exact") -> str:
-    """Markdown: simulation over theory for T21*, T22*, v', w', Tr/Tt and the collision rate."""
+def ratio_table(rows: list[dict], model: str = "exact", at_mu: bool = False) -> str:
+    """Markdown: simulation over theory for T21*, T22*, v', w', Tr/Tt and the collision rate;
+    with ``at_mu`` the theory takes each row's friction coefficient (Walton's law)."""
     lines = [f"| ε | C | μ | T21* sim / {model} | T22* sim / {model} | v′ sim / {model} | w′ sim / {model} "
              f"| Tr/Tt sim / {model} | rate sim / (v′/s) |", "|---|---|---|---|---|---|---|---|---|"]
     for r in rows:
-        t = theory(r["epsilon"], r["concentration"], model)
+        t = theory(r["epsilon"], r["concentration"], model, r["mu"] if at_mu else math.inf)
         gap = math.sqrt(dem.CO / r["concentration"]) - 1
         mu = "∞" if r["mu"] >= dem.INFINITE_MU else f"{r['mu']:g}"
         lines.append(
@@ -254,7 +257,68 @@ def distributions(points: list[dict], out: Path) -> Path:
     return path
 
 
+#: the friction figure: mu range and restitutions (the report's anticipated figure)
+FRICTION_MU = np.logspace(-2, 1, 31)
+FRICTION_EPS = (0.6, 0.8, 1.0)
+
+
+def friction_theory(epsilon: float, mu) -> dict:
+    """exact with Walton's law (B = 0, K = 1/2) at C = 0.5; stresses times the gap
+    factor (Co/C)^(1/2) - 1, which makes them independent of C."""
+    from .api import CO_DEFAULT, evaluate
+
+    res = evaluate(epsilon, 0.5, model="exact", mu=mu).as_dict()
+    gap = math.sqrt(CO_DEFAULT / 0.5) - 1
+    return {k: np.asarray(v) * (gap if k.startswith("T2") else 1.0) for k, v in res.items()}
+
+
+def friction_figure(rows: list[dict], out: Path) -> Path:
+    """friction.png: Tr/Tt, v', T21*, T22* against mu (Walton's law) at three restitutions,
+    with the dataset's finite-friction points (stresses times the gap factor)."""
+    from matplotlib.figure import Figure
+
+    from .api import CO_DEFAULT
+
+    fig = Figure(figsize=(10, 7))
+    axes = fig.subplots(2, 2).ravel()
+    names = ("Tr_over_Tt", "v_prime", "T21_star", "T22_star")
+    labels = {"Tr_over_Tt": "Tr / Tt", "v_prime": "v′ / (D γ)", "T21_star": "T21* × ((Co/C)^½ − 1)",
+              "T22_star": "T22* × ((Co/C)^½ − 1)"}
+    colors = dict(zip(FRICTION_EPS, ("tab:blue", "tab:orange", "tab:green")))
+    sim = [r for r in rows if r["mu"] < dem.INFINITE_MU]
+    markers = {0.3: "o", 0.5: "s", 0.7: "^"}
+    for e in FRICTION_EPS:
+        t = friction_theory(e, FRICTION_MU)
+        for ax, k in zip(axes, names):
+            ax.plot(FRICTION_MU, t[k], color=colors[e], label=f"exact, Walton's law, ε={e:g}")
+    for r in sim:
+        gap = math.sqrt(CO_DEFAULT / r["concentration"]) - 1
+        for ax, k in zip(axes, names):
+            y = r[k] * (gap if k.startswith("T2") else 1.0)
+            ax.plot(r["mu"], y, markers.get(r["concentration"], "o"), color=colors.get(r["epsilon"], "k"),
+                    mfc="none", ms=5, label=f"LAMMPS ε={r['epsilon']:g}, C={r['concentration']:g}")
+    for ax, k in zip(axes, names):
+        ax.set_xscale("log")
+        if k != "Tr_over_Tt":
+            ax.set_yscale("log")
+        ax.set_xlabel("friction coefficient μ")
+        ax.set_ylabel(labels[k])
+        ax.grid(True, which="both", alpha=0.3)
+    handles, seen = [], set()
+    for h, lab in zip(*axes[0].get_legend_handles_labels()):
+        if lab not in seen:
+            seen.add(lab)
+            handles.append((h, lab))
+    axes[0].legend(*zip(*handles), fontsize=6)
+    fig.suptitle("finite friction: theory (lines; B = 0, K = ½) against LAMMPS (points)")
+    fig.tight_layout()
+    path = out / "friction.png"
+    write_file(path, render=lambda p: fig.savefig(p, dpi=120, format="png"))
+    return path
+
+
 def redraw(folder: Path) -> list[Path]:
     """Redraw the figures from a folder's committed ``dem.csv`` and ``dem.json``."""
     points = json.loads((folder / "dem.json").read_text())["points"]
-    return [*figures(load(folder / "dem.csv"), folder), distributions(points, folder)]
+    rows = load(folder / "dem.csv")
+    return [*figures(rows, folder), friction_figure(rows, folder), distributions(points, folder)]
