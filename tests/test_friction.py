@@ -178,3 +178,31 @@ def test_bad_contact_input_names_the_parameter(kw, message):
     with pytest.raises(ValueError, match=None) as err:
         roughdisks.evaluate(0.8, 0.5, **{"model": "exact", **kw})
     assert message in str(err.value)
+
+
+def test_cli_evaluate_takes_the_contact_law(capsys):
+    from roughdisks.cli import main
+
+    assert main(["evaluate", "--model", "exact", "--mu", "0.3", "--B", "-0.2", "--K", "0.4", "--json"]) == 0
+    import json
+
+    got = json.loads(capsys.readouterr().out)
+    ref = roughdisks.evaluate(0.8, 0.5, model="exact", mu=0.3, B=-0.2, K=0.4)
+    assert got["mu"] == 0.3 and got["T21_star"] == pytest.approx(float(ref.T21_star), rel=1e-15)
+    assert main(["evaluate", "--model", "exact", "--mu", "0", "--json"]) == 0
+    assert json.loads(capsys.readouterr().out)["w_prime"] is None  # NaN: no torque
+
+
+@pytest.mark.parametrize("argv,message", [
+    (["--mu", "0.3"], "need model 'exact'"), (["--model", "exact", "--mu", "-1"], "mu must be in [0, inf]"),
+    (["--model", "exact", "--mu", "abc"], "--mu: must be a number or inf"),
+    (["--model", "exact", "--K", "2"], "K must be in (0, 1]"),
+])
+def test_cli_contact_errors_are_one_line(argv, message, capsys):
+    from roughdisks.cli import main
+
+    with pytest.raises(SystemExit) as done:
+        main(["evaluate", *argv])
+    assert done.value.code == 2
+    err = capsys.readouterr().err
+    assert message in err and err.count("\n") == 1

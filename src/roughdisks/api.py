@@ -31,7 +31,6 @@ def _as_float_array(name: str, value) -> np.ndarray:
     None, masked arrays (their mask would be lost: fill them first), and
     integers too large for a float.
     """
-    message = f"{name} must be a real number or an array of real numbers; got {value!r}"
     if isinstance(value, np.ma.MaskedArray):
         raise ValueError(f"{name} is a masked array; pass numpy.ma.filled({name}, numpy.nan) so that "
                          "masked points give NaN")
@@ -47,8 +46,8 @@ def _as_float_array(name: str, value) -> np.ndarray:
         return raw.astype(np.float64, copy=False)
     except OverflowError:
         raise ValueError(f"{name} must be a finite real number; got an integer too large for a float") from None
-    except (TypeError, ValueError):
-        raise ValueError(message) from None
+    except (TypeError, ValueError):  # the message only now: repr of a large array costs milliseconds
+        raise ValueError(f"{name} must be a real number or an array of real numbers; got {value!r}") from None
 
 
 def _holds_bool(value) -> bool:

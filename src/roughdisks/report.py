@@ -44,10 +44,12 @@ class Settings:
     mc_sizes: tuple = (10**4, 10**6)
     quadrature_eps: tuple = (0.8,)
     derive_repeats: int = 3
+    friction_points: int = 10**5
+    friction_distinct: int = 300
 
 
 QUICK = Settings(points=10**4, repeats=3, scalar_calls=200, grid=11, mc_sizes=(10**3, 10**4),
-                 quadrature_eps=(), derive_repeats=0)
+                 quadrature_eps=(), derive_repeats=0, friction_points=10**3, friction_distinct=10)
 
 
 @dataclass
@@ -250,7 +252,27 @@ def machine() -> str:
             f"numpy {np.__version__}, sympy {sympy.__version__}, {time.strftime('%Y-%m-%d')}")
 
 
-def render_markdown(rows, tg, dt, s: Settings, others=()) -> str:
+def friction_measures(s: Settings, rng) -> dict:
+    """Walton's law (evaluate(model="exact", mu=...)): time against exact on the same
+    points, with at most 100 distinct (eps, mu) and with all distinct; its error at
+    mu = 1e300 against exact (the infinite-friction limit)."""
+    n, m = s.friction_points, s.friction_distinct
+    eps, C = rng.uniform(0, 1, n), rng.uniform(0.05, 0.85, n)
+    combos = rng.integers(0, 100, n)
+    eps100, mu100 = rng.uniform(0, 1, 100)[combos], 10 ** rng.uniform(-2, 1, 100)[combos]
+    mu_m = 10 ** rng.uniform(-2, 1, m)
+    t_exact = median_time(lambda: evaluate(eps, C, model="exact"), 1, s.repeats)
+    t_100 = median_time(lambda: evaluate(eps100, C, model="exact", mu=mu100), 1, max(1, s.repeats // 2))
+    t_exact_m = median_time(lambda: evaluate(eps[:m], C[:m], model="exact"), 10, s.repeats)
+    t_m = median_time(lambda: evaluate(eps[:m], C[:m], model="exact", mu=mu_m), 1, max(1, s.repeats // 2))
+    grid = np.linspace(0, 1, s.grid)
+    ref, lim = evaluate(grid, 0.5, model="exact"), evaluate(grid, 0.5, model="exact", mu=1e300, B=1e-300)
+    err = max(float(np.max(np.abs(getattr(lim, o) / getattr(ref, o) - 1))) for o in OUTPUTS)
+    return {"n": n, "m": m, "t_exact": t_exact / n, "t_100": t_100 / n, "ratio_100": t_100 / t_exact,
+            "t_distinct": t_m / m, "ratio_distinct": t_m / t_exact_m, "err_limit": err}
+
+
+def render_markdown(rows, tg, dt, s: Settings, others=(), friction=None) -> str:
     lines = [
         "# Speed against error", "",
         f"Machine: {machine()}.",
@@ -282,6 +304,20 @@ def render_markdown(rows, tg, dt, s: Settings, others=()) -> str:
         for row in others:
             lines.append(f"| `{row.name}` | {row.t_evaluate * 1e9:.3g} | {row.t_scalar['evaluate'] * 1e6:.3g} "
                          f"| {row.t_evaluate / t_exact:.2g} |")
+    if friction:
+        fr = friction
+        lines += ["", "## Friction: Walton's law at run time", "",
+                  "`evaluate(eps, C, model=\"exact\", mu=..., B=..., K=...)` (roughdisks.friction): eq 14 and "
+                  "eq 9 solved once per distinct (eps, mu, B, K), by theta quadrature of the generated alpha "
+                  "integrals. Times per point, vectorised, medians; × `exact` on the same points.", "",
+                  "| case | ns/point | × `exact` |", "|---|---|---|",
+                  f"| `exact`, μ = ∞ ({fr['n']:.0e} points) | {fr['t_exact'] * 1e9:.3g} | 1 |",
+                  f"| Walton, {fr['n']:.0e} points, 100 distinct (ε, μ) | {fr['t_100'] * 1e9:.3g} "
+                  f"| {fr['ratio_100']:.3g} |",
+                  f"| Walton, {fr['m']} points, all distinct (ε, μ) | {fr['t_distinct'] * 1e9:.3g} "
+                  f"| {fr['ratio_distinct']:.3g} |", "",
+                  f"Infinite-friction limit: μ = 1e300 against `exact`, worst relative error over the outputs "
+                  f"and {s.grid} values of ε: {fr['err_limit']:.2g}."]
     lines += ["", "## Targets", "", "| measure | value | target |", "|---|---|---|"]
     for k, (v, t) in tg.items():
         lines.append(f"| {k} | {v:.3g} | {'' if t is None else f'≤ {t:g}'} |")
@@ -344,9 +380,13 @@ def run(out_dir: Path, s: Settings = Settings(), progress=print) -> list[Path]:
     mark_pareto(rows)
     progress("targets ...")
     tg = targets(s, rng)
+    progress("friction (Walton's law) ...")
+    fr = friction_measures(s, rng)
+    tg["Walton's law, ≤ 100 distinct (ε, μ): × exact"] = (fr["ratio_100"], 3)
+    tg["Walton's law, distinct points: × exact"] = (fr["ratio_distinct"], 50)
     progress("derivation cost ...")
     dt = derive_times(s)
     with OutputFolder(out_dir) as stage:
         plot(rows, stage / "speed_vs_error.png")
-        write_file(stage / "report.md", render_markdown(rows, tg, dt, s, others))
+        write_file(stage / "report.md", render_markdown(rows, tg, dt, s, others, fr))
     return [out_dir / "report.md", out_dir / "speed_vs_error.png"]
