@@ -206,3 +206,46 @@ def test_cli_contact_errors_are_one_line(argv, message, capsys):
     assert done.value.code == 2
     err = capsys.readouterr().err
     assert message in err and err.count("\n") == 1
+
+
+def _scene(material, **scene):
+    return {"scene": {"name": "friction", "outputs": ["T21_star", "Tr_over_Tt"], **({"model": "exact"} | scene)},
+            "material": {"epsilon": [0.6, 0.8], **material}, "flow": {"concentration": [0.3, 0.5]},
+            "output": {"formats": ["csv", "json"]}}
+
+
+def test_a_scene_runs_every_contact_combination(tmp_path):
+    import csv
+
+    from roughdisks.scene import parse_scene, run
+
+    sc = parse_scene(_scene({"mu": [0.1, math.inf], "B": {"start": -0.5, "stop": 0.0, "count": 2}}), base=tmp_path)
+    assert sc.contact == ((0.1, -0.5, 0.5), (0.1, 0.0, 0.5), (math.inf, -0.5, 0.5), (math.inf, 0.0, 0.5))
+    run(sc, progress_bar=False, echo=lambda *a: None)
+    with open(sc.out_dir / "results.csv", encoding="utf-8") as fh:
+        rows = list(csv.DictReader(fh))
+    assert len(rows) == 4 * 2 * 2
+    for r in rows[::3]:
+        mu, B = (float(x.split("=")[1]) for x in r["model"].strip("exact()").split(",")[:2])
+        ref = roughdisks.evaluate(float(r["epsilon"]), float(r["concentration"]), model="exact", mu=mu, B=B)
+        assert float(r["T21_star"]) == pytest.approx(float(ref.T21_star), rel=1e-12)  # root iterations differ
+
+
+@pytest.mark.parametrize("material,scene,message", [
+    ({"mu": 0.3}, {"model": "paper"}, 'scene.model: expected model = "exact"'),
+    ({"mu": -0.3}, {}, "material.mu: expected a number in [0, inf]"),
+    ({"K": [0.5, 1.5]}, {}, "material.K[1]: expected a number in (0, 1]"),
+    ({"B": "rough"}, {}, "material.B: expected a number, a list"),
+])
+def test_scene_contact_errors_name_the_key(material, scene, message):
+    from roughdisks.scene import SceneError, parse_scene
+
+    with pytest.raises(SceneError) as err:
+        parse_scene(_scene(material, **scene))
+    assert message in str(err.value)
+
+
+def test_a_scene_with_the_report_law_spelled_out_runs_the_generated_model():
+    from roughdisks.scene import parse_scene
+
+    assert parse_scene(_scene({"mu": math.inf, "B": 0, "K": 0.5}, model="paper")).contact == ()

@@ -9,6 +9,9 @@ A scene is a TOML file::
 
     [material]
     epsilon = 0.5                  # a number, a list, or { start = 0, stop = 1, count = 11 }
+    mu = [0.1, 0.5]                # optional contact law (Walton's): friction in [0, inf],
+    B = 0.0                        #   slip ratio in [-1, 1], K in (0, 1]; a number, list or
+    K = 0.5                        #   range each, every combination run; needs model = "exact"
 
     [geometry]                     # needed for T21 and T22 only
     D = 5.0                        # disk diameter (m)
@@ -57,7 +60,7 @@ DIMENSIONAL = {"T21": "T21_star", "T22": "T22_star"}
 FORMATS = ("csv", "json", "png")
 KEYS = {
     "scene": {"name", "outputs", "accuracy", "model", "models"},
-    "material": {"epsilon"},
+    "material": {"epsilon", "mu", "B", "K"},
     "geometry": {"D", "d", "rho_s"},
     "flow": {"concentration", "shear_rate", "Co"},
     "output": {"dir", "formats", "chunks"},
@@ -100,6 +103,8 @@ class Scene:
     out_dir: Path = Path("roughdisks-scene")
     formats: tuple[str, ...] = FORMATS
     chunks: int | None = None
+    #: (mu, B, K) combinations of Walton's law; () is the report's law (mu = inf, B = 0, K = 1/2)
+    contact: tuple[tuple[float, float, float], ...] = ()
 
     @property
     def star_outputs(self) -> tuple[str, ...]:
@@ -115,7 +120,8 @@ def _fail(where: str, key: str, expected: str, got) -> SceneError:
 
 def _number(where, key, value, lo=-math.inf, hi=math.inf, lo_open=False, hi_open=False):
     rng = f"{'(' if lo_open else '['}{format_bound(lo)}, {format_bound(hi)}{')' if hi_open else ']'}"
-    if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
+    finite = math.isfinite(value) or (value == math.inf == hi and not hi_open) if isinstance(value, float) else True
+    if isinstance(value, bool) or not isinstance(value, (int, float)) or not finite:
         raise _fail(where, key, f"a number in {rng}", value)
     if value < lo or value > hi or (lo_open and value == lo) or (hi_open and value == hi):
         raise _fail(where, key, f"a number in {rng}", value)
@@ -193,6 +199,8 @@ def parse_scene(data: dict, where: str = "scene", base: Path | None = None) -> S
         raise _fail(where, "flow.concentration", f"area concentrations in (0, {Co:g})", "missing")
     concentration = _values(where, "flow.concentration", flow["concentration"], 0.0, Co, True, True)
 
+    contact = _contact(where, mat, models, chunks=out.get("chunks"))
+
     dims = {}
     needs_dims = any(o in DIMENSIONAL for o in outputs)
     for table, key in (("geometry", "D"), ("geometry", "d"), ("geometry", "rho_s"), ("flow", "shear_rate")):
@@ -215,7 +223,7 @@ def parse_scene(data: dict, where: str = "scene", base: Path | None = None) -> S
     if not isinstance(name, str):
         raise _fail(where, "scene.name", "a string", name)
     points = epsilon.size * concentration.size
-    need = points * BYTES_PER_POINT * max(1, len(models))
+    need = points * BYTES_PER_POINT * max(1, len(models), len(contact))
     if chunks is None and need > MEMORY_BUDGET:
         raise _fail(where, "output.chunks", f"a chunk size: {epsilon.size} x {concentration.size} = {points} points "
                     f"need about {need / 2**30:.1f} GiB in memory (limit {MEMORY_BUDGET / 2**30:g} GiB unchunked)",
@@ -223,7 +231,32 @@ def parse_scene(data: dict, where: str = "scene", base: Path | None = None) -> S
     path = Path(out_dir)
     return Scene(name=name, outputs=tuple(dict.fromkeys(outputs)), epsilon=epsilon, concentration=concentration,
                  Co=Co, accuracy=accuracy, models=models, out_dir=path if base is None else base / path,
-                 formats=tuple(dict.fromkeys(formats)), chunks=chunks, **dims)
+                 formats=tuple(dict.fromkeys(formats)), chunks=chunks, contact=contact, **dims)
+
+
+def _contact(where, mat, models, chunks) -> tuple:
+    """Every (mu, B, K) combination of material.mu, .B, .K; () when none is given or all
+    are the report's.  Walton's law is evaluated for model "exact" only, unchunked."""
+    if not {"mu", "B", "K"} & set(mat):
+        return ()
+    values = [_values(where, f"material.{k}", mat.get(k, d), lo, hi, lo_open, False)
+              for k, d, lo, hi, lo_open in (("mu", math.inf, 0.0, math.inf, False), ("B", 0.0, -1.0, 1.0, False),
+                                            ("K", 0.5, 0.0, 1.0, True))]
+    combos = tuple(dict.fromkeys((float(m), float(b), float(k)) for m in values[0] for b in values[1]
+                                 for k in values[2]))
+    if combos == ((math.inf, 0.0, 0.5),):
+        return ()
+    if models != ("exact",):
+        raise _fail(where, "scene.model", 'model = "exact" (material.mu, B, K other than the report\'s are '
+                    "evaluated with Walton's law for the exact model only)", list(models) or "accuracy")
+    if chunks is not None:
+        raise _fail(where, "output.chunks", "no chunks with material.mu, B, K (Walton's law runs in memory)", chunks)
+    return combos
+
+
+def contact_label(mu: float, B: float, K: float) -> str:
+    """The model column of a Walton's-law combination."""
+    return f"exact(mu={mu:g},B={B:g},K={K:g})"
 
 
 def load_scene(path: str | Path | None = None) -> Scene:
@@ -378,7 +411,10 @@ def _plot(path: Path, scene: Scene, models_results):
                     ref = by_model[reference]["values"][o][i]
                     axes[1].plot(scene.concentration, 100 * (res["values"][o][i] / ref - 1), ls,
                                  label=f"{o} ε={scene.epsilon[i]:g}: {model} / {reference} − 1")
-    _simulation_points(scene, stresses, axes, reference if compare else None)
+    from .models import available_models
+
+    # LAMMPS over theory only against a generated model (the dataset's points here are mu = inf)
+    _simulation_points(scene, stresses, axes, reference if compare and reference in available_models() else None)
     unit = UNITS.get(stresses[0], "units of ρs d C D² γ²" if stresses[0].endswith("_star") else "dimensionless")
     ax.set_ylabel(f"{', '.join(stresses)} [{unit}]")
     ax.set_yscale("log")
@@ -454,6 +490,8 @@ def run(scene: Scene, progress_bar: bool = True, echo=print) -> dict:
     """Choose, derive, evaluate and write one scene; returns what was done."""
     from tqdm import tqdm
 
+    if scene.contact:
+        return _run_contact(scene, echo)
     choices = choose_model(scene)
     check_folder(scene.out_dir)  # before any computing
     bar = tqdm(desc="deriving", unit="step", delay=1.0, disable=not progress_bar, leave=False)
@@ -491,7 +529,36 @@ def run(scene: Scene, progress_bar: bool = True, echo=print) -> dict:
         results.append((model, {"why": why, "outputs": list(scene.outputs), "values": values, "blocks": blocks,
                                 "executed": derived[model].executed, "cached": derived[model].cached}))
 
-    # build the whole output folder beside the target, then swap it in
+    return _write(scene, results, progress_bar, echo)
+
+
+def _run_contact(scene: Scene, echo) -> dict:
+    """A scene with Walton's law: every (mu, B, K) combination through roughdisks.evaluate."""
+    from .api import evaluate
+
+    check_folder(scene.out_dir)
+    E, C = np.meshgrid(scene.epsilon, scene.concentration, indexing="ij")
+    results = []
+    for mu, B, K in scene.contact:
+        raw = evaluate(E, C, model="exact", Co=scene.Co, mu=mu, B=B, K=K).as_dict()
+        values = {}
+        for o in scene.outputs:
+            value = raw[DIMENSIONAL.get(o, o)]
+            if o in DIMENSIONAL:
+                value = scene.rho_s * scene.d * C * scene.D**2 * scene.shear_rate**2 * value
+            values[o] = value
+
+        def blocks(values=values):
+            yield E, C, values
+
+        results.append((contact_label(mu, B, K), {
+            "why": "named in the scene, Walton's law", "outputs": list(scene.outputs), "values": values,
+            "blocks": blocks, "executed": [], "cached": [], "contact": {"mu": mu if math.isfinite(mu) else "inf", "B": B, "K": K}}))
+    return _write(scene, results, False, echo)
+
+
+def _write(scene: Scene, results, progress_bar: bool, echo) -> dict:
+    """Write the scene's files (built beside the output folder, then swapped in) and report."""
     written = []
     folder = OutputFolder(scene.out_dir)
     with folder as tmp:
@@ -503,6 +570,7 @@ def run(scene: Scene, progress_bar: bool = True, echo=print) -> dict:
                    "concentration": scene.concentration.tolist(), "Co": scene.Co,
                    "units": {o: UNITS.get(o, "dimensionless") for o in scene.outputs},
                    "models": {m: {"why": r["why"], "steps_derived": r["executed"], "steps_cached": r["cached"],
+                                  **({"contact": r["contact"]} if "contact" in r else {}),
                                   "values": None if r["values"] is None else
                                   {o: np.asarray(v).tolist() for o, v in r["values"].items()}}
                               for m, r in results}}
@@ -513,7 +581,10 @@ def run(scene: Scene, progress_bar: bool = True, echo=print) -> dict:
             written.append("stresses.png")
     out = scene.out_dir
     for model, res in results:
-        echo(f"{model}: {res['why']}; steps derived: {', '.join(res['executed']) or 'none (all cached)'}")
+        if "contact" in res:  # evaluated by roughdisks.friction: nothing derived
+            echo(f"{model}: {res['why']}")
+        else:
+            echo(f"{model}: {res['why']}; steps derived: {', '.join(res['executed']) or 'none (all cached)'}")
     echo(summary(scene, results))
     echo(f"wrote {', '.join(str(out / n) for n in written)}")
     if folder.kept:
