@@ -249,3 +249,11 @@ def test_a_scene_with_the_report_law_spelled_out_runs_the_generated_model():
     from roughdisks.scene import parse_scene
 
     assert parse_scene(_scene({"mu": math.inf, "B": 0, "K": 0.5}, model="paper")).contact == ()
+
+
+@pytest.mark.parametrize("kw", [{"mu": 0.0}, {"B": 1.0}])
+def test_elastic_torque_free_collisions_have_no_steady_state(kw):
+    """eps = 1 and no tangential impulse: nothing dissipates, eq 14 has no root (v' -> inf)."""
+    res = roughdisks.evaluate([1.0, 0.999], 0.5, model="exact", **kw)
+    assert all(np.isnan(v[0]) for v in res.as_dict().values())
+    assert res.v_prime[1] > 10  # just below: finite, and large
