@@ -102,19 +102,26 @@ def _reduce_sign(expr: sp.Expr) -> sp.Expr:
     return sp.expand(expr).subs(slip_sign**2, 1).subs(slip_sign**3, slip_sign)
 
 
-def integrands(config: ModelConfig, spin_fluctuation: bool) -> dict[str, dict[str, sp.Expr]]:
+#: what each kind of generated average holds: the momentum and energy averages with
+#: the mean spins (A5, the report's); eq 9's spin average; the momentum and energy
+#: averages with the spin fluctuations too (the closure choice spins="fluctuating")
+KINDS = {"mean": False, "spin": True, "fluct": True}
+
+
+def integrands(config: ModelConfig, kind: str) -> dict[str, dict[str, sp.Expr]]:
     """region -> quantity -> integrand, a polynomial in cos alpha, sin alpha.
 
-    Mean spins (A5): norm (the weight), dM1 = <-V*_BN cos theta + V*_BP sin theta>
-    (eq 19-23), dM2 = <-V*_BN sin theta - V*_BP cos theta> (eq 24-25), dE the
-    translational energy lost (eq 30-32).  With the spin fluctuations (eq 8):
-    norm and spin = (omega*_B - Omega)^2 (eq 9), for one sign pair s_A, s_B.
-    Each is multiplied by the weight: 1, or V_AN for the flux weighting.
+    ``kind`` "mean" (A5, mean spins) and "fluct" (spins Omega + s_A w', Omega + s_B w'
+    of eq 8, one sign pair): norm (the weight), dM1 = <-V*_BN cos theta + V*_BP sin
+    theta> (eq 19-23), dM2 = <-V*_BN sin theta - V*_BP cos theta> (eq 24-25), dE the
+    translational energy lost (eq 30-32).  ``kind`` "spin": norm and spin =
+    (omega*_B - Omega)^2 (eq 9), for one sign pair.  Each is multiplied by the
+    weight: 1, or V_AN for the flux weighting.
     """
     out = {}
-    for region, s in post_states(spin_fluctuation).items():
+    for region, s in post_states(KINDS[kind]).items():
         wgt = s["V_AN"] if config.weighting == "flux" else sp.Integer(1)
-        if spin_fluctuation:
+        if kind == "spin":
             q = {"norm": wgt, "spin": (s["omega_B_star"] - s["Omega"]) ** 2 * wgt}
         else:
             loss = (s["V_AN"] ** 2 + s["V_AP"] ** 2 - s["V_AN_star"] ** 2 - s["V_AP_star"] ** 2
@@ -153,7 +160,7 @@ def moment_symbols(region: str) -> dict[tuple[int, int], sp.Symbol]:
     return {(p, q): sp.Symbol(f"{letter}{p}{q}_{region}", real=True) for p, q in MONOMIALS}
 
 
-def theta_integrands(config: ModelConfig, spin_fluctuation: bool) -> dict[str, sp.Expr]:
+def theta_integrands(config: ModelConfig, kind: str) -> dict[str, sp.Expr]:
     """quantity -> the alpha integral over the whole collision arc.
 
     The stick integrand is linear in the moments, the slide one linear in the
@@ -163,9 +170,9 @@ def theta_integrands(config: ModelConfig, spin_fluctuation: bool) -> dict[str, s
     times each piece's slip sign).  The sliding integrand is written in V_AN and
     g, not cos and sin: for large mu the sliding pieces hug the collision edge,
     where V_AN ~ 1/mu, and mu^2 V_AN^2 must not come from cancelling moments."""
-    regions = integrands(config, spin_fluctuation)
+    regions = integrands(config, kind)
     x0, y0, _ = apex_and_slip()
-    if not spin_fluctuation:  # mean spins: the apex of A5
+    if not KINDS[kind]:  # mean spins: the apex of A5
         y0 = y0.subs(w, 0)
     stick, slide, signed = (moment_symbols(k) for k in ("stick", "slide", "signed"))
     out = {}
@@ -243,13 +250,16 @@ def render(config: ModelConfig) -> str:
         _function("moments", "m, h", [], moments,
                   "int cos^p(alpha) sin^q(alpha) dalpha over [m - h, m + h], as the tuple\n"
                   f"    ({', '.join(names)}) (M<p><q>).", as_tuple=True),
-        _function("mean", piece_args, unpack, theta_integrands(config, False),
+        _function("mean", piece_args, unpack, theta_integrands(config, "mean"),
                   "The alpha integrals over the collision arc, mean spins (A5), at one theta:\n"
                   f"    norm = int {weight}, dM1, dM2, dE = int ({weight}) x (eq 19-25, 30-32), per unit mass,\n"
                   "    units sqrt(2) v' = D = 1.  M_stick: the moments of cos^p sin^q summed over the\n"
                   "    sticking pieces of the arc; N_slide, N_signed: of V_AN^p g^q over the sliding ones,\n"
                   "    unsigned and times their slip sign."),
-        _function("spin", f"{piece_args}, w_prime, s_A, s_B", unpack, theta_integrands(config, True),
+        _function("fluct", f"{piece_args}, w_prime, s_A, s_B", unpack, theta_integrands(config, "fluct"),
+                  "As `mean`, with spins Omega + s_A w, Omega + s_B w (eq 8), w = w' D / (sqrt(2) v'),\n"
+                  "    one sign pair (the closure choice spins='fluctuating')."),
+        _function("spin", f"{piece_args}, w_prime, s_A, s_B", unpack, theta_integrands(config, "spin"),
                   "As `mean`, with spins Omega + s_A w, Omega + s_B w (eq 8), w = w' D / (sqrt(2) v'):\n"
                   f"    norm = int {weight}, spin = int ({weight}) (omega*_B - Omega)^2 (eq 9), in units (sqrt(2) v'/D)^2."),
     ]

@@ -1,7 +1,7 @@
 # ---------------------------------------------------------------------------
 # GENERATED FILE -- DO NOT EDIT.  Regenerate with:  roughdisks derive
 # Model: exact (B=0;K=1/2;asin=exact;averages=derived;contact=rough;maclaurin_terms=4;name=exact;r_order=None;trig=exact;weighting=uniform)
-# SymPy 1.14.0; derivation inputs sha256: 2d5587df1993828a6053d19907655426c610084b79dce2ff39307bbd7f14315d
+# SymPy 1.14.0; derivation inputs sha256: 9ab6ddb02afc8746174800af11c3618080eb470a5fac9018f05cc7e93c0f5cba
 # Operation count (after CSE): R: 16, v_prime: 12, w_prime: 17, delta_M1: 2, delta_M2: 87, delta_E: 15, T21_star: 22, T22_star: 98, Tr_over_Tt: 17, evaluate: 115, derivatives: 211
 # ---------------------------------------------------------------------------
 """Constitutive relations of the 'exact' model (Shen & Hopkins, rough disks).
@@ -33,7 +33,7 @@ import numpy
 MODEL = 'exact'
 CONFIG = {'name': 'exact', 'asin': 'exact', 'trig': 'exact', 'maclaurin_terms': '4', 'r_order': 'None', 'K': '1/2', 'B': '0', 'averages': 'derived', 'weighting': 'uniform', 'contact': 'rough'}
 SYMPY_VERSION = '1.14.0'
-INPUTS_SHA256 = '2d5587df1993828a6053d19907655426c610084b79dce2ff39307bbd7f14315d'
+INPUTS_SHA256 = '9ab6ddb02afc8746174800af11c3618080eb470a5fac9018f05cc7e93c0f5cba'
 OPERATION_COUNT = {'R': 16, 'v_prime': 12, 'w_prime': 17, 'delta_M1': 2, 'delta_M2': 87, 'delta_E': 15, 'T21_star': 22, 'T22_star': 98, 'Tr_over_Tt': 17, 'evaluate': 115, 'derivatives': 211}
 OUTPUTS = ('R', 'v_prime', 'w_prime', 'delta_M1', 'delta_M2', 'delta_E', 'T21_star', 'T22_star', 'Tr_over_Tt')
 

@@ -1,7 +1,7 @@
 # ---------------------------------------------------------------------------
 # GENERATED FILE -- DO NOT EDIT.  Regenerate with:  roughdisks derive
 # Model: maclaurin6 (B=0;K=1/2;asin=linear;averages=derived;contact=rough;maclaurin_terms=6;name=maclaurin6;r_order=2;trig=maclaurin;weighting=uniform)
-# SymPy 1.14.0; derivation inputs sha256: 04741e2906e3ddd5baf989625500b9a7ef154d61ae9e5b6d82e28122205132b4
+# SymPy 1.14.0; derivation inputs sha256: 50f50059b375b2829f3be454941ce7ae673f1600c7006e39193f6293e864cb61
 # Operation count (after CSE): R: 16, v_prime: 12, w_prime: 17, delta_M1: 2, delta_M2: 19, delta_E: 15, T21_star: 22, T22_star: 29, Tr_over_Tt: 17, evaluate: 49, derivatives: 78
 # ---------------------------------------------------------------------------
 """Constitutive relations of the 'maclaurin6' model (Shen & Hopkins, rough disks).
@@ -33,7 +33,7 @@ import numpy
 MODEL = 'maclaurin6'
 CONFIG = {'name': 'maclaurin6', 'asin': 'linear', 'trig': 'maclaurin', 'maclaurin_terms': '6', 'r_order': '2', 'K': '1/2', 'B': '0', 'averages': 'derived', 'weighting': 'uniform', 'contact': 'rough'}
 SYMPY_VERSION = '1.14.0'
-INPUTS_SHA256 = '04741e2906e3ddd5baf989625500b9a7ef154d61ae9e5b6d82e28122205132b4'
+INPUTS_SHA256 = '50f50059b375b2829f3be454941ce7ae673f1600c7006e39193f6293e864cb61'
 OPERATION_COUNT = {'R': 16, 'v_prime': 12, 'w_prime': 17, 'delta_M1': 2, 'delta_M2': 19, 'delta_E': 15, 'T21_star': 22, 'T22_star': 29, 'Tr_over_Tt': 17, 'evaluate': 49, 'derivatives': 78}
 OUTPUTS = ('R', 'v_prime', 'w_prime', 'delta_M1', 'delta_M2', 'delta_E', 'T21_star', 'T22_star', 'Tr_over_Tt')
 

@@ -1,7 +1,7 @@
 # ---------------------------------------------------------------------------
 # GENERATED FILE -- DO NOT EDIT.  Regenerate with:  roughdisks derive
 # Model: series_r4 (B=0;K=1/2;asin=exact;averages=derived;contact=rough;maclaurin_terms=4;name=series_r4;r_order=4;trig=exact;weighting=uniform)
-# SymPy 1.14.0; derivation inputs sha256: f0fca81b7cbdeea813be74ec7fcc84767a7d86f0f3e9c9bcc31b46c49be655eb
+# SymPy 1.14.0; derivation inputs sha256: 85fe6372ac1c421b69d844c27c2b1418ca73469c7cb424cd45ac5990d80e7a99
 # Operation count (after CSE): R: 16, v_prime: 12, w_prime: 17, delta_M1: 2, delta_M2: 24, delta_E: 15, T21_star: 22, T22_star: 33, Tr_over_Tt: 17, evaluate: 57, derivatives: 94
 # ---------------------------------------------------------------------------
 """Constitutive relations of the 'series_r4' model (Shen & Hopkins, rough disks).
@@ -35,7 +35,7 @@ import numpy
 MODEL = 'series_r4'
 CONFIG = {'name': 'series_r4', 'asin': 'exact', 'trig': 'exact', 'maclaurin_terms': '4', 'r_order': '4', 'K': '1/2', 'B': '0', 'averages': 'derived', 'weighting': 'uniform', 'contact': 'rough'}
 SYMPY_VERSION = '1.14.0'
-INPUTS_SHA256 = 'f0fca81b7cbdeea813be74ec7fcc84767a7d86f0f3e9c9bcc31b46c49be655eb'
+INPUTS_SHA256 = '85fe6372ac1c421b69d844c27c2b1418ca73469c7cb424cd45ac5990d80e7a99'
 OPERATION_COUNT = {'R': 16, 'v_prime': 12, 'w_prime': 17, 'delta_M1': 2, 'delta_M2': 24, 'delta_E': 15, 'T21_star': 22, 'T22_star': 33, 'Tr_over_Tt': 17, 'evaluate': 57, 'derivatives': 94}
 OUTPUTS = ('R', 'v_prime', 'w_prime', 'delta_M1', 'delta_M2', 'delta_E', 'T21_star', 'T22_star', 'Tr_over_Tt')
 

@@ -1,7 +1,7 @@
 # ---------------------------------------------------------------------------
 # GENERATED FILE -- DO NOT EDIT.  Regenerate with:  roughdisks derive
 # Model: series_r8 (B=0;K=1/2;asin=exact;averages=derived;contact=rough;maclaurin_terms=4;name=series_r8;r_order=8;trig=exact;weighting=uniform)
-# SymPy 1.14.0; derivation inputs sha256: ce09057a4c21a89fc27522af5570d92618d55f4943ace04f6f079dc18633b0e2
+# SymPy 1.14.0; derivation inputs sha256: e480ca5f9828d49030575636df15d24d2b2ea09c631c0e3f8a9d008c24cf71bf
 # Operation count (after CSE): R: 16, v_prime: 12, w_prime: 17, delta_M1: 2, delta_M2: 34, delta_E: 15, T21_star: 22, T22_star: 43, Tr_over_Tt: 17, evaluate: 73, derivatives: 131
 # ---------------------------------------------------------------------------
 """Constitutive relations of the 'series_r8' model (Shen & Hopkins, rough disks).
@@ -39,7 +39,7 @@ import numpy
 MODEL = 'series_r8'
 CONFIG = {'name': 'series_r8', 'asin': 'exact', 'trig': 'exact', 'maclaurin_terms': '4', 'r_order': '8', 'K': '1/2', 'B': '0', 'averages': 'derived', 'weighting': 'uniform', 'contact': 'rough'}
 SYMPY_VERSION = '1.14.0'
-INPUTS_SHA256 = 'ce09057a4c21a89fc27522af5570d92618d55f4943ace04f6f079dc18633b0e2'
+INPUTS_SHA256 = 'e480ca5f9828d49030575636df15d24d2b2ea09c631c0e3f8a9d008c24cf71bf'
 OPERATION_COUNT = {'R': 16, 'v_prime': 12, 'w_prime': 17, 'delta_M1': 2, 'delta_M2': 34, 'delta_E': 15, 'T21_star': 22, 'T22_star': 43, 'Tr_over_Tt': 17, 'evaluate': 73, 'derivatives': 131}
 OUTPUTS = ('R', 'v_prime', 'w_prime', 'delta_M1', 'delta_M2', 'delta_E', 'T21_star', 'T22_star', 'Tr_over_Tt')
 

@@ -1,7 +1,7 @@
 # ---------------------------------------------------------------------------
 # GENERATED FILE -- DO NOT EDIT.  Regenerate with:  roughdisks derive
 # Model: walton (B=0;K=1/2;asin=exact;averages=derived;contact=walton;maclaurin_terms=4;name=walton;r_order=None;trig=exact;weighting=uniform)
-# SymPy 1.14.0; derivation inputs sha256: 44acb422439977f440d2ff9ccc32128fe995787172f5112a318aaae1ed2ba967
+# SymPy 1.14.0; derivation inputs sha256: db3f136601fe515cb88e04d3af44c0de206616012cc8aeff4c99ba01d2d74192
 # ---------------------------------------------------------------------------
 """Walton's contact law (friction mu, roughness B, inertia K) in the collision averages.
 
@@ -16,7 +16,7 @@ import numpy
 MODEL = 'walton'
 CONFIG = {'name': 'walton', 'asin': 'exact', 'trig': 'exact', 'maclaurin_terms': '4', 'r_order': 'None', 'K': '1/2', 'B': '0', 'averages': 'derived', 'weighting': 'uniform', 'contact': 'walton'}
 SYMPY_VERSION = '1.14.0'
-INPUTS_SHA256 = '44acb422439977f440d2ff9ccc32128fe995787172f5112a318aaae1ed2ba967'
+INPUTS_SHA256 = 'db3f136601fe515cb88e04d3af44c0de206616012cc8aeff4c99ba01d2d74192'
 MONOMIALS = ((0, 0), (0, 1), (0, 2), (0, 3), (1, 0), (1, 1), (1, 2), (2, 0), (2, 1), (3, 0))
 
 
@@ -133,6 +133,92 @@ def mean(M_stick, N_slide, N_signed, s_theta, c_theta, R, epsilon, mu, K, B):
         'dM1': M10_stick*x2 + N10_signed*(epsilon*x4 + x4) + N10_slide*x2 + x17*(B*x9 + R*x10 + epsilon*x14 + epsilon*x16 + x14 + x16 - x10*x15 - x9) + x8*(K*s_theta - B*x5),
         'dM2': M10_stick*x18 + N10_signed*(-mu*x0 - mu*x1) + N10_slide*x18 + x17*(c_theta*x25*x6 + epsilon*x23*x6 + epsilon*x24 + x20 + x24 - B*x20) + x8*(B*x19 - x19),
         'dE': M00_stick*x36*(4*B*K*x21*x40 + 2*B*x34*x40 + 8*K*x11*x21*x40 + 8*K*x40*x43 + 4*x11*x21*x34*x40 + 4*x11*x21*x40 + 4*x21*x34*x37*x40 + 4*x34*x40*x43 - B*x33*x44 - B*x35*x42 - x26*x33*x45 - x26*x35*x45 - 4*x26*x45 - x35*x37*x44 - x37*x41 - x38*x42 - x41) + M01_stick*(B*K*R + 4*K*R*x21 + 2*R*x21*x34 + R*x34*x37 - K*R - x15*x34 - x22*x37*x39 - x25*x38)/(x38 + x39 + 2) + M02_stick*x36*(2*K + x34 - B*x6 - x34*x37) + M10_stick*(x26*x31 - x31) + N10_signed*(epsilon*x30 + x30) + N11_signed*(epsilon*x29 + x29) + N20_slide*(-1/2*epsilon*x32 - x27*x32 - x28 - 1/4*x32) - M20_stick*x28,
+    }
+
+
+def fluct(M_stick, N_slide, N_signed, s_theta, c_theta, R, epsilon, mu, K, B, w_prime, s_A, s_B):
+    """As `mean`, with spins Omega + s_A w, Omega + s_B w (eq 8), w = w' D / (sqrt(2) v'),
+    one sign pair (the closure choice spins='fluctuating').
+
+    Operation count (after CSE): 387.
+    """
+    M00_stick, M01_stick, M02_stick, M03_stick, M10_stick, M11_stick, M12_stick, M20_stick, M21_stick, M30_stick = M_stick
+    N00_slide, N01_slide, N02_slide, N03_slide, N10_slide, N11_slide, N12_slide, N20_slide, N21_slide, N30_slide = N_slide
+    N00_signed, N01_signed, N02_signed, N03_signed, N10_signed, N11_signed, N12_signed, N20_signed, N21_signed, N30_signed = N_signed
+    x0 = (1/2)*c_theta
+    x1 = epsilon*x0
+    x2 = -x0 - x1
+    x3 = (1/2)*s_theta
+    x4 = mu*x3
+    x5 = K*s_theta
+    x6 = B*x5
+    x7 = 2*K
+    x8 = M01_stick/(x7 + 2)
+    x9 = R*s_theta
+    x10 = w_prime*x5
+    x11 = B*x7
+    x12 = 4*K
+    x13 = R*x12
+    x14 = s_theta**3*x13
+    x15 = c_theta**2
+    x16 = x15*x9
+    x17 = 4*x16
+    x18 = s_A*w_prime
+    x19 = s_B*w_prime
+    x20 = x12*x16
+    x21 = M00_stick/(x12 + 4)
+    x22 = -epsilon*x3 - x3
+    x23 = K*c_theta
+    x24 = B*x23
+    x25 = R*x7
+    x26 = c_theta*x25
+    x27 = w_prime*x23
+    x28 = s_theta**2
+    x29 = R*x28
+    x30 = 4*c_theta*x29
+    x31 = c_theta*x13*x28
+    x32 = epsilon**2
+    x33 = (1/4)*x32
+    x34 = x33 - 1/4
+    x35 = (1/2)*mu
+    x36 = c_theta*x9
+    x37 = mu**2
+    x38 = 8*K
+    x39 = K**2
+    x40 = 4*x39
+    x41 = 1/(x38 + x40 + 4)
+    x42 = B**2
+    x43 = x39*x42
+    x44 = (1/4)*mu
+    x45 = x18*x44
+    x46 = x19*x44
+    x47 = K*w_prime
+    x48 = B*x39
+    x49 = B*x29*x38
+    x50 = x18*x43
+    x51 = x19*x43
+    x52 = 32*K
+    x53 = 16*x39
+    x54 = R**2
+    x55 = x40*x54
+    x56 = x28*x54
+    x57 = 16*x56
+    x58 = s_theta**4
+    x59 = 8*R*x48
+    x60 = s_A**2
+    x61 = w_prime**2
+    x62 = x39*x61
+    x63 = s_B**2
+    x64 = x54*x58
+    x65 = 2*s_A*s_B
+    x66 = x53*x56
+    x67 = x43*x61
+    x68 = 8*x29
+    return {
+        'norm': M00_stick + N00_slide,
+        'dM1': M10_stick*x2 + N10_signed*(epsilon*x4 + x4) + N10_slide*x2 + x21*(epsilon*x17 + epsilon*x20 + s_A*x10 + s_B*x10 + x11*x9 + x14 + x17 + x20 - B*x14 - x18*x6 - x19*x6 - x7*x9) + x8*(K*s_theta - x6),
+        'dM2': M10_stick*x22 + N10_signed*(-mu*x0 - mu*x1) + N10_slide*x22 + x21*(B*x31 + epsilon*x30 + epsilon*x31 + x18*x24 + x19*x24 + x26 + x30 - B*x26 - s_A*x27 - s_B*x27) + x8*(x24 - x23),
+        'dE': M00_stick*(16*B*K*x28*x54 + 8*B*R*s_A*w_prime*x28*x39 + 8*B*R*s_B*w_prime*x28*x39 + 4*B*s_A*s_B*x39*x61 + 8*B*x39*x54 + 2*B*x39*x60*x61 + 2*B*x39*x61*x63 + 8*K*R*s_A*w_prime*x28 + 8*K*R*s_B*w_prime*x28 + 32*K*x15*x28*x54 + 32*K*x54*x58 + 4*R*s_A*w_prime*x39*x42 + 4*R*s_A*w_prime*x39 + 4*R*s_B*w_prime*x39*x42 + 4*R*s_B*w_prime*x39 + 16*x15*x28*x39*x54 + 16*x15*x28*x54 + 16*x28*x39*x42*x54 + 16*x39*x54*x58 - B*x52*x64 - B*x66 - K*x57 - x15*x32*x52*x56 - x15*x32*x57 - x15*x32*x66 - x18*x49 - x18*x59 - x19*x49 - x19*x59 - x42*x53*x64 - x42*x55 - x50*x68 - x51*x68 - x55 - x60*x62 - x60*x67 - x62*x63 - x62*x65 - x63*x67 - x65*x67)/(x52 + x53 + 16) + M01_stick*x41*(2*B*K*R + B*s_A*w_prime*x39 + B*s_B*w_prime*x39 + 8*K*R*x28 + K*s_A*w_prime + K*s_B*w_prime + 4*R*x28*x39 + 2*R*x39*x42 - B*s_A*x47 - B*s_B*x47 - 2*R*x48 - x25 - x29*x40*x42 - x49 - x50 - x51) + M02_stick*x41*(2*K + x39 - x11 - x43) + M10_stick*(x32*x36 - x36) + N10_signed*((1/2)*R*epsilon*mu + (1/2)*R*mu - epsilon*x45 - epsilon*x46 - x45 - x46) + N11_signed*(epsilon*x35 + x35) + N20_slide*(-1/2*epsilon*x37 - x33*x37 - x34 - 1/4*x37) - M20_stick*x34,
     }
 
 

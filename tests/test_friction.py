@@ -257,3 +257,53 @@ def test_elastic_torque_free_collisions_have_no_steady_state(kw):
     res = roughdisks.evaluate([1.0, 0.999], 0.5, model="exact", **kw)
     assert all(np.isnan(v[0]) for v in res.as_dict().values())
     assert res.v_prime[1] > 10  # just below: finite, and large
+
+
+# --------------------------------------------------------------------------- spins="fluctuating" (issue 13)
+
+@pytest.mark.parametrize("eps,K,B", [(0.8, 0.5, 0.0), (0.3, 0.3, -0.5)])
+def test_fluctuating_spins_match_the_A1_matrix_closure(eps, K, B):
+    """mu = inf: references.fluctuating_outputs (A1a-f at every node, spins Omega +- w',
+    eq 14 and eq 9 alternated) against the coupled closure of roughdisks.friction."""
+    from roughdisks.references import fluctuating_outputs
+
+    ref = fluctuating_outputs(eps, C=0.5, K=K, B=B)
+    got = roughdisks.evaluate(eps, 0.5, model="exact", K=K, B=B, spins="fluctuating")
+    for k in ("v_prime", "w_prime", "T21_star", "T22_star", "Tr_over_Tt"):
+        assert getattr(got, k) == pytest.approx(ref[k], rel=1e-11), k
+
+
+@pytest.mark.parametrize("case", CASES[:3])
+def test_fluctuating_averages_agree_with_a_monte_carlo(case):
+    R, eps, mu, B, K, w = case
+    rng = np.random.default_rng(17)
+    n = 400_000
+    th = rng.uniform(0, np.pi, n)
+    a2 = np.arccos(R * np.sin(2 * th))
+    al = a2 * rng.uniform(-1, 1, n)
+    wt = a2 / a2.mean()
+    VAN = np.cos(al) - R * np.sin(2 * th)
+    VAP = 2 * R * np.sin(th) ** 2 + np.sin(al)
+    sA, sB = rng.choice([-1.0, 1.0], n), rng.choice([-1.0, 1.0], n)
+    vAN, vAP, vBN, vBP, *_ = walton_map(VAN, VAP, -R + sA * w, -R + sB * w, K, eps, B, mu)
+    samples = {"dM1": -vBN * np.cos(th) + vBP * np.sin(th), "dM2": -vBN * np.sin(th) - vBP * np.cos(th),
+               "dE": (VAN**2 + VAP**2 - vAN**2 - vAP**2 - vBN**2 - vBP**2) / 2}
+    got = friction.fluct_averages(GEN, *_one(R, w, eps, mu, K, B))
+    for k, v in samples.items():
+        mean, se = (v * wt).mean(), (v * wt).std() / np.sqrt(n)
+        assert abs(float(got[k][0]) - mean) < 4 * se, (k, got[k], mean, se)
+
+
+def test_without_torque_the_spins_do_not_matter():
+    mean = roughdisks.evaluate([0.5, 0.9], 0.5, model="exact", mu=0.0)
+    fluct = roughdisks.evaluate([0.5, 0.9], 0.5, model="exact", mu=0.0, spins="fluctuating")
+    np.testing.assert_allclose(fluct.T21_star, mean.T21_star, rtol=1e-13)
+    assert np.isnan(fluct.w_prime).all()
+
+
+@pytest.mark.parametrize("kw,message", [({"spins": "gaussian"}, "spins must be 'mean' or 'fluctuating'"),
+                                        ({"spins": "fluctuating", "model": "paper"}, "needs model 'exact'")])
+def test_bad_spins_name_the_choice(kw, message):
+    with pytest.raises(ValueError) as err:
+        roughdisks.evaluate(0.8, 0.5, **{"model": "exact", **kw})
+    assert message in str(err.value)

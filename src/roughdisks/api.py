@@ -151,24 +151,33 @@ REPORT_CONTACT = {"mu": math.inf, "B": 0.0, "K": 0.5}
 CONTACT_MODELS = ("exact",)
 
 
-def _contact(model: str, mu, B, K):
-    """The checked (mu, B, K) arrays, or None when they are the report's everywhere
-    (then the generated model applies as it is)."""
+#: the spin averaging of dM1, dM2, dE: the report's mean spins (A5), or over Omega +- w'
+SPINS = ("mean", "fluctuating")
+
+
+def _contact(model: str, mu, B, K, spins: str = "mean"):
+    """The checked (mu, B, K) arrays, or None when they are the report's everywhere and
+    the spins are the report's mean spins (then the generated model applies as it is)."""
+    if not isinstance(spins, str) or spins not in SPINS:
+        raise ValueError(f"spins must be 'mean' or 'fluctuating'; got {spins!r}")
     values = {}
     for name, value, lo, hi, lo_open, note in (("mu", mu, 0.0, math.inf, False, " (inf: no sliding)"),
                                                ("B", B, -1.0, 1.0, False, ""), ("K", K, 0.0, 1.0, True, "")):
         arr = _as_float_array(name, value)
         _check_range(name, arr, lo, hi, lo_open, False, allow_inf=name == "mu")
         values[name] = arr
-    if all(np.all(values[k] == v) for k, v in REPORT_CONTACT.items()):
+    if spins == "mean" and all(np.all(values[k] == v) for k, v in REPORT_CONTACT.items()):
         return None
+    if spins != "mean" and model not in CONTACT_MODELS:
+        raise ValueError(f"spins={spins!r} needs model {' or '.join(map(repr, CONTACT_MODELS))}; got model {model!r} "
+                         "(the generated models are derived with the report's mean spins)")
     if model not in CONTACT_MODELS:
         raise ValueError(f"mu, B and K other than the report's (mu=inf, B=0, K=0.5) need model "
                          f"{' or '.join(map(repr, CONTACT_MODELS))}; model {model!r} is derived for the report's only")
     return values["mu"], values["B"], values["K"]
 
 
-def _walton(epsilon, concentration, Co: float, contact, weighting: str, outputs) -> Result:
+def _walton(epsilon, concentration, Co: float, contact, weighting: str, outputs, spins: str = "mean") -> Result:
     """evaluate() with Walton's law (:mod:`roughdisks.friction`)."""
     from . import friction
 
@@ -185,7 +194,7 @@ def _walton(epsilon, concentration, Co: float, contact, weighting: str, outputs)
         raise ValueError("epsilon, concentration, mu, B and K must broadcast together; got shapes "
                          + ", ".join(f"{k} {a.shape}" for k, a in arrays.items())) from None
     with np.errstate(invalid="ignore", divide="ignore", over="ignore"):
-        out = friction.outputs(eps, conc, Co, *contact, weighting=weighting)
+        out = friction.outputs(eps, conc, Co, *contact, weighting=weighting, spins=spins)
     names = list(out) if outputs is None else list(outputs)
     unknown = [n for n in names if n not in out]
     if unknown:
@@ -195,7 +204,7 @@ def _walton(epsilon, concentration, Co: float, contact, weighting: str, outputs)
 
 def evaluate(epsilon, concentration, *, model: str = "paper", Co: float = CO_DEFAULT,
              outputs=None, backend: str = "numpy", weighting: str = "uniform",
-             mu=math.inf, B=0.0, K=0.5) -> Result:
+             mu=math.inf, B=0.0, K=0.5, spins: str = "mean") -> Result:
     """Evaluate the outputs of ``model`` at restitution ``epsilon`` and area concentration.
 
     epsilon: coefficient of restitution, in [0, 1].
@@ -216,13 +225,18 @@ def evaluate(epsilon, concentration, *, model: str = "paper", Co: float = CO_DEF
     other models are derived for; other values need model="exact" and are
     evaluated by :mod:`roughdisks.friction` (numpy backend; w_prime and
     Tr_over_Tt are NaN where collisions exert no torque, mu = 0 or B = 1).
+    spins: "mean" (the report, A5: dM1, dM2, dE with the mean spins) or
+    "fluctuating" (averaged over the spins Omega +- w' as well, so w' enters
+    the energy balance and the v', w' closure is coupled; model="exact", by
+    :mod:`roughdisks.friction`, with any mu, B, K).
     Array arguments broadcast against each other like a numpy ufunc.
     """
-    contact = _contact(model, mu, B, K)
+    contact = _contact(model, mu, B, K, spins)
     if contact is not None:
         if backend != "numpy":
-            raise ValueError(f"backend must be 'numpy' with mu, B, K other than the report's; got {backend!r}")
-        return _walton(epsilon, concentration, _check_Co(Co), contact, weighting, outputs)
+            raise ValueError(f"backend must be 'numpy' with mu, B, K other than the report's or "
+                             f"spins='fluctuating'; got {backend!r}")
+        return _walton(epsilon, concentration, _check_Co(Co), contact, weighting, outputs, spins)
     model = _model_name(model, weighting)
     mod = load_model(model)
     Co = _check_Co(Co)

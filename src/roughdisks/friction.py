@@ -165,7 +165,7 @@ def _integrands(gen, kind, theta, R, eps, mu, K, B, cphi, sphi, w=0.0, sA=0, sB=
     mu_s = np.minimum(mu, MU_CAP)
     args = (tuple((M * sticks).sum(-1)), tuple((N * slides).sum(-1)), tuple((N * (slides * sign)).sum(-1)),
             st, ct, R, eps, mu_s, K, B)
-    return gen.mean(*args) if kind == "mean" else gen.spin(*args, w, sA, sB)
+    return gen.mean(*args) if kind == "mean" else getattr(gen, kind)(*args, w, sA, sB)
 
 
 def mean_averages(gen, R, eps, mu, K, B, n: int = THETA_NODES) -> dict:
@@ -227,6 +227,27 @@ def spin_average(gen, R, w, eps, mu, K, B) -> np.ndarray:
     return (opposite + same) / 2
 
 
+def fluct_averages(gen, R, w, eps, mu, K, B) -> dict:
+    """dM1/m, dM2/m, dE/m averaged over the spins Omega +- w as well (eq 8, the four sign
+    pairs): the closure choice spins="fluctuating"; units sqrt(2) v' = D = 1."""
+    p = [np.asarray(a, dtype=float)[..., None] for a in (R, eps, mu, K, B)]
+    w = np.asarray(w, dtype=float)[..., None]
+    cphi, sphi = cone(gen, p[1], p[2], p[3], p[4])
+    x, wq = _rule(THETA_NODES)
+    total = {k: 0.0 for k in ("dM1", "dM2", "dE")}
+    for sA, sB in ((1, -1), (-1, 1), (1, 1), (-1, -1)):
+        if sA + sB == 0:  # the apex of the mean spins: one rule
+            theta, weights = np.pi / 2 * (x + 1), np.pi / 2 * wq
+        else:
+            theta, weights = _panels(p[0][..., 0], w[..., 0], np.arctan2(sphi, cphi)[..., 0], sA + sB,
+                                     PANEL_NODES)
+        f = _integrands(gen, "fluct", theta, *p, cphi, sphi, w, sA, sB)
+        norm = (f["norm"] * weights).sum(axis=-1)
+        for k in total:
+            total[k] = total[k] + (f[k] * weights).sum(axis=-1) / norm / 4
+    return total
+
+
 def _chandrupatla(f, lo, hi, tol=R_STEP_TOL, iters=100):
     """Root of f(x, i) (f at the points i) in [lo, hi] with f(lo) < 0 < f(hi), for every
     point, by Chandrupatla's bracketing method (inverse quadratic interpolation, with
@@ -269,17 +290,17 @@ def _chandrupatla(f, lo, hi, tol=R_STEP_TOL, iters=100):
     return root
 
 
-def _spin_fixed_point(gen, R, eps, mu, K, B, tol=W_STEP_TOL, iters=40) -> np.ndarray:
+def _spin_fixed_point(gen, R, eps, mu, K, B, start=None, tol=W_STEP_TOL, iters=40) -> np.ndarray:
     """W = w^2 solving S(W) = W, S the eq 9 average (:func:`spin_average`), by a secant
-    from W = 0 and W = S(0) (exact in two steps for mu = inf, where S is linear in W);
-    each point stops once converged."""
+    from W0 (``start``, else 0) and W0 + (S(W0) - W0) (exact in two steps for mu = inf,
+    where S is linear in W); each point stops once converged."""
     def S(W, i):
         return spin_average(gen, R[i], np.sqrt(W), eps[i], mu[i], K[i], B[i]) - W
 
     everywhere = np.arange(R.size)
-    W0 = np.zeros(R.shape)
+    W0 = np.zeros(R.shape) if start is None else np.array(start, dtype=float)
     F0 = S(W0, everywhere)
-    W1 = F0.copy()
+    W1 = np.maximum(W0 + F0, 0.0)
     F1 = S(W1, everywhere)
     active = everywhere[W1 != W0]
     for _ in range(iters):
@@ -296,13 +317,16 @@ def _spin_fixed_point(gen, R, eps, mu, K, B, tol=W_STEP_TOL, iters=40) -> np.nda
     return W1
 
 
-def solve(gen, eps, mu, K, B) -> dict:
+def solve(gen, eps, mu, K, B, spins: str = "mean") -> dict:
     """R, w and the averages at R for 1-D arrays of distinct (eps, mu, K, B).
 
     R: the root of 2 R dM1 - dE (eq 14 with D gamma = 2 R) in (0, 1); NaN where
     there is none (collisions that dissipate nothing: eps = 1 with mu = 0 or B = 1).
     w: the root of <(omega*_B - Omega)^2>(w) = w^2 (eq 9); NaN where collisions
     exert no torque (mu = 0 or B = 1), since eq 9 then leaves w' free.
+    ``spins="fluctuating"``: dM1, dM2, dE averaged over the spin signs too, so eq 14
+    depends on w and eq 9 on R: solved alternately from the mean-spin solution until
+    both stop moving (where no torque acts the spins do not enter, and w = 0 is used).
     """
     eps, mu, K, B = (np.asarray(a, dtype=float) for a in (eps, mu, K, B))
 
@@ -316,18 +340,33 @@ def solve(gen, eps, mu, K, B) -> dict:
     avg = mean_averages(gen, Rs, eps, mu, K, B)
     torque = (mu > 0) & (B < 1)
     W = _spin_fixed_point(gen, Rs, eps, mu, K, B)
+    if spins == "fluctuating":
+        W = np.where(torque, W, 0.0)
+        for _ in range(60):
+            def coupled(R, i, W=W):
+                a = fluct_averages(gen, R, np.sqrt(W[i]), eps[i], mu[i], K[i], B[i])
+                return 2 * R * a["dM1"] - a["dE"]
+
+            R_new = _chandrupatla(coupled, lo.copy(), hi.copy())
+            Rs = np.where(np.isnan(R_new), 0.5, R_new)
+            W_new = np.where(torque, _spin_fixed_point(gen, Rs, eps, mu, K, B, start=W), 0.0)
+            still = (np.abs(R_new - R) > 1e-13 * np.abs(R_new)) | (np.abs(W_new - W) > 1e-12 * np.abs(W_new))
+            R, W = R_new, W_new
+            if not np.any(still & ~np.isnan(R)):
+                break
+        avg = fluct_averages(gen, Rs, np.sqrt(W), eps, mu, K, B)
     W = np.where(torque & ~np.isnan(R), W, np.nan)
     return {"R": R, "w": np.sqrt(W), **{k: np.where(np.isnan(R), np.nan, v) for k, v in avg.items()}}
 
 
-def outputs(eps, C, Co, mu, B, K, weighting="uniform") -> dict:
+def outputs(eps, C, Co, mu, B, K, weighting="uniform", spins="mean") -> dict:
     """The constitutive relations with Walton's law (units of roughdisks.evaluate);
     arrays already broadcast to one shape."""
     gen = importlib.import_module(f"roughdisks.generated.{'walton_flux' if weighting == 'flux' else 'walton'}")
     eps, C, mu, B, K = np.broadcast_arrays(*(np.asarray(a, dtype=float) for a in (eps, C, mu, B, K)))
     keys = np.stack([eps.ravel(), mu.ravel(), K.ravel(), B.ravel()], axis=-1)
     unique, inverse = np.unique(keys, axis=0, return_inverse=True)
-    sol = solve(gen, *unique.T)
+    sol = solve(gen, *unique.T, spins=spins)
     at = {k: v[inverse.ravel()].reshape(eps.shape) for k, v in sol.items()}
     R = at["R"]
     v_hat = 1 / (2 * np.sqrt(2) * R)  # v' / (D gamma)

@@ -59,9 +59,11 @@ def _nodes(n):
     return x, w
 
 
-def averages(R, eps, n=48, K=0.5, B=0.0, weighting="uniform"):
+def averages(R, eps, n=48, K=0.5, B=0.0, weighting="uniform", w=None):
     """dM1/m, dM2/m, dE/m and w'^2 at (R, eps), by quadrature (v' = D = 1); with
-    ``weighting="flux"`` every collision counts with its approach speed V_AN."""
+    ``weighting="flux"`` every collision counts with its approach speed V_AN; with a
+    spin fluctuation ``w`` (= w'), dM1, dM2, dE are averaged over the spins
+    Omega +- w' and the four sign pairs too (spins="fluctuating")."""
     x, wq = _nodes(n)
     theta = np.pi / 2 * (x + 1)
     wt = np.pi / 2 * wq
@@ -81,10 +83,13 @@ def averages(R, eps, n=48, K=0.5, B=0.0, weighting="uniform"):
     def avg(f):
         return (f * weight).sum() / weight.sum()
 
-    vAN, vAP, vBN, vBP, _, _ = collision_map(VAN, VAP, zero, zero, Omega + zero, Omega + zero, K, eps, B)
-    dM1 = avg(-vBN * np.cos(th) + vBP * np.sin(th))
-    dM2 = avg(-vBN * np.sin(th) - vBP * np.cos(th))
-    dE = avg((VAN**2 + VAP**2 - vAN**2 - vAP**2 - vBN**2 - vBP**2) / 2)
+    dM1 = dM2 = dE = 0.0
+    pairs = [(0, 0)] if w is None else [(sa * w, sb * w) for sa in (1, -1) for sb in (1, -1)]
+    for fa, fb in pairs:
+        vAN, vAP, vBN, vBP, _, _ = collision_map(VAN, VAP, zero, zero, Omega + fa + zero, Omega + fb + zero, K, eps, B)
+        dM1 = dM1 + avg(-vBN * np.cos(th) + vBP * np.sin(th)) / len(pairs)
+        dM2 = dM2 + avg(-vBN * np.sin(th) - vBP * np.cos(th)) / len(pairs)
+        dE = dE + avg((VAN**2 + VAP**2 - vAN**2 - vAP**2 - vBN**2 - vBP**2) / 2) / len(pairs)
 
     def spin_fluct(w):
         total = 0.0
@@ -191,6 +196,20 @@ def monte_carlo(R, eps, n, seed=0, K=0.5, B=0.0, weighting="uniform"):
     out["w2"] = a0 / (1 - b)
     se["w2"] = float(((wB0 - Om) ** 2 * wt).std(ddof=1) / np.sqrt(n)) / (1 - b)
     return out, se
+
+
+def fluctuating_outputs(eps, C=0.5, K=0.5, B=0.0, n=64):
+    """outputs() with spins="fluctuating" (mu = inf): eq 14 with dM1, dE averaged over the
+    spins too, and eq 9 (linear in w'^2 here), solved by alternating the two until
+    w' stops moving."""
+    w2 = averages(0.4, eps, n=n, K=K, B=B)["w2"]
+    for _ in range(200):
+        out = outputs(lambda R, e, w2=w2: averages(R, e, n=n, K=K, B=B, w=np.sqrt(w2)), eps, C=C, K=K)
+        new = averages(out["R"], eps, n=n, K=K, B=B)["w2"]
+        if abs(new - w2) <= 1e-14 * new:
+            break
+        w2 = new
+    return out
 
 
 def outputs(averages_at, eps, C=0.5, Co=0.906, R0=0.3, R1=0.5, tol=1e-14, K=0.5):
