@@ -341,19 +341,31 @@ def solve(gen, eps, mu, K, B, spins: str = "mean") -> dict:
     torque = (mu > 0) & (B < 1)
     W = _spin_fixed_point(gen, Rs, eps, mu, K, B)
     if spins == "fluctuating":
-        W = np.where(torque, W, 0.0)
-        for _ in range(60):
-            def coupled(R, i, W=W):
+        # W -> G(W): R from eq 14 with the spins at W, then eq 9 at that R; its fixed
+        # point by a secant on G(W) - W (plain alternation converges only linearly)
+        def G(W):
+            def coupled(R, i):
                 a = fluct_averages(gen, R, np.sqrt(W[i]), eps[i], mu[i], K[i], B[i])
                 return 2 * R * a["dM1"] - a["dE"]
 
-            R_new = _chandrupatla(coupled, lo.copy(), hi.copy())
-            Rs = np.where(np.isnan(R_new), 0.5, R_new)
-            W_new = np.where(torque, _spin_fixed_point(gen, Rs, eps, mu, K, B, start=W), 0.0)
-            still = (np.abs(R_new - R) > 1e-13 * np.abs(R_new)) | (np.abs(W_new - W) > 1e-12 * np.abs(W_new))
-            R, W = R_new, W_new
-            if not np.any(still & ~np.isnan(R)):
+            R = _chandrupatla(coupled, lo.copy(), hi.copy())
+            Rs = np.where(np.isnan(R), 0.5, R)
+            return R, Rs, np.where(torque, _spin_fixed_point(gen, Rs, eps, mu, K, B, start=W), 0.0)
+
+        W0 = np.where(torque, W, 0.0)
+        R, Rs, G0 = G(W0)
+        W1 = G0
+        for _ in range(30):
+            R, Rs, G1 = G(W1)
+            H0, H1 = G0 - W0, G1 - W1
+            with np.errstate(invalid="ignore", divide="ignore"):
+                W2 = np.where(H1 != H0, W1 - H1 * (W1 - W0) / (H1 - H0), G1)
+            W2 = np.where(np.isfinite(W2) & (W2 >= 0), W2, G1)
+            if np.all((np.abs(G1 - W1) <= 1e-13 * np.abs(G1)) | np.isnan(R)):
+                W1 = G1
                 break
+            W0, G0, W1 = W1, G1, W2
+        W = W1
         avg = fluct_averages(gen, Rs, np.sqrt(W), eps, mu, K, B)
     W = np.where(torque & ~np.isnan(R), W, np.nan)
     return {"R": R, "w": np.sqrt(W), **{k: np.where(np.isnan(R), np.nan, v) for k, v in avg.items()}}
