@@ -90,9 +90,18 @@ def test_committed_dataset_schema_and_metadata(repo):
 
 def test_figures_are_regenerated_from_the_committed_dataset(repo, tmp_path):
     written = validation.figures(validation.load(repo / "docs" / "validation" / "dem.csv"), tmp_path)
-    written.append(validation.friction_figure(validation.load(repo / "docs" / "validation" / "dem.csv"), tmp_path))
-    assert sorted(p.name for p in written) == ["figure7.png", "fluctuations.png", "friction.png"]
+    rows = validation.load(repo / "docs" / "validation" / "dem.csv")
+    written += [validation.friction_figure(rows, tmp_path), validation.assumptions_figure(rows, tmp_path)]
+    assert sorted(p.name for p in written) == ["assumptions.png", "figure7.png", "fluctuations.png", "friction.png"]
     assert all(p.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" for p in written)
+
+
+def test_assumptions_document_quotes_the_current_dataset(repo):
+    """The table of docs/assumptions.md is the one the committed dataset and the derived choices give."""
+    doc = (repo / "docs" / "assumptions.md").read_text()
+    rows = validation.load(repo / "docs" / "validation" / "dem.csv")
+    table = doc.split("assumption table: written", 1)[1].split("-->\n", 1)[1].split("<!-- end of assumption table -->")[0]
+    assert table == validation.assumption_table(rows)
 
 
 def test_validation_document_quotes_the_current_dataset(repo):

@@ -108,6 +108,7 @@ def run(out: Path, progress=print, workers: int = 2, quick: bool = False) -> lis
         write_file(stage / "dem.json", json.dumps(meta, indent=1) + "\n")
         figures(points, stage)
         friction_figure(points, stage)
+        assumptions_figure(points, stage)
         distributions(points, stage)
     if not quick:
         write_file(Path(resources.files("roughdisks").joinpath("data/dem.csv")), text)
@@ -321,4 +322,94 @@ def redraw(folder: Path) -> list[Path]:
     """Redraw the figures from a folder's committed ``dem.csv`` and ``dem.json``."""
     points = json.loads((folder / "dem.json").read_text())["points"]
     rows = load(folder / "dem.csv")
-    return [*figures(rows, folder), friction_figure(rows, folder), distributions(points, folder)]
+    return [*figures(rows, folder), friction_figure(rows, folder), assumptions_figure(rows, folder),
+            distributions(points, folder)]
+
+
+# --------------------------------------------------------------------------- closure assumptions
+
+#: the closure choices derived so far (issue 13): name -> evaluate keywords; the
+#: distribution (constant magnitude) and the rate (v'/s) are the report's in all
+ASSUMPTIONS = {
+    "report (uniform, mean spins)": {"model": "exact"},
+    "flux weighting": {"model": "exact", "weighting": "flux"},
+    "fluctuating spins": {"model": "exact", "spins": "fluctuating"},
+    "flux + fluctuating spins": {"model": "exact", "weighting": "flux", "spins": "fluctuating"},
+}
+ASSUMPTION_OUTPUTS = ("T21_star", "T22_star", "v_prime", "Tr_over_Tt")
+
+
+def rapid_flow(rows: list[dict]) -> list[dict]:
+    """The infinite-friction points in rapid flow (C <= 0.7: at 0.8 the lattice does not melt)."""
+    return [r for r in infinite_friction(rows) if r["concentration"] <= 0.7]
+
+
+def assumption_ratios(rows: list[dict]) -> dict:
+    """{choice: {output: simulation / theory at every rapid-flow point}}."""
+    from .api import evaluate
+
+    pts = rapid_flow(rows)
+    out = {}
+    for name, kw in ASSUMPTIONS.items():
+        eps = np.array([r["epsilon"] for r in pts])
+        conc = np.array([r["concentration"] for r in pts])
+        t = evaluate(eps, conc, **kw)
+        out[name] = {k: np.array([r[k] for r in pts]) / getattr(t, k) for k in ASSUMPTION_OUTPUTS}
+    return out
+
+
+def assumption_table(rows: list[dict]) -> str:
+    """Markdown: per choice and output, the range of simulation / theory over the rapid-flow
+    points and the geometric-mean factor exp(mean |ln(sim/theory)|)."""
+    ratios = assumption_ratios(rows)
+    head = " | ".join(f"{k} sim/theory (range; mean factor)" for k in ASSUMPTION_OUTPUTS)
+    lines = [f"| choice | {head} | mean factor over all |", "|---|" + "---|" * (len(ASSUMPTION_OUTPUTS) + 1)]
+    for name, by in ratios.items():
+        cells, allf = [], []
+        for k in ASSUMPTION_OUTPUTS:
+            r = by[k]
+            factor = float(np.exp(np.mean(np.abs(np.log(r)))))
+            allf.append(np.abs(np.log(r)))
+            cells.append(f"{r.min():.2f}–{r.max():.2f}; {factor:.2f}")
+        total = float(np.exp(np.mean(np.concatenate(allf))))
+        lines.append(f"| {name} | {' | '.join(cells)} | {total:.2f} |")
+    return "\n".join(lines) + "\n"
+
+
+def assumptions_figure(rows: list[dict], out: Path) -> Path:
+    """assumptions.png: every derived closure choice against the rapid-flow points, T21*,
+    T22*, v', Tr/Tt over C at each simulated restitution (the Figure 7 layout)."""
+    from matplotlib.figure import Figure
+
+    from .api import evaluate
+
+    pts = rapid_flow(rows)
+    eps_values = sorted({r["epsilon"] for r in pts})
+    C = np.linspace(0.1, 0.75, 27)
+    fig = Figure(figsize=(11, 8))
+    axes = fig.subplots(2, 2).ravel()
+    colors = dict(zip(eps_values, ("tab:blue", "tab:orange", "tab:green")))
+    styles = dict(zip(ASSUMPTIONS, ("-", "--", ":", "-.")))
+    for e in eps_values:
+        for name, kw in ASSUMPTIONS.items():
+            t = evaluate(e, C, **kw)
+            for ax, k in zip(axes, ASSUMPTION_OUTPUTS):
+                ax.plot(C, np.broadcast_to(getattr(t, k), C.shape), styles[name], color=colors[e], lw=1,
+                        label=f"{name}, ε={e:g}")
+        sim = [r for r in pts if r["epsilon"] == e]
+        for ax, k in zip(axes, ASSUMPTION_OUTPUTS):
+            ax.plot([r["concentration"] for r in sim], [r[k] for r in sim], "o", color=colors[e], ms=4,
+                    label=f"LAMMPS, ε={e:g}")
+    for ax, k in zip(axes, ASSUMPTION_OUTPUTS):
+        if k != "Tr_over_Tt":
+            ax.set_yscale("log")
+        ax.set_xlabel("area concentration C")
+        ax.set_ylabel({"T21_star": "T21*", "T22_star": "T22*", "v_prime": "v′ / (D γ)", "Tr_over_Tt": "Tr / Tt"}[k])
+        ax.grid(True, which="both", alpha=0.3)
+    axes[0].legend(fontsize=5, ncol=2)
+    fig.suptitle("closure choices (lines; μ = ∞, B = 0, constant-magnitude fluctuations, rate v′/s) "
+                 "against LAMMPS (points)")
+    fig.tight_layout()
+    path = out / "assumptions.png"
+    write_file(path, render=lambda p: fig.savefig(p, dpi=120, format="png"))
+    return path
