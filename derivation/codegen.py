@@ -227,6 +227,10 @@ class _Printer(NumPyPrinter):
         text = " + ".join(self.parenthesize(t, prec) for t in pos)
         return text + "".join(f" - {self.parenthesize(t, prec + 1)}" for t in neg)
 
+    def _print_erfc(self, expr):
+        """numpy has no erfc: SciPy's (the Maxwellian averages)."""
+        return f"scipy.special.erfc({self._print(expr.args[0])})"
+
     def _print_Pow(self, expr, rational=False):
         if expr.exp == -1:
             return f"1/{self.parenthesize(expr.base, 1000)}"

@@ -55,6 +55,11 @@ class ModelConfig:
         B g unless that needs more than mu times the normal impulse, else sliding;
         mu, B and K are run-time inputs (:mod:`.friction`; exact averages only,
         K and B fields unused).
+    distribution:
+        ``"constant"`` (the report): every relative fluctuation has magnitude
+        sqrt(2) v', each spin fluctuation +-w'.  ``"maxwellian"``: Gaussian
+        fluctuations (:mod:`.maxwell`; the report's contact law with K and B at
+        run time, exact averages only).
     """
 
     name: str
@@ -67,8 +72,13 @@ class ModelConfig:
     averages: Literal["derived", "printed"] = "derived"
     weighting: Literal["uniform", "flux"] = "uniform"
     contact: Literal["rough", "walton"] = "rough"
+    distribution: Literal["constant", "maxwellian"] = "constant"
 
     def __post_init__(self):
+        if self.distribution not in ("constant", "maxwellian"):
+            raise ValueError(f"distribution must be 'constant' or 'maxwellian', got {self.distribution!r}")
+        if self.distribution == "maxwellian" and (self.r_order is not None or self.contact != "rough"):
+            raise ValueError("distribution='maxwellian' is derived exactly (r_order=None) with the report's contact law")
         if self.contact not in ("rough", "walton"):
             raise ValueError(f"contact must be 'rough' or 'walton', got {self.contact!r}")
         if self.contact == "walton" and self.r_order is not None:
@@ -141,5 +151,10 @@ WALTON_FLUX = ModelConfig(name="walton_flux", asin="exact", trig="exact", r_orde
 
 #: the models roughdisks.evaluate loads by name
 MODELS: dict[str, ModelConfig] = {c.name: c for c in (*LADDER, PRINTED, EXACT_FLUX)}
-#: the contact-law modules behind model="exact" with mu, B, K (roughdisks.friction)
-CONTACT: dict[str, ModelConfig] = {c.name: c for c in (WALTON, WALTON_FLUX)}
+#: Maxwellian fluctuations (report's contact law, K and B at run time), for each weighting.
+MAXWELL = ModelConfig(name="maxwell", asin="exact", trig="exact", r_order=None, distribution="maxwellian")
+MAXWELL_FLUX = ModelConfig(name="maxwell_flux", asin="exact", trig="exact", r_order=None, distribution="maxwellian",
+                           weighting="flux")
+
+#: the run-time modules behind model="exact" with mu, B, K, spins or distribution (roughdisks.friction)
+CONTACT: dict[str, ModelConfig] = {c.name: c for c in (WALTON, WALTON_FLUX, MAXWELL, MAXWELL_FLUX)}

@@ -6,7 +6,7 @@ import difflib
 from pathlib import Path
 
 from ..files import OutputFolder, write_file
-from . import friction, ladder
+from . import friction, ladder, maxwell
 from .codegen import derive, render_model, render_package_init
 from .config import CONTACT, MODELS, ModelConfig
 
@@ -19,11 +19,13 @@ def render_all(configs: list[ModelConfig] | None = None, lang: str = "python") -
 
         files = {}
         for c in configs:
-            if c.contact == "rough":  # the Walton modules need roughdisks.friction: Python only
+            if c.name not in {m.name for m in CONTACT.values()}:  # the run-time modules: Python only
                 files.update(RENDER[lang](derive(c)))
         return dict(sorted(files.items()))
-    sources = {c.name: render_model(derive(c)) for c in configs if c.contact == "rough"}
-    contact = {c.name: friction.render(c) for c in configs if c.contact == "walton"}
+    runtime = {c.name for c in CONTACT.values()}
+    sources = {c.name: render_model(derive(c)) for c in configs if c.name not in runtime}
+    contact = {c.name: (maxwell.render(c) if c.distribution == "maxwellian" else friction.render(c))
+               for c in configs if c.name in runtime}
     files = {f"{name}.py": text for name, text in {**sources, **contact}.items()}
     files["__init__.py"] = render_package_init(list(sources), list(contact))
     if "exact" in sources:

@@ -1,7 +1,7 @@
 # ---------------------------------------------------------------------------
 # GENERATED FILE -- DO NOT EDIT.  Regenerate with:  roughdisks derive
-# Model: series_r4 (B=0;K=1/2;asin=exact;averages=derived;contact=rough;maclaurin_terms=4;name=series_r4;r_order=4;trig=exact;weighting=uniform)
-# SymPy 1.14.0; derivation inputs sha256: 85fe6372ac1c421b69d844c27c2b1418ca73469c7cb424cd45ac5990d80e7a99
+# Model: series_r4 (B=0;K=1/2;asin=exact;averages=derived;contact=rough;distribution=constant;maclaurin_terms=4;name=series_r4;r_order=4;trig=exact;weighting=uniform)
+# SymPy 1.14.0; derivation inputs sha256: 3a1493d34597cc2ddd63a4e32ab6636009ff31311be438ac5e23b2b73532eca2
 # Operation count (after CSE): R: 16, v_prime: 12, w_prime: 17, delta_M1: 2, delta_M2: 24, delta_E: 15, T21_star: 22, T22_star: 33, Tr_over_Tt: 17, evaluate: 57, derivatives: 94
 # ---------------------------------------------------------------------------
 """Constitutive relations of the 'series_r4' model (Shen & Hopkins, rough disks).
@@ -33,9 +33,9 @@ with dM1: dM1/m, coefficient of (D gamma)^j v'^(1-j), dM2: dM2/m, coefficient of
 import numpy
 
 MODEL = 'series_r4'
-CONFIG = {'name': 'series_r4', 'asin': 'exact', 'trig': 'exact', 'maclaurin_terms': '4', 'r_order': '4', 'K': '1/2', 'B': '0', 'averages': 'derived', 'weighting': 'uniform', 'contact': 'rough'}
+CONFIG = {'name': 'series_r4', 'asin': 'exact', 'trig': 'exact', 'maclaurin_terms': '4', 'r_order': '4', 'K': '1/2', 'B': '0', 'averages': 'derived', 'weighting': 'uniform', 'contact': 'rough', 'distribution': 'constant'}
 SYMPY_VERSION = '1.14.0'
-INPUTS_SHA256 = '85fe6372ac1c421b69d844c27c2b1418ca73469c7cb424cd45ac5990d80e7a99'
+INPUTS_SHA256 = '3a1493d34597cc2ddd63a4e32ab6636009ff31311be438ac5e23b2b73532eca2'
 OPERATION_COUNT = {'R': 16, 'v_prime': 12, 'w_prime': 17, 'delta_M1': 2, 'delta_M2': 24, 'delta_E': 15, 'T21_star': 22, 'T22_star': 33, 'Tr_over_Tt': 17, 'evaluate': 57, 'derivatives': 94}
 OUTPUTS = ('R', 'v_prime', 'w_prime', 'delta_M1', 'delta_M2', 'delta_E', 'T21_star', 'T22_star', 'Tr_over_Tt')
 

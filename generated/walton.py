@@ -1,7 +1,7 @@
 # ---------------------------------------------------------------------------
 # GENERATED FILE -- DO NOT EDIT.  Regenerate with:  roughdisks derive
-# Model: walton (B=0;K=1/2;asin=exact;averages=derived;contact=walton;maclaurin_terms=4;name=walton;r_order=None;trig=exact;weighting=uniform)
-# SymPy 1.14.0; derivation inputs sha256: db3f136601fe515cb88e04d3af44c0de206616012cc8aeff4c99ba01d2d74192
+# Model: walton (B=0;K=1/2;asin=exact;averages=derived;contact=walton;distribution=constant;maclaurin_terms=4;name=walton;r_order=None;trig=exact;weighting=uniform)
+# SymPy 1.14.0; derivation inputs sha256: 40d1d9754446c48018c020c48eb710e1f73b9cdfce6544942d0fb70603a5b1cb
 # ---------------------------------------------------------------------------
 """Walton's contact law (friction mu, roughness B, inertia K) in the collision averages.
 
@@ -14,9 +14,9 @@ uniform.
 import numpy
 
 MODEL = 'walton'
-CONFIG = {'name': 'walton', 'asin': 'exact', 'trig': 'exact', 'maclaurin_terms': '4', 'r_order': 'None', 'K': '1/2', 'B': '0', 'averages': 'derived', 'weighting': 'uniform', 'contact': 'walton'}
+CONFIG = {'name': 'walton', 'asin': 'exact', 'trig': 'exact', 'maclaurin_terms': '4', 'r_order': 'None', 'K': '1/2', 'B': '0', 'averages': 'derived', 'weighting': 'uniform', 'contact': 'walton', 'distribution': 'constant'}
 SYMPY_VERSION = '1.14.0'
-INPUTS_SHA256 = 'db3f136601fe515cb88e04d3af44c0de206616012cc8aeff4c99ba01d2d74192'
+INPUTS_SHA256 = '40d1d9754446c48018c020c48eb710e1f73b9cdfce6544942d0fb70603a5b1cb'
 MONOMIALS = ((0, 0), (0, 1), (0, 2), (0, 3), (1, 0), (1, 1), (1, 2), (2, 0), (2, 1), (3, 0))
 
 

@@ -307,3 +307,71 @@ def test_bad_spins_name_the_choice(kw, message):
     with pytest.raises(ValueError) as err:
         roughdisks.evaluate(0.8, 0.5, **{"model": "exact", **kw})
     assert message in str(err.value)
+
+
+# --------------------------------------------------------------------------- distribution="maxwellian" (issue 13)
+
+@pytest.mark.parametrize("module", ["maxwell", "maxwell_flux"])
+@pytest.mark.parametrize("R,eps,K,B,w", [(0.5, 0.8, 0.5, 0.0, 0.9), (0.3, 0.4, 0.3, -0.5, 1.4)])
+def test_maxwellian_averages_agree_with_a_monte_carlo(module, R, eps, K, B, w):
+    """Raw collisions (the A1a-f matrix) with Gaussian relative velocities and Gaussian
+    spins, kept when approaching, counted alike or by V_AN; units v' = D = 1."""
+    from roughdisks.references import collision_map
+
+    gen = importlib.import_module(f"roughdisks.generated.{module}")
+    rng = np.random.default_rng(23)
+    n = 600_000
+    th, uN, uP = rng.uniform(0, np.pi, n), rng.normal(size=n), rng.normal(size=n)
+    dg = 2 * np.sqrt(2) * R
+    Om = -dg / 2
+    VAN, VAP = uN - dg * np.sin(th) * np.cos(th), uP + dg * np.sin(th) ** 2
+    keep = VAN > 0
+    th, VAN, VAP = th[keep], VAN[keep], VAP[keep]
+    wt = VAN if module.endswith("flux") else np.ones_like(VAN)
+    wt = wt / wt.mean()
+    z = 0 * VAN
+    fa, fb = w * rng.normal(size=VAN.size), w * rng.normal(size=VAN.size)
+    at = friction.MaxwellAverages(gen, *_one(eps, math.inf, K, B))
+    one, Rr, ww = np.array([0]), np.array([R]), np.array([w / np.sqrt(2)])
+    for kind, (a, b) in (("mean", (z, z)), ("fluct", (fa, fb))):
+        vAN, vAP, vBN, vBP, _, wB = collision_map(VAN, VAP, z, z, Om + a, Om + b, K, eps, B)
+        samples = {"dM1": -vBN * np.cos(th) + vBP * np.sin(th), "dM2": -vBN * np.sin(th) - vBP * np.cos(th),
+                   "dE": (VAN**2 + VAP**2 - vAN**2 - vAP**2 - vBN**2 - vBP**2) / 2}
+        got = at._theta(kind, Rr, one, None if kind == "mean" else ww)
+        if kind == "fluct":
+            samples["spin"] = (wB - Om) ** 2
+            got["spin"] = at._theta("spin", Rr, one, ww)["spin"]
+        for k, v in samples.items():
+            mean, se = (v * wt).mean(), (v * wt).std() / np.sqrt(VAN.size)
+            assert abs(float(got[k][0]) - mean) < 4 * se, (kind, k, got[k], mean, se)
+
+
+def test_under_uniform_weighting_only_dM2_sees_the_distribution():
+    """theta -> pi - theta pairs each approach threshold c with -c, and H_k(c) + H_k(-c) is
+    a full moment: the averages whose integrands pair (dM1, dE, eq 9) depend on the
+    fluctuations' second moments only, the same for both distributions; dM2 does not."""
+    gm, gw = (importlib.import_module(f"roughdisks.generated.{m}") for m in ("maxwell", "walton"))
+    a = friction.MaxwellAverages(gm, *_one(0.7, math.inf, 0.4, -0.3))
+    b = friction.Averages(gw, *_one(0.7, math.inf, 0.4, -0.3))
+    i, R, w = np.array([0]), np.array([0.5]), np.array([0.7])
+    ma, wa = a.mean(R, i), b.mean(R, i)
+    for k in ("dM1", "dE"):
+        assert float(ma[k][0]) == pytest.approx(float(wa[k][0]), rel=1e-13)
+    assert float(a.spin(R, w, i)[0]) == pytest.approx(float(b.spin(R, w, i)[0]), rel=1e-13)
+    assert abs(float(ma["dM2"][0]) / float(wa["dM2"][0]) - 1) > 0.01
+
+
+def test_flux_weighting_through_the_run_time_path_is_exact_flux():
+    got = roughdisks.evaluate(EPS, 0.5, model="exact", weighting="flux", B=1e-300)
+    ref = roughdisks.evaluate(EPS, 0.5, model="exact", weighting="flux")
+    for k in ("v_prime", "w_prime", "T21_star", "T22_star", "Tr_over_Tt"):
+        np.testing.assert_allclose(getattr(got, k), getattr(ref, k), rtol=1e-12, err_msg=k)
+
+
+@pytest.mark.parametrize("kw,message", [({"distribution": "gauss"}, "distribution must be 'constant' or 'maxwellian'"),
+                                        ({"distribution": "maxwellian", "mu": 0.3}, "derived for mu=inf"),
+                                        ({"distribution": "maxwellian", "model": "paper"}, "needs model 'exact'")])
+def test_bad_distribution_names_the_choice(kw, message):
+    with pytest.raises(ValueError) as err:
+        roughdisks.evaluate(0.8, 0.5, **{"model": "exact", **kw})
+    assert message in str(err.value)

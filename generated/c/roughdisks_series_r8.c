@@ -1,8 +1,8 @@
 /*
  * ---------------------------------------------------------------------------
  * GENERATED FILE -- DO NOT EDIT.  Regenerate with:  roughdisks derive --lang c
- * Model: series_r8 (B=0;K=1/2;asin=exact;averages=derived;contact=rough;maclaurin_terms=4;name=series_r8;r_order=8;trig=exact;weighting=uniform)
- * SymPy 1.14.0; derivation inputs sha256: ce09057a4c21a89fc27522af5570d92618d55f4943ace04f6f079dc18633b0e2
+ * Model: series_r8 (B=0;K=1/2;asin=exact;averages=derived;contact=rough;distribution=constant;maclaurin_terms=4;name=series_r8;r_order=8;trig=exact;weighting=uniform)
+ * SymPy 1.14.0; derivation inputs sha256: 48ab234f112c349e0fb0edced1c7362e76820f04f82cea36e0474b488dc7c48e
  * Operation count (after CSE): R: 16, v_prime: 12, w_prime: 17, delta_M1: 2, delta_M2: 34, delta_E: 15, T21_star: 22, T22_star: 43, Tr_over_Tt: 17, dT21_star_dconcentration: 29, dT22_star_dconcentration: 52, dT21_star_depsilon: 34, dT22_star_depsilon: 89, evaluate: 177
  * ---------------------------------------------------------------------------
  * Constitutive relations of the 'series_r8' model (Shen & Hopkins, rough disks).

@@ -153,31 +153,41 @@ CONTACT_MODELS = ("exact",)
 
 #: the spin averaging of dM1, dM2, dE: the report's mean spins (A5), or over Omega +- w'
 SPINS = ("mean", "fluctuating")
+#: the fluctuation distribution: the report's constant magnitude, or Gaussian
+DISTRIBUTIONS = ("constant", "maxwellian")
 
 
-def _contact(model: str, mu, B, K, spins: str = "mean"):
-    """The checked (mu, B, K) arrays, or None when they are the report's everywhere and
-    the spins are the report's mean spins (then the generated model applies as it is)."""
+def _contact(model: str, mu, B, K, spins: str = "mean", distribution: str = "constant"):
+    """The checked (mu, B, K) arrays, or None when they and the closure choices are the
+    report's everywhere (then the generated model applies as it is)."""
     if not isinstance(spins, str) or spins not in SPINS:
         raise ValueError(f"spins must be 'mean' or 'fluctuating'; got {spins!r}")
+    if not isinstance(distribution, str) or distribution not in DISTRIBUTIONS:
+        raise ValueError(f"distribution must be 'constant' or 'maxwellian'; got {distribution!r}")
     values = {}
     for name, value, lo, hi, lo_open, note in (("mu", mu, 0.0, math.inf, False, " (inf: no sliding)"),
                                                ("B", B, -1.0, 1.0, False, ""), ("K", K, 0.0, 1.0, True, "")):
         arr = _as_float_array(name, value)
         _check_range(name, arr, lo, hi, lo_open, False, allow_inf=name == "mu")
         values[name] = arr
-    if spins == "mean" and all(np.all(values[k] == v) for k, v in REPORT_CONTACT.items()):
+    report_choices = spins == "mean" and distribution == "constant"
+    if report_choices and all(np.all(values[k] == v) for k, v in REPORT_CONTACT.items()):
         return None
-    if spins != "mean" and model not in CONTACT_MODELS:
-        raise ValueError(f"spins={spins!r} needs model {' or '.join(map(repr, CONTACT_MODELS))}; got model {model!r} "
-                         "(the generated models are derived with the report's mean spins)")
+    for name, value, default in (("spins", spins, "mean"), ("distribution", distribution, "constant")):
+        if value != default and model not in CONTACT_MODELS:
+            raise ValueError(f"{name}={value!r} needs model {' or '.join(map(repr, CONTACT_MODELS))}; got model "
+                             f"{model!r} (the generated models are derived with the report's {name})")
+    if distribution == "maxwellian" and not np.all(values["mu"] == math.inf):
+        raise ValueError("distribution='maxwellian' is derived for mu=inf (the report's contact law, any B and K); "
+                         "got a finite mu")
     if model not in CONTACT_MODELS:
         raise ValueError(f"mu, B and K other than the report's (mu=inf, B=0, K=0.5) need model "
                          f"{' or '.join(map(repr, CONTACT_MODELS))}; model {model!r} is derived for the report's only")
     return values["mu"], values["B"], values["K"]
 
 
-def _walton(epsilon, concentration, Co: float, contact, weighting: str, outputs, spins: str = "mean") -> Result:
+def _walton(epsilon, concentration, Co: float, contact, weighting: str, outputs, spins: str = "mean",
+            distribution: str = "constant") -> Result:
     """evaluate() with Walton's law (:mod:`roughdisks.friction`)."""
     from . import friction
 
@@ -194,7 +204,7 @@ def _walton(epsilon, concentration, Co: float, contact, weighting: str, outputs,
         raise ValueError("epsilon, concentration, mu, B and K must broadcast together; got shapes "
                          + ", ".join(f"{k} {a.shape}" for k, a in arrays.items())) from None
     with np.errstate(invalid="ignore", divide="ignore", over="ignore"):
-        out = friction.outputs(eps, conc, Co, *contact, weighting=weighting, spins=spins)
+        out = friction.outputs(eps, conc, Co, *contact, weighting=weighting, spins=spins, distribution=distribution)
     names = list(out) if outputs is None else list(outputs)
     unknown = [n for n in names if n not in out]
     if unknown:
@@ -204,7 +214,7 @@ def _walton(epsilon, concentration, Co: float, contact, weighting: str, outputs,
 
 def evaluate(epsilon, concentration, *, model: str = "paper", Co: float = CO_DEFAULT,
              outputs=None, backend: str = "numpy", weighting: str = "uniform",
-             mu=math.inf, B=0.0, K=0.5, spins: str = "mean") -> Result:
+             mu=math.inf, B=0.0, K=0.5, spins: str = "mean", distribution: str = "constant") -> Result:
     """Evaluate the outputs of ``model`` at restitution ``epsilon`` and area concentration.
 
     epsilon: coefficient of restitution, in [0, 1].
@@ -229,14 +239,17 @@ def evaluate(epsilon, concentration, *, model: str = "paper", Co: float = CO_DEF
     "fluctuating" (averaged over the spins Omega +- w' as well, so w' enters
     the energy balance and the v', w' closure is coupled; model="exact", by
     :mod:`roughdisks.friction`, with any mu, B, K).
+    distribution: "constant" (the report: relative fluctuation of magnitude
+    sqrt(2) v', spins +-w') or "maxwellian" (Gaussian, same second moments;
+    model="exact" with mu = inf, any B, K).
     Array arguments broadcast against each other like a numpy ufunc.
     """
-    contact = _contact(model, mu, B, K, spins)
+    contact = _contact(model, mu, B, K, spins, distribution)
     if contact is not None:
         if backend != "numpy":
             raise ValueError(f"backend must be 'numpy' with mu, B, K other than the report's or "
                              f"spins='fluctuating'; got {backend!r}")
-        return _walton(epsilon, concentration, _check_Co(Co), contact, weighting, outputs, spins)
+        return _walton(epsilon, concentration, _check_Co(Co), contact, weighting, outputs, spins, distribution)
     model = _model_name(model, weighting)
     mod = load_model(model)
     Co = _check_Co(Co)

@@ -290,12 +290,64 @@ def _chandrupatla(f, lo, hi, tol=R_STEP_TOL, iters=100):
     return root
 
 
-def _spin_fixed_point(gen, R, eps, mu, K, B, start=None, tol=W_STEP_TOL, iters=40) -> np.ndarray:
+class Averages:
+    """The three averages the closure needs, at points ``i`` of the parameter arrays,
+    in units sqrt(2) v' = D = 1: ``mean(R, i)`` (dM1, dM2, dE with the mean spins),
+    ``fluct(R, w, i)`` (the same over the spin fluctuations) and ``spin(R, w, i)``
+    (the eq 9 average)."""
+
+    def __init__(self, gen, eps, mu, K, B):
+        self.gen, self.eps, self.mu, self.K, self.B = gen, eps, mu, K, B
+
+    def _p(self, i):
+        return self.eps[i], self.mu[i], self.K[i], self.B[i]
+
+    def mean(self, R, i):
+        return mean_averages(self.gen, R, *self._p(i))
+
+    def fluct(self, R, w, i):
+        return fluct_averages(self.gen, R, w, *self._p(i))
+
+    def spin(self, R, w, i):
+        e, m, k, b = self._p(i)
+        return spin_average(self.gen, R, w, e, m, k, b)
+
+
+class MaxwellAverages(Averages):
+    """Maxwellian fluctuations with the report's contact law (generated/maxwell.py, units
+    v' = D = 1, converted here: velocities / sqrt 2, energies and spins^2 / 2)."""
+
+    def _theta(self, kind, R, i, w=None):
+        x, wq = _rule(THETA_NODES)
+        theta = np.pi / 2 * (x + 1)
+        st, ct = np.sin(theta), np.cos(theta)
+        R = np.asarray(R, dtype=float)[..., None]
+        eps, _, K, B = (a[..., None] for a in self._p(i))
+        H = self.gen.moments(self.gen.shift(st, ct, R))
+        args = (H, st, ct, R, eps, K, B) + (() if w is None else (np.sqrt(2) * np.asarray(w)[..., None],))
+        f = getattr(self.gen, kind)(*args)
+        norm = f["norm"] @ wq
+        return {k: (v @ wq) / norm for k, v in f.items() if k != "norm"}
+
+    def _units(self, a):
+        return {"dM1": a["dM1"] / np.sqrt(2), "dM2": a["dM2"] / np.sqrt(2), "dE": a["dE"] / 2}
+
+    def mean(self, R, i):
+        return self._units(self._theta("mean", R, i))
+
+    def fluct(self, R, w, i):
+        return self._units(self._theta("fluct", R, i, w))
+
+    def spin(self, R, w, i):
+        return self._theta("spin", R, i, w)["spin"] / 2
+
+
+def _spin_fixed_point(avg: Averages, R, start=None, tol=W_STEP_TOL, iters=40) -> np.ndarray:
     """W = w^2 solving S(W) = W, S the eq 9 average (:func:`spin_average`), by a secant
     from W0 (``start``, else 0) and W0 + (S(W0) - W0) (exact in two steps for mu = inf,
     where S is linear in W); each point stops once converged."""
     def S(W, i):
-        return spin_average(gen, R[i], np.sqrt(W), eps[i], mu[i], K[i], B[i]) - W
+        return avg.spin(R[i], np.sqrt(W), i) - W
 
     everywhere = np.arange(R.size)
     W0 = np.zeros(R.shape) if start is None else np.array(start, dtype=float)
@@ -317,7 +369,7 @@ def _spin_fixed_point(gen, R, eps, mu, K, B, start=None, tol=W_STEP_TOL, iters=4
     return W1
 
 
-def solve(gen, eps, mu, K, B, spins: str = "mean") -> dict:
+def solve(gen, eps, mu, K, B, spins: str = "mean", distribution: str = "constant") -> dict:
     """R, w and the averages at R for 1-D arrays of distinct (eps, mu, K, B).
 
     R: the root of 2 R dM1 - dE (eq 14 with D gamma = 2 R) in (0, 1); NaN where
@@ -329,28 +381,30 @@ def solve(gen, eps, mu, K, B, spins: str = "mean") -> dict:
     both stop moving (where no torque acts the spins do not enter, and w = 0 is used).
     """
     eps, mu, K, B = (np.asarray(a, dtype=float) for a in (eps, mu, K, B))
+    at = (MaxwellAverages if distribution == "maxwellian" else Averages)(gen, eps, mu, K, B)
+    everywhere = np.arange(eps.size)
 
     def balance(R, i):
-        a = mean_averages(gen, R, eps[i], mu[i], K[i], B[i])
+        a = at.mean(R, i)
         return 2 * R * a["dM1"] - a["dE"]
 
     lo, hi = np.full(eps.shape, 1e-3), np.full(eps.shape, 0.9)
     R = _chandrupatla(balance, lo, hi)
     Rs = np.where(np.isnan(R), 0.5, R)
-    avg = mean_averages(gen, Rs, eps, mu, K, B)
+    avg = at.mean(Rs, everywhere)
     torque = (mu > 0) & (B < 1)
-    W = _spin_fixed_point(gen, Rs, eps, mu, K, B)
+    W = _spin_fixed_point(at, Rs)
     if spins == "fluctuating":
         # W -> G(W): R from eq 14 with the spins at W, then eq 9 at that R; its fixed
         # point by a secant on G(W) - W (plain alternation converges only linearly)
         def G(W):
             def coupled(R, i):
-                a = fluct_averages(gen, R, np.sqrt(W[i]), eps[i], mu[i], K[i], B[i])
+                a = at.fluct(R, np.sqrt(W[i]), i)
                 return 2 * R * a["dM1"] - a["dE"]
 
             R = _chandrupatla(coupled, lo.copy(), hi.copy())
             Rs = np.where(np.isnan(R), 0.5, R)
-            return R, Rs, np.where(torque, _spin_fixed_point(gen, Rs, eps, mu, K, B, start=W), 0.0)
+            return R, Rs, np.where(torque, _spin_fixed_point(at, Rs, start=W), 0.0)
 
         W0 = np.where(torque, W, 0.0)
         R, Rs, G0 = G(W0)
@@ -366,19 +420,20 @@ def solve(gen, eps, mu, K, B, spins: str = "mean") -> dict:
                 break
             W0, G0, W1 = W1, G1, W2
         W = W1
-        avg = fluct_averages(gen, Rs, np.sqrt(W), eps, mu, K, B)
+        avg = at.fluct(Rs, np.sqrt(W), everywhere)
     W = np.where(torque & ~np.isnan(R), W, np.nan)
     return {"R": R, "w": np.sqrt(W), **{k: np.where(np.isnan(R), np.nan, v) for k, v in avg.items()}}
 
 
-def outputs(eps, C, Co, mu, B, K, weighting="uniform", spins="mean") -> dict:
-    """The constitutive relations with Walton's law (units of roughdisks.evaluate);
-    arrays already broadcast to one shape."""
-    gen = importlib.import_module(f"roughdisks.generated.{'walton_flux' if weighting == 'flux' else 'walton'}")
+def outputs(eps, C, Co, mu, B, K, weighting="uniform", spins="mean", distribution="constant") -> dict:
+    """The constitutive relations with Walton's law, or with Maxwellian fluctuations and
+    the report's law (units of roughdisks.evaluate); arrays already broadcast to one shape."""
+    base = "maxwell" if distribution == "maxwellian" else "walton"
+    gen = importlib.import_module(f"roughdisks.generated.{base}{'_flux' if weighting == 'flux' else ''}")
     eps, C, mu, B, K = np.broadcast_arrays(*(np.asarray(a, dtype=float) for a in (eps, C, mu, B, K)))
     keys = np.stack([eps.ravel(), mu.ravel(), K.ravel(), B.ravel()], axis=-1)
     unique, inverse = np.unique(keys, axis=0, return_inverse=True)
-    sol = solve(gen, *unique.T, spins=spins)
+    sol = solve(gen, *unique.T, spins=spins, distribution=distribution)
     at = {k: v[inverse.ravel()].reshape(eps.shape) for k, v in sol.items()}
     R = at["R"]
     v_hat = 1 / (2 * np.sqrt(2) * R)  # v' / (D gamma)
