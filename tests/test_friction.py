@@ -375,3 +375,46 @@ def test_bad_distribution_names_the_choice(kw, message):
     with pytest.raises(ValueError) as err:
         roughdisks.evaluate(0.8, 0.5, **{"model": "exact", **kw})
     assert message in str(err.value)
+
+
+def test_exact_kinetic_is_the_named_closest_combination():
+    named = roughdisks.evaluate(EPS, 0.5, model="exact_kinetic")
+    spelled = roughdisks.evaluate(EPS, 0.5, model="exact", weighting="flux", distribution="maxwellian",
+                                  spins="fluctuating")
+    for k in OUTPUTS:
+        np.testing.assert_array_equal(getattr(named, k), getattr(spelled, k))
+    # the report's value is the default, so it cannot contradict; any other value does
+    with pytest.raises(ValueError, match="model 'exact_kinetic' fixes distribution='maxwellian'; got distribution='x'"):
+        roughdisks.evaluate(0.8, 0.5, model="exact_kinetic", distribution="x")
+
+
+def test_scene_closure_choices(tmp_path):
+    import csv
+
+    from roughdisks.scene import SceneError, parse_scene, run
+
+    sc = parse_scene(_scene({}, weighting="flux", distribution="maxwellian"), base=tmp_path)
+    assert sc.choices == {"weighting": "flux", "distribution": "maxwellian"} and sc.contact == ((math.inf, 0.0, 0.5),)
+    run(sc, progress_bar=False, echo=lambda *a: None)
+    with open(sc.out_dir / "results.csv", encoding="utf-8") as fh:
+        row = next(csv.DictReader(fh))
+    ref = roughdisks.evaluate(float(row["epsilon"]), float(row["concentration"]), model="exact", weighting="flux",
+                              distribution="maxwellian")
+    assert float(row["T21_star"]) == pytest.approx(float(ref.T21_star), rel=1e-12)
+    assert parse_scene(_scene({}, model="exact_kinetic")).contact == ((math.inf, 0.0, 0.5),)
+    with pytest.raises(SceneError, match="scene.spins: expected one of 'mean', 'fluctuating'"):
+        parse_scene(_scene({}, spins="random"))
+    with pytest.raises(SceneError, match='scene.model: expected model = "exact" or "exact_kinetic"'):
+        parse_scene(_scene({}, model="paper", weighting="flux"))
+
+
+def test_cli_closure_choices(capsys):
+    import json
+
+    from roughdisks.cli import main
+
+    assert main(["evaluate", "--model", "exact", "--weighting", "flux", "--distribution", "maxwellian",
+                 "--spins", "fluctuating", "--json"]) == 0
+    got = json.loads(capsys.readouterr().out)
+    assert got["T21_star"] == pytest.approx(float(roughdisks.evaluate(0.8, 0.5, model="exact_kinetic").T21_star),
+                                            rel=1e-15)

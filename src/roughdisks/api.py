@@ -157,6 +157,26 @@ SPINS = ("mean", "fluctuating")
 DISTRIBUTIONS = ("constant", "maxwellian")
 
 
+#: named combinations of closure choices: model name -> (the model, its choices).
+#: exact_kinetic: the combination closest to the LAMMPS dataset of those derived
+#: (docs/assumptions.md): collisions counted by approach speed, Maxwellian
+#: fluctuations, spins averaged with their fluctuations.
+PRESETS = {"exact_kinetic": ("exact", {"weighting": "flux", "distribution": "maxwellian", "spins": "fluctuating"})}
+_REPORT_CHOICES = {"weighting": "uniform", "distribution": "constant", "spins": "mean"}
+
+
+def _preset(model: str, choices: dict) -> tuple[str, dict]:
+    """(model, choices) with a named combination expanded; ValueError if a choice given
+    explicitly contradicts it."""
+    if model not in PRESETS:
+        return model, choices
+    base, fixed = PRESETS[model]
+    for k, v in choices.items():
+        if v != _REPORT_CHOICES[k] and v != fixed[k]:
+            raise ValueError(f"model {model!r} fixes {k}={fixed[k]!r}; got {k}={v!r}")
+    return base, {**choices, **fixed}
+
+
 def _contact(model: str, mu, B, K, spins: str = "mean", distribution: str = "constant"):
     """The checked (mu, B, K) arrays, or None when they and the closure choices are the
     report's everywhere (then the generated model applies as it is)."""
@@ -242,8 +262,12 @@ def evaluate(epsilon, concentration, *, model: str = "paper", Co: float = CO_DEF
     distribution: "constant" (the report: relative fluctuation of magnitude
     sqrt(2) v', spins +-w') or "maxwellian" (Gaussian, same second moments;
     model="exact" with mu = inf, any B, K).
+    model="exact_kinetic" names the combination closest to the simulations:
+    exact with weighting="flux", distribution="maxwellian", spins="fluctuating".
     Array arguments broadcast against each other like a numpy ufunc.
     """
+    model, choices = _preset(model, {"weighting": weighting, "spins": spins, "distribution": distribution})
+    weighting, spins, distribution = choices["weighting"], choices["spins"], choices["distribution"]
     contact = _contact(model, mu, B, K, spins, distribution)
     if contact is not None:
         if backend != "numpy":

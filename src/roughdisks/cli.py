@@ -105,7 +105,8 @@ def cmd_evaluate(args) -> int:
     from .api import evaluate
 
     res = evaluate(args.epsilon, args.concentration, model=args.model, Co=args.Co,
-                   mu=args.mu, B=args.B, K=args.K).as_dict()
+                   mu=args.mu, B=args.B, K=args.K, weighting=args.weighting, spins=args.spins,
+                   distribution=args.distribution).as_dict()
     values = {k: float(v) for k, v in res.items()}
     contact = {"mu": args.mu, "B": args.B, "K": args.K}
     if args.json:
@@ -228,7 +229,7 @@ def build_parser() -> argparse.ArgumentParser:
     d.set_defaults(func=cmd_derive)
 
     e = sub.add_parser("evaluate", help="evaluate a model at one (epsilon, concentration)")
-    e.add_argument("--model", default="paper", help=f"one of {models} (default paper)")
+    e.add_argument("--model", default="paper", help=f"one of {models}, exact_kinetic (default paper)")
     e.add_argument("--epsilon", type=_finite, default=0.8, help="restitution, in [0, 1] (default 0.8)")
     e.add_argument("--concentration", type=_finite, default=0.5, help="area concentration, in (0, Co) (default 0.5)")
     e.add_argument("--Co", type=_finite, default=0.906, help="densest concentration (default 0.906)")
@@ -236,6 +237,9 @@ def build_parser() -> argparse.ArgumentParser:
                    help="friction coefficient, in [0, inf] (default inf; other values need --model exact)")
     e.add_argument("--B", type=_finite, default=0.0, help="slip after / before a sticking contact, in [-1, 1] (default 0)")
     e.add_argument("--K", type=_finite, default=0.5, help="(radius of gyration / radius)^2, in (0, 1] (default 0.5)")
+    e.add_argument("--weighting", default="uniform", help="uniform (default) or flux")
+    e.add_argument("--spins", default="mean", help="mean (default) or fluctuating")
+    e.add_argument("--distribution", default="constant", help="constant (default) or maxwellian")
     e.add_argument("--json", action="store_true")
     e.set_defaults(func=cmd_evaluate)
 

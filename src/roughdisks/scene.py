@@ -59,7 +59,7 @@ DIMENSIONLESS = ("v_prime", "w_prime", "R", "T21_star", "T22_star", "Tr_over_Tt"
 DIMENSIONAL = {"T21": "T21_star", "T22": "T22_star"}
 FORMATS = ("csv", "json", "png")
 KEYS = {
-    "scene": {"name", "outputs", "accuracy", "model", "models"},
+    "scene": {"name", "outputs", "accuracy", "model", "models", "weighting", "spins", "distribution"},
     "material": {"epsilon", "mu", "B", "K"},
     "geometry": {"D", "d", "rho_s"},
     "flow": {"concentration", "shear_rate", "Co"},
@@ -104,7 +104,10 @@ class Scene:
     formats: tuple[str, ...] = FORMATS
     chunks: int | None = None
     #: (mu, B, K) combinations of Walton's law; () is the report's law (mu = inf, B = 0, K = 1/2)
+    #: and the report's closure choices, evaluated by the generated model
     contact: tuple[tuple[float, float, float], ...] = ()
+    #: closure choices other than the report's: weighting, spins, distribution
+    choices: dict = field(default_factory=dict)
 
     @property
     def star_outputs(self) -> tuple[str, ...]:
@@ -186,9 +189,11 @@ def parse_scene(data: dict, where: str = "scene", base: Path | None = None) -> S
         key = "scene.model" if "model" in sc else "scene.models"
         if not isinstance(names, list) or not names:
             raise _fail(where, key, "a model name or a non-empty list of them", names)
+        from .api import PRESETS
+
         for m in names:
-            if m not in available_models():
-                raise _fail(where, key, f"model names from {', '.join(available_models())}", m)
+            if m not in available_models() and m not in PRESETS:
+                raise _fail(where, key, f"model names from {', '.join((*available_models(), *PRESETS))}", m)
         models = tuple(dict.fromkeys(names))  # a model named twice is run once
 
     if "epsilon" not in mat:
@@ -199,7 +204,14 @@ def parse_scene(data: dict, where: str = "scene", base: Path | None = None) -> S
         raise _fail(where, "flow.concentration", f"area concentrations in (0, {Co:g})", "missing")
     concentration = _values(where, "flow.concentration", flow["concentration"], 0.0, Co, True, True)
 
-    contact = _contact(where, mat, models, chunks=out.get("chunks"))
+    choices = {}
+    for key, allowed in CHOICES.items():
+        if key in sc:
+            if sc[key] not in allowed:
+                raise _fail(where, f"scene.{key}", f"one of {', '.join(map(repr, allowed))}", sc[key])
+            if sc[key] != allowed[0]:
+                choices[key] = sc[key]
+    contact = _contact(where, mat, models, out.get("chunks"), choices)
 
     dims = {}
     needs_dims = any(o in DIMENSIONAL for o in outputs)
@@ -231,32 +243,41 @@ def parse_scene(data: dict, where: str = "scene", base: Path | None = None) -> S
     path = Path(out_dir)
     return Scene(name=name, outputs=tuple(dict.fromkeys(outputs)), epsilon=epsilon, concentration=concentration,
                  Co=Co, accuracy=accuracy, models=models, out_dir=path if base is None else base / path,
-                 formats=tuple(dict.fromkeys(formats)), chunks=chunks, contact=contact, **dims)
+                 formats=tuple(dict.fromkeys(formats)), chunks=chunks, contact=contact, choices=choices, **dims)
 
 
-def _contact(where, mat, models, chunks) -> tuple:
-    """Every (mu, B, K) combination of material.mu, .B, .K; () when none is given or all
-    are the report's.  Walton's law is evaluated for model "exact" only, unchunked."""
-    if not {"mu", "B", "K"} & set(mat):
+#: the closure choices a scene may set in [scene], the report's first
+CHOICES = {"weighting": ("uniform", "flux"), "spins": ("mean", "fluctuating"), "distribution": ("constant", "maxwellian")}
+
+
+def _contact(where, mat, models, chunks, choices) -> tuple:
+    """Every (mu, B, K) combination of material.mu, .B, .K; () when the scene asks for the
+    report's law and choices only (the generated model then runs).  Otherwise the
+    run-time path (roughdisks.friction): model "exact" or "exact_kinetic", unchunked."""
+    runtime = bool(choices) or models == ("exact_kinetic",)
+    if not {"mu", "B", "K"} & set(mat) and not runtime:
         return ()
     values = [_values(where, f"material.{k}", mat.get(k, d), lo, hi, lo_open, False)
               for k, d, lo, hi, lo_open in (("mu", math.inf, 0.0, math.inf, False), ("B", 0.0, -1.0, 1.0, False),
                                             ("K", 0.5, 0.0, 1.0, True))]
     combos = tuple(dict.fromkeys((float(m), float(b), float(k)) for m in values[0] for b in values[1]
                                  for k in values[2]))
-    if combos == ((math.inf, 0.0, 0.5),):
+    if combos == ((math.inf, 0.0, 0.5),) and not runtime:
         return ()
-    if models != ("exact",):
-        raise _fail(where, "scene.model", 'model = "exact" (material.mu, B, K other than the report\'s are '
-                    "evaluated with Walton's law for the exact model only)", list(models) or "accuracy")
+    if models not in (("exact",), ("exact_kinetic",)):
+        raise _fail(where, "scene.model", 'model = "exact" or "exact_kinetic" (material.mu, B, K and closure '
+                    "choices other than the report's are evaluated at run time for the exact model only)",
+                    list(models) or "accuracy")
     if chunks is not None:
-        raise _fail(where, "output.chunks", "no chunks with material.mu, B, K (Walton's law runs in memory)", chunks)
+        raise _fail(where, "output.chunks", "no chunks with material.mu, B, K or closure choices (evaluated in "
+                    "memory)", chunks)
     return combos
 
 
-def contact_label(mu: float, B: float, K: float) -> str:
-    """The model column of a Walton's-law combination."""
-    return f"exact(mu={mu:g},B={B:g},K={K:g})"
+def contact_label(mu: float, B: float, K: float, model: str = "exact", choices: dict | None = None) -> str:
+    """The model column of a run-time combination: exact(mu=..,B=..,K=..[,choices])."""
+    extra = "".join(f",{k}={v}" for k, v in (choices or {}).items())
+    return f"{model}(mu={mu:g},B={B:g},K={K:g}{extra})"
 
 
 def load_scene(path: str | Path | None = None) -> Scene:
@@ -540,7 +561,7 @@ def _run_contact(scene: Scene, echo) -> dict:
     E, C = np.meshgrid(scene.epsilon, scene.concentration, indexing="ij")
     results = []
     for mu, B, K in scene.contact:
-        raw = evaluate(E, C, model="exact", Co=scene.Co, mu=mu, B=B, K=K).as_dict()
+        raw = evaluate(E, C, model=scene.models[0], Co=scene.Co, mu=mu, B=B, K=K, **scene.choices).as_dict()
         values = {}
         for o in scene.outputs:
             value = raw[DIMENSIONAL.get(o, o)]
@@ -551,8 +572,8 @@ def _run_contact(scene: Scene, echo) -> dict:
         def blocks(values=values):
             yield E, C, values
 
-        results.append((contact_label(mu, B, K), {
-            "why": "named in the scene, Walton's law", "outputs": list(scene.outputs), "values": values,
+        results.append((contact_label(mu, B, K, scene.models[0], scene.choices), {
+            "why": "named in the scene, evaluated at run time (roughdisks.friction)", "outputs": list(scene.outputs), "values": values,
             "blocks": blocks, "executed": [], "cached": [], "contact": {"mu": mu if math.isfinite(mu) else "inf", "B": B, "K": K}}))
     return _write(scene, results, False, echo)
 

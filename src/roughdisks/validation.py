@@ -328,13 +328,11 @@ def redraw(folder: Path) -> list[Path]:
 
 # --------------------------------------------------------------------------- closure assumptions
 
-#: the closure choices derived so far (issue 13): name -> evaluate keywords; the
-#: distribution (constant magnitude) and the rate (v'/s) are the report's in all
+#: the closure choices derived so far (issue 13): name -> evaluate keywords, the first
+#: the report's; the collision rate is the report's (v'/s) in all
 ASSUMPTIONS = {
-    "report (uniform, mean spins)": {"model": "exact"},
-    "flux weighting": {"model": "exact", "weighting": "flux"},
-    "fluctuating spins": {"model": "exact", "spins": "fluctuating"},
-    "flux + fluctuating spins": {"model": "exact", "weighting": "flux", "spins": "fluctuating"},
+    (f"{w}, {d}, {sp} spins"): {"model": "exact", "weighting": w, "distribution": d, "spins": sp}
+    for d in ("constant", "maxwellian") for w in ("uniform", "flux") for sp in ("mean", "fluctuating")
 }
 ASSUMPTION_OUTPUTS = ("T21_star", "T22_star", "v_prime", "Tr_over_Tt")
 
@@ -389,12 +387,13 @@ def assumptions_figure(rows: list[dict], out: Path) -> Path:
     fig = Figure(figsize=(11, 8))
     axes = fig.subplots(2, 2).ravel()
     colors = dict(zip(eps_values, ("tab:blue", "tab:orange", "tab:green")))
-    styles = dict(zip(ASSUMPTIONS, ("-", "--", ":", "-.")))
+    styles = dict(zip(ASSUMPTIONS, ("-", ":", "--", "-.", (0, (1, 3)), (0, (3, 1, 1, 1)), (0, (5, 2)),
+                                    (0, (2, 2, 6, 2)))))
     for e in eps_values:
         for name, kw in ASSUMPTIONS.items():
             t = evaluate(e, C, **kw)
             for ax, k in zip(axes, ASSUMPTION_OUTPUTS):
-                ax.plot(C, np.broadcast_to(getattr(t, k), C.shape), styles[name], color=colors[e], lw=1,
+                ax.plot(C, np.broadcast_to(getattr(t, k), C.shape), linestyle=styles[name], color=colors[e], lw=1,
                         label=f"{name}, ε={e:g}")
         sim = [r for r in pts if r["epsilon"] == e]
         for ax, k in zip(axes, ASSUMPTION_OUTPUTS):
@@ -406,10 +405,15 @@ def assumptions_figure(rows: list[dict], out: Path) -> Path:
         ax.set_xlabel("area concentration C")
         ax.set_ylabel({"T21_star": "T21*", "T22_star": "T22*", "v_prime": "v′ / (D γ)", "Tr_over_Tt": "Tr / Tt"}[k])
         ax.grid(True, which="both", alpha=0.3)
-    axes[0].legend(fontsize=5, ncol=2)
-    fig.suptitle("closure choices (lines; μ = ∞, B = 0, constant-magnitude fluctuations, rate v′/s) "
+    from matplotlib.lines import Line2D
+
+    fig.legend([Line2D([], [], color="k", lw=1, linestyle=st) for st in styles.values()], list(styles),
+               loc="lower center", ncol=4, fontsize=7)
+    axes[3].legend([Line2D([], [], color=col, marker="o", lw=1) for col in colors.values()],
+                   [f"ε = {e:g} (lines; points: LAMMPS)" for e in colors], loc="upper left", fontsize=7)
+    fig.suptitle("closure choices (lines: weighting, distribution, spins; μ = ∞, B = 0, rate v′/s) "
                  "against LAMMPS (points)")
-    fig.tight_layout()
+    fig.tight_layout(rect=(0, 0.07, 1, 0.95))
     path = out / "assumptions.png"
     write_file(path, render=lambda p: fig.savefig(p, dpi=120, format="png"))
     return path
