@@ -418,3 +418,63 @@ def test_cli_closure_choices(capsys):
     got = json.loads(capsys.readouterr().out)
     assert got["T21_star"] == pytest.approx(float(roughdisks.evaluate(0.8, 0.5, model="exact_kinetic").T21_star),
                                             rel=1e-15)
+
+
+# --------------------------------------------------------------------------- rate="enskog" (issue 13)
+
+def _at(module, eps, K, B):
+    gen = importlib.import_module(f"roughdisks.generated.{module}")
+    cls = friction.MaxwellAverages if module.startswith("maxwell") else friction.Averages
+    return cls(gen, *_one(eps, math.inf, K, B))
+
+
+@pytest.mark.parametrize("module", ["walton_flux", "maxwell_flux"])
+@pytest.mark.parametrize("e", [0.3, 1.0])
+def test_enskog_pressure_of_smooth_disks_at_rest(module, e):
+    """gamma = 0, smooth disks (B = 1): the collisional pressure is n T (1 + e) nu g0 with
+    T = m <v_x^2> = m v'^2/2 and nu = C = n pi D^2/4, i.e. per n^2 g0 D^2 m,
+    int_0^pi sin(theta) <(V_AN)+ (-J_2)> dtheta = (1 + e) pi v'^2/8 = (1 + e) pi/16 here
+    (sqrt(2) v' = 1): the same for both distributions, which share v'."""
+    a = _at(module, e, 0.5, 1.0).mean(np.array([0.0]), np.array([0]))
+    assert float(-a["flux"][0] * a["dM2_sin"][0] / (2 * np.pi)) == pytest.approx((1 + e) * np.pi / 16, rel=1e-13)
+
+
+@pytest.mark.parametrize("module", ["walton_flux", "maxwell_flux"])
+def test_enskog_transfer_agrees_with_a_monte_carlo(module):
+    """int_0^pi dtheta sin(theta) <(V_AN)+ J> and int_0^pi <(V_AN)+ dE> over raw collisions
+    (A1a-f matrix) of the full fluctuation distribution, against flux x the averages."""
+    from roughdisks.references import collision_map
+
+    R, eps, K, B = 0.45, 0.7, 0.4, -0.3
+    rng = np.random.default_rng(31)
+    n = 1_000_000
+    th = rng.uniform(0, np.pi, n)
+    if module.startswith("maxwell"):  # units sqrt(2) v' = 1: components N(0, 1/2)
+        uN, uP = rng.normal(scale=np.sqrt(0.5), size=n), rng.normal(scale=np.sqrt(0.5), size=n)
+    else:
+        al = rng.uniform(0, 2 * np.pi, n)
+        uN, uP = np.cos(al), np.sin(al)
+    VAN = uN - R * np.sin(2 * th)
+    VAP = uP + 2 * R * np.sin(th) ** 2
+    z = 0 * VAN
+    vAN, vAP, vBN, vBP, _, _ = collision_map(VAN, VAP, z, z, -R + z, -R + z, K, eps, B)
+    hit = VAN > 0
+    J1 = np.where(hit, VAN * np.sin(th) * (-vBN * np.cos(th) + vBP * np.sin(th)), 0.0) * np.pi
+    J2 = np.where(hit, VAN * np.sin(th) * (-vBN * np.sin(th) - vBP * np.cos(th)), 0.0) * np.pi
+    dE = np.where(hit, VAN * (VAN**2 + VAP**2 - vAN**2 - vAP**2 - vBN**2 - vBP**2) / 2, 0.0) * np.pi
+    a = _at(module, eps, K, B).mean(np.array([R]), np.array([0]))
+    flux = float(a["flux"][0]) / (2 * np.pi)
+    for samples, got in ((J1, flux * a["dM1_sin"][0]), (J2, flux * a["dM2_sin"][0]), (dE, flux * a["dE"][0])):
+        assert abs(float(got) - samples.mean()) < 4 * samples.std() / np.sqrt(n)
+
+
+def test_enskog_needs_the_flux_weighting_and_scales_with_g0():
+    with pytest.raises(ValueError, match="rate='enskog' counts collisions by their approach speed"):
+        roughdisks.evaluate(0.8, 0.5, model="exact", rate="enskog")
+    with pytest.raises(ValueError, match="rate must be 'free_path' or 'enskog'"):
+        roughdisks.evaluate(0.8, 0.5, model="exact", rate="boltzmann", weighting="flux")
+    C = np.array([0.2, 0.6])
+    res = roughdisks.evaluate(0.8, C, model="exact", weighting="flux", rate="enskog")
+    g0 = (1 - 7 * C / 16) / (1 - C) ** 2
+    assert res.T21_star[1] / res.T21_star[0] == pytest.approx(C[1] * g0[1] / (C[0] * g0[0]), rel=1e-13)
+    assert res.v_prime[0] == res.v_prime[1]  # the same rate in both sides of eq 14: v' free of C

@@ -155,6 +155,8 @@ CONTACT_MODELS = ("exact",)
 SPINS = ("mean", "fluctuating")
 #: the fluctuation distribution: the report's constant magnitude, or Gaussian
 DISTRIBUTIONS = ("constant", "maxwellian")
+#: the collision rate: the report's free path v'/s, or Enskog's dense-gas collisional transfer
+RATES = ("free_path", "enskog")
 
 
 #: named combinations of closure choices: model name -> (the model, its choices).
@@ -162,7 +164,7 @@ DISTRIBUTIONS = ("constant", "maxwellian")
 #: (docs/assumptions.md): collisions counted by approach speed, Maxwellian
 #: fluctuations, spins averaged with their fluctuations.
 PRESETS = {"exact_kinetic": ("exact", {"weighting": "flux", "distribution": "maxwellian", "spins": "fluctuating"})}
-_REPORT_CHOICES = {"weighting": "uniform", "distribution": "constant", "spins": "mean"}
+_REPORT_CHOICES = {"weighting": "uniform", "distribution": "constant", "spins": "mean", "rate": "free_path"}
 
 
 def _preset(model: str, choices: dict) -> tuple[str, dict]:
@@ -172,28 +174,35 @@ def _preset(model: str, choices: dict) -> tuple[str, dict]:
         return model, choices
     base, fixed = PRESETS[model]
     for k, v in choices.items():
-        if v != _REPORT_CHOICES[k] and v != fixed[k]:
+        if v != _REPORT_CHOICES[k] and v != fixed.get(k, _REPORT_CHOICES[k]):
             raise ValueError(f"model {model!r} fixes {k}={fixed[k]!r}; got {k}={v!r}")
     return base, {**choices, **fixed}
 
 
-def _contact(model: str, mu, B, K, spins: str = "mean", distribution: str = "constant"):
+def _contact(model: str, mu, B, K, spins: str = "mean", distribution: str = "constant", rate: str = "free_path",
+             weighting: str = "uniform"):
     """The checked (mu, B, K) arrays, or None when they and the closure choices are the
     report's everywhere (then the generated model applies as it is)."""
     if not isinstance(spins, str) or spins not in SPINS:
         raise ValueError(f"spins must be 'mean' or 'fluctuating'; got {spins!r}")
     if not isinstance(distribution, str) or distribution not in DISTRIBUTIONS:
         raise ValueError(f"distribution must be 'constant' or 'maxwellian'; got {distribution!r}")
+    if not isinstance(rate, str) or rate not in RATES:
+        raise ValueError(f"rate must be 'free_path' or 'enskog'; got {rate!r}")
+    if rate == "enskog" and weighting != "flux":
+        raise ValueError("rate='enskog' counts collisions by their approach speed, which is weighting='flux'; "
+                         f"got weighting={weighting!r}")
     values = {}
     for name, value, lo, hi, lo_open, note in (("mu", mu, 0.0, math.inf, False, " (inf: no sliding)"),
                                                ("B", B, -1.0, 1.0, False, ""), ("K", K, 0.0, 1.0, True, "")):
         arr = _as_float_array(name, value)
         _check_range(name, arr, lo, hi, lo_open, False, allow_inf=name == "mu")
         values[name] = arr
-    report_choices = spins == "mean" and distribution == "constant"
+    report_choices = spins == "mean" and distribution == "constant" and rate == "free_path"
     if report_choices and all(np.all(values[k] == v) for k, v in REPORT_CONTACT.items()):
         return None
-    for name, value, default in (("spins", spins, "mean"), ("distribution", distribution, "constant")):
+    for name, value, default in (("spins", spins, "mean"), ("distribution", distribution, "constant"),
+                                 ("rate", rate, "free_path")):
         if value != default and model not in CONTACT_MODELS:
             raise ValueError(f"{name}={value!r} needs model {' or '.join(map(repr, CONTACT_MODELS))}; got model "
                              f"{model!r} (the generated models are derived with the report's {name})")
@@ -207,7 +216,7 @@ def _contact(model: str, mu, B, K, spins: str = "mean", distribution: str = "con
 
 
 def _walton(epsilon, concentration, Co: float, contact, weighting: str, outputs, spins: str = "mean",
-            distribution: str = "constant") -> Result:
+            distribution: str = "constant", rate: str = "free_path") -> Result:
     """evaluate() with Walton's law (:mod:`roughdisks.friction`)."""
     from . import friction
 
@@ -224,7 +233,8 @@ def _walton(epsilon, concentration, Co: float, contact, weighting: str, outputs,
         raise ValueError("epsilon, concentration, mu, B and K must broadcast together; got shapes "
                          + ", ".join(f"{k} {a.shape}" for k, a in arrays.items())) from None
     with np.errstate(invalid="ignore", divide="ignore", over="ignore"):
-        out = friction.outputs(eps, conc, Co, *contact, weighting=weighting, spins=spins, distribution=distribution)
+        out = friction.outputs(eps, conc, Co, *contact, weighting=weighting, spins=spins, distribution=distribution,
+                               rate=rate)
     names = list(out) if outputs is None else list(outputs)
     unknown = [n for n in names if n not in out]
     if unknown:
@@ -234,7 +244,8 @@ def _walton(epsilon, concentration, Co: float, contact, weighting: str, outputs,
 
 def evaluate(epsilon, concentration, *, model: str = "paper", Co: float = CO_DEFAULT,
              outputs=None, backend: str = "numpy", weighting: str = "uniform",
-             mu=math.inf, B=0.0, K=0.5, spins: str = "mean", distribution: str = "constant") -> Result:
+             mu=math.inf, B=0.0, K=0.5, spins: str = "mean", distribution: str = "constant",
+             rate: str = "free_path") -> Result:
     """Evaluate the outputs of ``model`` at restitution ``epsilon`` and area concentration.
 
     epsilon: coefficient of restitution, in [0, 1].
@@ -262,18 +273,24 @@ def evaluate(epsilon, concentration, *, model: str = "paper", Co: float = CO_DEF
     distribution: "constant" (the report: relative fluctuation of magnitude
     sqrt(2) v', spins +-w') or "maxwellian" (Gaussian, same second moments;
     model="exact" with mu = inf, any B, K).
+    rate: "free_path" (the report: collisions at v'/s, T = p (v'/s) dM, eq 10-14)
+    or "enskog" (dense-gas collisional transfer, pair rate (1/2) n^2 D g0(C) times
+    the approach speed, Henderson's g0 = (1 - 7C/16)/(1 - C)^2, momentum carried
+    across a line by the contact vector's component normal to it; the energy
+    balance with the same rate; needs weighting="flux"; model="exact").
     model="exact_kinetic" names the combination closest to the simulations:
     exact with weighting="flux", distribution="maxwellian", spins="fluctuating".
     Array arguments broadcast against each other like a numpy ufunc.
     """
-    model, choices = _preset(model, {"weighting": weighting, "spins": spins, "distribution": distribution})
-    weighting, spins, distribution = choices["weighting"], choices["spins"], choices["distribution"]
-    contact = _contact(model, mu, B, K, spins, distribution)
+    model, choices = _preset(model, {"weighting": weighting, "spins": spins, "distribution": distribution,
+                                     "rate": rate})
+    weighting, spins, distribution, rate = (choices[k] for k in ("weighting", "spins", "distribution", "rate"))
+    contact = _contact(model, mu, B, K, spins, distribution, rate, weighting)
     if contact is not None:
         if backend != "numpy":
             raise ValueError(f"backend must be 'numpy' with mu, B, K other than the report's or "
                              f"spins='fluctuating'; got {backend!r}")
-        return _walton(epsilon, concentration, _check_Co(Co), contact, weighting, outputs, spins, distribution)
+        return _walton(epsilon, concentration, _check_Co(Co), contact, weighting, outputs, spins, distribution, rate)
     model = _model_name(model, weighting)
     mod = load_model(model)
     Co = _check_Co(Co)

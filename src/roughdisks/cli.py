@@ -106,7 +106,7 @@ def cmd_evaluate(args) -> int:
 
     res = evaluate(args.epsilon, args.concentration, model=args.model, Co=args.Co,
                    mu=args.mu, B=args.B, K=args.K, weighting=args.weighting, spins=args.spins,
-                   distribution=args.distribution).as_dict()
+                   distribution=args.distribution, rate=args.rate).as_dict()
     values = {k: float(v) for k, v in res.items()}
     contact = {"mu": args.mu, "B": args.B, "K": args.K}
     if args.json:
@@ -240,6 +240,7 @@ def build_parser() -> argparse.ArgumentParser:
     e.add_argument("--weighting", default="uniform", help="uniform (default) or flux")
     e.add_argument("--spins", default="mean", help="mean (default) or fluctuating")
     e.add_argument("--distribution", default="constant", help="constant (default) or maxwellian")
+    e.add_argument("--rate", default="free_path", help="free_path (default) or enskog (with --weighting flux)")
     e.add_argument("--json", action="store_true")
     e.set_defaults(func=cmd_evaluate)
 

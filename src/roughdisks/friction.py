@@ -168,15 +168,27 @@ def _integrands(gen, kind, theta, R, eps, mu, K, B, cphi, sphi, w=0.0, sA=0, sB=
     return gen.mean(*args) if kind == "mean" else getattr(gen, kind)(*args, w, sA, sB)
 
 
+def _sums(f: dict, theta, weights) -> dict:
+    """The theta integrals of the alpha integrals ``f``: dM1, dM2, dE averaged (divided by
+    the integral of the weight); dM1_sin, dM2_sin the same with the factor sin(theta)
+    (Enskog's transfer across a line: the pair straddles it with probability
+    D sin(theta)); flux the integral of the weight itself."""
+    norm = (f["norm"] * weights).sum(axis=-1)
+    out = {k: (f[k] * weights).sum(axis=-1) / norm for k in ("dM1", "dM2", "dE")}
+    for k in ("dM1", "dM2"):
+        out[f"{k}_sin"] = (f[k] * np.sin(theta) * weights).sum(axis=-1) / norm
+    out["flux"] = norm
+    return out
+
+
 def mean_averages(gen, R, eps, mu, K, B, n: int = THETA_NODES) -> dict:
-    """dM1/m, dM2/m, dE/m (mean spins, units sqrt(2) v' = D = 1) at R; 1-D parameter arrays."""
+    """dM1/m, dM2/m, dE/m (mean spins, units sqrt(2) v' = D = 1) at R, with :func:`_sums`'
+    sin-weighted averages and flux; 1-D parameter arrays."""
     x, wq = _rule(n)
     theta = np.pi / 2 * (x + 1)
     p = [np.asarray(a, dtype=float)[..., None] for a in (R, eps, mu, K, B)]
     cphi, sphi = cone(gen, p[1], p[2], p[3], p[4])
-    f = _integrands(gen, "mean", theta, *p, cphi, sphi)
-    norm = f["norm"] @ wq
-    return {k: (f[k] @ wq) / norm for k in ("dM1", "dM2", "dE")}
+    return _sums(_integrands(gen, "mean", theta, *p, cphi, sphi), theta, np.pi / 2 * wq)
 
 
 def _panels(R, w, phi, sigma, k: int):
@@ -234,17 +246,15 @@ def fluct_averages(gen, R, w, eps, mu, K, B) -> dict:
     w = np.asarray(w, dtype=float)[..., None]
     cphi, sphi = cone(gen, p[1], p[2], p[3], p[4])
     x, wq = _rule(THETA_NODES)
-    total = {k: 0.0 for k in ("dM1", "dM2", "dE")}
+    total = {}
     for sA, sB in ((1, -1), (-1, 1), (1, 1), (-1, -1)):
         if sA + sB == 0:  # the apex of the mean spins: one rule
             theta, weights = np.pi / 2 * (x + 1), np.pi / 2 * wq
         else:
             theta, weights = _panels(p[0][..., 0], w[..., 0], np.arctan2(sphi, cphi)[..., 0], sA + sB,
                                      PANEL_NODES)
-        f = _integrands(gen, "fluct", theta, *p, cphi, sphi, w, sA, sB)
-        norm = (f["norm"] * weights).sum(axis=-1)
-        for k in total:
-            total[k] = total[k] + (f[k] * weights).sum(axis=-1) / norm / 4
+        pair = _sums(_integrands(gen, "fluct", theta, *p, cphi, sphi, w, sA, sB), theta, weights)
+        total = {k: total.get(k, 0.0) + v / 4 for k, v in pair.items()}  # the weight is spin-free: so is flux
     return total
 
 
@@ -326,11 +336,17 @@ class MaxwellAverages(Averages):
         H = self.gen.moments(self.gen.shift(st, ct, R))
         args = (H, st, ct, R, eps, K, B) + (() if w is None else (np.sqrt(2) * np.asarray(w)[..., None],))
         f = getattr(self.gen, kind)(*args)
-        norm = f["norm"] @ wq
-        return {k: (v @ wq) / norm for k, v in f.items() if k != "norm"}
+        if kind == "spin":
+            return {"spin": (f["spin"] @ wq) / (f["norm"] @ wq)}
+        return _sums(f, theta, np.pi / 2 * wq)
 
     def _units(self, a):
-        return {"dM1": a["dM1"] / np.sqrt(2), "dM2": a["dM2"] / np.sqrt(2), "dE": a["dE"] / 2}
+        """v' = 1 to sqrt(2) v' = 1: velocities / sqrt 2, energies / 2; the flux (of V_AN
+        under the Gaussian density, per theta) / sqrt 2, and times 2 pi, the alpha
+        measure the constant distribution's flux carries (see Averages.enskog_flux)."""
+        r2 = np.sqrt(2)
+        return {"dM1": a["dM1"] / r2, "dM2": a["dM2"] / r2, "dE": a["dE"] / 2, "dM1_sin": a["dM1_sin"] / r2,
+                "dM2_sin": a["dM2_sin"] / r2, "flux": a["flux"] / r2 * 2 * np.pi}
 
     def mean(self, R, i):
         return self._units(self._theta("mean", R, i))
@@ -369,7 +385,7 @@ def _spin_fixed_point(avg: Averages, R, start=None, tol=W_STEP_TOL, iters=40) ->
     return W1
 
 
-def solve(gen, eps, mu, K, B, spins: str = "mean", distribution: str = "constant") -> dict:
+def solve(gen, eps, mu, K, B, spins: str = "mean", distribution: str = "constant", rate: str = "free_path") -> dict:
     """R, w and the averages at R for 1-D arrays of distinct (eps, mu, K, B).
 
     R: the root of 2 R dM1 - dE (eq 14 with D gamma = 2 R) in (0, 1); NaN where
@@ -379,14 +395,17 @@ def solve(gen, eps, mu, K, B, spins: str = "mean", distribution: str = "constant
     ``spins="fluctuating"``: dM1, dM2, dE averaged over the spin signs too, so eq 14
     depends on w and eq 9 on R: solved alternately from the mean-spin solution until
     both stop moving (where no torque acts the spins do not enter, and w = 0 is used).
+    ``rate="enskog"``: the shear work in eq 14 is Enskog's, D gamma <V_AN sin(theta) J_1>
+    against <V_AN dE> (flux-weighted averages), so dM1 is replaced by dM1_sin.
     """
+    transfer = "dM1_sin" if rate == "enskog" else "dM1"
     eps, mu, K, B = (np.asarray(a, dtype=float) for a in (eps, mu, K, B))
     at = (MaxwellAverages if distribution == "maxwellian" else Averages)(gen, eps, mu, K, B)
     everywhere = np.arange(eps.size)
 
     def balance(R, i):
         a = at.mean(R, i)
-        return 2 * R * a["dM1"] - a["dE"]
+        return 2 * R * a[transfer] - a["dE"]
 
     lo, hi = np.full(eps.shape, 1e-3), np.full(eps.shape, 0.9)
     R = _chandrupatla(balance, lo, hi)
@@ -400,7 +419,7 @@ def solve(gen, eps, mu, K, B, spins: str = "mean", distribution: str = "constant
         def G(W):
             def coupled(R, i):
                 a = at.fluct(R, np.sqrt(W[i]), i)
-                return 2 * R * a["dM1"] - a["dE"]
+                return 2 * R * a[transfer] - a["dE"]
 
             R = _chandrupatla(coupled, lo.copy(), hi.copy())
             Rs = np.where(np.isnan(R), 0.5, R)
@@ -425,7 +444,13 @@ def solve(gen, eps, mu, K, B, spins: str = "mean", distribution: str = "constant
     return {"R": R, "w": np.sqrt(W), **{k: np.where(np.isnan(R), np.nan, v) for k, v in avg.items()}}
 
 
-def outputs(eps, C, Co, mu, B, K, weighting="uniform", spins="mean", distribution="constant") -> dict:
+def henderson_g0(C):
+    """Henderson's pair correlation at contact for hard disks, (1 - 7C/16) / (1 - C)^2."""
+    return (1 - 7 * C / 16) / (1 - C) ** 2
+
+
+def outputs(eps, C, Co, mu, B, K, weighting="uniform", spins="mean", distribution="constant",
+            rate="free_path") -> dict:
     """The constitutive relations with Walton's law, or with Maxwellian fluctuations and
     the report's law (units of roughdisks.evaluate); arrays already broadcast to one shape."""
     base = "maxwell" if distribution == "maxwellian" else "walton"
@@ -433,15 +458,22 @@ def outputs(eps, C, Co, mu, B, K, weighting="uniform", spins="mean", distributio
     eps, C, mu, B, K = np.broadcast_arrays(*(np.asarray(a, dtype=float) for a in (eps, C, mu, B, K)))
     keys = np.stack([eps.ravel(), mu.ravel(), K.ravel(), B.ravel()], axis=-1)
     unique, inverse = np.unique(keys, axis=0, return_inverse=True)
-    sol = solve(gen, *unique.T, spins=spins, distribution=distribution)
+    sol = solve(gen, *unique.T, spins=spins, distribution=distribution, rate=rate)
     at = {k: v[inverse.ravel()].reshape(eps.shape) for k, v in sol.items()}
     R = at["R"]
     v_hat = 1 / (2 * np.sqrt(2) * R)  # v' / (D gamma)
-    gap = np.sqrt(Co / C) - 1
     dM1, dM2 = at["dM1"] / (2 * R), at["dM2"] / (2 * R)  # per m D gamma
+    if rate == "enskog":
+        # T21 = n^2 g0 D^2 int_0^pi dtheta sin(theta) <(V_AN)+ J_1> (n = 4C/(pi D^2)); with the
+        # averages above, int_0^pi <(V_AN)+ J_1 sin> = flux dM1_sin / (2 pi), so
+        # T21* = C g0 flux dM1_sin / (2 pi^2 R^2) in these units (D gamma = 2R)
+        scale = C * henderson_g0(C) * at["flux"] / (2 * np.pi**2 * R * R)
+        T21, T22 = scale * at["dM1_sin"], -scale * at["dM2_sin"]
+    else:
+        gap = np.sqrt(Co / C) - 1
+        T21, T22 = v_hat * dM1 / gap, -v_hat * dM2 / gap
     return {
         "R": R, "v_prime": v_hat, "w_prime": at["w"] / (2 * R),
         "delta_M1": dM1, "delta_M2": dM2, "delta_E": at["dE"] / (4 * R * R),
-        "T21_star": v_hat * dM1 / gap, "T22_star": -v_hat * dM2 / gap,
-        "Tr_over_Tt": K * at["w"] ** 2 / 2,
+        "T21_star": T21, "T22_star": T22, "Tr_over_Tt": K * at["w"] ** 2 / 2,
     }

@@ -59,7 +59,7 @@ DIMENSIONLESS = ("v_prime", "w_prime", "R", "T21_star", "T22_star", "Tr_over_Tt"
 DIMENSIONAL = {"T21": "T21_star", "T22": "T22_star"}
 FORMATS = ("csv", "json", "png")
 KEYS = {
-    "scene": {"name", "outputs", "accuracy", "model", "models", "weighting", "spins", "distribution"},
+    "scene": {"name", "outputs", "accuracy", "model", "models", "weighting", "spins", "distribution", "rate"},
     "material": {"epsilon", "mu", "B", "K"},
     "geometry": {"D", "d", "rho_s"},
     "flow": {"concentration", "shear_rate", "Co"},
@@ -247,7 +247,8 @@ def parse_scene(data: dict, where: str = "scene", base: Path | None = None) -> S
 
 
 #: the closure choices a scene may set in [scene], the report's first
-CHOICES = {"weighting": ("uniform", "flux"), "spins": ("mean", "fluctuating"), "distribution": ("constant", "maxwellian")}
+CHOICES = {"weighting": ("uniform", "flux"), "spins": ("mean", "fluctuating"),
+           "distribution": ("constant", "maxwellian"), "rate": ("free_path", "enskog")}
 
 
 def _contact(where, mat, models, chunks, choices) -> tuple:

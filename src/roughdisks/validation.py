@@ -328,11 +328,13 @@ def redraw(folder: Path) -> list[Path]:
 
 # --------------------------------------------------------------------------- closure assumptions
 
-#: the closure choices derived so far (issue 13): name -> evaluate keywords, the first
-#: the report's; the collision rate is the report's (v'/s) in all
+#: the closure choices (issue 13): name -> evaluate keywords, the first the report's;
+#: Enskog's rate counts collisions by approach speed, so it comes with the flux weighting
 ASSUMPTIONS = {
-    (f"{w}, {d}, {sp} spins"): {"model": "exact", "weighting": w, "distribution": d, "spins": sp}
-    for d in ("constant", "maxwellian") for w in ("uniform", "flux") for sp in ("mean", "fluctuating")
+    (f"{w}, {d}, {sp} spins, {rate}"): {"model": "exact", "weighting": w, "distribution": d, "spins": sp,
+                                        "rate": rate}
+    for rate in ("free_path", "enskog") for d in ("constant", "maxwellian") for w in ("uniform", "flux")
+    for sp in ("mean", "fluctuating") if rate == "free_path" or w == "flux"  # Enskog's rate is flux-weighted
 }
 ASSUMPTION_OUTPUTS = ("T21_star", "T22_star", "v_prime", "Tr_over_Tt")
 
@@ -388,7 +390,8 @@ def assumptions_figure(rows: list[dict], out: Path) -> Path:
     axes = fig.subplots(2, 2).ravel()
     colors = dict(zip(eps_values, ("tab:blue", "tab:orange", "tab:green")))
     styles = dict(zip(ASSUMPTIONS, ("-", ":", "--", "-.", (0, (1, 3)), (0, (3, 1, 1, 1)), (0, (5, 2)),
-                                    (0, (2, 2, 6, 2)))))
+                                    (0, (2, 2, 6, 2)), (0, (8, 2)), (0, (1, 1)), (0, (4, 1, 1, 1, 1, 1)),
+                                    (0, (6, 3, 2, 3)))))
     for e in eps_values:
         for name, kw in ASSUMPTIONS.items():
             t = evaluate(e, C, **kw)
@@ -408,12 +411,12 @@ def assumptions_figure(rows: list[dict], out: Path) -> Path:
     from matplotlib.lines import Line2D
 
     fig.legend([Line2D([], [], color="k", lw=1, linestyle=st) for st in styles.values()], list(styles),
-               loc="lower center", ncol=4, fontsize=7)
+               loc="lower center", ncol=3, fontsize=6)
     axes[3].legend([Line2D([], [], color=col, marker="o", lw=1) for col in colors.values()],
                    [f"ε = {e:g} (lines; points: LAMMPS)" for e in colors], loc="upper left", fontsize=7)
-    fig.suptitle("closure choices (lines: weighting, distribution, spins; μ = ∞, B = 0, rate v′/s) "
+    fig.suptitle("closure choices (lines: weighting, distribution, spins, rate; μ = ∞, B = 0) "
                  "against LAMMPS (points)")
-    fig.tight_layout(rect=(0, 0.07, 1, 0.95))
+    fig.tight_layout(rect=(0, 0.1, 1, 0.95))
     path = out / "assumptions.png"
     write_file(path, render=lambda p: fig.savefig(p, dpi=120, format="png"))
     return path
