@@ -220,6 +220,18 @@ def _panels(R, w, phi, sigma, k: int):
     return theta, weights
 
 
+def _pair_rule(p, w, cphi, sphi, sigma):
+    """theta nodes and weights for the sign pair s_A + s_B = sigma: the single rule where
+    the integrand is analytic in theta (sigma = 0: the apex stays inside the circle; or
+    no point of the batch can slide: mu = inf, mu = 0 or B = 1, no piece boundaries),
+    else the panels of :func:`_panels`."""
+    mu, B = p[2][..., 0], p[4][..., 0]
+    if sigma == 0 or not np.any(np.isfinite(mu) & (mu > 0) & (B < 1)):
+        x, wq = _rule(THETA_NODES)
+        return np.pi / 2 * (x + 1), np.pi / 2 * wq
+    return _panels(p[0][..., 0], w[..., 0], np.arctan2(sphi, cphi)[..., 0], sigma, PANEL_NODES)
+
+
 def spin_average(gen, R, w, eps, mu, K, B) -> np.ndarray:
     """<(omega*_B - Omega)^2> over theta, alpha and the four sign pairs (eq 9, 28),
     units (sqrt(2) v'/D)^2, at R and w (1-D parameter arrays).
@@ -230,13 +242,12 @@ def spin_average(gen, R, w, eps, mu, K, B) -> np.ndarray:
     p = [np.asarray(a, dtype=float)[..., None] for a in (R, eps, mu, K, B)]
     w = np.asarray(w, dtype=float)[..., None]
     cphi, sphi = cone(gen, p[1], p[2], p[3], p[4])
-    x, wq = _rule(THETA_NODES)
-    f = _integrands(gen, "spin", np.pi / 2 * (x + 1), *p, cphi, sphi, w, 1, -1)
-    opposite = (f["spin"] @ wq) / (f["norm"] @ wq)
-    theta, weights = _panels(p[0][..., 0], w[..., 0], np.arctan2(sphi, cphi)[..., 0], 2, PANEL_NODES)
-    f = _integrands(gen, "spin", theta, *p, cphi, sphi, w, 1, 1)
-    same = (f["spin"] * weights).sum(axis=-1) / (f["norm"] * weights).sum(axis=-1)
-    return (opposite + same) / 2
+    total = 0.0
+    for sA, sB in ((1, -1), (1, 1)):
+        theta, weights = _pair_rule(p, w, cphi, sphi, sA + sB)
+        f = _integrands(gen, "spin", theta, *p, cphi, sphi, w, sA, sB)
+        total = total + (f["spin"] * weights).sum(axis=-1) / (f["norm"] * weights).sum(axis=-1) / 2
+    return total
 
 
 def fluct_averages(gen, R, w, eps, mu, K, B) -> dict:
@@ -245,14 +256,9 @@ def fluct_averages(gen, R, w, eps, mu, K, B) -> dict:
     p = [np.asarray(a, dtype=float)[..., None] for a in (R, eps, mu, K, B)]
     w = np.asarray(w, dtype=float)[..., None]
     cphi, sphi = cone(gen, p[1], p[2], p[3], p[4])
-    x, wq = _rule(THETA_NODES)
     total = {}
     for sA, sB in ((1, -1), (-1, 1), (1, 1), (-1, -1)):
-        if sA + sB == 0:  # the apex of the mean spins: one rule
-            theta, weights = np.pi / 2 * (x + 1), np.pi / 2 * wq
-        else:
-            theta, weights = _panels(p[0][..., 0], w[..., 0], np.arctan2(sphi, cphi)[..., 0], sA + sB,
-                                     PANEL_NODES)
+        theta, weights = _pair_rule(p, w, cphi, sphi, sA + sB)
         pair = _sums(_integrands(gen, "fluct", theta, *p, cphi, sphi, w, sA, sB), theta, weights)
         total = {k: total.get(k, 0.0) + v / 4 for k, v in pair.items()}  # the weight is spin-free: so is flux
     return total
