@@ -25,8 +25,9 @@ def _one(*values):
     return [np.array([float(v)]) for v in values]
 
 
-def spin_pair(R, w, eps, mu, K, B, signs):
-    """The eq 9 average of one sign pair, by the module's own quadrature."""
+def spin_pair(R, w, eps, mu, K, B, signs, kind="spin"):
+    """The eq 9 average (or, kind "fluct", the averages with the spins) of one sign pair,
+    by the module's own quadrature."""
     a = _one(R, eps, mu, K, B)
     p = [x[..., None] for x in a]
     cphi, sphi = friction.cone(GEN, p[1], p[2], p[3], p[4])
@@ -36,7 +37,9 @@ def spin_pair(R, w, eps, mu, K, B, signs):
     else:
         theta, weights = friction._panels(a[0], np.array([w]), np.arctan2(sphi, cphi)[..., 0], sum(signs),
                                           friction.PANEL_NODES)
-    f = friction._integrands(GEN, "spin", theta, *p, cphi, sphi, np.array([[w]]), *signs)
+    f = friction._integrands(GEN, kind, theta, *p, cphi, sphi, np.array([[w]]), *signs)
+    if kind == "fluct":
+        return {k: float(v[0]) for k, v in friction._sums(f, theta, weights).items()}
     return float(((f["spin"] * weights).sum(-1) / (f["norm"] * weights).sum(-1))[0])
 
 
@@ -102,6 +105,9 @@ def test_averages_agree_with_high_precision_quadrature(case, signs):
     for k in ("dM1", "dM2", "dE"):
         assert float(got[k][0]) == pytest.approx(ref[k], rel=1e-10), k
     assert spin_pair(R, w, eps, mu, K, B, signs) == pytest.approx(ref["spin"], rel=1e-10)
+    fluct = spin_pair(R, w, eps, mu, K, B, signs, kind="fluct")
+    for k in ("dM1", "dM2", "dE"):
+        assert fluct[k] == pytest.approx(ref[f"fluct_{k}"], rel=1e-10), k
 
 
 def test_the_mirrored_sign_pairs_average_alike():
@@ -344,6 +350,19 @@ def test_maxwellian_averages_agree_with_a_monte_carlo(module, R, eps, K, B, w):
         for k, v in samples.items():
             mean, se = (v * wt).mean(), (v * wt).std() / np.sqrt(VAN.size)
             assert abs(float(got[k][0]) - mean) < 4 * se, (kind, k, got[k], mean, se)
+
+
+@pytest.mark.parametrize("module,weighting", [("maxwell", "uniform"), ("maxwell_flux", "flux")])
+@pytest.mark.parametrize("R,eps,K,B,w", [(0.5, 0.8, 0.4, -0.3, 0.9), (0.8, 0.2, 1.0, 0.5, 1.7)])
+def test_maxwellian_averages_agree_with_quadrature_of_the_raw_map(module, weighting, R, eps, K, B, w):
+    from roughdisks.references import maxwell_averages
+
+    ref = maxwell_averages(R, eps, K, B, w, weighting)
+    at = _at(module, eps, K, B)
+    one, Rr, ww = np.array([0]), np.array([R]), np.array([w / np.sqrt(2)])
+    got = {**at._theta("fluct", Rr, one, ww), **at._theta("spin", Rr, one, ww)}
+    for k in ("dM1", "dM2", "dE", "spin"):
+        assert float(got[k][0]) == pytest.approx(ref[k], rel=1e-12), k
 
 
 def test_under_uniform_weighting_only_dM2_sees_the_distribution():

@@ -240,8 +240,9 @@ def outputs(averages_at, eps, C=0.5, Co=0.906, R0=0.3, R1=0.5, tol=1e-14, K=0.5)
 
 
 def mp_walton_averages(R, eps, mu, B=0, K="1/2", w=0, signs=(1, -1), dps=20):
-    """dM1/m, dM2/m, dE/m (mean spins) and <(omega*_B - Omega)^2> for one spin-sign
-    pair, under Walton's law, at (R, w), to ~dps digits with mpmath.
+    """dM1/m, dM2/m, dE/m (mean spins), <(omega*_B - Omega)^2> and fluct_dM1, fluct_dM2,
+    fluct_dE (with the spins) for one spin-sign pair, under Walton's law, at (R, w), to
+    ~dps digits with mpmath.
 
     Units sqrt(2) v' = D = 1 (so D gamma = 2R, Omega = -R, w = w' D/(sqrt(2) v')).
     Its own route: the impulses of :func:`walton_map` in mpmath; at each theta the
@@ -302,12 +303,10 @@ def mp_walton_averages(R, eps, mu, B=0, K="1/2", w=0, signs=(1, -1), dps=20):
                     Jn, Jt = law(VAN, g)
                     vAN, vAP, vBN, vBP = VAN - Jn, VAP - Jt, Jn, Jt
                     acc[0] += wt
-                    if spin:
-                        acc[1] += wt * (wB - Jt / (K / 2) + R) ** 2
-                    else:
-                        acc[1] += wt * (-vBN * ct + vBP * st)
-                        acc[2] += wt * (-vBN * st - vBP * ct)
-                        acc[3] += wt * (VAN**2 + VAP**2 - vAN**2 - vAP**2 - vBN**2 - vBP**2) / 2
+                    acc[1] += wt * (-vBN * ct + vBP * st)
+                    acc[2] += wt * (-vBN * st - vBP * ct)
+                    acc[3] += wt * (VAN**2 + VAP**2 - vAN**2 - vAP**2 - vBN**2 - vBP**2) / 2
+                    acc[4] += wt * (wB - Jt / (K / 2) + R) ** 2
             return acc
 
         def theta_splits(spin):
@@ -335,9 +334,47 @@ def mp_walton_averages(R, eps, mu, B=0, K="1/2", w=0, signs=(1, -1), dps=20):
 
             pts = theta_splits(spin)
             norm = mp.quad(lambda t: part(t, 0), pts)
-            if spin:
-                out["spin"] = mp.quad(lambda t: part(t, 1), pts) / norm
-            else:
-                for i, k in ((1, "dM1"), (2, "dM2"), (3, "dE")):
-                    out[k] = mp.quad(lambda t, i=i: part(t, i), pts) / norm
+            if spin:  # with the pair's spins: eq 9 and the spins="fluctuating" averages
+                out["spin"] = mp.quad(lambda t: part(t, 4), pts) / norm
+            for i, k in ((1, "dM1"), (2, "dM2"), (3, "dE")):
+                out[("fluct_" if spin else "") + k] = mp.quad(lambda t, i=i: part(t, i), pts) / norm
         return {k: float(v) for k, v in out.items()}
+
+
+
+def maxwell_averages(R, eps, K=0.5, B=0.0, w=0.0, weighting="uniform", n_theta=96, n_u=96):
+    """dM1/m, dM2/m, dE/m with Gaussian spins Omega + w' z, and the eq 9 average, for
+    Maxwellian fluctuations (v' = D = 1), by tensor-product quadrature of the raw
+    collision map (collision_map, the A1a-f matrix), its own route to the averages:
+    (u_N, u_P) independent N(0, 1); u_P and the spins z_A, z_B by 4-point Gauss-Hermite
+    rules (exact: the integrands are polynomials of degree <= 3 in them); u_N over
+    (c, inf), c = D gamma sin cos, by Gauss-Legendre in s with u_N = c + s/(1 - s);
+    theta by Gauss-Legendre on [0, pi]."""
+    x, wq = np.polynomial.legendre.leggauss(n_theta)
+    theta, wt = np.pi / 2 * (x + 1), np.pi / 2 * wq
+    xs, ws = np.polynomial.legendre.leggauss(n_u)
+    s_, ws = (xs + 1) / 2, ws / 2
+    hx, hw = np.polynomial.hermite.hermgauss(4)
+    z, zw = np.sqrt(2) * hx, hw / np.sqrt(np.pi)
+    dg = 2 * np.sqrt(2) * R
+    Om = -dg / 2
+    th = theta[:, None, None, None, None]
+    c = dg * np.sin(th) * np.cos(th)
+    u = c + (s_ / (1 - s_))[None, :, None, None, None]
+    du = (ws / (1 - s_) ** 2)[None, :, None, None, None]
+    uP = z[None, None, :, None, None]
+    zA, zB = z[None, None, None, :, None], z[None, None, None, None, :]
+    weight = (wt[:, None, None, None, None] * du * zw[None, None, :, None, None] * zw[None, None, None, :, None]
+              * zw[None, None, None, None, :] * np.exp(-u**2 / 2) / np.sqrt(2 * np.pi))
+    VAN = u - c
+    VAP = uP + dg * np.sin(th) ** 2
+    VAN, VAP, zA, zB = np.broadcast_arrays(VAN, VAP, zA + 0 * VAN, zB + 0 * VAN)
+    if weighting == "flux":
+        weight = weight * VAN
+    zero = np.zeros_like(VAN)
+    vAN, vAP, vBN, vBP, _, wBs = collision_map(VAN, VAP, zero, zero, Om + w * zA, Om + w * zB, K, eps, B)
+    st, ct = np.sin(th), np.cos(th)
+    samples = {"dM1": -vBN * ct + vBP * st, "dM2": -vBN * st - vBP * ct,
+               "dE": (VAN**2 + VAP**2 - vAN**2 - vAP**2 - vBN**2 - vBP**2) / 2, "spin": (wBs - Om) ** 2}
+    norm = (weight * np.ones_like(VAN)).sum()
+    return {k: float((v * weight).sum() / norm) for k, v in samples.items()}
