@@ -3,10 +3,12 @@
 from __future__ import annotations
 
 import difflib
+import hashlib
 from pathlib import Path
 
 from ..files import OutputFolder, write_file
-from . import friction, ladder, maxwell
+from . import cache, friction, ladder, maxwell
+from .cache import inputs_hash
 from .codegen import derive, render_model, render_package_init
 from .config import CONTACT, MODELS, ModelConfig
 
@@ -24,13 +26,23 @@ def render_all(configs: list[ModelConfig] | None = None, lang: str = "python") -
         return dict(sorted(files.items()))
     runtime = {c.name for c in CONTACT.values()}
     sources = {c.name: render_model(derive(c)) for c in configs if c.name not in runtime}
-    contact = {c.name: (maxwell.render(c) if c.distribution == "maxwellian" else friction.render(c))
-               for c in configs if c.name in runtime}
+    contact = {c.name: runtime_module(c) for c in configs if c.name in runtime}
     files = {f"{name}.py": text for name, text in {**sources, **contact}.items()}
     files["__init__.py"] = render_package_init(list(sources), list(contact))
     if "exact" in sources:
         files["ladder_errors.json"] = ladder.render(sources)
     return dict(sorted(files.items()))
+
+
+def runtime_module(config: ModelConfig) -> str:
+    """The text of a run-time module (Walton's law or Maxwellian averages), through the
+    derivation cache: keyed by the derivation's inputs, a rerun renders nothing."""
+    key = hashlib.sha256(f"{inputs_hash(config)}\nruntime module".encode()).hexdigest()
+    text = cache.load("runtime_module", key)
+    if text is None:
+        text = maxwell.render(config) if config.distribution == "maxwellian" else friction.render(config)
+        cache.store("runtime_module", key, text)
+    return text
 
 
 def write_files(files: dict[str, str], out: Path) -> tuple[list[Path], list[str]]:

@@ -1,7 +1,7 @@
 # ---------------------------------------------------------------------------
 # GENERATED FILE -- DO NOT EDIT.  Regenerate with:  roughdisks derive
 # Model: maxwell (B=0;K=1/2;asin=exact;averages=derived;contact=rough;distribution=maxwellian;maclaurin_terms=4;name=maxwell;r_order=None;trig=exact;weighting=uniform)
-# SymPy 1.14.0; derivation inputs sha256: 6a06f6fd320b5e9bb14cdb21453d7c46ed1fa78426056afb6b3afc484fc3333e
+# SymPy 1.14.0; derivation inputs sha256: ed2f706bf92427c28f1127b5798f1448728b5ba1a5749124c88a63059091733f
 # ---------------------------------------------------------------------------
 """Maxwellian fluctuations in the collision averages (report's contact law, K and B at run time).
 
@@ -16,7 +16,7 @@ import scipy.special
 MODEL = 'maxwell'
 CONFIG = {'name': 'maxwell', 'asin': 'exact', 'trig': 'exact', 'maclaurin_terms': '4', 'r_order': 'None', 'K': '1/2', 'B': '0', 'averages': 'derived', 'weighting': 'uniform', 'contact': 'rough', 'distribution': 'maxwellian'}
 SYMPY_VERSION = '1.14.0'
-INPUTS_SHA256 = '6a06f6fd320b5e9bb14cdb21453d7c46ed1fa78426056afb6b3afc484fc3333e'
+INPUTS_SHA256 = 'ed2f706bf92427c28f1127b5798f1448728b5ba1a5749124c88a63059091733f'
 
 
 def shift(s_theta, c_theta, R):

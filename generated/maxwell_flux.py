@@ -1,7 +1,7 @@
 # ---------------------------------------------------------------------------
 # GENERATED FILE -- DO NOT EDIT.  Regenerate with:  roughdisks derive
 # Model: maxwell_flux (B=0;K=1/2;asin=exact;averages=derived;contact=rough;distribution=maxwellian;maclaurin_terms=4;name=maxwell_flux;r_order=None;trig=exact;weighting=flux)
-# SymPy 1.14.0; derivation inputs sha256: fd5752d78cc88a1607ded0f402298e98d75d28048c4a96b1ec2177ea58269410
+# SymPy 1.14.0; derivation inputs sha256: c919b3f546da3bda22ac2fa1d24cd78d5e17af2d2b7c2e4802007bf2e3f12ae2
 # ---------------------------------------------------------------------------
 """Maxwellian fluctuations in the collision averages (report's contact law, K and B at run time).
 
@@ -16,7 +16,7 @@ import scipy.special
 MODEL = 'maxwell_flux'
 CONFIG = {'name': 'maxwell_flux', 'asin': 'exact', 'trig': 'exact', 'maclaurin_terms': '4', 'r_order': 'None', 'K': '1/2', 'B': '0', 'averages': 'derived', 'weighting': 'flux', 'contact': 'rough', 'distribution': 'maxwellian'}
 SYMPY_VERSION = '1.14.0'
-INPUTS_SHA256 = 'fd5752d78cc88a1607ded0f402298e98d75d28048c4a96b1ec2177ea58269410'
+INPUTS_SHA256 = 'c919b3f546da3bda22ac2fa1d24cd78d5e17af2d2b7c2e4802007bf2e3f12ae2'
 
 
 def shift(s_theta, c_theta, R):

@@ -1,7 +1,7 @@
 # ---------------------------------------------------------------------------
 # GENERATED FILE -- DO NOT EDIT.  Regenerate with:  roughdisks derive
 # Model: walton (B=0;K=1/2;asin=exact;averages=derived;contact=walton;distribution=constant;maclaurin_terms=4;name=walton;r_order=None;trig=exact;weighting=uniform)
-# SymPy 1.14.0; derivation inputs sha256: 40d1d9754446c48018c020c48eb710e1f73b9cdfce6544942d0fb70603a5b1cb
+# SymPy 1.14.0; derivation inputs sha256: e84d3a7459e3d01ff14954a243b2b74f5d2a8cfec18b2fb9bb7be45d83e68a0f
 # ---------------------------------------------------------------------------
 """Walton's contact law (friction mu, roughness B, inertia K) in the collision averages.
 
@@ -16,7 +16,7 @@ import numpy
 MODEL = 'walton'
 CONFIG = {'name': 'walton', 'asin': 'exact', 'trig': 'exact', 'maclaurin_terms': '4', 'r_order': 'None', 'K': '1/2', 'B': '0', 'averages': 'derived', 'weighting': 'uniform', 'contact': 'walton', 'distribution': 'constant'}
 SYMPY_VERSION = '1.14.0'
-INPUTS_SHA256 = '40d1d9754446c48018c020c48eb710e1f73b9cdfce6544942d0fb70603a5b1cb'
+INPUTS_SHA256 = 'e84d3a7459e3d01ff14954a243b2b74f5d2a8cfec18b2fb9bb7be45d83e68a0f'
 MONOMIALS = ((0, 0), (0, 1), (0, 2), (0, 3), (1, 0), (1, 1), (1, 2), (2, 0), (2, 1), (3, 0))
 
 

@@ -1,7 +1,7 @@
 # ---------------------------------------------------------------------------
 # GENERATED FILE -- DO NOT EDIT.  Regenerate with:  roughdisks derive
 # Model: walton_flux (B=0;K=1/2;asin=exact;averages=derived;contact=walton;distribution=constant;maclaurin_terms=4;name=walton_flux;r_order=None;trig=exact;weighting=flux)
-# SymPy 1.14.0; derivation inputs sha256: 102876f6144c6fb6ec0705eb5cff90377194fc8faa24569e72d4cb03cb3eaa3b
+# SymPy 1.14.0; derivation inputs sha256: 03f50a5c7613996d7b6f2e0c387cd67fce4ed49b8535d9cde7dbf3f0fbb79a9b
 # ---------------------------------------------------------------------------
 """Walton's contact law (friction mu, roughness B, inertia K) in the collision averages.
 
@@ -16,7 +16,7 @@ import numpy
 MODEL = 'walton_flux'
 CONFIG = {'name': 'walton_flux', 'asin': 'exact', 'trig': 'exact', 'maclaurin_terms': '4', 'r_order': 'None', 'K': '1/2', 'B': '0', 'averages': 'derived', 'weighting': 'flux', 'contact': 'walton', 'distribution': 'constant'}
 SYMPY_VERSION = '1.14.0'
-INPUTS_SHA256 = '102876f6144c6fb6ec0705eb5cff90377194fc8faa24569e72d4cb03cb3eaa3b'
+INPUTS_SHA256 = '03f50a5c7613996d7b6f2e0c387cd67fce4ed49b8535d9cde7dbf3f0fbb79a9b'
 MONOMIALS = ((0, 0), (0, 1), (0, 2), (0, 3), (1, 0), (1, 1), (1, 2), (2, 0), (2, 1), (3, 0))
 
 

@@ -282,10 +282,16 @@ def evaluate(epsilon, concentration, *, model: str = "paper", Co: float = CO_DEF
     exact with weighting="flux", distribution="maxwellian", spins="fluctuating".
     Array arguments broadcast against each other like a numpy ufunc.
     """
-    model, choices = _preset(model, {"weighting": weighting, "spins": spins, "distribution": distribution,
-                                     "rate": rate})
-    weighting, spins, distribution, rate = (choices[k] for k in ("weighting", "spins", "distribution", "rate"))
-    contact = _contact(model, mu, B, K, spins, distribution, rate, weighting)
+    # fast path: the report's contact law and closure choices, as plain numbers and names
+    report = (type(mu) is float and mu == math.inf and type(B) in _SCALARS and B == 0 and type(K) in _SCALARS
+              and K == 0.5 and spins == "mean" and distribution == "constant" and rate == "free_path"
+              and model not in PRESETS)
+    contact = None
+    if not report:
+        model, choices = _preset(model, {"weighting": weighting, "spins": spins, "distribution": distribution,
+                                         "rate": rate})
+        weighting, spins, distribution, rate = (choices[k] for k in ("weighting", "spins", "distribution", "rate"))
+        contact = _contact(model, mu, B, K, spins, distribution, rate, weighting)
     if contact is not None:
         if backend != "numpy":
             raise ValueError(f"backend must be 'numpy' with mu, B, K other than the report's or "
