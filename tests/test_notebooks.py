@@ -7,7 +7,7 @@ import sys
 
 import pytest
 
-NOTEBOOKS = ["collision", "averages", "constitutive", "speed_vs_error"]
+NOTEBOOKS = ["collision", "averages", "constitutive", "speed_vs_error", "friction_and_choices"]
 
 
 @pytest.mark.parametrize("name", NOTEBOOKS)
