@@ -497,3 +497,40 @@ def test_enskog_needs_the_flux_weighting_and_scales_with_g0():
     g0 = (1 - 7 * C / 16) / (1 - C) ** 2
     assert res.T21_star[1] / res.T21_star[0] == pytest.approx(C[1] * g0[1] / (C[0] * g0[0]), rel=1e-13)
     assert res.v_prime[0] == res.v_prime[1]  # the same rate in both sides of eq 14: v' free of C
+
+
+@pytest.mark.parametrize("kw", [{"spins": "fluctuating"}, {"distribution": "maxwellian"},
+                                {"weighting": "flux", "rate": "enskog", "distribution": "maxwellian"},
+                                {"B": -0.4, "K": 0.3}, {"model": "exact_kinetic"}])
+def test_large_batches_use_a_chebyshev_table_that_agrees_with_the_direct_solve(kw, monkeypatch):
+    eps = np.linspace(0.0, 1.0, 97)
+    kw = {"model": "exact", **kw}
+    tabled = roughdisks.evaluate(eps, 0.5, **kw)
+    monkeypatch.setattr(friction, "TABLE_MIN_DISTINCT", 10**9)
+    direct = roughdisks.evaluate(eps, 0.5, **kw)
+    for k in ("v_prime", "w_prime", "T21_star", "T22_star", "Tr_over_Tt"):
+        np.testing.assert_allclose(getattr(tabled, k), getattr(direct, k), rtol=1e-12, err_msg=k)
+
+
+def test_constant_distribution_with_enskog_needs_R_below_one():
+    """Enskog's rate with the constant distribution needs R > 0.9 for eps < 0.18, where the
+    collision domain empties for part of theta (not resolved): NaN there, finite above, and
+    a large batch falls back from the table (which would be all NaN) to the direct solve."""
+    eps = np.linspace(0.0, 1.0, 101)
+    res = roughdisks.evaluate(eps, 0.5, model="exact", weighting="flux", rate="enskog")
+    assert np.isnan(res.v_prime[eps < 0.17]).all() and np.isfinite(res.v_prime[eps > 0.19]).all()
+    maxwell = roughdisks.evaluate(eps, 0.5, model="exact", weighting="flux", rate="enskog", distribution="maxwellian")
+    assert np.isfinite(maxwell.v_prime).all() and np.nanmax(maxwell.R) > 1  # no domain edge there
+
+
+def test_gap_factor_keeps_its_digits_near_close_packing():
+    Co = 0.906
+    C = Co * (1 - np.array([1e-6, 1e-10]))
+    res = roughdisks.evaluate(0.8, C, model="exact", mu=0.5)
+    ref = roughdisks.evaluate(0.8, 0.5, model="exact", mu=0.5)
+    import mpmath
+
+    with mpmath.workdps(40):  # the reference gap, free of cancellation
+        gap = np.array([float(mpmath.sqrt(mpmath.mpf(Co) / mpmath.mpf(float(c))) - 1) for c in C])
+    gap_ref = math.sqrt(Co / 0.5) - 1
+    np.testing.assert_allclose(res.T21_star * gap, ref.T21_star * gap_ref, rtol=1e-12)

@@ -34,6 +34,9 @@ import numpy as np
 
 #: Gauss-Legendre nodes on [0, pi] for the mean-spin averages (relative error < 1e-13 for R <= 0.9)
 THETA_NODES = 64
+#: the largest R searched for the constant distribution (every solution of the free-path
+#: closures is below 0.85)
+R_MAX = 0.9
 #: Gauss-Legendre nodes per panel of the same-sign spin averages
 PANEL_NODES = 32
 #: relative step at which the root iterations stop: R (Chandrupatla's bracket) and
@@ -413,7 +416,12 @@ def solve(gen, eps, mu, K, B, spins: str = "mean", distribution: str = "constant
         a = at.mean(R, i)
         return 2 * R * a[transfer] - a["dE"]
 
-    lo, hi = np.full(eps.shape, 1e-3), np.full(eps.shape, 0.9)
+    # R < 1 keeps the constant distribution's collision domain whole (alpha2 = arccos(R sin 2theta));
+    # beyond it the domain empties for part of theta, which the theta rules do not resolve, so
+    # the bracket stops at R_MAX: a root above it (Enskog's rate at eps < 0.18) gives NaN.
+    # The Maxwellian has no such edge.
+    lo = np.full(eps.shape, 1e-3)
+    hi = np.full(eps.shape, R_MAX if distribution == "constant" else 5.0)
     R = _chandrupatla(balance, lo, hi)
     Rs = np.where(np.isnan(R), 0.5, R)
     avg = at.mean(Rs, everywhere)
@@ -455,17 +463,80 @@ def henderson_g0(C):
     return (1 - 7 * C / 16) / (1 - C) ** 2
 
 
+#: distinct epsilon values from which a batch at mu = inf (one B, K) is evaluated from a
+#: Chebyshev table in epsilon instead of solving at every value
+TABLE_MIN_DISTINCT = 64
+#: Chebyshev degree of those tables (interpolation at the Chebyshev points of the first kind)
+TABLE_DEGREE = 63
+
+
+def _table(gen, B: float, K: float, choices: dict) -> dict | None:
+    """Chebyshev coefficients in t = 2 eps - 1 of every solve() result, at mu = inf and one
+    (B, K): solved once at the interpolation points, then kept in the on-disk derivation
+    cache (keyed by the generated module, this file and the choices) and in memory.
+    None where some epsilon has no solution (a NaN would spoil every coefficient)."""
+    import hashlib
+    import json
+    from pathlib import Path
+
+    from .derivation import cache
+
+    text = f"{gen.INPUTS_SHA256}\n{hashlib.sha256(Path(__file__).read_bytes()).hexdigest()}\n{B!r} {K!r} {choices}"
+    key = hashlib.sha256(text.encode()).hexdigest()
+    if key in _TABLES:
+        return _TABLES[key]
+    stored = cache.load("run_time_table", key)
+    if stored is None:
+        t = np.cos(np.pi * (np.arange(TABLE_DEGREE + 1) + 0.5) / (TABLE_DEGREE + 1))
+        n = t.size
+        sol = solve(gen, (t + 1) / 2, np.full(n, np.inf), np.full(n, K), np.full(n, B), **choices)
+        finite = all(np.isfinite(v).all() for v in sol.values())
+        table = {k: _trimmed(np.polynomial.chebyshev.chebfit(t, v, TABLE_DEGREE)) for k, v in sol.items()} \
+            if finite else None
+        cache.store("run_time_table", key, json.dumps(table))
+    else:
+        table = json.loads(stored)
+    _TABLES[key] = None if table is None else {k: np.array(v) for k, v in table.items()}
+    return _TABLES[key]
+
+
+_TABLES: dict = {}
+
+
+def _trimmed(c: np.ndarray) -> list:
+    """The coefficients up to the last above 1e-15 of the largest (the rest is the solve's rounding)."""
+    big = np.nonzero(np.abs(c) > 1e-15 * np.abs(c).max())[0]
+    return c[: big[-1] + 1].tolist() if big.size else [0.0]
+
+
 def outputs(eps, C, Co, mu, B, K, weighting="uniform", spins="mean", distribution="constant",
             rate="free_path") -> dict:
     """The constitutive relations with Walton's law, or with Maxwellian fluctuations and
-    the report's law (units of roughdisks.evaluate); arrays already broadcast to one shape."""
+    the report's law (units of roughdisks.evaluate); arrays already broadcast to one shape.
+
+    A batch at mu = inf with one (B < 1, K) and at least TABLE_MIN_DISTINCT distinct
+    epsilon is evaluated from a Chebyshev table in epsilon (built once, cached on disk;
+    agrees with the direct solve to about 1e-13, see tests), any other by solving once
+    per distinct (epsilon, mu, B, K)."""
     base = "maxwell" if distribution == "maxwellian" else "walton"
     gen = importlib.import_module(f"roughdisks.generated.{base}{'_flux' if weighting == 'flux' else ''}")
     eps, C, mu, B, K = np.broadcast_arrays(*(np.asarray(a, dtype=float) for a in (eps, C, mu, B, K)))
-    keys = np.stack([eps.ravel(), mu.ravel(), K.ravel(), B.ravel()], axis=-1)
-    unique, inverse = np.unique(keys, axis=0, return_inverse=True)
-    sol = solve(gen, *unique.T, spins=spins, distribution=distribution, rate=rate)
-    at = {k: v[inverse.ravel()].reshape(eps.shape) for k, v in sol.items()}
+    choices = {"spins": spins, "distribution": distribution, "rate": rate}
+    Bs, Ks = np.unique(B), np.unique(K)
+    if (np.all(np.isinf(mu)) and Bs.size == 1 and Ks.size == 1 and Bs[0] < 1 and not np.isnan(eps).any()
+            and np.unique(eps).size >= TABLE_MIN_DISTINCT):
+        table = _table(gen, float(Bs[0]), float(Ks[0]), choices)
+    else:
+        table = None
+    if table is not None:
+        needed = ("R", "w", "dM1", "dM2", "dE") + (("flux", "dM1_sin", "dM2_sin") if rate == "enskog" else ())
+        t = 2 * eps - 1
+        at = {k: np.polynomial.chebyshev.chebval(t, table[k]) for k in needed}
+    else:
+        keys = np.stack([eps.ravel(), mu.ravel(), K.ravel(), B.ravel()], axis=-1)
+        unique, inverse = np.unique(keys, axis=0, return_inverse=True)
+        sol = solve(gen, *unique.T, **choices)
+        at = {k: v[inverse.ravel()].reshape(eps.shape) for k, v in sol.items()}
     R = at["R"]
     v_hat = 1 / (2 * np.sqrt(2) * R)  # v' / (D gamma)
     dM1, dM2 = at["dM1"] / (2 * R), at["dM2"] / (2 * R)  # per m D gamma
@@ -476,8 +547,9 @@ def outputs(eps, C, Co, mu, B, K, weighting="uniform", spins="mean", distributio
         scale = C * henderson_g0(C) * at["flux"] / (2 * np.pi**2 * R * R)
         T21, T22 = scale * at["dM1_sin"], -scale * at["dM2_sin"]
     else:
-        gap = np.sqrt(Co / C) - 1
-        T21, T22 = v_hat * dM1 / gap, -v_hat * dM2 / gap
+        # 1/((Co/C)^(1/2) - 1) without the cancellation near C = Co
+        inv_gap = np.sqrt(C) * (np.sqrt(Co) + np.sqrt(C)) / (Co - C)
+        T21, T22 = v_hat * dM1 * inv_gap, -v_hat * dM2 * inv_gap
     return {
         "R": R, "v_prime": v_hat, "w_prime": at["w"] / (2 * R),
         "delta_M1": dM1, "delta_M2": dM2, "delta_E": at["dE"] / (4 * R * R),
