@@ -1,25 +1,32 @@
-"""Walton's contact law at run time: friction mu, roughness B and inertia K as inputs.
+"""The run-time path of model "exact": Walton's contact law (friction mu, roughness B,
+inertia K) and the closure choices (weighting, distribution, spins, rate).
 
-The generated module (``generated/walton.py``, or ``walton_flux.py``) holds the
-closed-form alpha integrals of every average over each piece of the collision
-arc (derivation/friction.py).  What depends on the numbers is done here:
+The generated modules hold the closed-form alpha integrals of every average:
+``generated/walton.py`` (or ``walton_flux.py``) per piece of the collision arc
+(derivation/friction.py), ``generated/maxwell.py`` (``maxwell_flux.py``) the
+Gaussian averages at one theta (derivation/maxwell.py).  What depends on the
+numbers is done here:
 
 1. :func:`pieces` -- plane geometry: at each theta the sticking cone
-   |g| <= k V_AN cuts the collision arc into a sliding piece (slip sign s_lo),
-   the sticking piece and a second sliding piece (s_hi); each piece as its
-   midpoint and half-width, the sliding half-widths found from chords so that
-   they keep their digits when mu is large and the pieces are thin.
-2. :func:`mean_averages` -- dM1, dM2, dE with the mean spins (A5): the
-   theta integrand is analytic (the cone's apex R(sin 2theta, cos 2theta) lies
-   inside the unit circle for R < 1), so one Gauss-Legendre rule on [0, pi].
-3. :func:`spin_average` -- the eq 9 average <(omega*_B - Omega)^2> for the
-   four spin-sign pairs.  For s_A = s_B the apex moves by -/+ w and may leave
-   the circle: the piece ends then switch formula at angles theta known in
-   closed form (apex on the circle; a cone edge tangent to it), which split
-   the theta range into Gauss-Legendre panels.
-4. :func:`solve` -- the energy balance D gamma dM1 = dE (eq 14) by
-   Chandrupatla's bracketing method in R, then eq 9 for w by a secant in w^2;
-   once per distinct (epsilon, mu, B, K).
+   |g| <= k V_AN cuts the collision arc into at most five sticking and sliding
+   pieces, each as its midpoint and half-width, the widths next to the arc's
+   edges found from chords so that the thin sliding pieces of large mu keep
+   their digits.
+2. :func:`mean_averages` -- dM1, dM2, dE with the mean spins (A5): the theta
+   integrand is analytic (the cone's apex R(sin 2theta, cos 2theta) lies inside
+   the unit circle for R < 1), so one Gauss-Legendre rule on [0, pi].
+3. :func:`spin_average` and :func:`fluct_averages` -- the eq 9 average and the
+   averages with fluctuating spins, over the spin-sign pairs.  For s_A = s_B the
+   apex moves by -/+ w and may leave the circle: the pieces then change at angles
+   theta known in closed form, which split the theta range into panels
+   (:func:`_panels`).
+4. :class:`Averages`, :class:`MaxwellAverages` -- the three averages the closure
+   needs, for either distribution, in one set of units.
+5. :func:`solve` -- eq 14 by Chandrupatla's bracketing method in R, eq 9 by a
+   secant in w^2 (coupled, with fluctuating spins); once per distinct
+   (epsilon, mu, B, K).
+6. :func:`outputs` -- the constitutive relations, free-path or Enskog stresses;
+   a large batch at mu = inf from Chebyshev tables in epsilon (:func:`_table`).
 
 Units inside: sqrt(2) v' = 1 and D = 1, so D gamma = 2 R and w = w' D / (sqrt(2) v').
 """
