@@ -60,6 +60,12 @@ class ModelConfig:
         sqrt(2) v', each spin fluctuation +-w'.  ``"maxwellian"``: Gaussian
         fluctuations (:mod:`.maxwell`; the report's contact law with K and B at
         run time, exact averages only).
+    theta_nodes, panel_nodes:
+        The run-time modules' theta rules (roughdisks.friction): Gauss-Legendre
+        nodes on [0, pi] where the integrand is analytic in theta (64: relative
+        error below 7e-14 for R <= 0.9), and per panel for the same-sign spin
+        pairs, whose pieces change at breakpoints (32 on 11 panels: below 5e-11
+        for mu >= 0.001).  Unused by the generated closed-form models.
     """
 
     name: str
@@ -73,8 +79,14 @@ class ModelConfig:
     weighting: Literal["uniform", "flux"] = "uniform"
     contact: Literal["rough", "walton"] = "rough"
     distribution: Literal["constant", "maxwellian"] = "constant"
+    theta_nodes: int = 64
+    panel_nodes: int = 32
 
     def __post_init__(self):
+        for name in ("theta_nodes", "panel_nodes"):
+            value = getattr(self, name)
+            if not (isinstance(value, int) and 8 <= value <= 512):
+                raise ValueError(f"{name} must be an integer in [8, 512], got {value!r}")
         if self.distribution not in ("constant", "maxwellian"):
             raise ValueError(f"distribution must be 'constant' or 'maxwellian', got {self.distribution!r}")
         if self.distribution == "maxwellian" and (self.r_order is not None or self.contact != "rough"):

@@ -156,6 +156,9 @@ MODEL = {config.name!r}
 CONFIG = {({k: str(val) for k, val in config.__dict__.items()})!r}
 SYMPY_VERSION = {sp.__version__!r}
 INPUTS_SHA256 = {inputs_hash(config)!r}
+#: the theta rules of roughdisks.friction (ModelConfig.theta_nodes, .panel_nodes)
+THETA_NODES = {config.theta_nodes!r}
+PANEL_NODES = {config.panel_nodes!r}
 
 
 ''' + "\n\n".join(funcs)

@@ -1,7 +1,7 @@
 # ---------------------------------------------------------------------------
 # GENERATED FILE -- DO NOT EDIT.  Regenerate with:  roughdisks derive
-# Model: maxwell (B=0;K=1/2;asin=exact;averages=derived;contact=rough;distribution=maxwellian;maclaurin_terms=4;name=maxwell;r_order=None;trig=exact;weighting=uniform)
-# SymPy 1.14.0; derivation inputs sha256: ed2f706bf92427c28f1127b5798f1448728b5ba1a5749124c88a63059091733f
+# Model: maxwell (B=0;K=1/2;asin=exact;averages=derived;contact=rough;distribution=maxwellian;maclaurin_terms=4;name=maxwell;panel_nodes=32;r_order=None;theta_nodes=64;trig=exact;weighting=uniform)
+# SymPy 1.14.0; derivation inputs sha256: 2563cfd0f74fdfbd764115f1748b80b992ee29761d685e419ad759d2bfa7344e
 # ---------------------------------------------------------------------------
 """Maxwellian fluctuations in the collision averages (report's contact law, K and B at run time).
 
@@ -14,9 +14,12 @@ import numpy
 import scipy.special
 
 MODEL = 'maxwell'
-CONFIG = {'name': 'maxwell', 'asin': 'exact', 'trig': 'exact', 'maclaurin_terms': '4', 'r_order': 'None', 'K': '1/2', 'B': '0', 'averages': 'derived', 'weighting': 'uniform', 'contact': 'rough', 'distribution': 'maxwellian'}
+CONFIG = {'name': 'maxwell', 'asin': 'exact', 'trig': 'exact', 'maclaurin_terms': '4', 'r_order': 'None', 'K': '1/2', 'B': '0', 'averages': 'derived', 'weighting': 'uniform', 'contact': 'rough', 'distribution': 'maxwellian', 'theta_nodes': '64', 'panel_nodes': '32'}
 SYMPY_VERSION = '1.14.0'
-INPUTS_SHA256 = 'ed2f706bf92427c28f1127b5798f1448728b5ba1a5749124c88a63059091733f'
+INPUTS_SHA256 = '2563cfd0f74fdfbd764115f1748b80b992ee29761d685e419ad759d2bfa7344e'
+#: the theta rules of roughdisks.friction (ModelConfig.theta_nodes, .panel_nodes)
+THETA_NODES = 64
+PANEL_NODES = 32
 
 
 def shift(s_theta, c_theta, R):

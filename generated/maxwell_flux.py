@@ -1,7 +1,7 @@
 # ---------------------------------------------------------------------------
 # GENERATED FILE -- DO NOT EDIT.  Regenerate with:  roughdisks derive
-# Model: maxwell_flux (B=0;K=1/2;asin=exact;averages=derived;contact=rough;distribution=maxwellian;maclaurin_terms=4;name=maxwell_flux;r_order=None;trig=exact;weighting=flux)
-# SymPy 1.14.0; derivation inputs sha256: c919b3f546da3bda22ac2fa1d24cd78d5e17af2d2b7c2e4802007bf2e3f12ae2
+# Model: maxwell_flux (B=0;K=1/2;asin=exact;averages=derived;contact=rough;distribution=maxwellian;maclaurin_terms=4;name=maxwell_flux;panel_nodes=32;r_order=None;theta_nodes=64;trig=exact;weighting=flux)
+# SymPy 1.14.0; derivation inputs sha256: 801b29351761b485d21b65b3797714b8a2765ff19e6985c733f48784c5e0eb38
 # ---------------------------------------------------------------------------
 """Maxwellian fluctuations in the collision averages (report's contact law, K and B at run time).
 
@@ -14,9 +14,12 @@ import numpy
 import scipy.special
 
 MODEL = 'maxwell_flux'
-CONFIG = {'name': 'maxwell_flux', 'asin': 'exact', 'trig': 'exact', 'maclaurin_terms': '4', 'r_order': 'None', 'K': '1/2', 'B': '0', 'averages': 'derived', 'weighting': 'flux', 'contact': 'rough', 'distribution': 'maxwellian'}
+CONFIG = {'name': 'maxwell_flux', 'asin': 'exact', 'trig': 'exact', 'maclaurin_terms': '4', 'r_order': 'None', 'K': '1/2', 'B': '0', 'averages': 'derived', 'weighting': 'flux', 'contact': 'rough', 'distribution': 'maxwellian', 'theta_nodes': '64', 'panel_nodes': '32'}
 SYMPY_VERSION = '1.14.0'
-INPUTS_SHA256 = 'c919b3f546da3bda22ac2fa1d24cd78d5e17af2d2b7c2e4802007bf2e3f12ae2'
+INPUTS_SHA256 = '801b29351761b485d21b65b3797714b8a2765ff19e6985c733f48784c5e0eb38'
+#: the theta rules of roughdisks.friction (ModelConfig.theta_nodes, .panel_nodes)
+THETA_NODES = 64
+PANEL_NODES = 32
 
 
 def shift(s_theta, c_theta, R):

@@ -1,7 +1,7 @@
 # ---------------------------------------------------------------------------
 # GENERATED FILE -- DO NOT EDIT.  Regenerate with:  roughdisks derive
-# Model: walton (B=0;K=1/2;asin=exact;averages=derived;contact=walton;distribution=constant;maclaurin_terms=4;name=walton;r_order=None;trig=exact;weighting=uniform)
-# SymPy 1.14.0; derivation inputs sha256: e84d3a7459e3d01ff14954a243b2b74f5d2a8cfec18b2fb9bb7be45d83e68a0f
+# Model: walton (B=0;K=1/2;asin=exact;averages=derived;contact=walton;distribution=constant;maclaurin_terms=4;name=walton;panel_nodes=32;r_order=None;theta_nodes=64;trig=exact;weighting=uniform)
+# SymPy 1.14.0; derivation inputs sha256: 27127c3a6c8cc4180e435ca2c3ad1c0e992949e48a584c5a37198c0cb84310be
 # ---------------------------------------------------------------------------
 """Walton's contact law (friction mu, roughness B, inertia K) in the collision averages.
 
@@ -14,10 +14,13 @@ uniform.
 import numpy
 
 MODEL = 'walton'
-CONFIG = {'name': 'walton', 'asin': 'exact', 'trig': 'exact', 'maclaurin_terms': '4', 'r_order': 'None', 'K': '1/2', 'B': '0', 'averages': 'derived', 'weighting': 'uniform', 'contact': 'walton', 'distribution': 'constant'}
+CONFIG = {'name': 'walton', 'asin': 'exact', 'trig': 'exact', 'maclaurin_terms': '4', 'r_order': 'None', 'K': '1/2', 'B': '0', 'averages': 'derived', 'weighting': 'uniform', 'contact': 'walton', 'distribution': 'constant', 'theta_nodes': '64', 'panel_nodes': '32'}
 SYMPY_VERSION = '1.14.0'
-INPUTS_SHA256 = 'e84d3a7459e3d01ff14954a243b2b74f5d2a8cfec18b2fb9bb7be45d83e68a0f'
+INPUTS_SHA256 = '27127c3a6c8cc4180e435ca2c3ad1c0e992949e48a584c5a37198c0cb84310be'
 MONOMIALS = ((0, 0), (0, 1), (0, 2), (0, 3), (1, 0), (1, 1), (1, 2), (2, 0), (2, 1), (3, 0))
+#: the theta rules of roughdisks.friction (ModelConfig.theta_nodes, .panel_nodes)
+THETA_NODES = 64
+PANEL_NODES = 32
 
 
 def contact(epsilon, K, B):

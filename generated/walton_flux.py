@@ -1,7 +1,7 @@
 # ---------------------------------------------------------------------------
 # GENERATED FILE -- DO NOT EDIT.  Regenerate with:  roughdisks derive
-# Model: walton_flux (B=0;K=1/2;asin=exact;averages=derived;contact=walton;distribution=constant;maclaurin_terms=4;name=walton_flux;r_order=None;trig=exact;weighting=flux)
-# SymPy 1.14.0; derivation inputs sha256: 03f50a5c7613996d7b6f2e0c387cd67fce4ed49b8535d9cde7dbf3f0fbb79a9b
+# Model: walton_flux (B=0;K=1/2;asin=exact;averages=derived;contact=walton;distribution=constant;maclaurin_terms=4;name=walton_flux;panel_nodes=32;r_order=None;theta_nodes=64;trig=exact;weighting=flux)
+# SymPy 1.14.0; derivation inputs sha256: d2cf82c06279ed2eedeb7cfa344b0378f87d16b7603fb848fe3ed30da1fd2b05
 # ---------------------------------------------------------------------------
 """Walton's contact law (friction mu, roughness B, inertia K) in the collision averages.
 
@@ -14,10 +14,13 @@ flux.
 import numpy
 
 MODEL = 'walton_flux'
-CONFIG = {'name': 'walton_flux', 'asin': 'exact', 'trig': 'exact', 'maclaurin_terms': '4', 'r_order': 'None', 'K': '1/2', 'B': '0', 'averages': 'derived', 'weighting': 'flux', 'contact': 'walton', 'distribution': 'constant'}
+CONFIG = {'name': 'walton_flux', 'asin': 'exact', 'trig': 'exact', 'maclaurin_terms': '4', 'r_order': 'None', 'K': '1/2', 'B': '0', 'averages': 'derived', 'weighting': 'flux', 'contact': 'walton', 'distribution': 'constant', 'theta_nodes': '64', 'panel_nodes': '32'}
 SYMPY_VERSION = '1.14.0'
-INPUTS_SHA256 = '03f50a5c7613996d7b6f2e0c387cd67fce4ed49b8535d9cde7dbf3f0fbb79a9b'
+INPUTS_SHA256 = 'd2cf82c06279ed2eedeb7cfa344b0378f87d16b7603fb848fe3ed30da1fd2b05'
 MONOMIALS = ((0, 0), (0, 1), (0, 2), (0, 3), (1, 0), (1, 1), (1, 2), (2, 0), (2, 1), (3, 0))
+#: the theta rules of roughdisks.friction (ModelConfig.theta_nodes, .panel_nodes)
+THETA_NODES = 64
+PANEL_NODES = 32
 
 
 def contact(epsilon, K, B):

@@ -32,11 +32,11 @@ def spin_pair(R, w, eps, mu, K, B, signs, kind="spin"):
     p = [x[..., None] for x in a]
     cphi, sphi = friction.cone(GEN, p[1], p[2], p[3], p[4])
     if signs[0] != signs[1]:
-        x, wq = friction._rule(friction.THETA_NODES)
+        x, wq = friction._rule(GEN.THETA_NODES)
         theta, weights = np.pi / 2 * (x + 1), np.pi / 2 * wq
     else:
         theta, weights = friction._panels(a[0], np.array([w]), np.arctan2(sphi, cphi)[..., 0], sum(signs),
-                                          friction.PANEL_NODES)
+                                          GEN.PANEL_NODES)
     f = friction._integrands(GEN, kind, theta, *p, cphi, sphi, np.array([[w]]), *signs)
     if kind == "fluct":
         return {k: float(v[0]) for k, v in friction._sums(f, theta, weights).items()}

@@ -39,13 +39,9 @@ from math import comb
 
 import numpy as np
 
-#: Gauss-Legendre nodes on [0, pi] for the mean-spin averages (relative error < 1e-13 for R <= 0.9)
-THETA_NODES = 64
 #: the largest R searched for the constant distribution (every solution of the free-path
 #: closures is below 0.85)
 R_MAX = 0.9
-#: Gauss-Legendre nodes per panel of the same-sign spin averages
-PANEL_NODES = 32
 #: relative step at which the root iterations stop: R (Chandrupatla's bracket) and
 #: W = w^2 (secant, superlinear: its last iterate is far closer; see the mu -> inf tests)
 R_STEP_TOL = 1e-13
@@ -191,10 +187,10 @@ def _sums(f: dict, theta, weights) -> dict:
     return out
 
 
-def mean_averages(gen, R, eps, mu, K, B, n: int = THETA_NODES) -> dict:
+def mean_averages(gen, R, eps, mu, K, B) -> dict:
     """dM1/m, dM2/m, dE/m (mean spins, units sqrt(2) v' = D = 1) at R, with :func:`_sums`'
-    sin-weighted averages and flux; 1-D parameter arrays."""
-    x, wq = _rule(n)
+    sin-weighted averages and flux; 1-D parameter arrays (theta rule: gen.THETA_NODES)."""
+    x, wq = _rule(gen.THETA_NODES)
     theta = np.pi / 2 * (x + 1)
     p = [np.asarray(a, dtype=float)[..., None] for a in (R, eps, mu, K, B)]
     cphi, sphi = cone(gen, p[1], p[2], p[3], p[4])
@@ -230,16 +226,16 @@ def _panels(R, w, phi, sigma, k: int):
     return theta, weights
 
 
-def _pair_rule(p, w, cphi, sphi, sigma):
+def _pair_rule(gen, p, w, cphi, sphi, sigma):
     """theta nodes and weights for the sign pair s_A + s_B = sigma: the single rule where
     the integrand is analytic in theta (sigma = 0: the apex stays inside the circle; or
     no point of the batch can slide: mu = inf, mu = 0 or B = 1, no piece boundaries),
     else the panels of :func:`_panels`."""
     mu, B = p[2][..., 0], p[4][..., 0]
     if sigma == 0 or not np.any(np.isfinite(mu) & (mu > 0) & (B < 1)):
-        x, wq = _rule(THETA_NODES)
+        x, wq = _rule(gen.THETA_NODES)
         return np.pi / 2 * (x + 1), np.pi / 2 * wq
-    return _panels(p[0][..., 0], w[..., 0], np.arctan2(sphi, cphi)[..., 0], sigma, PANEL_NODES)
+    return _panels(p[0][..., 0], w[..., 0], np.arctan2(sphi, cphi)[..., 0], sigma, gen.PANEL_NODES)
 
 
 def spin_average(gen, R, w, eps, mu, K, B) -> np.ndarray:
@@ -254,7 +250,7 @@ def spin_average(gen, R, w, eps, mu, K, B) -> np.ndarray:
     cphi, sphi = cone(gen, p[1], p[2], p[3], p[4])
     total = 0.0
     for sA, sB in ((1, -1), (1, 1)):
-        theta, weights = _pair_rule(p, w, cphi, sphi, sA + sB)
+        theta, weights = _pair_rule(gen, p, w, cphi, sphi, sA + sB)
         f = _integrands(gen, "spin", theta, *p, cphi, sphi, w, sA, sB)
         total = total + (f["spin"] * weights).sum(axis=-1) / (f["norm"] * weights).sum(axis=-1) / 2
     return total
@@ -268,7 +264,7 @@ def fluct_averages(gen, R, w, eps, mu, K, B) -> dict:
     cphi, sphi = cone(gen, p[1], p[2], p[3], p[4])
     total = {}
     for sA, sB in ((1, -1), (-1, 1), (1, 1), (-1, -1)):
-        theta, weights = _pair_rule(p, w, cphi, sphi, sA + sB)
+        theta, weights = _pair_rule(gen, p, w, cphi, sphi, sA + sB)
         pair = _sums(_integrands(gen, "fluct", theta, *p, cphi, sphi, w, sA, sB), theta, weights)
         total = {k: total.get(k, 0.0) + v / 4 for k, v in pair.items()}  # the weight is spin-free: so is flux
     return total
@@ -344,7 +340,7 @@ class MaxwellAverages(Averages):
     v' = D = 1, converted here: velocities / sqrt 2, energies and spins^2 / 2)."""
 
     def _theta(self, kind, R, i, w=None):
-        x, wq = _rule(THETA_NODES)
+        x, wq = _rule(self.gen.THETA_NODES)
         theta = np.pi / 2 * (x + 1)
         st, ct = np.sin(theta), np.cos(theta)
         R = np.asarray(R, dtype=float)[..., None]
