@@ -24,7 +24,6 @@ the half-width form keeps the thin sliding pieces of large mu accurate.  Where t
 from __future__ import annotations
 
 from functools import lru_cache
-from itertools import product
 
 import sympy as sp
 
@@ -43,9 +42,6 @@ m, h = sp.symbols("m h", real=True)  # midpoint and half-width of an alpha inter
 #: the alpha-monomials cos^p sin^q any integrand can hold (degree <= 3: quadratic
 #: in the velocities, times the flux weight V_AN)
 MONOMIALS = tuple((p, q) for p in range(4) for q in range(4) if p + q <= 3)
-REGIONS = ("stick", "slide")
-MEAN_QUANTITIES = ("norm", "dM1", "dM2", "dE")
-SPIN_QUANTITIES = ("norm", "spin")
 
 
 def contact_law() -> tuple[sp.Expr, sp.Expr]:
@@ -188,11 +184,6 @@ def theta_integrands(config: ModelConfig, kind: str) -> dict[str, sp.Expr]:
     return out
 
 
-def spin_signs() -> tuple[tuple[int, int], ...]:
-    """The four equally likely sign pairs (s_A, s_B) of eq 8 and 28."""
-    return tuple(product((1, -1), repeat=2))
-
-
 
 # --------------------------------------------------------------------------- generated module
 
@@ -217,8 +208,7 @@ def _function(name: str, args: str, unpack: list[str], exprs: dict[str, sp.Expr]
 
 def render(config: ModelConfig) -> str:
     """The text of ``generated/<name>.py`` for a Walton-law configuration."""
-    from .cache import inputs_hash
-    from .codegen import REGENERATE, _Printer
+    from .codegen import _Printer
 
     printer = _Printer()
     a, b = contact_law()
@@ -263,28 +253,37 @@ def render(config: ModelConfig) -> str:
                   "As `mean`, with spins Omega + s_A w, Omega + s_B w (eq 8), w = w' D / (sqrt(2) v'):\n"
                   f"    norm = int {weight}, spin = int ({weight}) (omega*_B - Omega)^2 (eq 9), in units (sqrt(2) v'/D)^2."),
     ]
+    doc = f"""Walton's contact law (friction mu, roughness B, inertia K) in the collision averages.
+
+The alpha integrals of every average over the sticking and sliding pieces of
+the collision arc, in closed form (derivation/friction.py); roughdisks.friction
+finds the pieces, integrates over theta and closes the balances.  Weighting:
+{config.weighting}."""
+    return module_text(config, doc, ("numpy",), f"MONOMIALS = {MONOMIALS!r}\n", funcs)
+
+
+def module_text(config: ModelConfig, doc: str, imports: tuple, constants: str, funcs: list[str]) -> str:
+    """A run-time module (this file's and :mod:`.maxwell`'s): banner, docstring, imports,
+    identification, ``constants``, the theta rules of roughdisks.friction, the functions."""
+    from .cache import inputs_hash
+    from .codegen import REGENERATE
+
+    import_lines = "".join(f"import {m}\n" for m in imports)
     return f'''\
 # ---------------------------------------------------------------------------
 # GENERATED FILE -- DO NOT EDIT.  Regenerate with:  {REGENERATE}
 # Model: {config.name} ({config.key()})
 # SymPy {sp.__version__}; derivation inputs sha256: {inputs_hash(config)}
 # ---------------------------------------------------------------------------
-"""Walton's contact law (friction mu, roughness B, inertia K) in the collision averages.
-
-The alpha integrals of every average over the sticking and sliding pieces of
-the collision arc, in closed form (derivation/friction.py); roughdisks.friction
-finds the pieces, integrates over theta and closes the balances.  Weighting:
-{config.weighting}.
+"""{doc}
 """
 
-import numpy
-
+{import_lines}
 MODEL = {config.name!r}
 CONFIG = {({k: str(val) for k, val in config.__dict__.items()})!r}
 SYMPY_VERSION = {sp.__version__!r}
 INPUTS_SHA256 = {inputs_hash(config)!r}
-MONOMIALS = {MONOMIALS!r}
-#: the theta rules of roughdisks.friction (ModelConfig.theta_nodes, .panel_nodes)
+{constants}#: the theta rules of roughdisks.friction (ModelConfig.theta_nodes, .panel_nodes)
 THETA_NODES = {config.theta_nodes!r}
 PANEL_NODES = {config.panel_nodes!r}
 

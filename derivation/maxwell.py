@@ -30,9 +30,7 @@ import sympy as sp
 from .collision import solve_collision
 from .config import ModelConfig
 from .kinematics import mean_spin
-from .symbols import (
-    D, K, B, R, V_AN, V_AP, V_BN, V_BP, epsilon, gamma, omega_A, omega_B, sA, sB, theta, w,
-)
+from .symbols import D, R, V_AN, V_AP, V_BN, V_BP, gamma, omega_A, omega_B, sA, sB, w
 
 u_N, u_P = sp.symbols("u_N u_P", real=True)
 c = sp.Symbol("c", real=True)
@@ -108,9 +106,8 @@ def theta_integrands(config: ModelConfig, kind: str) -> dict[str, sp.Expr]:
 
 def render(config: ModelConfig) -> str:
     """The text of ``generated/<name>.py`` for a Maxwellian configuration."""
-    from .cache import inputs_hash
-    from .codegen import REGENERATE, _Printer
-    from .friction import _function
+    from .codegen import _Printer
+    from .friction import _function, module_text
 
     printer = _Printer()
     H = moment_symbols()
@@ -136,29 +133,9 @@ def render(config: ModelConfig) -> str:
         _function("spin", f"{args}, w_prime", unpack, theta_integrands(config, "spin"),
                   f"norm = <{weight}>, spin = <({weight}) (omega*_B - Omega)^2> (eq 9), units (v'/D)^2."),
     ]
-    return f'''\
-# ---------------------------------------------------------------------------
-# GENERATED FILE -- DO NOT EDIT.  Regenerate with:  {REGENERATE}
-# Model: {config.name} ({config.key()})
-# SymPy {sp.__version__}; derivation inputs sha256: {inputs_hash(config)}
-# ---------------------------------------------------------------------------
-"""Maxwellian fluctuations in the collision averages (report's contact law, K and B at run time).
+    doc = f"""Maxwellian fluctuations in the collision averages (report's contact law, K and B at run time).
 
 The Gaussian averages over the approaching pairs at one theta, in closed form
 (derivation/maxwell.py); roughdisks.friction integrates over theta and closes
-the balances.  Weighting: {config.weighting}.
-"""
-
-import numpy
-import scipy.special
-
-MODEL = {config.name!r}
-CONFIG = {({k: str(val) for k, val in config.__dict__.items()})!r}
-SYMPY_VERSION = {sp.__version__!r}
-INPUTS_SHA256 = {inputs_hash(config)!r}
-#: the theta rules of roughdisks.friction (ModelConfig.theta_nodes, .panel_nodes)
-THETA_NODES = {config.theta_nodes!r}
-PANEL_NODES = {config.panel_nodes!r}
-
-
-''' + "\n\n".join(funcs)
+the balances.  Weighting: {config.weighting}."""
+    return module_text(config, doc, ("numpy", "scipy.special"), "", funcs)

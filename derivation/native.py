@@ -26,7 +26,7 @@ from .cache import inputs_hash
 from .codegen import (
     CHEBYSHEV_TOL, OUTPUT_DOCS, DerivedModel, _formula, horner, plan,
 )
-from .symbols import C, Co, epsilon
+from .symbols import C
 
 LANGS = ("c", "fortran")
 _CONC = sp.Symbol("concentration", positive=True)

@@ -1,7 +1,7 @@
 # ---------------------------------------------------------------------------
 # GENERATED FILE -- DO NOT EDIT.  Regenerate with:  roughdisks derive
 # Model: exact_flux (B=0;K=1/2;asin=exact;averages=derived;contact=rough;distribution=constant;maclaurin_terms=4;name=exact_flux;panel_nodes=32;r_order=None;theta_nodes=64;trig=exact;weighting=flux)
-# SymPy 1.14.0; derivation inputs sha256: 36946dce57713106028608df52049719793c9dc7191709761259eba2f5c83fe8
+# SymPy 1.14.0; derivation inputs sha256: 214d6a6909d26efefac0ef886bdf739f3bda122787b290f9bf83ec9ef5b5231c
 # Operation count (after CSE): R: 159, v_prime: 155, w_prime: 229, delta_M1: 293, delta_M2: 224, delta_E: 228, T21_star: 303, T22_star: 235, Tr_over_Tt: 72, evaluate: 526, derivatives: 749
 # ---------------------------------------------------------------------------
 """Constitutive relations of the 'exact_flux' model (Shen & Hopkins, rough disks).
@@ -37,7 +37,7 @@ import numpy
 MODEL = 'exact_flux'
 CONFIG = {'name': 'exact_flux', 'asin': 'exact', 'trig': 'exact', 'maclaurin_terms': '4', 'r_order': 'None', 'K': '1/2', 'B': '0', 'averages': 'derived', 'weighting': 'flux', 'contact': 'rough', 'distribution': 'constant', 'theta_nodes': '64', 'panel_nodes': '32'}
 SYMPY_VERSION = '1.14.0'
-INPUTS_SHA256 = '36946dce57713106028608df52049719793c9dc7191709761259eba2f5c83fe8'
+INPUTS_SHA256 = '214d6a6909d26efefac0ef886bdf739f3bda122787b290f9bf83ec9ef5b5231c'
 OPERATION_COUNT = {'R': 159, 'v_prime': 155, 'w_prime': 229, 'delta_M1': 293, 'delta_M2': 224, 'delta_E': 228, 'T21_star': 303, 'T22_star': 235, 'Tr_over_Tt': 72, 'evaluate': 526, 'derivatives': 749}
 OUTPUTS = ('R', 'v_prime', 'w_prime', 'delta_M1', 'delta_M2', 'delta_E', 'T21_star', 'T22_star', 'Tr_over_Tt')
 

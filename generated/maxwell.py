@@ -1,7 +1,7 @@
 # ---------------------------------------------------------------------------
 # GENERATED FILE -- DO NOT EDIT.  Regenerate with:  roughdisks derive
 # Model: maxwell (B=0;K=1/2;asin=exact;averages=derived;contact=rough;distribution=maxwellian;maclaurin_terms=4;name=maxwell;panel_nodes=32;r_order=None;theta_nodes=64;trig=exact;weighting=uniform)
-# SymPy 1.14.0; derivation inputs sha256: 2563cfd0f74fdfbd764115f1748b80b992ee29761d685e419ad759d2bfa7344e
+# SymPy 1.14.0; derivation inputs sha256: 6337df62ec328c4695cea60ad8fc668a55715bf2e75fe9ff3d1d36fdb00962a9
 # ---------------------------------------------------------------------------
 """Maxwellian fluctuations in the collision averages (report's contact law, K and B at run time).
 
@@ -16,7 +16,7 @@ import scipy.special
 MODEL = 'maxwell'
 CONFIG = {'name': 'maxwell', 'asin': 'exact', 'trig': 'exact', 'maclaurin_terms': '4', 'r_order': 'None', 'K': '1/2', 'B': '0', 'averages': 'derived', 'weighting': 'uniform', 'contact': 'rough', 'distribution': 'maxwellian', 'theta_nodes': '64', 'panel_nodes': '32'}
 SYMPY_VERSION = '1.14.0'
-INPUTS_SHA256 = '2563cfd0f74fdfbd764115f1748b80b992ee29761d685e419ad759d2bfa7344e'
+INPUTS_SHA256 = '6337df62ec328c4695cea60ad8fc668a55715bf2e75fe9ff3d1d36fdb00962a9'
 #: the theta rules of roughdisks.friction (ModelConfig.theta_nodes, .panel_nodes)
 THETA_NODES = 64
 PANEL_NODES = 32

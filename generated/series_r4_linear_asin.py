@@ -1,7 +1,7 @@
 # ---------------------------------------------------------------------------
 # GENERATED FILE -- DO NOT EDIT.  Regenerate with:  roughdisks derive
 # Model: series_r4_linear_asin (B=0;K=1/2;asin=linear;averages=derived;contact=rough;distribution=constant;maclaurin_terms=4;name=series_r4_linear_asin;panel_nodes=32;r_order=4;theta_nodes=64;trig=exact;weighting=uniform)
-# SymPy 1.14.0; derivation inputs sha256: e53a56e2756c051916a0b8b0a27b237b19661d17778dec9810db6c9edf5f27fb
+# SymPy 1.14.0; derivation inputs sha256: e8454becffa9809898095ed184ad2b5f4e42f64f9929fb3b54ed2d997f1bc69a
 # Operation count (after CSE): R: 16, v_prime: 12, w_prime: 17, delta_M1: 2, delta_M2: 24, delta_E: 15, T21_star: 22, T22_star: 33, Tr_over_Tt: 17, evaluate: 57, derivatives: 94
 # ---------------------------------------------------------------------------
 """Constitutive relations of the 'series_r4_linear_asin' model (Shen & Hopkins, rough disks).
@@ -35,7 +35,7 @@ import numpy
 MODEL = 'series_r4_linear_asin'
 CONFIG = {'name': 'series_r4_linear_asin', 'asin': 'linear', 'trig': 'exact', 'maclaurin_terms': '4', 'r_order': '4', 'K': '1/2', 'B': '0', 'averages': 'derived', 'weighting': 'uniform', 'contact': 'rough', 'distribution': 'constant', 'theta_nodes': '64', 'panel_nodes': '32'}
 SYMPY_VERSION = '1.14.0'
-INPUTS_SHA256 = 'e53a56e2756c051916a0b8b0a27b237b19661d17778dec9810db6c9edf5f27fb'
+INPUTS_SHA256 = 'e8454becffa9809898095ed184ad2b5f4e42f64f9929fb3b54ed2d997f1bc69a'
 OPERATION_COUNT = {'R': 16, 'v_prime': 12, 'w_prime': 17, 'delta_M1': 2, 'delta_M2': 24, 'delta_E': 15, 'T21_star': 22, 'T22_star': 33, 'Tr_over_Tt': 17, 'evaluate': 57, 'derivatives': 94}
 OUTPUTS = ('R', 'v_prime', 'w_prime', 'delta_M1', 'delta_M2', 'delta_E', 'T21_star', 'T22_star', 'Tr_over_Tt')
 

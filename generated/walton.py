@@ -1,7 +1,7 @@
 # ---------------------------------------------------------------------------
 # GENERATED FILE -- DO NOT EDIT.  Regenerate with:  roughdisks derive
 # Model: walton (B=0;K=1/2;asin=exact;averages=derived;contact=walton;distribution=constant;maclaurin_terms=4;name=walton;panel_nodes=32;r_order=None;theta_nodes=64;trig=exact;weighting=uniform)
-# SymPy 1.14.0; derivation inputs sha256: 27127c3a6c8cc4180e435ca2c3ad1c0e992949e48a584c5a37198c0cb84310be
+# SymPy 1.14.0; derivation inputs sha256: fe2c4651bea56f8662c1414acfe7dcb8669f1693e3314ad1bd423bb6feeb6211
 # ---------------------------------------------------------------------------
 """Walton's contact law (friction mu, roughness B, inertia K) in the collision averages.
 
@@ -16,7 +16,7 @@ import numpy
 MODEL = 'walton'
 CONFIG = {'name': 'walton', 'asin': 'exact', 'trig': 'exact', 'maclaurin_terms': '4', 'r_order': 'None', 'K': '1/2', 'B': '0', 'averages': 'derived', 'weighting': 'uniform', 'contact': 'walton', 'distribution': 'constant', 'theta_nodes': '64', 'panel_nodes': '32'}
 SYMPY_VERSION = '1.14.0'
-INPUTS_SHA256 = '27127c3a6c8cc4180e435ca2c3ad1c0e992949e48a584c5a37198c0cb84310be'
+INPUTS_SHA256 = 'fe2c4651bea56f8662c1414acfe7dcb8669f1693e3314ad1bd423bb6feeb6211'
 MONOMIALS = ((0, 0), (0, 1), (0, 2), (0, 3), (1, 0), (1, 1), (1, 2), (2, 0), (2, 1), (3, 0))
 #: the theta rules of roughdisks.friction (ModelConfig.theta_nodes, .panel_nodes)
 THETA_NODES = 64

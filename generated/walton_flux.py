@@ -1,7 +1,7 @@
 # ---------------------------------------------------------------------------
 # GENERATED FILE -- DO NOT EDIT.  Regenerate with:  roughdisks derive
 # Model: walton_flux (B=0;K=1/2;asin=exact;averages=derived;contact=walton;distribution=constant;maclaurin_terms=4;name=walton_flux;panel_nodes=32;r_order=None;theta_nodes=64;trig=exact;weighting=flux)
-# SymPy 1.14.0; derivation inputs sha256: d2cf82c06279ed2eedeb7cfa344b0378f87d16b7603fb848fe3ed30da1fd2b05
+# SymPy 1.14.0; derivation inputs sha256: 7ecf1c9369e321ff28ab1dacf1e4e6ca1314b52c7d3943a2d7e9a0516b57279d
 # ---------------------------------------------------------------------------
 """Walton's contact law (friction mu, roughness B, inertia K) in the collision averages.
 
@@ -16,7 +16,7 @@ import numpy
 MODEL = 'walton_flux'
 CONFIG = {'name': 'walton_flux', 'asin': 'exact', 'trig': 'exact', 'maclaurin_terms': '4', 'r_order': 'None', 'K': '1/2', 'B': '0', 'averages': 'derived', 'weighting': 'flux', 'contact': 'walton', 'distribution': 'constant', 'theta_nodes': '64', 'panel_nodes': '32'}
 SYMPY_VERSION = '1.14.0'
-INPUTS_SHA256 = 'd2cf82c06279ed2eedeb7cfa344b0378f87d16b7603fb848fe3ed30da1fd2b05'
+INPUTS_SHA256 = '7ecf1c9369e321ff28ab1dacf1e4e6ca1314b52c7d3943a2d7e9a0516b57279d'
 MONOMIALS = ((0, 0), (0, 1), (0, 2), (0, 3), (1, 0), (1, 1), (1, 2), (2, 0), (2, 1), (3, 0))
 #: the theta rules of roughdisks.friction (ModelConfig.theta_nodes, .panel_nodes)
 THETA_NODES = 64

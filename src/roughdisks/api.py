@@ -136,8 +136,7 @@ def _model_name(model: str, weighting: str) -> str:
     """The generated model of ``model`` under ``weighting``; ValueError naming what accepts it."""
     if weighting == "uniform":
         return model
-    if not isinstance(weighting, str) or weighting not in {w for _, w in VARIANTS}:
-        raise ValueError(f"weighting must be 'uniform' or 'flux'; got {weighting!r}")
+    _check_choice("weighting", weighting)
     name = VARIANTS.get((model, weighting))
     if name is None:
         accepted = ", ".join(m for m, w in VARIANTS if w == weighting)
@@ -151,12 +150,12 @@ REPORT_CONTACT = {"mu": math.inf, "B": 0.0, "K": 0.5}
 CONTACT_MODELS = ("exact",)
 
 
-#: the spin averaging of dM1, dM2, dE: the report's mean spins (A5), or over Omega +- w'
-SPINS = ("mean", "fluctuating")
-#: the fluctuation distribution: the report's constant magnitude, or Gaussian
-DISTRIBUTIONS = ("constant", "maxwellian")
-#: the collision rate: the report's free path v'/s, or Enskog's dense-gas collisional transfer
-RATES = ("free_path", "enskog")
+#: the closure choices, each with its values, the report's first: how collisions are
+#: counted, the fluctuation distribution, the spin averaging of dM1, dM2, dE (the
+#: report's mean spins, A5, or over Omega +- w'), the collision rate (free path v'/s,
+#: or Enskog's dense-gas collisional transfer)
+CHOICES = {"weighting": ("uniform", "flux"), "distribution": ("constant", "maxwellian"),
+           "spins": ("mean", "fluctuating"), "rate": ("free_path", "enskog")}
 
 
 #: named combinations of closure choices: model name -> (the model, its choices).
@@ -164,7 +163,7 @@ RATES = ("free_path", "enskog")
 #: (docs/assumptions.md): collisions counted by approach speed, Maxwellian
 #: fluctuations, spins averaged with their fluctuations.
 PRESETS = {"exact_kinetic": ("exact", {"weighting": "flux", "distribution": "maxwellian", "spins": "fluctuating"})}
-_REPORT_CHOICES = {"weighting": "uniform", "distribution": "constant", "spins": "mean", "rate": "free_path"}
+_REPORT_CHOICES = {k: values[0] for k, values in CHOICES.items()}
 
 
 def _preset(model: str, choices: dict) -> tuple[str, dict]:
@@ -179,31 +178,34 @@ def _preset(model: str, choices: dict) -> tuple[str, dict]:
     return base, {**choices, **fixed}
 
 
+def _check_choice(name: str, value) -> None:
+    """ValueError naming the closure choice ``name`` and its values, unless ``value`` is one."""
+    if not isinstance(value, str) or value not in CHOICES[name]:
+        raise ValueError(f"{name} must be {' or '.join(map(repr, CHOICES[name]))}; got {value!r}")
+
+
 def _contact(model: str, mu, B, K, spins: str = "mean", distribution: str = "constant", rate: str = "free_path",
              weighting: str = "uniform"):
     """The checked (mu, B, K) arrays, or None when they and the closure choices are the
     report's everywhere (then the generated model applies as it is)."""
-    if not isinstance(spins, str) or spins not in SPINS:
-        raise ValueError(f"spins must be 'mean' or 'fluctuating'; got {spins!r}")
-    if not isinstance(distribution, str) or distribution not in DISTRIBUTIONS:
-        raise ValueError(f"distribution must be 'constant' or 'maxwellian'; got {distribution!r}")
-    if not isinstance(rate, str) or rate not in RATES:
-        raise ValueError(f"rate must be 'free_path' or 'enskog'; got {rate!r}")
+    chosen = {"weighting": weighting, "distribution": distribution, "spins": spins, "rate": rate}
+    for name, value in chosen.items():
+        _check_choice(name, value)
     if rate == "enskog" and weighting != "flux":
         raise ValueError("rate='enskog' counts collisions by their approach speed, which is weighting='flux'; "
                          f"got weighting={weighting!r}")
     values = {}
-    for name, value, lo, hi, lo_open, note in (("mu", mu, 0.0, math.inf, False, " (inf: no sliding)"),
-                                               ("B", B, -1.0, 1.0, False, ""), ("K", K, 0.0, 1.0, True, "")):
+    for name, value, lo, hi, lo_open in (("mu", mu, 0.0, math.inf, False), ("B", B, -1.0, 1.0, False),
+                                         ("K", K, 0.0, 1.0, True)):
         arr = _as_float_array(name, value)
         _check_range(name, arr, lo, hi, lo_open, False, allow_inf=name == "mu")
         values[name] = arr
-    report_choices = spins == "mean" and distribution == "constant" and rate == "free_path"
-    if report_choices and all(np.all(values[k] == v) for k, v in REPORT_CONTACT.items()):
+    differs = [k for k in ("spins", "distribution", "rate") if chosen[k] != _REPORT_CHOICES[k]]
+    if not differs and all(np.all(values[k] == v) for k, v in REPORT_CONTACT.items()):
         return None
-    for name, value, default in (("spins", spins, "mean"), ("distribution", distribution, "constant"),
-                                 ("rate", rate, "free_path")):
-        if value != default and model not in CONTACT_MODELS:
+    for name in differs:
+        value = chosen[name]
+        if model not in CONTACT_MODELS:
             raise ValueError(f"{name}={value!r} needs model {' or '.join(map(repr, CONTACT_MODELS))}; got model "
                              f"{model!r} (the generated models are derived with the report's {name})")
     if distribution == "maxwellian" and not np.all(values["mu"] == math.inf):
@@ -220,8 +222,6 @@ def _walton(epsilon, concentration, Co: float, contact, weighting: str, outputs,
     """evaluate() with Walton's law (:mod:`roughdisks.friction`)."""
     from . import friction
 
-    if weighting not in ("uniform", "flux"):
-        raise ValueError(f"weighting must be 'uniform' or 'flux'; got {weighting!r}")
     eps = _as_float_array("epsilon", epsilon)
     conc = _as_float_array("concentration", concentration)
     _check_range("epsilon", eps, 0.0, 1.0, False, False)

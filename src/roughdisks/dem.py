@@ -53,6 +53,11 @@ COLUMNS = ("epsilon", "concentration", "mu", "B", "N", "strain", "seeds", "T21_s
            "collision_rate")
 
 
+def gap_factor(concentration: float) -> float:
+    """s/D = (Co/C)^(1/2) - 1 (eq 13), Co the report's densest concentration."""
+    return math.sqrt(CO / concentration) - 1
+
+
 class SimulationError(RuntimeError):
     """LAMMPS is missing or a run failed; the message says which, in one line."""
 
@@ -386,7 +391,7 @@ def reduce_runs(s: Settings, runs: list[Run]) -> dict:
     w_prime = math.sqrt(mean["w2"])
     c = s.contact
     rate = mean["contacts"] / c.contact_time
-    gap = math.sqrt(CO / s.concentration) - 1
+    gap = gap_factor(s.concentration)
     theta = np.concatenate([r.frames["theta"] for r in runs])
     alpha = np.concatenate([r.frames["alpha"] for r in runs])
     R = 1 / (2 * math.sqrt(2) * v_prime)

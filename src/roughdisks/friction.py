@@ -33,6 +33,7 @@ Units inside: sqrt(2) v' = 1 and D = 1, so D gamma = 2 R and w = w' D / (sqrt(2)
 
 from __future__ import annotations
 
+import hashlib
 import importlib
 from functools import lru_cache
 from math import comb
@@ -331,8 +332,7 @@ class Averages:
         return fluct_averages(self.gen, R, w, *self._p(i))
 
     def spin(self, R, w, i):
-        e, m, k, b = self._p(i)
-        return spin_average(self.gen, R, w, e, m, k, b)
+        return spin_average(self.gen, R, w, *self._p(i))
 
 
 class MaxwellAverages(Averages):
@@ -478,13 +478,11 @@ def _table(gen, B: float, K: float, choices: dict) -> dict | None:
     (B, K): solved once at the interpolation points, then kept in the on-disk derivation
     cache (keyed by the generated module, this file and the choices) and in memory.
     None where some epsilon has no solution (a NaN would spoil every coefficient)."""
-    import hashlib
     import json
-    from pathlib import Path
 
     from .derivation import cache
 
-    text = f"{gen.INPUTS_SHA256}\n{hashlib.sha256(Path(__file__).read_bytes()).hexdigest()}\n{B!r} {K!r} {choices}"
+    text = f"{gen.INPUTS_SHA256}\n{_source_hash()}\n{B!r} {K!r} {choices}"
     key = hashlib.sha256(text.encode()).hexdigest()
     if key in _TABLES:
         return _TABLES[key]
@@ -504,6 +502,14 @@ def _table(gen, B: float, K: float, choices: dict) -> dict | None:
 
 
 _TABLES: dict = {}
+
+
+@lru_cache(maxsize=1)
+def _source_hash() -> str:
+    """sha256 of this file, part of the tables' cache key (read once, not per call)."""
+    from pathlib import Path
+
+    return hashlib.sha256(Path(__file__).read_bytes()).hexdigest()
 
 
 def _trimmed(c: np.ndarray) -> list:

@@ -52,7 +52,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .api import CO_DEFAULT, CO_MAX, format_bound
+from .api import CHOICES, CO_DEFAULT, CO_MAX, format_bound
 from .files import OutputFolder, check_folder, write_file
 
 DIMENSIONLESS = ("v_prime", "w_prime", "R", "T21_star", "T22_star", "Tr_over_Tt")
@@ -246,11 +246,6 @@ def parse_scene(data: dict, where: str = "scene", base: Path | None = None) -> S
                  formats=tuple(dict.fromkeys(formats)), chunks=chunks, contact=contact, choices=choices, **dims)
 
 
-#: the closure choices a scene may set in [scene], the report's first
-CHOICES = {"weighting": ("uniform", "flux"), "spins": ("mean", "fluctuating"),
-           "distribution": ("constant", "maxwellian"), "rate": ("free_path", "enskog")}
-
-
 def _contact(where, mat, models, chunks, choices) -> tuple:
     """Every (mu, B, K) combination of material.mu, .B, .K; () when the scene asks for the
     report's law and choices only (the generated model then runs).  Otherwise the
@@ -313,7 +308,7 @@ def choose_model(scene: Scene) -> list[tuple[str, str]]:
     """
     if scene.models:
         return [(m, "named in the scene") for m in scene.models]
-    from .models import available_models, ladder_errors, load_model
+    from .models import ladder_errors, load_model
 
     data = ladder_errors()
     nbins = data["grid"]["bins"]
@@ -374,14 +369,19 @@ def evaluate_grid(module, scene: Scene, xp=np):
         n = max(1, int(math.sqrt(scene.chunks)))
         E = xp.from_array(scene.epsilon, chunks=n)[:, None] + xp.zeros((1, scene.concentration.size), chunks=(1, n))
         C = xp.from_array(scene.concentration, chunks=n)[None, :] + xp.zeros((scene.epsilon.size, 1), chunks=(n, 1))
-    raw = module.evaluate(E, C, scene.Co)
+    return E, C, scene_outputs(scene, module.evaluate(E, C, scene.Co), E, C)
+
+
+def scene_outputs(scene: Scene, raw: dict, E, C) -> dict:
+    """The scene's outputs from evaluated dimensionless ones on the grid (E, C): T21, T22
+    scaled by rho_s d C D^2 gamma^2, each broadcast to the grid (some depend on epsilon only)."""
     out = {}
     for o in scene.outputs:
         value = raw[DIMENSIONAL.get(o, o)]
         if o in DIMENSIONAL:
             value = scene.rho_s * scene.d * C * scene.D**2 * scene.shear_rate**2 * value
-        out[o] = value + 0 * E  # broadcast outputs that depend on epsilon only
-    return E, C, out
+        out[o] = value + 0 * E
+    return out
 
 
 def _write_csv(path: Path, models_results, progress_bar: bool):
@@ -563,19 +563,15 @@ def _run_contact(scene: Scene, echo) -> dict:
     results = []
     for mu, B, K in scene.contact:
         raw = evaluate(E, C, model=scene.models[0], Co=scene.Co, mu=mu, B=B, K=K, **scene.choices).as_dict()
-        values = {}
-        for o in scene.outputs:
-            value = raw[DIMENSIONAL.get(o, o)]
-            if o in DIMENSIONAL:
-                value = scene.rho_s * scene.d * C * scene.D**2 * scene.shear_rate**2 * value
-            values[o] = value
+        values = scene_outputs(scene, raw, E, C)
 
         def blocks(values=values):
             yield E, C, values
 
         results.append((contact_label(mu, B, K, scene.models[0], scene.choices), {
-            "why": "named in the scene, evaluated at run time (roughdisks.friction)", "outputs": list(scene.outputs), "values": values,
-            "blocks": blocks, "executed": [], "cached": [], "contact": {"mu": mu if math.isfinite(mu) else "inf", "B": B, "K": K}}))
+            "why": "named in the scene, evaluated at run time (roughdisks.friction)", "outputs": list(scene.outputs),
+            "values": values, "blocks": blocks, "executed": [], "cached": [],
+            "contact": {"mu": mu if math.isfinite(mu) else "inf", "B": B, "K": K}}))
     return _write(scene, results, False, echo)
 
 

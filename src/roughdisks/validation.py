@@ -150,7 +150,7 @@ def ratio_table(rows: list[dict], model: str = "exact", at_mu: bool = False) -> 
              f"| Tr/Tt sim / {model} | rate sim / (v′/s) |", "|---|---|---|---|---|---|---|---|---|"]
     for r in rows:
         t = theory(r["epsilon"], r["concentration"], model, r["mu"] if at_mu else math.inf)
-        gap = math.sqrt(dem.CO / r["concentration"]) - 1
+        gap = dem.gap_factor(r["concentration"])
         mu = "∞" if r["mu"] >= dem.INFINITE_MU else f"{r['mu']:g}"
         lines.append(
             f"| {r['epsilon']:g} | {r['concentration']:g} | {mu} | {r['T21_star'] / t['T21_star']:.3g} "
@@ -266,10 +266,10 @@ FRICTION_EPS = (0.6, 0.8, 1.0)
 def friction_theory(epsilon: float, mu) -> dict:
     """exact with Walton's law (B = 0, K = 1/2) at C = 0.5; stresses times the gap
     factor (Co/C)^(1/2) - 1, which makes them independent of C."""
-    from .api import CO_DEFAULT, evaluate
+    from .api import evaluate
 
     res = evaluate(epsilon, 0.5, model="exact", mu=mu).as_dict()
-    gap = math.sqrt(CO_DEFAULT / 0.5) - 1
+    gap = dem.gap_factor(0.5)
     return {k: np.asarray(v) * (gap if k.startswith("T2") else 1.0) for k, v in res.items()}
 
 
@@ -277,8 +277,6 @@ def friction_figure(rows: list[dict], out: Path) -> Path:
     """friction.png: Tr/Tt, v', T21*, T22* against mu (Walton's law) at three restitutions,
     with the dataset's finite-friction points (stresses times the gap factor)."""
     from matplotlib.figure import Figure
-
-    from .api import CO_DEFAULT
 
     fig = Figure(figsize=(10, 7))
     axes = fig.subplots(2, 2).ravel()
@@ -293,7 +291,7 @@ def friction_figure(rows: list[dict], out: Path) -> Path:
         for ax, k in zip(axes, names):
             ax.plot(FRICTION_MU, t[k], color=colors[e], label=f"exact, Walton's law, ε={e:g}")
     for r in sim:
-        gap = math.sqrt(CO_DEFAULT / r["concentration"]) - 1
+        gap = dem.gap_factor(r["concentration"])
         for ax, k in zip(axes, names):
             y = r[k] * (gap if k.startswith("T2") else 1.0)
             ax.plot(r["mu"], y, markers.get(r["concentration"], "o"), color=colors.get(r["epsilon"], "k"),
