@@ -25,19 +25,13 @@ def _one(*values):
     return [np.array([float(v)]) for v in values]
 
 
-def spin_pair(R, w, eps, mu, K, B, signs, kind="spin"):
+def spin_pair(R, w, eps, mu, K, B, signs, kind="spin", gen=GEN):
     """The eq 9 average (or, kind "fluct", the averages with the spins) of one sign pair,
     by the module's own quadrature."""
-    a = _one(R, eps, mu, K, B)
-    p = [x[..., None] for x in a]
-    cphi, sphi = friction.cone(GEN, p[1], p[2], p[3], p[4])
-    if signs[0] != signs[1]:
-        x, wq = friction._rule(GEN.THETA_NODES)
-        theta, weights = np.pi / 2 * (x + 1), np.pi / 2 * wq
-    else:
-        theta, weights = friction._panels(a[0], np.array([w]), np.arctan2(sphi, cphi)[..., 0], sum(signs),
-                                          GEN.PANEL_NODES)
-    f = friction._integrands(GEN, kind, theta, *p, cphi, sphi, np.array([[w]]), *signs)
+    p = [x[..., None] for x in _one(R, eps, mu, K, B)]
+    cphi, sphi = friction.cone(gen, p[1], p[2], p[3], p[4])
+    theta, weights = friction._pair_rule(gen, p, np.array([[w]]), cphi, sphi, sum(signs))
+    f = friction._integrands(gen, kind, theta, *p, cphi, sphi, np.array([[w]]), *signs)
     if kind == "fluct":
         return {k: float(v[0]) for k, v in friction._sums(f, theta, weights).items()}
     return float(((f["spin"] * weights).sum(-1) / (f["norm"] * weights).sum(-1))[0])
@@ -96,16 +90,20 @@ def test_averages_agree_with_a_monte_carlo_of_raw_collisions(case):
         assert abs(float(np.ravel(got[k])[0]) - mean) < 4 * se, (k, got[k], mean, se)
 
 
-@pytest.mark.parametrize("case,signs", [((0.6, 0.8, 0.3, 0.0, 0.5, 0.9), (1, 1)),
-                                        ((0.7, 0.4, 0.05, -0.5, 0.3, 1.5), (1, -1))])
-def test_averages_agree_with_high_precision_quadrature(case, signs):
+@pytest.mark.parametrize("case,signs,weighting", [((0.6, 0.8, 0.3, 0.0, 0.5, 0.9), (1, 1), "uniform"),
+                                                  ((0.7, 0.4, 0.05, -0.5, 0.3, 1.5), (1, -1), "uniform"),
+                                                  # R > 1 (Enskog's rate at small eps): the arc
+                                                  # vanishes near theta = pi/4, fills the circle near 3 pi/4
+                                                  ((1.15, 0.2, 0.4, -0.2, 0.4, 0.3), (1, 1), "flux")])
+def test_averages_agree_with_high_precision_quadrature(case, signs, weighting):
     R, eps, mu, B, K, w = case
-    ref = mp_walton_averages(R, eps, mu, B, K, w, signs, dps=15)
-    got = friction.mean_averages(GEN, *_one(R, eps, mu, K, B))
-    for k in ("dM1", "dM2", "dE"):
+    gen = importlib.import_module(f"roughdisks.generated.walton{'_flux' if weighting == 'flux' else ''}")
+    ref = mp_walton_averages(R, eps, mu, B, K, w, signs, dps=15, weighting=weighting)
+    got = friction.mean_averages(gen, *_one(R, eps, mu, K, B))
+    for k in ("dM1", "dM2", "dE", "dM1_sin", "dM2_sin"):
         assert float(got[k][0]) == pytest.approx(ref[k], rel=1e-10), k
-    assert spin_pair(R, w, eps, mu, K, B, signs) == pytest.approx(ref["spin"], rel=1e-10)
-    fluct = spin_pair(R, w, eps, mu, K, B, signs, kind="fluct")
+    assert spin_pair(R, w, eps, mu, K, B, signs, gen=gen) == pytest.approx(ref["spin"], rel=1e-10)
+    fluct = spin_pair(R, w, eps, mu, K, B, signs, kind="fluct", gen=gen)
     for k in ("dM1", "dM2", "dE"):
         assert fluct[k] == pytest.approx(ref[f"fluct_{k}"], rel=1e-10), k
 
@@ -122,10 +120,10 @@ def test_pieces_cover_the_arc_and_classify_like_the_law():
     """Five pieces per theta: their widths sum to the arc; a dense sampling of the
     sticking condition gives the same sticking measure (apex inside and outside)."""
     rng = np.random.default_rng(5)
-    x0, y0 = rng.uniform(-0.95, 0.95, 300), rng.uniform(-2.5, 2.5, 300)
+    x0, y0 = rng.uniform(-1.5, 1.5, 300), rng.uniform(-2.5, 2.5, 300)  # |x0| > 1: no arc, or all the circle
     phi = rng.uniform(0, np.pi / 2, 300)
     mid, half, sticks, sign = friction.pieces(x0, y0, np.cos(phi), np.sin(phi))
-    a2 = np.arccos(x0)
+    a2 = np.arccos(np.clip(x0, -1, 1))
     np.testing.assert_allclose((2 * half).sum(-1), 2 * a2, rtol=1e-12)
     al = np.linspace(-1, 1, 20001)[None, :] * a2[:, None]
     stick = np.abs(np.sin(al) - y0[:, None]) * np.cos(phi)[:, None] <= np.sin(phi)[:, None] * (np.cos(al) - x0[:, None])
@@ -501,6 +499,7 @@ def test_enskog_needs_the_flux_weighting_and_scales_with_g0():
 
 @pytest.mark.parametrize("kw", [{"spins": "fluctuating"}, {"distribution": "maxwellian"},
                                 {"weighting": "flux", "rate": "enskog", "distribution": "maxwellian"},
+                                {"weighting": "flux", "rate": "enskog"},
                                 {"B": -0.4, "K": 0.3}, {"model": "exact_kinetic"}])
 def test_large_batches_use_a_chebyshev_table_that_agrees_with_the_direct_solve(kw, monkeypatch):
     eps = np.linspace(0.0, 1.0, 97)
@@ -512,15 +511,19 @@ def test_large_batches_use_a_chebyshev_table_that_agrees_with_the_direct_solve(k
         np.testing.assert_allclose(getattr(tabled, k), getattr(direct, k), rtol=1e-12, err_msg=k)
 
 
-def test_constant_distribution_with_enskog_needs_R_below_one():
-    """Enskog's rate with the constant distribution needs R > 0.9 for eps < 0.18, where the
-    collision domain empties for part of theta (not resolved): NaN there, finite above, and
-    a large batch falls back from the table (which would be all NaN) to the direct solve."""
-    eps = np.linspace(0.0, 1.0, 101)
-    res = roughdisks.evaluate(eps, 0.5, model="exact", weighting="flux", rate="enskog")
-    assert np.isnan(res.v_prime[eps < 0.17]).all() and np.isfinite(res.v_prime[eps > 0.19]).all()
-    maxwell = roughdisks.evaluate(eps, 0.5, model="exact", weighting="flux", rate="enskog", distribution="maxwellian")
-    assert np.isfinite(maxwell.v_prime).all() and np.nanmax(maxwell.R) > 1  # no domain edge there
+@pytest.mark.parametrize("mu", [math.inf, 0.3])
+def test_constant_distribution_with_enskog_reaches_past_R_one(mu):
+    """Enskog's rate with the constant distribution has R > 1 for eps < 0.15, where the
+    collision arc vanishes for part of theta: R is continuous through 1 and the energy
+    balance holds there, checked against the mpmath averages at the solved R."""
+    eps = np.linspace(0.0, 0.3, 31)
+    res = roughdisks.evaluate(eps, 0.5, model="exact", weighting="flux", rate="enskog", mu=mu)
+    assert np.isfinite(res.v_prime).all() and res.R[0] > 1.05 and res.R[-1] < 0.9
+    assert np.all(np.diff(res.R) < 0) and np.abs(np.diff(res.R, 2)).max() < 1e-3  # smooth through R = 1
+    if mu == math.inf:  # eq 14 with Enskog's shear work, 2 R <V_AN sin(theta) J_1> = <V_AN dE>, by mpmath
+        R = float(res.R[0])
+        ref = mp_walton_averages(R, 0.0, mu, 0, "1/2", dps=15, weighting="flux")
+        assert 2 * R * ref["dM1_sin"] == pytest.approx(ref["dE"], rel=1e-11)
 
 
 def test_gap_factor_keeps_its_digits_near_close_packing():

@@ -47,6 +47,10 @@ R_MAX = 0.9
 #: W = w^2 (secant, superlinear: its last iterate is far closer; see the mu -> inf tests)
 R_STEP_TOL = 1e-13
 W_STEP_TOL = 1e-10
+#: R up to which the theta integrands with the mean spins are taken as analytic (one
+#: Gauss-Legendre rule); above it the collision arc nearly vanishes (R sin 2theta -> 1)
+#: and panels are split at the arc's edges (:func:`_panels`)
+R_SMOOTH = 0.9
 #: half-width below which a sliding piece's moments come from its own 5-point rule
 #: (relative error < 1e-15 for the degree-3 trigonometric integrands)
 THIN = 0.05
@@ -88,26 +92,30 @@ def _offsets(x0, s0, y0, a2, cphi, tsphi, t):
     """(ccw angle from E_lo = (x0, -s0) to Q = p + t e, ccw angle from Q to E_hi = (x0, s0)).
 
     Each from the chord Q - E, whose x part t cphi keeps its digits, so a thin
-    piece next to a collision edge has an accurate width."""
+    piece next to a collision edge has an accurate width.  Where x0 < -1 the whole
+    circle collides (a2 = pi, E_lo = E_hi = (-1, 0)) and the plain angles are used."""
     dx = t * cphi
     qx, qy = x0 + dx, y0 + t * tsphi
     root = s0 + np.sqrt(np.maximum(1 - qx * qx, 0.0))
+    root = np.where(root > 0, root, 1.0)  # zero only on an empty arc (x0 = 1) or a full one
     dy = np.where(qy < 0, dx * (qx + x0) / root, qy + s0)  # Q - E_lo
     coarse = np.mod(np.arctan2(qy, qx) + a2, 2 * np.pi)
     # near the edge (or just short of it, rounded to near 2 pi): the chord form, signed
-    near_edge = (coarse < 1) | (coarse > a2 + np.pi)
+    edge = x0 >= -1  # the arc has edges at (x0, -+s0)
+    near_edge = edge & ((coarse < 1) | (coarse > a2 + np.pi))
     from_lo = np.where(near_edge, np.arctan2(x0 * dy + s0 * dx, 1 + x0 * dx - s0 * dy), coarse)
     dy = np.where(qy > 0, -dx * (qx + x0) / root, qy - s0)  # Q - E_hi
     coarse = np.mod(a2 - np.arctan2(qy, qx), 2 * np.pi)
-    near_edge = (coarse < 1) | (coarse > a2 + np.pi)
+    near_edge = edge & ((coarse < 1) | (coarse > a2 + np.pi))
     to_hi = np.where(near_edge, np.arctan2(s0 * dx - x0 * dy, 1 + x0 * dx + s0 * dy), coarse)
     return from_lo, to_hi
 
 
 def pieces(x0, y0, cphi, sphi):
-    """The collision arc [-a2, a2] (a2 = arccos x0) cut by the sticking cone with apex
-    (x0, y0) and edges along (cphi, +-sphi): up to five pieces (some empty), each as
-    (m, h, sticks, slip sign), m its midpoint and h its half-width."""
+    """The collision arc [-a2, a2] (a2 = arccos(clip(x0, -1, 1)): empty where x0 > 1, the
+    whole circle where x0 < -1) cut by the sticking cone with apex (x0, y0) and edges
+    along (cphi, +-sphi): up to five pieces (some empty), each as (m, h, sticks, slip
+    sign), m its midpoint and h its half-width."""
     s0 = np.sqrt(np.maximum(1 - x0 * x0, 0.0))
     a2 = np.arctan2(s0, x0)
     q = x0 * x0 + y0 * y0 - 1
@@ -191,24 +199,29 @@ def _sums(f: dict, theta, weights) -> dict:
 def mean_averages(gen, R, eps, mu, K, B) -> dict:
     """dM1/m, dM2/m, dE/m (mean spins, units sqrt(2) v' = D = 1) at R, with :func:`_sums`'
     sin-weighted averages and flux; 1-D parameter arrays (theta rule: gen.THETA_NODES)."""
-    x, wq = _rule(gen.THETA_NODES)
-    theta = np.pi / 2 * (x + 1)
     p = [np.asarray(a, dtype=float)[..., None] for a in (R, eps, mu, K, B)]
     cphi, sphi = cone(gen, p[1], p[2], p[3], p[4])
-    return _sums(_integrands(gen, "mean", theta, *p, cphi, sphi), theta, np.pi / 2 * wq)
+    theta, weights = _pair_rule(gen, p, 0 * p[0], cphi, sphi, 0)
+    return _sums(_integrands(gen, "mean", theta, *p, cphi, sphi), theta, weights)
 
 
 def _panels(R, w, phi, sigma, k: int):
     """theta nodes and weights (shape (..., panels * k)) on panels split where the pieces of
     the sign pair s_A + s_B = sigma change formula: the apex on the circle
-    (cos 2theta = (R^2 + w^2 sigma^2/4 - 1)/(sigma w R)) and a cone edge tangent
-    to it (cos(2theta + tau phi) = (sigma w cos(phi)/2 + rho)/R, tau, rho = +-1)."""
+    (cos 2theta = (R^2 + w^2 sigma^2/4 - 1)/(sigma w R)), a cone edge tangent
+    to it (cos(2theta + tau phi) = (sigma w cos(phi)/2 + rho)/R, tau, rho = +-1) and
+    the collision arc's edges meeting (R sin 2theta = +-1: no collision beyond +1,
+    the whole circle beyond -1).  Where an event does not occur its cosine is
+    clipped to +-1: the panel edge goes where it comes closest, at the near-singularity
+    that would otherwise slow the rule (R -> 1: the arc nearly vanishes and the apex
+    nearly touches the circle)."""
     cands = []
     with np.errstate(invalid="ignore", divide="ignore"):
         c2 = (R * R + (sigma * w / 2) ** 2 - 1) / (sigma * w * R)
+        edges = [(rho / R, -np.pi / 2) for rho in (1, -1)]
         for c, shift in [(c2, 0.0)] + [((sigma * w * np.cos(phi) / 2 + rho) / R, tau * phi)
-                                        for tau in (1, -1) for rho in (1, -1)]:
-            a = np.arccos(c)
+                                        for tau in (1, -1) for rho in (1, -1)] + edges:
+            a = np.arccos(np.clip(c, -1, 1))
             cands += [np.mod((a - shift) / 2, np.pi), np.mod((-a - shift) / 2, np.pi)]
     cands = np.stack(cands, axis=-1)
     # a candidate that does not occur still splits the range: evenly, so that every
@@ -229,11 +242,12 @@ def _panels(R, w, phi, sigma, k: int):
 
 def _pair_rule(gen, p, w, cphi, sphi, sigma):
     """theta nodes and weights for the sign pair s_A + s_B = sigma: the single rule where
-    the integrand is analytic in theta (sigma = 0: the apex stays inside the circle; or
-    no point of the batch can slide: mu = inf, mu = 0 or B = 1, no piece boundaries),
-    else the panels of :func:`_panels`."""
-    mu, B = p[2][..., 0], p[4][..., 0]
-    if sigma == 0 or not np.any(np.isfinite(mu) & (mu > 0) & (B < 1)):
+    the integrand is analytic in theta (R <= R_SMOOTH, so the collision arc never
+    vanishes, and either sigma = 0: the apex stays inside the circle; or no point of
+    the batch can slide: mu = inf, mu = 0 or B = 1, no piece boundaries), else the
+    panels of :func:`_panels`."""
+    R, mu, B = p[0][..., 0], p[2][..., 0], p[4][..., 0]
+    if np.all(R <= R_SMOOTH) and (sigma == 0 or not np.any(np.isfinite(mu) & (mu > 0) & (B < 1))):
         x, wq = _rule(gen.THETA_NODES)
         return np.pi / 2 * (x + 1), np.pi / 2 * wq
     return _panels(p[0][..., 0], w[..., 0], np.arctan2(sphi, cphi)[..., 0], sigma, gen.PANEL_NODES)
@@ -419,12 +433,10 @@ def solve(gen, eps, mu, K, B, spins: str = "mean", distribution: str = "constant
         a = at.mean(R, i)
         return 2 * R * a[transfer] - a["dE"]
 
-    # R < 1 keeps the constant distribution's collision domain whole (alpha2 = arccos(R sin 2theta));
-    # beyond it the domain empties for part of theta, which the theta rules do not resolve, so
-    # the bracket stops at R_MAX: a root above it (Enskog's rate at eps < 0.18) gives NaN.
-    # The Maxwellian has no such edge.
+    # the free-path closures' roots are below R_MAX, where the single theta rule holds
+    # (:func:`_pair_rule`); Enskog's (and the Maxwellian's) reach past 1
     lo = np.full(eps.shape, 1e-3)
-    hi = np.full(eps.shape, R_MAX if distribution == "constant" else 5.0)
+    hi = np.full(eps.shape, R_MAX if distribution == "constant" and rate == "free_path" else 5.0)
     R = _chandrupatla(balance, lo, hi)
     Rs = np.where(np.isnan(R), 0.5, R)
     avg = at.mean(Rs, everywhere)
@@ -471,13 +483,19 @@ def henderson_g0(C):
 TABLE_MIN_DISTINCT = 64
 #: Chebyshev degree of those tables (interpolation at the Chebyshev points of the first kind)
 TABLE_DEGREE = 63
+#: a table is kept only if its last four coefficients are below this, relative to the
+#: largest (the analytic cases reach 1e-15; a kink in epsilon leaves 1e-7)
+TABLE_TAIL = 1e-13
 
 
 def _table(gen, B: float, K: float, choices: dict) -> dict | None:
     """Chebyshev coefficients in t = 2 eps - 1 of every solve() result, at mu = inf and one
     (B, K): solved once at the interpolation points, then kept in the on-disk derivation
     cache (keyed by the generated module, this file and the choices) and in memory.
-    None where some epsilon has no solution (a NaN would spoil every coefficient)."""
+    None where some epsilon has no solution (a NaN would spoil every coefficient) or
+    where the series has not converged by its last coefficients (the constant
+    distribution with R crossing 1 over the epsilon range, Enskog's rate: the averages
+    are not analytic in R there, and the table would be good to only 1e-7)."""
     import json
 
     from .derivation import cache
@@ -492,8 +510,9 @@ def _table(gen, B: float, K: float, choices: dict) -> dict | None:
         n = t.size
         sol = solve(gen, (t + 1) / 2, np.full(n, np.inf), np.full(n, K), np.full(n, B), **choices)
         finite = all(np.isfinite(v).all() for v in sol.values())
-        table = {k: _trimmed(np.polynomial.chebyshev.chebfit(t, v, TABLE_DEGREE)) for k, v in sol.items()} \
-            if finite else None
+        coef = {k: np.polynomial.chebyshev.chebfit(t, v, TABLE_DEGREE) for k, v in sol.items()} if finite else {}
+        converged = finite and all(np.abs(c[-4:]).max() <= TABLE_TAIL * np.abs(c).max() for c in coef.values())
+        table = {k: _trimmed(c) for k, c in coef.items()} if converged else None
         cache.store("run_time_table", key, json.dumps(table))
     else:
         table = json.loads(stored)

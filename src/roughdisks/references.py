@@ -136,7 +136,7 @@ def mp_averages(R, eps, dps=30, K="1/2", B=0, alpha_nodes=40):
                 return memo[t]
             st, ct = mp.sin(t), mp.cos(t)
             a2 = mp.acos(R * 2 * st * ct)
-            acc = [mp.mpf(0)] * 5
+            acc = [mp.mpf(0)] * 7
             for x, wgt in zip(xs, ws):
                 a = a2 * x
                 VAN = -u * st * ct + s2 * mp.cos(a)
@@ -239,18 +239,21 @@ def outputs(averages_at, eps, C=0.5, Co=0.906, R0=0.3, R1=0.5, tol=1e-14, K=0.5)
     }
 
 
-def mp_walton_averages(R, eps, mu, B=0, K="1/2", w=0, signs=(1, -1), dps=20):
+def mp_walton_averages(R, eps, mu, B=0, K="1/2", w=0, signs=(1, -1), dps=20, weighting="uniform"):
     """dM1/m, dM2/m, dE/m (mean spins), <(omega*_B - Omega)^2> and fluct_dM1, fluct_dM2,
-    fluct_dE (with the spins) for one spin-sign pair, under Walton's law, at (R, w), to
-    ~dps digits with mpmath.
+    fluct_dE (with the spins) for one spin-sign pair, and dM1_sin, dM2_sin (the mean-spin
+    transfers times sin(theta), Enskog's; fluct_ the same) under Walton's law, at (R, w), to
+    ~dps digits with mpmath; ``weighting="flux"`` weights every pair by V_AN.
 
     Units sqrt(2) v' = D = 1 (so D gamma = 2R, Omega = -R, w = w' D/(sqrt(2) v')).
     Its own route: the impulses of :func:`walton_map` in mpmath; at each theta the
-    alpha range [-alpha2, alpha2] is split where (1 - B)|g| = mu (1 + eps)(1 + 1/K) V_AN,
+    alpha range [-alpha2, alpha2] (alpha2 = arccos R sin 2theta, clipped to [0, pi])
+    is split where (1 - B)|g| = mu (1 + eps)(1 + 1/K) V_AN,
     the roots of sin(alpha) -+ k cos(alpha) = c (k the cone slope), and each
     piece integrated by a 30-point Gauss-Legendre rule (exact to far below 1e-20 for
     these degree-3 trigonometric integrands); theta by tanh-sinh, split where the
-    roots of either edge appear or vanish (located by bisection).
+    roots of either edge appear or vanish (located by bisection) and where
+    R sin 2theta = +-1 (for R > 1).
     """
     import mpmath as mp
 
@@ -268,7 +271,7 @@ def mp_walton_averages(R, eps, mu, B=0, K="1/2", w=0, signs=(1, -1), dps=20):
 
         def breaks(t, y_shift):
             x0, y0 = R * mp.sin(2 * t), R * mp.cos(2 * t) - y_shift
-            a2 = mp.acos(x0)
+            a2 = mp.acos(min(max(x0, -1), 1))  # no collision beyond +1, all of the circle beyond -1
             if mu == mp.inf or B == 1:
                 return a2, [], ()
             k = mu * (1 + eps) * (1 + 1 / K) / (1 - B)
@@ -291,7 +294,7 @@ def mp_walton_averages(R, eps, mu, B=0, K="1/2", w=0, signs=(1, -1), dps=20):
             y_shift = (sA + sB) * w / 2 if spin else 0
             a2, roots, _ = breaks(t, y_shift)
             edges = [-a2, *roots, a2]
-            acc = [mp.mpf(0)] * 5
+            acc = [mp.mpf(0)] * 7
             for lo, hi in zip(edges[:-1], edges[1:]):
                 for x, wg in zip(gx, gw):
                     a = (lo + hi) / 2 + (hi - lo) / 2 * x
@@ -302,11 +305,15 @@ def mp_walton_averages(R, eps, mu, B=0, K="1/2", w=0, signs=(1, -1), dps=20):
                     g = VAP + (wA + wB) / 2
                     Jn, Jt = law(VAN, g)
                     vAN, vAP, vBN, vBP = VAN - Jn, VAP - Jt, Jn, Jt
+                    if weighting == "flux":
+                        wt *= VAN
                     acc[0] += wt
                     acc[1] += wt * (-vBN * ct + vBP * st)
                     acc[2] += wt * (-vBN * st - vBP * ct)
                     acc[3] += wt * (VAN**2 + VAP**2 - vAN**2 - vAP**2 - vBN**2 - vBP**2) / 2
                     acc[4] += wt * (wB - Jt / (K / 2) + R) ** 2
+                    acc[5] += wt * st * (-vBN * ct + vBP * st)
+                    acc[6] += wt * st * (-vBN * st - vBP * ct)
             return acc
 
         def theta_splits(spin):
@@ -321,7 +328,12 @@ def mp_walton_averages(R, eps, mu, B=0, K="1/2", w=0, signs=(1, -1), dps=20):
                         mid = (lo + hi) / 2
                         lo, hi = (mid, hi) if breaks(mid, y_shift)[2] == c0 else (lo, mid)
                     pts.append((lo + hi) / 2)
-            return [*pts, mp.pi]
+            # and where the collision arc vanishes or closes: R sin 2theta = +-1
+            for c in (1 / R, -1 / R):
+                if abs(c) < 1:
+                    a = mp.asin(c) / 2
+                    pts += [a % mp.pi, (mp.pi / 2 - a) % mp.pi]
+            return sorted(set([*pts, mp.pi]))
 
         out = {}
         for spin in (False, True):
@@ -336,7 +348,7 @@ def mp_walton_averages(R, eps, mu, B=0, K="1/2", w=0, signs=(1, -1), dps=20):
             norm = mp.quad(lambda t: part(t, 0), pts)
             if spin:  # with the pair's spins: eq 9 and the spins="fluctuating" averages
                 out["spin"] = mp.quad(lambda t: part(t, 4), pts) / norm
-            for i, k in ((1, "dM1"), (2, "dM2"), (3, "dE")):
+            for i, k in ((1, "dM1"), (2, "dM2"), (3, "dE"), (5, "dM1_sin"), (6, "dM2_sin")):
                 out[("fluct_" if spin else "") + k] = mp.quad(lambda t, i=i: part(t, i), pts) / norm
         return {k: float(v) for k, v in out.items()}
 
