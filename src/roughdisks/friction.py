@@ -14,7 +14,8 @@ numbers is done here:
    their digits.
 2. :func:`mean_averages` -- dM1, dM2, dE with the mean spins (A5): the theta
    integrand is analytic (the cone's apex R(sin 2theta, cos 2theta) lies inside
-   the unit circle for R < 1), so one Gauss-Legendre rule on [0, pi].
+   the unit circle for R < 1), so one Gauss-Legendre rule on [0, pi] up to
+   R_SMOOTH; above it (Enskog's rate at small epsilon) the panels of step 3.
 3. :func:`spin_average` and :func:`fluct_averages` -- the eq 9 average and the
    averages with fluctuating spins, over the spin-sign pairs.  For s_A = s_B the
    apex moves by -/+ w and may leave the circle: the pieces then change at angles
@@ -198,7 +199,7 @@ def _sums(f: dict, theta, weights) -> dict:
 
 def mean_averages(gen, R, eps, mu, K, B) -> dict:
     """dM1/m, dM2/m, dE/m (mean spins, units sqrt(2) v' = D = 1) at R, with :func:`_sums`'
-    sin-weighted averages and flux; 1-D parameter arrays (theta rule: gen.THETA_NODES)."""
+    sin-weighted averages and flux; 1-D parameter arrays (theta rule: :func:`_pair_rule`)."""
     p = [np.asarray(a, dtype=float)[..., None] for a in (R, eps, mu, K, B)]
     cphi, sphi = cone(gen, p[1], p[2], p[3], p[4])
     theta, weights = _pair_rule(gen, p, 0 * p[0], cphi, sphi, 0)
