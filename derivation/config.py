@@ -58,14 +58,19 @@ class ModelConfig:
     distribution:
         ``"constant"`` (the report): every relative fluctuation has magnitude
         sqrt(2) v', each spin fluctuation +-w'.  ``"maxwellian"``: Gaussian
-        fluctuations (:mod:`.maxwell`; the report's contact law with K and B at
-        run time, exact averages only).
+        fluctuations (exact averages only): with the report's contact law
+        (:mod:`.maxwell`, K and B at run time) or Walton's (:mod:`.maxwell_walton`,
+        mu, B and K at run time).
     theta_nodes, panel_nodes:
         The run-time modules' theta rules (roughdisks.friction): Gauss-Legendre
         nodes on [0, pi] where the integrand is analytic in theta (64: relative
         error below 7e-14 for R <= 0.9), and per panel for the same-sign spin
         pairs, whose pieces change at breakpoints (32 on 11 panels: below 5e-11
         for mu >= 0.001).  Unused by the generated closed-form models.
+    wedge_nodes:
+        Gauss-Legendre nodes on each sticking or sliding wedge of the Gaussian
+        (V_AN, g) plane (distribution="maxwellian" with contact="walton"; 32:
+        relative error below 1e-14 for R <= 1.5, 400 random cases against 128).
     """
 
     name: str
@@ -81,16 +86,17 @@ class ModelConfig:
     distribution: Literal["constant", "maxwellian"] = "constant"
     theta_nodes: int = 64
     panel_nodes: int = 32
+    wedge_nodes: int = 32
 
     def __post_init__(self):
-        for name in ("theta_nodes", "panel_nodes"):
+        for name in ("theta_nodes", "panel_nodes", "wedge_nodes"):
             value = getattr(self, name)
             if not (isinstance(value, int) and 8 <= value <= 512):
                 raise ValueError(f"{name} must be an integer in [8, 512], got {value!r}")
         if self.distribution not in ("constant", "maxwellian"):
             raise ValueError(f"distribution must be 'constant' or 'maxwellian', got {self.distribution!r}")
-        if self.distribution == "maxwellian" and (self.r_order is not None or self.contact != "rough"):
-            raise ValueError("distribution='maxwellian' is derived exactly (r_order=None) with the report's contact law")
+        if self.distribution == "maxwellian" and self.r_order is not None:
+            raise ValueError("distribution='maxwellian' is derived exactly only (r_order=None)")
         if self.contact not in ("rough", "walton"):
             raise ValueError(f"contact must be 'rough' or 'walton', got {self.contact!r}")
         if self.contact == "walton" and self.r_order is not None:
@@ -168,5 +174,12 @@ MAXWELL = ModelConfig(name="maxwell", asin="exact", trig="exact", r_order=None, 
 MAXWELL_FLUX = ModelConfig(name="maxwell_flux", asin="exact", trig="exact", r_order=None, distribution="maxwellian",
                            weighting="flux")
 
+#: Maxwellian fluctuations with Walton's law (mu, B, K at run time), for each weighting.
+MAXWELL_WALTON = ModelConfig(name="maxwell_walton", asin="exact", trig="exact", r_order=None,
+                             distribution="maxwellian", contact="walton")
+MAXWELL_WALTON_FLUX = ModelConfig(name="maxwell_walton_flux", asin="exact", trig="exact", r_order=None,
+                                  distribution="maxwellian", contact="walton", weighting="flux")
+
 #: the run-time modules behind model="exact" with mu, B, K, spins or distribution (roughdisks.friction)
-CONTACT: dict[str, ModelConfig] = {c.name: c for c in (WALTON, WALTON_FLUX, MAXWELL, MAXWELL_FLUX)}
+CONTACT: dict[str, ModelConfig] = {c.name: c for c in (WALTON, WALTON_FLUX, MAXWELL, MAXWELL_FLUX, MAXWELL_WALTON,
+                                                       MAXWELL_WALTON_FLUX)}

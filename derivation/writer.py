@@ -7,7 +7,7 @@ import hashlib
 from pathlib import Path
 
 from ..files import OutputFolder, write_file
-from . import cache, friction, ladder, maxwell
+from . import cache, friction, ladder, maxwell, maxwell_walton
 from .cache import inputs_hash
 from .codegen import derive, render_model, render_package_init
 from .config import CONTACT, MODELS, ModelConfig
@@ -40,7 +40,10 @@ def runtime_module(config: ModelConfig) -> str:
     key = hashlib.sha256(f"{inputs_hash(config)}\nruntime module".encode()).hexdigest()
     text = cache.load("runtime_module", key)
     if text is None:
-        text = maxwell.render(config) if config.distribution == "maxwellian" else friction.render(config)
+        if config.distribution == "maxwellian":
+            text = (maxwell_walton if config.contact == "walton" else maxwell).render(config)
+        else:
+            text = friction.render(config)
         cache.store("runtime_module", key, text)
     return text
 

@@ -5,4 +5,4 @@ MODELS = ('paper', 'maclaurin5', 'maclaurin6', 'maclaurin8', 'series_r2', 'serie
 #: the approximation ladder from the report's method to the exact model
 LADDER = ('paper', 'maclaurin5', 'maclaurin6', 'maclaurin8', 'series_r2', 'series_r4_linear_asin', 'series_r4', 'series_r6', 'series_r8', 'exact')
 #: Walton's contact law with mu, B, K at run time (alpha integrals for roughdisks.friction)
-CONTACT = ('walton', 'walton_flux', 'maxwell', 'maxwell_flux')
+CONTACT = ('walton', 'walton_flux', 'maxwell', 'maxwell_flux', 'maxwell_walton', 'maxwell_walton_flux')

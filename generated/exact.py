@@ -1,7 +1,7 @@
 # ---------------------------------------------------------------------------
 # GENERATED FILE -- DO NOT EDIT.  Regenerate with:  roughdisks derive
-# Model: exact (B=0;K=1/2;asin=exact;averages=derived;contact=rough;distribution=constant;maclaurin_terms=4;name=exact;panel_nodes=32;r_order=None;theta_nodes=64;trig=exact;weighting=uniform)
-# SymPy 1.14.0; derivation inputs sha256: 4768e1873ca41c77af809f3697f122da8578da1b88b3833091cb14e68f607849
+# Model: exact (B=0;K=1/2;asin=exact;averages=derived;contact=rough;distribution=constant;maclaurin_terms=4;name=exact;panel_nodes=32;r_order=None;theta_nodes=64;trig=exact;wedge_nodes=32;weighting=uniform)
+# SymPy 1.14.0; derivation inputs sha256: f11b83f19f9b2ddbd4d219f68c55615e513559ba79e1d2d5e90bbeb6fe86c37d
 # Operation count (after CSE): R: 16, v_prime: 12, w_prime: 17, delta_M1: 2, delta_M2: 87, delta_E: 15, T21_star: 22, T22_star: 98, Tr_over_Tt: 17, evaluate: 115, derivatives: 211
 # ---------------------------------------------------------------------------
 """Constitutive relations of the 'exact' model (Shen & Hopkins, rough disks).
@@ -31,9 +31,9 @@ with dM1: dM1/m, coefficient of (D gamma)^j v'^(1-j), dM2: dM2/m, coefficient of
 import numpy
 
 MODEL = 'exact'
-CONFIG = {'name': 'exact', 'asin': 'exact', 'trig': 'exact', 'maclaurin_terms': '4', 'r_order': 'None', 'K': '1/2', 'B': '0', 'averages': 'derived', 'weighting': 'uniform', 'contact': 'rough', 'distribution': 'constant', 'theta_nodes': '64', 'panel_nodes': '32'}
+CONFIG = {'name': 'exact', 'asin': 'exact', 'trig': 'exact', 'maclaurin_terms': '4', 'r_order': 'None', 'K': '1/2', 'B': '0', 'averages': 'derived', 'weighting': 'uniform', 'contact': 'rough', 'distribution': 'constant', 'theta_nodes': '64', 'panel_nodes': '32', 'wedge_nodes': '32'}
 SYMPY_VERSION = '1.14.0'
-INPUTS_SHA256 = '4768e1873ca41c77af809f3697f122da8578da1b88b3833091cb14e68f607849'
+INPUTS_SHA256 = 'f11b83f19f9b2ddbd4d219f68c55615e513559ba79e1d2d5e90bbeb6fe86c37d'
 OPERATION_COUNT = {'R': 16, 'v_prime': 12, 'w_prime': 17, 'delta_M1': 2, 'delta_M2': 87, 'delta_E': 15, 'T21_star': 22, 'T22_star': 98, 'Tr_over_Tt': 17, 'evaluate': 115, 'derivatives': 211}
 OUTPUTS = ('R', 'v_prime', 'w_prime', 'delta_M1', 'delta_M2', 'delta_E', 'T21_star', 'T22_star', 'Tr_over_Tt')
 

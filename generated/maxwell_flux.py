@@ -1,7 +1,7 @@
 # ---------------------------------------------------------------------------
 # GENERATED FILE -- DO NOT EDIT.  Regenerate with:  roughdisks derive
-# Model: maxwell_flux (B=0;K=1/2;asin=exact;averages=derived;contact=rough;distribution=maxwellian;maclaurin_terms=4;name=maxwell_flux;panel_nodes=32;r_order=None;theta_nodes=64;trig=exact;weighting=flux)
-# SymPy 1.14.0; derivation inputs sha256: ebefd72ac5ec11246560e0ba09cdeb76abbd1b1e78d433502ecf391a87126b08
+# Model: maxwell_flux (B=0;K=1/2;asin=exact;averages=derived;contact=rough;distribution=maxwellian;maclaurin_terms=4;name=maxwell_flux;panel_nodes=32;r_order=None;theta_nodes=64;trig=exact;wedge_nodes=32;weighting=flux)
+# SymPy 1.14.0; derivation inputs sha256: 7aa580d520effaec94a3e1270e356a88bf0ce50be03963d42432ef53ef8c0414
 # ---------------------------------------------------------------------------
 """Maxwellian fluctuations in the collision averages (report's contact law, K and B at run time).
 
@@ -14,9 +14,9 @@ import numpy
 import scipy.special
 
 MODEL = 'maxwell_flux'
-CONFIG = {'name': 'maxwell_flux', 'asin': 'exact', 'trig': 'exact', 'maclaurin_terms': '4', 'r_order': 'None', 'K': '1/2', 'B': '0', 'averages': 'derived', 'weighting': 'flux', 'contact': 'rough', 'distribution': 'maxwellian', 'theta_nodes': '64', 'panel_nodes': '32'}
+CONFIG = {'name': 'maxwell_flux', 'asin': 'exact', 'trig': 'exact', 'maclaurin_terms': '4', 'r_order': 'None', 'K': '1/2', 'B': '0', 'averages': 'derived', 'weighting': 'flux', 'contact': 'rough', 'distribution': 'maxwellian', 'theta_nodes': '64', 'panel_nodes': '32', 'wedge_nodes': '32'}
 SYMPY_VERSION = '1.14.0'
-INPUTS_SHA256 = 'ebefd72ac5ec11246560e0ba09cdeb76abbd1b1e78d433502ecf391a87126b08'
+INPUTS_SHA256 = '7aa580d520effaec94a3e1270e356a88bf0ce50be03963d42432ef53ef8c0414'
 #: the theta rules of roughdisks.friction (ModelConfig.theta_nodes, .panel_nodes)
 THETA_NODES = 64
 PANEL_NODES = 32

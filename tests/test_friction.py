@@ -363,6 +363,90 @@ def test_maxwellian_averages_agree_with_quadrature_of_the_raw_map(module, weight
         assert float(got[k][0]) == pytest.approx(ref[k], rel=1e-12), k
 
 
+# Maxwellian fluctuations with Walton's law (generated/maxwell_walton*.py)
+
+def _maxwell_walton(weighting, eps, mu, K, B):
+    gen = importlib.import_module(f"roughdisks.generated.maxwell_walton{'_flux' if weighting == 'flux' else ''}")
+    return friction.MaxwellWaltonAverages(gen, *_one(eps, mu, K, B))
+
+
+def _all_averages(at, R, w):
+    """The mean-spin averages, those with the spins (fluct_) and eq 9's, at one point."""
+    i, Rr, ww = np.array([0]), np.array([R]), np.array([w])
+    mean, fluct = at.mean(Rr, i), at.fluct(Rr, ww, i)
+    return {**{k: float(mean[k][0]) for k in ("dM1", "dM2", "dE")},
+            **{f"fluct_{k}": float(fluct[k][0]) for k in ("dM1", "dM2", "dE")}, "spin": float(at.spin(Rr, ww, i)[0])}
+
+
+@pytest.mark.parametrize("weighting", ["uniform", "flux"])
+@pytest.mark.parametrize("R,eps,mu,K,B,w", [(0.5, 0.6, 0.3, 0.5, 0.0, 0.4), (0.9, 0.2, 0.05, 0.3, -0.5, 0.8),
+                                            (1.3, 0.9, 2.0, 0.8, 0.5, 0.2)])
+def test_maxwellian_with_walton_agrees_with_quadrature_of_raw_impulses(weighting, R, eps, mu, K, B, w):
+    """The wedge moments (closed-form radial integrals, spins averaged in the derivation)
+    against tensor quadrature of walton_map itself (references.maxwell_walton_averages)."""
+    from roughdisks.references import maxwell_walton_averages
+
+    ref = maxwell_walton_averages(R, eps, mu, K, B, w, weighting)
+    got = _all_averages(_maxwell_walton(weighting, eps, mu, K, B), R, w)
+    for k, v in ref.items():
+        assert got[k] == pytest.approx(v, rel=1e-12), k
+
+
+@pytest.mark.parametrize("weighting", ["uniform", "flux"])
+def test_maxwellian_with_walton_at_infinite_mu_is_the_closed_form_half_plane(weighting):
+    """mu = inf and 1e300 through the wedges equal generated/maxwell*.py, where the
+    approaching half-plane is integrated in closed form (units v' = 1 there)."""
+    gen = importlib.import_module(f"roughdisks.generated.maxwell{'_flux' if weighting == 'flux' else ''}")
+    half_plane = friction.MaxwellAverages(gen, *_one(0.4, math.inf, 0.3, -0.4))
+    for mu in (math.inf, 1e300):
+        got = _all_averages(_maxwell_walton(weighting, 0.4, mu, 0.3, -0.4), 1.1, 0.6)
+        ref = _all_averages(half_plane, 1.1, 0.6)
+        for k, v in ref.items():
+            assert got[k] == pytest.approx(v, rel=1e-13), (mu, k)
+
+
+@pytest.mark.parametrize("weighting", ["uniform", "flux"])
+def test_maxwellian_with_walton_agrees_with_a_monte_carlo(weighting):
+    """Gaussian relative velocities (components N(0, 1/2)) and Gaussian spins N(0, w^2),
+    kept when approaching, through walton_map; units sqrt(2) v' = D = 1."""
+    R, eps, mu, K, B, w = 0.6, 0.5, 0.2, 0.4, -0.2, 0.7
+    rng = np.random.default_rng(41)
+    n = 800_000
+    th, c, s = rng.uniform(0, np.pi, n), rng.normal(scale=np.sqrt(0.5), size=n), rng.normal(scale=np.sqrt(0.5), size=n)
+    VAN, VAP = c - R * np.sin(2 * th), s + 2 * R * np.sin(th) ** 2
+    keep = VAN > 0
+    th, VAN, VAP = th[keep], VAN[keep], VAP[keep]
+    wt = VAN if weighting == "flux" else np.ones_like(VAN)
+    wt = wt / wt.mean()
+    z = 0 * VAN
+    samples = {}
+    for tag, (a, b) in (("", (z, z)), ("fluct_", (w * rng.normal(size=VAN.size), w * rng.normal(size=VAN.size)))):
+        vAN, vAP, vBN, vBP, _, wB, _ = walton_map(VAN, VAP, -R + a, -R + b, K, eps, B, mu)
+        samples.update({f"{tag}dM1": -vBN * np.cos(th) + vBP * np.sin(th),
+                        f"{tag}dM2": -vBN * np.sin(th) - vBP * np.cos(th),
+                        f"{tag}dE": (VAN**2 + VAP**2 - vAN**2 - vAP**2 - vBN**2 - vBP**2) / 2})
+    samples["spin"] = (wB + R) ** 2
+    got = _all_averages(_maxwell_walton(weighting, eps, mu, K, B), R, w)
+    for k, v in samples.items():
+        mean, se = (v * wt).mean(), (v * wt).std() / np.sqrt(VAN.size)
+        assert abs(got[k] - mean) < 4 * se, (k, got[k], mean, se)
+
+
+def test_maxwellian_takes_any_mu_through_the_api():
+    """evaluate(distribution="maxwellian", mu=...): mu = 1e300 is mu = inf (the closed-form
+    module) to 1e-12; they move like 1/mu^2 towards it (the sliding wedges are O(1/mu)
+    wide where V_AN = O(1/mu), and the flux weight is V_AN); mu = 0 leaves w' free."""
+    kw = {"model": "exact", "distribution": "maxwellian", "weighting": "flux"}
+    inf = roughdisks.evaluate(EPS, 0.5, **kw)
+    big = roughdisks.evaluate(EPS, 0.5, mu=1e300, **kw)
+    for k in ("v_prime", "w_prime", "T21_star", "T22_star", "Tr_over_Tt"):
+        np.testing.assert_allclose(getattr(big, k), getattr(inf, k), rtol=1e-12, err_msg=k)
+    d100, d1000 = (roughdisks.evaluate(0.8, 0.5, mu=mu, **kw).Tr_over_Tt - inf.Tr_over_Tt[3] for mu in (100, 1000))
+    assert 90 < d100 / d1000 < 110
+    none = roughdisks.evaluate(0.8, 0.5, mu=0.0, **kw)
+    assert np.isnan(none.w_prime) and np.isfinite(none.v_prime)
+
+
 def test_under_uniform_weighting_only_dM2_sees_the_distribution():
     """theta -> pi - theta pairs each approach threshold c with -c, and H_k(c) + H_k(-c) is
     a full moment: the averages whose integrands pair (dM1, dE, eq 9) depend on the
@@ -386,7 +470,6 @@ def test_flux_weighting_through_the_run_time_path_is_exact_flux():
 
 
 @pytest.mark.parametrize("kw,message", [({"distribution": "gauss"}, "distribution must be 'constant' or 'maxwellian'"),
-                                        ({"distribution": "maxwellian", "mu": 0.3}, "derived for mu=inf"),
                                         ({"distribution": "maxwellian", "model": "paper"}, "needs model 'exact'")])
 def test_bad_distribution_names_the_choice(kw, message):
     with pytest.raises(ValueError) as err:

@@ -208,9 +208,6 @@ def _contact(model: str, mu, B, K, spins: str = "mean", distribution: str = "con
         if model not in CONTACT_MODELS:
             raise ValueError(f"{name}={value!r} needs model {' or '.join(map(repr, CONTACT_MODELS))}; got model "
                              f"{model!r} (the generated models are derived with the report's {name})")
-    if distribution == "maxwellian" and not np.all(values["mu"] == math.inf):
-        raise ValueError("distribution='maxwellian' is derived for mu=inf (the report's contact law, any B and K); "
-                         "got a finite mu")
     if model not in CONTACT_MODELS:
         raise ValueError(f"mu, B and K other than the report's (mu=inf, B=0, K=0.5) need model "
                          f"{' or '.join(map(repr, CONTACT_MODELS))}; model {model!r} is derived for the report's only")
@@ -272,7 +269,7 @@ def evaluate(epsilon, concentration, *, model: str = "paper", Co: float = CO_DEF
     :mod:`roughdisks.friction`, with any mu, B, K).
     distribution: "constant" (the report: relative fluctuation of magnitude
     sqrt(2) v', spins +-w') or "maxwellian" (Gaussian, same second moments;
-    model="exact" with mu = inf, any B, K).
+    model="exact", any mu, B, K).
     rate: "free_path" (the report: collisions at v'/s, T = p (v'/s) dM, eq 10-14)
     or "enskog" (dense-gas collisional transfer, pair rate (1/2) n^2 D g0(C) times
     the approach speed, Henderson's g0 = (1 - 7C/16)/(1 - C)^2, momentum carried

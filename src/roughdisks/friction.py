@@ -385,6 +385,79 @@ class MaxwellAverages(Averages):
         return self._theta("spin", R, i, w)["spin"] / 2
 
 
+def wedge_moments(monomials, Px, Py, lo, hi, n: int) -> list:
+    """E[X^p Y^q; the angle of (X, Y) in [lo, hi]] for (X, Y) = Z - P, Z a standard 2-D
+    normal (arrays broadcast together; lo, hi within [-pi/2, pi/2]).
+
+    In polar coordinates (rho, phi) about P the density is
+    exp(-(|P|^2 - A^2)/2) exp(-(rho - A)^2/2) / (2 pi) with A = -P.e(phi), so the
+    radial integral is closed form: F_k = exp(-(|P|^2 - A^2)/2) int_0^inf rho^k
+    exp(-(rho - A)^2/2) d rho, F_0 = sqrt(pi/2) erfc(-A/sqrt 2) exp(-(|P|^2 - A^2)/2),
+    F_1 = exp(-|P|^2/2) + A F_0, F_k = A F_(k-1) + (k - 1) F_(k-2) (no overflow:
+    |P|^2 >= A^2).  The angle is integrated by an n-point Gauss-Legendre rule, the
+    integrand being analytic in phi."""
+    from scipy.special import erfc
+
+    x, wq = _rule(n)
+    half, mid = (hi - lo)[..., None] / 2, (hi + lo)[..., None] / 2
+    phi = mid + half * x
+    ce, se = np.cos(phi), np.sin(phi)
+    Px, Py = Px[..., None], Py[..., None]
+    A = -(Px * ce + Py * se)
+    P2 = Px * Px + Py * Py
+    F = [np.sqrt(np.pi / 2) * erfc(-A / np.sqrt(2)) * np.exp(-(P2 - A * A) / 2)]
+    F.append(np.exp(-P2 / 2) + A * F[0])
+    for k in range(2, 5):
+        F.append(A * F[-1] + (k - 1) * F[-2])
+    wt = half * wq / (2 * np.pi)
+    return [(ce**p * se**q * F[p + q + 1] * wt).sum(axis=-1) for p, q in monomials]
+
+
+class MaxwellWaltonAverages(Averages):
+    """Maxwellian fluctuations with Walton's law (generated/maxwell_walton.py), units
+    sqrt(2) v' = D = 1: at each theta the moments of the Gaussian (V_AN, g) over the
+    sticking wedge |g| <= k V_AN and the two sliding wedges (:func:`wedge_moments`, in
+    coordinates scaled by the standard deviations, where the cone's half-angle is
+    arctan(k sigma_V / sigma_g)); theta by one Gauss-Legendre rule (the integrand is
+    analytic: the wedges do not change with theta, only the Gaussian's centre)."""
+
+    def _theta(self, kind, R, i, w=None):
+        gen = self.gen
+        x, wq = _rule(gen.THETA_NODES)
+        theta = np.pi / 2 * (x + 1)
+        st, ct = np.sin(theta), np.cos(theta)
+        R = np.asarray(R, dtype=float)[..., None]
+        eps, mu, K, B = (a[..., None] for a in self._p(i))
+        w = 0.0 * R if w is None else np.asarray(w, dtype=float)[..., None]
+        x0, y0 = gen.apex(st, ct, R)
+        sx, sy = gen.scales(w)
+        cphi, sphi = cone(gen, eps, mu, K, B)
+        phic = np.broadcast_to(np.arctan2(sphi * sx, cphi * sy), x0.shape)
+        P = (x0 / sx, np.broadcast_to(y0 / sy, x0.shape))
+        scale = [sx**p * sy**q for p, q in gen.MONOMIALS]
+        stick, plus, minus = (wedge_moments(gen.MONOMIALS, *P, lo, hi, gen.WEDGE_NODES)
+                              for lo, hi in ((-phic, phic), (phic, np.pi / 2 + 0 * phic), (-np.pi / 2 + 0 * phic, -phic)))
+        N_stick = tuple(c * m for c, m in zip(scale, stick))
+        N_slide = tuple(c * (a + b) for c, a, b in zip(scale, plus, minus))
+        N_signed = tuple(c * (a - b) for c, a, b in zip(scale, plus, minus))
+        args = (N_stick, N_slide, N_signed, st, ct, R, eps, np.minimum(mu, MU_CAP), K, B)
+        f = gen.mean(*args) if kind == "mean" else getattr(gen, kind)(*args, w)
+        if kind == "spin":
+            return (f["spin"] @ wq) / (f["norm"] @ wq)
+        out = _sums(f, theta, np.pi / 2 * wq)
+        out["flux"] = out["flux"] * 2 * np.pi  # per unit alpha measure, as the constant distribution's
+        return out
+
+    def mean(self, R, i):
+        return self._theta("mean", R, i)
+
+    def fluct(self, R, w, i):
+        return self._theta("fluct", R, i, w)
+
+    def spin(self, R, w, i):
+        return self._theta("spin", R, i, w)
+
+
 def _spin_fixed_point(avg: Averages, R, start=None, tol=W_STEP_TOL, iters=40) -> np.ndarray:
     """W = w^2 solving S(W) = W, S the eq 9 average (:func:`spin_average`), by a secant
     from W0 (``start``, else 0) and W0 + (S(W0) - W0) (exact in two steps for mu = inf,
@@ -427,7 +500,8 @@ def solve(gen, eps, mu, K, B, spins: str = "mean", distribution: str = "constant
     """
     transfer = "dM1_sin" if rate == "enskog" else "dM1"
     eps, mu, K, B = (np.asarray(a, dtype=float) for a in (eps, mu, K, B))
-    at = (MaxwellAverages if distribution == "maxwellian" else Averages)(gen, eps, mu, K, B)
+    at = {"maxwell": MaxwellAverages, "maxwell_walton": MaxwellWaltonAverages}.get(
+        gen.MODEL.removesuffix("_flux"), Averages)(gen, eps, mu, K, B)
     everywhere = np.arange(eps.size)
 
     def balance(R, i):
@@ -547,7 +621,10 @@ def outputs(eps, C, Co, mu, B, K, weighting="uniform", spins="mean", distributio
     epsilon is evaluated from a Chebyshev table in epsilon (built once, cached on disk;
     agrees with the direct solve to about 1e-13, see tests), any other by solving once
     per distinct (epsilon, mu, B, K)."""
-    base = "maxwell" if distribution == "maxwellian" else "walton"
+    if distribution == "maxwellian":  # the closed-form half-plane where nothing slides
+        base = "maxwell" if np.all(np.isinf(np.asarray(mu))) else "maxwell_walton"
+    else:
+        base = "walton"
     gen = importlib.import_module(f"roughdisks.generated.{base}{'_flux' if weighting == 'flux' else ''}")
     eps, C, mu, B, K = np.broadcast_arrays(*(np.asarray(a, dtype=float) for a in (eps, C, mu, B, K)))
     choices = {"spins": spins, "distribution": distribution, "rate": rate}

@@ -390,3 +390,64 @@ def maxwell_averages(R, eps, K=0.5, B=0.0, w=0.0, weighting="uniform", n_theta=9
                "dE": (VAN**2 + VAP**2 - vAN**2 - vAP**2 - vBN**2 - vBP**2) / 2, "spin": (wBs - Om) ** 2}
     norm = (weight * np.ones_like(VAN)).sum()
     return {k: float((v * weight).sum() / norm) for k, v in samples.items()}
+
+
+def maxwell_walton_averages(R, eps, mu, K=0.5, B=0.0, w=0.0, weighting="uniform", n_theta=64, n_phi=40, n_rho=80):
+    """dM1/m, dM2/m, dE/m with the mean spins, and with Gaussian spins Omega + xi (xi ~
+    N(0, w^2)) "spin" (eq 9) and fluct_dM1, fluct_dM2, fluct_dE, for Maxwellian
+    fluctuations under Walton's law, units sqrt(2) v' = D = 1 (relative velocity
+    components N(0, 1/2)), by tensor-product quadrature of the raw impulses
+    (:func:`walton_map`), its own route:
+
+    at each theta (Gauss-Legendre on [0, pi]) polar coordinates (rho, phi) about
+    V_AN = g = 0, the half-plane V_AN > 0 split at the law's cone |g| = k V_AN,
+    k = mu (1 + eps)(1 + 1/K)/(1 - B), each of the three angle ranges by
+    Gauss-Legendre and rho by Gauss-Legendre on [0, R + 12 sigma_g]; the density
+    of (V_AN, g) is that of (c, G) = (V_AN + R sin 2theta, g + R cos 2theta),
+    independent N(0, 1/2) and N(0, (1 + w^2)/2), G = s + eta with eta =
+    (xi_A + xi_B)/2; given G, eta is N(beta G, tau^2) and delta = (xi_B - xi_A)/2
+    independent N(0, w^2/2), both by Gauss-Hermite (exact: the integrands are
+    polynomials in them once V_AN and g are fixed)."""
+    out = {}
+    for spin, ww in ((False, 0.0), (True, float(w))):
+        var_G, var_d = (1 + ww * ww) / 2, ww * ww / 2
+        beta, tau = var_d / var_G, np.sqrt(var_d - var_d * var_d / var_G)
+        x, wq = np.polynomial.legendre.leggauss(n_theta)
+        th = (np.pi / 2 * (x + 1))[:, None, None, None, None]
+        wth = (np.pi / 2 * wq)[:, None, None, None, None]
+        k = np.inf if mu == np.inf else mu * (1 + eps) * (1 + 1 / K) / (1 - B)
+        pk = np.arctan(k)
+        xp, wp = np.polynomial.legendre.leggauss(n_phi)
+        phis, wphis = [], []
+        for lo, hi in ((-np.pi / 2, -pk), (-pk, pk), (pk, np.pi / 2)):
+            phis.append((lo + hi) / 2 + (hi - lo) / 2 * xp)
+            wphis.append((hi - lo) / 2 * wp)
+        phi = np.concatenate(phis)[None, :, None, None, None]
+        wphi = np.concatenate(wphis)[None, :, None, None, None]
+        rmax = R + 12 * np.sqrt(var_G)
+        xr, wr = np.polynomial.legendre.leggauss(n_rho)
+        rho = (rmax / 2 * (xr + 1))[None, None, :, None, None]
+        wrho = (rmax / 2 * wr)[None, None, :, None, None]
+        hx, hw = np.polynomial.hermite.hermgauss(5 if spin else 1)
+        z, zw = np.sqrt(2) * hx, hw / np.sqrt(np.pi)
+        VAN, g = rho * np.cos(phi), rho * np.sin(phi)
+        c, G = VAN + R * np.sin(2 * th), g + R * np.cos(2 * th)
+        density = np.exp(-c * c) / np.sqrt(np.pi) * np.exp(-G * G / (2 * var_G)) / np.sqrt(2 * np.pi * var_G)
+        eta = beta * G + tau * z[None, None, None, :, None]
+        dlt = np.sqrt(var_d) * z[None, None, None, None, :]
+        weight = (wth * wphi * wrho * rho * density * zw[None, None, None, :, None] * zw[None, None, None, None, :])
+        VAP = G - eta + 2 * R * np.sin(th) ** 2
+        wA, wB = -R + eta - dlt, -R + eta + dlt
+        VAN, VAP, wA, wB, weight = np.broadcast_arrays(VAN, VAP, wA, wB, weight)
+        if weighting == "flux":
+            weight = weight * VAN
+        vAN, vAP, vBN, vBP, _, wBs, _ = walton_map(VAN, VAP, wA, wB, K, eps, B, mu)
+        st, ct = np.sin(th), np.cos(th)
+        samples = {"dM1": -vBN * ct + vBP * st, "dM2": -vBN * st - vBP * ct,
+                   "dE": (VAN**2 + VAP**2 - vAN**2 - vAP**2 - vBN**2 - vBP**2) / 2}
+        if spin:
+            samples = {"fluct_" + k: v for k, v in samples.items()}
+            samples["spin"] = (wBs + R) ** 2
+        norm = weight.sum()
+        out.update({k: float((v * weight).sum() / norm) for k, v in samples.items()})
+    return out
