@@ -28,13 +28,8 @@ def _one(*values):
 def spin_pair(R, w, eps, mu, K, B, signs, kind="spin", gen=GEN):
     """The eq 9 average (or, kind "fluct", the averages with the spins) of one sign pair,
     by the module's own quadrature."""
-    p = [x[..., None] for x in _one(R, eps, mu, K, B)]
-    cphi, sphi = friction.cone(gen, p[1], p[2], p[3], p[4])
-    theta, weights = friction._pair_rule(gen, p, np.array([[w]]), cphi, sphi, sum(signs))
-    f = friction._integrands(gen, kind, theta, *p, cphi, sphi, np.array([[w]]), *signs)
-    if kind == "fluct":
-        return {k: float(v[0]) for k, v in friction._sums(f, theta, weights).items()}
-    return float(((f["spin"] * weights).sum(-1) / (f["norm"] * weights).sum(-1))[0])
+    out = friction.pair_sums(gen, kind, *_one(R, w, eps, mu, K, B), *signs)
+    return float(out["spin"][0]) if kind == "spin" else {k: float(v[0]) for k, v in out.items()}
 
 
 @pytest.mark.parametrize("mu", [1e300, math.inf])
@@ -596,14 +591,21 @@ def test_large_batches_use_a_chebyshev_table_that_agrees_with_the_direct_solve(k
 
 @pytest.mark.parametrize("mu", [math.inf, 0.3])
 def test_constant_distribution_with_enskog_reaches_past_R_one(mu):
-    """Enskog's rate with the constant distribution has R > 1 for eps < 0.15, where the
+    """Enskog's rate with the constant distribution has R > 1 for eps < 0.10, where the
     collision arc vanishes for part of theta: R is continuous through 1 and the energy
     balance holds there, checked against the mpmath averages at the solved R."""
     eps = np.linspace(0.0, 0.3, 31)
     res = roughdisks.evaluate(eps, 0.5, model="exact", weighting="flux", rate="enskog", mu=mu)
     assert np.isfinite(res.v_prime).all() and res.R[0] > 1.05 and res.R[-1] < 0.9
     assert np.all(np.diff(res.R) < 0) and np.abs(np.diff(res.R, 2)).max() < 1e-3  # smooth through R = 1
-    if mu == math.inf:  # eq 14 with Enskog's shear work, 2 R <V_AN sin(theta) J_1> = <V_AN dE>, by mpmath
+    if mu == math.inf:
+        # a large batch's Chebyshev table is split where R = 1 (tabled = direct: the table test)
+        gen = importlib.import_module("roughdisks.generated.walton_flux")
+        table = friction._table(gen, 0.0, 0.5, {"spins": "mean", "distribution": "constant", "rate": "enskog"})
+        assert [piece["edge"] for piece in table] == ["hi", "lo"]
+        at_split = roughdisks.evaluate(table[0]["hi"], 0.5, model="exact", weighting="flux", rate="enskog")
+        assert float(at_split.R) == pytest.approx(1.0, abs=1e-12)
+        # eq 14 with Enskog's shear work, 2 R <V_AN sin(theta) J_1> = <V_AN dE>, by mpmath
         R = float(res.R[0])
         ref = mp_walton_averages(R, 0.0, mu, 0, "1/2", dps=15, weighting="flux")
         assert 2 * R * ref["dM1_sin"] == pytest.approx(ref["dE"], rel=1e-11)

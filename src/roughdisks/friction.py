@@ -199,11 +199,8 @@ def _sums(f: dict, theta, weights) -> dict:
 
 def mean_averages(gen, R, eps, mu, K, B) -> dict:
     """dM1/m, dM2/m, dE/m (mean spins, units sqrt(2) v' = D = 1) at R, with :func:`_sums`'
-    sin-weighted averages and flux; 1-D parameter arrays (theta rule: :func:`_pair_rule`)."""
-    p = [np.asarray(a, dtype=float)[..., None] for a in (R, eps, mu, K, B)]
-    cphi, sphi = cone(gen, p[1], p[2], p[3], p[4])
-    theta, weights = _pair_rule(gen, p, 0 * p[0], cphi, sphi, 0)
-    return _sums(_integrands(gen, "mean", theta, *p, cphi, sphi), theta, weights)
+    sin-weighted averages and flux; 1-D parameter arrays."""
+    return pair_sums(gen, "mean", R, 0 * np.asarray(R, dtype=float), eps, mu, K, B)
 
 
 def _panels(R, w, phi, sigma, k: int):
@@ -241,17 +238,41 @@ def _panels(R, w, phi, sigma, k: int):
     return theta, weights
 
 
-def _pair_rule(gen, p, w, cphi, sphi, sigma):
-    """theta nodes and weights for the sign pair s_A + s_B = sigma: the single rule where
-    the integrand is analytic in theta (R <= R_SMOOTH, so the collision arc never
-    vanishes, and either sigma = 0: the apex stays inside the circle; or no point of
-    the batch can slide: mu = inf, mu = 0 or B = 1, no piece boundaries), else the
-    panels of :func:`_panels`."""
-    R, mu, B = p[0][..., 0], p[2][..., 0], p[4][..., 0]
-    if np.all(R <= R_SMOOTH) and (sigma == 0 or not np.any(np.isfinite(mu) & (mu > 0) & (B < 1))):
-        x, wq = _rule(gen.THETA_NODES)
-        return np.pi / 2 * (x + 1), np.pi / 2 * wq
-    return _panels(p[0][..., 0], w[..., 0], np.arctan2(sphi, cphi)[..., 0], sigma, gen.PANEL_NODES)
+def needs_panels(R, mu, B, sigma) -> np.ndarray:
+    """Per point, whether the theta integrand of the sign pair s_A + s_B = sigma has
+    breakpoints (the panels of :func:`_panels`) rather than being analytic (one
+    Gauss-Legendre rule): R > R_SMOOTH (the collision arc may vanish), or, for
+    sigma != 0, a contact that can slide (finite mu > 0, B < 1: the apex may leave the
+    circle).  With sigma = 0 and R <= R_SMOOTH the apex stays inside the circle."""
+    slides = np.isfinite(mu) & (mu > 0) & (B < 1)
+    return (R > R_SMOOTH) | (slides & (sigma != 0))
+
+
+def pair_sums(gen, kind, R, w, eps, mu, K, B, sA=0, sB=0) -> dict:
+    """The theta sums (:func:`_sums`; kind "spin": {"spin": the eq 9 average}) of one sign
+    pair's alpha integrals (kind "mean": the mean spins), 1-D parameter arrays: the
+    points whose integrand is analytic in theta by the single rule, the others on
+    panels (:func:`needs_panels`), each group in one batch."""
+    arrays = [np.asarray(a, dtype=float) for a in (R, w, eps, mu, K, B)]
+    need = needs_panels(arrays[0], arrays[3], arrays[5], sA + sB)
+    out = {}
+    for panels in (False, True):
+        i = np.nonzero(need == panels)[0]
+        if i.size == 0 and (panels or need.size):
+            continue
+        Ri, wi, *law = (a[i][..., None] for a in arrays)
+        cphi, sphi = cone(gen, *law)
+        if panels:
+            theta, weights = _panels(Ri[..., 0], wi[..., 0], np.arctan2(sphi, cphi)[..., 0], sA + sB, gen.PANEL_NODES)
+        else:
+            x, wq = _rule(gen.THETA_NODES)
+            theta, weights = np.pi / 2 * (x + 1), np.pi / 2 * wq
+        f = _integrands(gen, kind, theta, Ri, *law, cphi, sphi, wi, sA, sB)
+        part = ({"spin": (f["spin"] * weights).sum(axis=-1) / (f["norm"] * weights).sum(axis=-1)} if kind == "spin"
+                else _sums(f, theta, weights))
+        for k, v in part.items():
+            out.setdefault(k, np.empty(need.shape))[i] = v
+    return out
 
 
 def spin_average(gen, R, w, eps, mu, K, B) -> np.ndarray:
@@ -261,27 +282,15 @@ def spin_average(gen, R, w, eps, mu, K, B) -> np.ndarray:
     The mirror alpha -> -alpha, theta -> pi/2 - theta, (s_A, s_B) -> (-s_A, -s_B)
     maps the collision domain onto itself and g onto -g, leaving (omega*_B - Omega)^2
     unchanged: the pair (-1, -1) averages as (1, 1), and (-1, 1) as (1, -1)."""
-    p = [np.asarray(a, dtype=float)[..., None] for a in (R, eps, mu, K, B)]
-    w = np.asarray(w, dtype=float)[..., None]
-    cphi, sphi = cone(gen, p[1], p[2], p[3], p[4])
-    total = 0.0
-    for sA, sB in ((1, -1), (1, 1)):
-        theta, weights = _pair_rule(gen, p, w, cphi, sphi, sA + sB)
-        f = _integrands(gen, "spin", theta, *p, cphi, sphi, w, sA, sB)
-        total = total + (f["spin"] * weights).sum(axis=-1) / (f["norm"] * weights).sum(axis=-1) / 2
-    return total
+    return sum(pair_sums(gen, "spin", R, w, eps, mu, K, B, sA, sB)["spin"] / 2 for sA, sB in ((1, -1), (1, 1)))
 
 
 def fluct_averages(gen, R, w, eps, mu, K, B) -> dict:
     """dM1/m, dM2/m, dE/m averaged over the spins Omega +- w as well (eq 8, the four sign
     pairs): the closure choice spins="fluctuating"; units sqrt(2) v' = D = 1."""
-    p = [np.asarray(a, dtype=float)[..., None] for a in (R, eps, mu, K, B)]
-    w = np.asarray(w, dtype=float)[..., None]
-    cphi, sphi = cone(gen, p[1], p[2], p[3], p[4])
     total = {}
     for sA, sB in ((1, -1), (-1, 1), (1, 1), (-1, -1)):
-        theta, weights = _pair_rule(gen, p, w, cphi, sphi, sA + sB)
-        pair = _sums(_integrands(gen, "fluct", theta, *p, cphi, sphi, w, sA, sB), theta, weights)
+        pair = pair_sums(gen, "fluct", R, w, eps, mu, K, B, sA, sB)
         total = {k: total.get(k, 0.0) + v / 4 for k, v in pair.items()}  # the weight is spin-free: so is flux
     return total
 
@@ -509,7 +518,7 @@ def solve(gen, eps, mu, K, B, spins: str = "mean", distribution: str = "constant
         return 2 * R * a[transfer] - a["dE"]
 
     # the free-path closures' roots are below R_MAX, where the single theta rule holds
-    # (:func:`_pair_rule`); Enskog's (and the Maxwellian's) reach past 1
+    # (:func:`needs_panels`); Enskog's (and the Maxwellian's) reach past 1
     lo = np.full(eps.shape, 1e-3)
     hi = np.full(eps.shape, R_MAX if distribution == "constant" and rate == "free_path" else 5.0)
     R = _chandrupatla(balance, lo, hi)
@@ -563,14 +572,48 @@ TABLE_DEGREE = 63
 TABLE_TAIL = 1e-13
 
 
-def _table(gen, B: float, K: float, choices: dict) -> dict | None:
-    """Chebyshev coefficients in t = 2 eps - 1 of every solve() result, at mu = inf and one
-    (B, K): solved once at the interpolation points, then kept in the on-disk derivation
-    cache (keyed by the generated module, this file and the choices) and in memory.
-    None where some epsilon has no solution (a NaN would spoil every coefficient) or
-    where the series has not converged by its last coefficients (the constant
-    distribution with R crossing 1 over the epsilon range, Enskog's rate: the averages
-    are not analytic in R there, and the table would be good to only 1e-7)."""
+def _nodes_to_eps(t, lo, hi, edge):
+    """The epsilon of Chebyshev variable t on a table piece [lo, hi]: affine, or with
+    u = (t + 1)/2 measuring sqrt(distance / width) from a singular ``edge`` ("lo" or
+    "hi"), where the averages have half-integer powers of R - 1 (analytic in u)."""
+    u = (t + 1) / 2
+    return {"none": lo + (hi - lo) * u, "lo": lo + (hi - lo) * u * u, "hi": hi - (hi - lo) * u * u}[edge]
+
+
+def _eps_to_nodes(e, lo, hi, edge):
+    """The inverse of :func:`_nodes_to_eps`."""
+    x = {"none": (e - lo) / (hi - lo), "lo": np.sqrt(np.maximum(e - lo, 0) / (hi - lo)),
+         "hi": np.sqrt(np.maximum(hi - e, 0) / (hi - lo))}[edge]
+    return 2 * x - 1
+
+
+def _fit(gen, B, K, choices, lo, hi, edge):
+    """(Chebyshev coefficients of every solve() result on one piece, R at the nodes), or
+    (None, R) where some epsilon has no solution (a NaN would spoil every coefficient)
+    or the series has not converged by its last coefficients."""
+    t = np.cos(np.pi * (np.arange(TABLE_DEGREE + 1) + 0.5) / (TABLE_DEGREE + 1))
+    n = t.size
+    sol = solve(gen, _nodes_to_eps(t, lo, hi, edge), np.full(n, np.inf), np.full(n, K), np.full(n, B), **choices)
+    if not all(np.isfinite(v).all() for v in sol.values()):
+        return None, sol["R"]
+    coef = {k: np.polynomial.chebyshev.chebfit(t, v, TABLE_DEGREE) for k, v in sol.items()}
+    if not all(np.abs(c[-4:]).max() <= TABLE_TAIL * np.abs(c).max() for c in coef.values()):
+        return None, sol["R"]
+    return {k: _trimmed(c) for k, c in coef.items()}, sol["R"]
+
+
+def _table(gen, B: float, K: float, choices: dict) -> list | None:
+    """Chebyshev tables in epsilon of every solve() result, at mu = inf and one (B, K), as
+    pieces [{"lo", "hi", "edge", "coef"}]: solved once at the interpolation points, then
+    kept in the on-disk derivation cache (keyed by the generated module, this file and
+    the choices) and in memory.
+
+    One piece on [0, 1] where that converges.  The constant distribution with Enskog's
+    rate has R crossing 1 at some eps*, where the averages are not analytic in R (a
+    single table would be good to only 1e-7): two pieces then, split at eps* (where
+    R = 1, Chandrupatla's method on the solve), each in the variable u of
+    :func:`_nodes_to_eps` (coefficients below 1e-15 by degree 55).  None where neither
+    converges."""
     import json
 
     from .derivation import cache
@@ -581,18 +624,35 @@ def _table(gen, B: float, K: float, choices: dict) -> dict | None:
         return _TABLES[key]
     stored = cache.load("run_time_table", key)
     if stored is None:
-        t = np.cos(np.pi * (np.arange(TABLE_DEGREE + 1) + 0.5) / (TABLE_DEGREE + 1))
-        n = t.size
-        sol = solve(gen, (t + 1) / 2, np.full(n, np.inf), np.full(n, K), np.full(n, B), **choices)
-        finite = all(np.isfinite(v).all() for v in sol.values())
-        coef = {k: np.polynomial.chebyshev.chebfit(t, v, TABLE_DEGREE) for k, v in sol.items()} if finite else {}
-        converged = finite and all(np.abs(c[-4:]).max() <= TABLE_TAIL * np.abs(c).max() for c in coef.values())
-        table = {k: _trimmed(c) for k, c in coef.items()} if converged else None
+        coef, R = _fit(gen, B, K, choices, 0.0, 1.0, "none")
+        table = None if coef is None else [{"lo": 0.0, "hi": 1.0, "edge": "none", "coef": coef}]
+        if coef is None and np.isfinite(R).all() and R.max() > 1 > R.min():
+            def past_one(e, i):  # 1 - R(eps): increasing in eps
+                return 1 - solve(gen, e, np.full(e.size, np.inf), np.full(e.size, K), np.full(e.size, B),
+                                 **choices)["R"]
+
+            e_star = float(_chandrupatla(past_one, np.array([0.0]), np.array([1.0]))[0])
+            pieces = [(0.0, e_star, "hi"), (e_star, 1.0, "lo")]
+            fits = [_fit(gen, B, K, choices, *piece)[0] for piece in pieces]
+            if all(f is not None for f in fits):
+                table = [{"lo": lo, "hi": hi, "edge": edge, "coef": f} for (lo, hi, edge), f in zip(pieces, fits)]
         cache.store("run_time_table", key, json.dumps(table))
     else:
         table = json.loads(stored)
-    _TABLES[key] = None if table is None else {k: np.array(v) for k, v in table.items()}
+    _TABLES[key] = None if table is None else [{**p, "coef": {k: np.array(v) for k, v in p["coef"].items()}}
+                                               for p in table]
     return _TABLES[key]
+
+
+def _table_values(table: list, e: np.ndarray, keys) -> dict:
+    """The tabled results at epsilon values e (within [0, 1])."""
+    out = {k: np.empty(e.shape) for k in keys}
+    for n, piece in enumerate(table):
+        inside = (e >= piece["lo"]) & ((e < piece["hi"]) | (n == len(table) - 1))
+        t = _eps_to_nodes(e[inside], piece["lo"], piece["hi"], piece["edge"])
+        for k in keys:
+            out[k][inside] = np.polynomial.chebyshev.chebval(t, piece["coef"][k])
+    return out
 
 
 _TABLES: dict = {}
@@ -614,13 +674,15 @@ def _trimmed(c: np.ndarray) -> list:
 
 def outputs(eps, C, Co, mu, B, K, weighting="uniform", spins="mean", distribution="constant",
             rate="free_path") -> dict:
-    """The constitutive relations with Walton's law, or with Maxwellian fluctuations and
-    the report's law (units of roughdisks.evaluate); arrays already broadcast to one shape.
+    """The constitutive relations with Walton's law and the closure choices (units of
+    roughdisks.evaluate); arrays already broadcast to one shape.
 
-    A batch at mu = inf with one (B < 1, K) and at least TABLE_MIN_DISTINCT distinct
+    Everything but the stresses depends on (epsilon, mu, B, K) alone, so it is found
+    once per distinct set and gathered; the stresses then take C point by point.  A
+    batch at mu = inf with one (B < 1, K) and at least TABLE_MIN_DISTINCT distinct
     epsilon is evaluated from a Chebyshev table in epsilon (built once, cached on disk;
     agrees with the direct solve to about 1e-13, see tests), any other by solving once
-    per distinct (epsilon, mu, B, K)."""
+    per distinct set."""
     if distribution == "maxwellian":  # the closed-form half-plane where nothing slides
         base = "maxwell" if np.all(np.isinf(np.asarray(mu))) else "maxwell_walton"
     else:
@@ -628,36 +690,39 @@ def outputs(eps, C, Co, mu, B, K, weighting="uniform", spins="mean", distributio
     gen = importlib.import_module(f"roughdisks.generated.{base}{'_flux' if weighting == 'flux' else ''}")
     eps, C, mu, B, K = np.broadcast_arrays(*(np.asarray(a, dtype=float) for a in (eps, C, mu, B, K)))
     choices = {"spins": spins, "distribution": distribution, "rate": rate}
-    Bs, Ks = np.unique(B), np.unique(K)
-    if (np.all(np.isinf(mu)) and Bs.size == 1 and Ks.size == 1 and Bs[0] < 1 and not np.isnan(eps).any()
-            and np.unique(eps).size >= TABLE_MIN_DISTINCT):
-        table = _table(gen, float(Bs[0]), float(Ks[0]), choices)
+    flat = [a.ravel() for a in (eps, mu, K, B)]
+    one_law = eps.size > 0 and all(a.min() == a.max() for a in flat[1:])  # one (mu, K, B): sort epsilon alone
+    if one_law:
+        ue, inverse = np.unique(flat[0], return_inverse=True)
+        unique = np.stack([ue] + [np.full(ue.size, a[0]) for a in flat[1:]], axis=-1)
     else:
-        table = None
+        unique, inverse = np.unique(np.stack(flat, axis=-1), axis=0, return_inverse=True)
+    e, m, k, b = unique.T
+    table = None
+    if one_law and np.isinf(m[0]) and b[0] < 1 and not np.isnan(e).any() and e.size >= TABLE_MIN_DISTINCT:
+        table = _table(gen, float(b[0]), float(k[0]), choices)
     if table is not None:
         needed = ("R", "w", "dM1", "dM2", "dE") + (("flux", "dM1_sin", "dM2_sin") if rate == "enskog" else ())
-        t = 2 * eps - 1
-        at = {k: np.polynomial.chebyshev.chebval(t, table[k]) for k in needed}
+        at = _table_values(table, e, needed)
     else:
-        keys = np.stack([eps.ravel(), mu.ravel(), K.ravel(), B.ravel()], axis=-1)
-        unique, inverse = np.unique(keys, axis=0, return_inverse=True)
-        sol = solve(gen, *unique.T, **choices)
-        at = {k: v[inverse.ravel()].reshape(eps.shape) for k, v in sol.items()}
+        at = solve(gen, e, m, k, b, **choices)
     R = at["R"]
-    v_hat = 1 / (2 * np.sqrt(2) * R)  # v' / (D gamma)
-    dM1, dM2 = at["dM1"] / (2 * R), at["dM2"] / (2 * R)  # per m D gamma
+    per_law = {"R": R, "v_prime": 1 / (2 * np.sqrt(2) * R),  # v' / (D gamma)
+               "w_prime": at["w"] / (2 * R), "delta_M1": at["dM1"] / (2 * R),  # per m D gamma
+               "delta_M2": at["dM2"] / (2 * R), "delta_E": at["dE"] / (4 * R * R), "Tr_over_Tt": k * at["w"] ** 2 / 2}
     if rate == "enskog":
         # T21 = n^2 g0 D^2 int_0^pi dtheta sin(theta) <(V_AN)+ J_1> (n = 4C/(pi D^2)); with the
         # averages above, int_0^pi <(V_AN)+ J_1 sin> = flux dM1_sin / (2 pi), so
         # T21* = C g0 flux dM1_sin / (2 pi^2 R^2) in these units (D gamma = 2R)
-        scale = C * henderson_g0(C) * at["flux"] / (2 * np.pi**2 * R * R)
-        T21, T22 = scale * at["dM1_sin"], -scale * at["dM2_sin"]
+        base21 = at["flux"] * at["dM1_sin"] / (2 * np.pi**2 * R * R)
+        base22 = -at["flux"] * at["dM2_sin"] / (2 * np.pi**2 * R * R)
     else:
-        # 1/((Co/C)^(1/2) - 1) without the cancellation near C = Co
-        inv_gap = np.sqrt(C) * (np.sqrt(Co) + np.sqrt(C)) / (Co - C)
-        T21, T22 = v_hat * dM1 * inv_gap, -v_hat * dM2 * inv_gap
-    return {
-        "R": R, "v_prime": v_hat, "w_prime": at["w"] / (2 * R),
-        "delta_M1": dM1, "delta_M2": dM2, "delta_E": at["dE"] / (4 * R * R),
-        "T21_star": T21, "T22_star": T22, "Tr_over_Tt": K * at["w"] ** 2 / 2,
-    }
+        base21, base22 = per_law["v_prime"] * per_law["delta_M1"], -per_law["v_prime"] * per_law["delta_M2"]
+    out = {key: v[inverse].reshape(eps.shape) for key, v in per_law.items()}
+    if rate == "enskog":
+        scale = C * henderson_g0(C)
+    else:
+        scale = np.sqrt(C) * (np.sqrt(Co) + np.sqrt(C)) / (Co - C)  # 1/((Co/C)^(1/2) - 1) without the cancellation
+    out["T21_star"] = base21[inverse].reshape(eps.shape) * scale
+    out["T22_star"] = base22[inverse].reshape(eps.shape) * scale
+    return out
