@@ -369,8 +369,9 @@ def _all_averages(at, R, w):
     """The mean-spin averages, those with the spins (fluct_) and eq 9's, at one point."""
     i, Rr, ww = np.array([0]), np.array([R]), np.array([w])
     mean, fluct = at.mean(Rr, i), at.fluct(Rr, ww, i)
-    return {**{k: float(mean[k][0]) for k in ("dM1", "dM2", "dE")},
-            **{f"fluct_{k}": float(fluct[k][0]) for k in ("dM1", "dM2", "dE")}, "spin": float(at.spin(Rr, ww, i)[0])}
+    keys = ("dM1", "dM2", "dE", "dM1_sin", "dM2_sin")
+    return {**{k: float(mean[k][0]) for k in keys}, **{f"fluct_{k}": float(fluct[k][0]) for k in keys},
+            "spin": float(at.spin(Rr, ww, i)[0])}
 
 
 @pytest.mark.parametrize("weighting", ["uniform", "flux"])

@@ -393,8 +393,9 @@ def maxwell_averages(R, eps, K=0.5, B=0.0, w=0.0, weighting="uniform", n_theta=9
 
 
 def maxwell_walton_averages(R, eps, mu, K=0.5, B=0.0, w=0.0, weighting="uniform", n_theta=64, n_phi=40, n_rho=80):
-    """dM1/m, dM2/m, dE/m with the mean spins, and with Gaussian spins Omega + xi (xi ~
-    N(0, w^2)) "spin" (eq 9) and fluct_dM1, fluct_dM2, fluct_dE, for Maxwellian
+    """dM1/m, dM2/m, dE/m and dM1_sin, dM2_sin (times sin theta: Enskog's transfer) with the
+    mean spins, and with Gaussian spins Omega + xi (xi ~ N(0, w^2)) "spin" (eq 9) and
+    the same with prefix fluct_, for Maxwellian
     fluctuations under Walton's law, units sqrt(2) v' = D = 1 (relative velocity
     components N(0, 1/2)), by tensor-product quadrature of the raw impulses
     (:func:`walton_map`), its own route:
@@ -445,6 +446,7 @@ def maxwell_walton_averages(R, eps, mu, K=0.5, B=0.0, w=0.0, weighting="uniform"
         st, ct = np.sin(th), np.cos(th)
         samples = {"dM1": -vBN * ct + vBP * st, "dM2": -vBN * st - vBP * ct,
                    "dE": (VAN**2 + VAP**2 - vAN**2 - vAP**2 - vBN**2 - vBP**2) / 2}
+        samples.update({"dM1_sin": samples["dM1"] * st, "dM2_sin": samples["dM2"] * st})
         if spin:
             samples = {"fluct_" + k: v for k, v in samples.items()}
             samples["spin"] = (wBs + R) ** 2
