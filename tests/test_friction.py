@@ -623,3 +623,23 @@ def test_gap_factor_keeps_its_digits_near_close_packing():
         gap = np.array([float(mpmath.sqrt(mpmath.mpf(Co) / mpmath.mpf(float(c))) - 1) for c in C])
     gap_ref = math.sqrt(Co / 0.5) - 1
     np.testing.assert_allclose(res.T21_star * gap, ref.T21_star * gap_ref, rtol=1e-12)
+
+
+HARD = [(0.996, 339.39, -0.95, 0.914),  # nearly elastic, spins reversed: rotation feeds translation
+        (0.0, 1e-4, -1.0, 0.01), (1.0, 1e4, 0.99, 1.0), (0.5, 1e-6, 0.5, 0.05), (0.999, 0.01, -1.0, 1.0),
+        (0.3, math.inf, -1.0, 0.01), (0.05, 5.0, 0.9, 0.2)]
+
+
+@pytest.mark.parametrize("kw", [{"spins": "fluctuating"}, {"spins": "fluctuating", "distribution": "maxwellian"},
+                                {"weighting": "flux", "rate": "enskog", "spins": "fluctuating"},
+                                {"weighting": "flux", "distribution": "maxwellian"}])
+def test_hard_parameter_corners_give_finite_physical_outputs(kw):
+    """Corners of (eps, mu, B, K): every output finite, v', w', Tr/Tt and T21* positive.
+    The first point once gave NaN everywhere with fluctuating spins: a trial w' held
+    fixed while R moved left eq 14 without a root."""
+    eps, mu, B, K = (np.array(v) for v in zip(*HARD))
+    res = roughdisks.evaluate(eps, 0.5, model="exact", mu=mu, B=B, K=K, **kw)
+    for k, v in res.as_dict().items():
+        assert np.isfinite(v).all(), (k, v)
+    for k in ("v_prime", "w_prime", "Tr_over_Tt", "T21_star"):
+        assert (getattr(res, k) > 0).all(), k

@@ -216,7 +216,8 @@ def _panels(R, w, phi, sigma, k: int):
     cands = []
     with np.errstate(invalid="ignore", divide="ignore"):
         c2 = (R * R + (sigma * w / 2) ** 2 - 1) / (sigma * w * R)
-        edges = [(rho / R, -np.pi / 2) for rho in (1, -1)]
+        # (only where the arc can nearly vanish: R <= R_SMOOTH keeps the 11 panels)
+        edges = [(rho / R, -np.pi / 2) for rho in (1, -1)] if np.any(R > R_SMOOTH) else []
         for c, shift in [(c2, 0.0)] + [((sigma * w * np.cos(phi) / 2 + rho) / R, tau * phi)
                                         for tau in (1, -1) for rho in (1, -1)] + edges:
             a = np.arccos(np.clip(c, -1, 1))
@@ -467,12 +468,15 @@ class MaxwellWaltonAverages(Averages):
         return self._theta("spin", R, i, w)
 
 
-def _spin_fixed_point(avg: Averages, R, start=None, tol=W_STEP_TOL, iters=40) -> np.ndarray:
-    """W = w^2 solving S(W) = W, S the eq 9 average (:func:`spin_average`), by a secant
-    from W0 (``start``, else 0) and W0 + (S(W0) - W0) (exact in two steps for mu = inf,
-    where S is linear in W); each point stops once converged."""
+def _spin_fixed_point(avg: Averages, R, start=None, points=None, tol=W_STEP_TOL, iters=40) -> np.ndarray:
+    """W = w^2 solving S(W) = W, S the eq 9 average (:func:`spin_average`) at R (for the
+    parameter points ``points``, else all), by a secant from W0 (``start``, else 0) and
+    W0 + (S(W0) - W0) (exact in two steps for mu = inf, where S is linear in W); each
+    point stops once converged."""
+    pts = np.arange(R.size) if points is None else points
+
     def S(W, i):
-        return avg.spin(R[i], np.sqrt(W), i) - W
+        return avg.spin(R[i], np.sqrt(W), pts[i]) - W
 
     everywhere = np.arange(R.size)
     W0 = np.zeros(R.shape) if start is None else np.array(start, dtype=float)
@@ -502,8 +506,8 @@ def solve(gen, eps, mu, K, B, spins: str = "mean", distribution: str = "constant
     w: the root of <(omega*_B - Omega)^2>(w) = w^2 (eq 9); NaN where collisions
     exert no torque (mu = 0 or B = 1), since eq 9 then leaves w' free.
     ``spins="fluctuating"``: dM1, dM2, dE averaged over the spin signs too, so eq 14
-    depends on w and eq 9 on R: solved alternately from the mean-spin solution until
-    both stop moving (where no torque acts the spins do not enter, and w = 0 is used).
+    depends on w and eq 9 on R: eq 14 is solved in R with, at every trial R, the w of
+    eq 9 at that R (where no torque acts the spins do not enter, and w = 0 is used).
     ``rate="enskog"``: the shear work in eq 14 is Enskog's, D gamma <V_AN sin(theta) J_1>
     against <V_AN dE> (flux-weighted averages), so dM1 is replaced by dM1_sin.
     """
@@ -527,31 +531,22 @@ def solve(gen, eps, mu, K, B, spins: str = "mean", distribution: str = "constant
     torque = (mu > 0) & (B < 1)
     W = _spin_fixed_point(at, Rs)
     if spins == "fluctuating":
-        # W -> G(W): R from eq 14 with the spins at W, then eq 9 at that R; its fixed
-        # point by a secant on G(W) - W (plain alternation converges only linearly)
-        def G(W):
-            def coupled(R, i):
-                a = at.fluct(R, np.sqrt(W[i]), i)
-                return 2 * R * a[transfer] - a["dE"]
+        # eq 14 by Chandrupatla in R, each trial R with its own steady spins W(R) (eq 9,
+        # warm-started from the last W at that point): a W held fixed while R moves can
+        # feed translation from rotation and leave eq 14 without a root
+        W_at = np.where(torque, W, 0.0)
 
-            R = _chandrupatla(coupled, lo.copy(), hi.copy())
-            Rs = np.where(np.isnan(R), 0.5, R)
-            return R, Rs, np.where(torque, _spin_fixed_point(at, Rs, start=W), 0.0)
+        def coupled(R, i):
+            t = torque[i]
+            if t.any():
+                W_at[i[t]] = _spin_fixed_point(at, R[t], start=W_at[i[t]], points=i[t])
+            a = at.fluct(R, np.sqrt(W_at[i]), i)
+            return 2 * R * a[transfer] - a["dE"]
 
-        W0 = np.where(torque, W, 0.0)
-        R, Rs, G0 = G(W0)
-        W1 = G0
-        for _ in range(30):
-            R, Rs, G1 = G(W1)
-            H0, H1 = G0 - W0, G1 - W1
-            with np.errstate(invalid="ignore", divide="ignore"):
-                W2 = np.where(H1 != H0, W1 - H1 * (W1 - W0) / (H1 - H0), G1)
-            W2 = np.where(np.isfinite(W2) & (W2 >= 0), W2, G1)
-            if np.all((np.abs(G1 - W1) <= 1e-13 * np.abs(G1)) | np.isnan(R)):
-                W1 = G1
-                break
-            W0, G0, W1 = W1, G1, W2
-        W = W1
+        R = _chandrupatla(coupled, lo, hi)
+        Rs = np.where(np.isnan(R), 0.5, R)
+        W = W_at.copy()
+        W[torque] = _spin_fixed_point(at, Rs[torque], start=W_at[torque], points=everywhere[torque])
         avg = at.fluct(Rs, np.sqrt(W), everywhere)
     W = np.where(torque & ~np.isnan(R), W, np.nan)
     return {"R": R, "w": np.sqrt(W), **{k: np.where(np.isnan(R), np.nan, v) for k, v in avg.items()}}
