@@ -97,3 +97,26 @@ for w in ("uniform", "flux"):
     m = roughdisks.evaluate(eps, 0.5, model="exact", weighting=w, distribution="maxwellian")
     print(w, {k: f"{np.min(getattr(m, k) / getattr(c, k) - 1):+.3f} .. {np.max(getattr(m, k) / getattr(c, k) - 1):+.3f}"
               for k in ("v_prime", "T21_star", "T22_star", "Tr_over_Tt")})
+
+# %% [markdown]
+# ## Maxwellian fluctuations with Walton's law
+# With Gaussian fluctuations the sticking set is a wedge |g| <= k V_AN of the
+# (V_AN, g) plane. The derivation averages the Gaussian spins out given (V_AN, g),
+# which leaves polynomials in V_AN and g on each wedge (derivation/maxwell_walton.py).
+# Here is the eq 9 integrand on the sticking wedge, then Tr/Tt against μ for both
+# distributions.
+
+# %%
+from roughdisks.derivation import maxwell_walton
+from roughdisks.derivation.config import MAXWELL_WALTON
+
+stick = maxwell_walton.integrands(MAXWELL_WALTON, "spin")["stick"]["spin"]
+show(stick)
+
+# %%
+fig, ax = plt.subplots(figsize=(5, 3.5))
+for d in ("constant", "maxwellian"):
+    res = roughdisks.evaluate(0.8, 0.5, model="exact", weighting="flux", distribution=d, mu=mus)
+    ax.semilogx(mus, res.Tr_over_Tt, label=d)
+ax.set_xlabel("μ"), ax.set_ylabel("Tr / Tt at ε = 0.8 (flux weighting)"), ax.legend()
+plt.show()

@@ -272,7 +272,34 @@ def friction_measures(s: Settings, rng) -> dict:
             "t_distinct": t_m / m, "ratio_distinct": t_m / t_exact_m, "err_limit": err}
 
 
-def render_markdown(rows, tg, dt, s: Settings, others=(), friction=None) -> str:
+#: the closure choices timed by :func:`closure_measures` (issue 13): name -> evaluate keywords
+CLOSURES = {
+    "`exact_flux` (generated)": {"model": "exact_flux"},
+    "`distribution=\"maxwellian\"`": {"model": "exact", "distribution": "maxwellian"},
+    "`spins=\"fluctuating\"`": {"model": "exact", "spins": "fluctuating"},
+    "`weighting=\"flux\", rate=\"enskog\"`": {"model": "exact", "weighting": "flux", "rate": "enskog"},
+    "`weighting=\"flux\", rate=\"enskog\", distribution=\"maxwellian\"`":
+        {"model": "exact", "weighting": "flux", "rate": "enskog", "distribution": "maxwellian"},
+    "`model=\"exact_kinetic\"`": {"model": "exact_kinetic"},
+}
+
+
+def closure_measures(s: Settings, rng) -> dict:
+    """The closure choices at mu = inf: time on friction_points points sharing 100 values of
+    epsilon, after a first call (which builds the run-time tables), against exact on the
+    same points: {name: (s per point, x exact)}."""
+    n = s.friction_points
+    eps, C = rng.uniform(0, 1, 100)[rng.integers(0, 100, n)], rng.uniform(0.05, 0.85, n)
+    t_exact = median_time(lambda: evaluate(eps, C, model="exact"), 1, s.repeats)
+    out = {}
+    for name, kw in CLOSURES.items():
+        evaluate(eps, C, **kw)
+        t = median_time(lambda kw=kw: evaluate(eps, C, **kw), 1, s.repeats)
+        out[name] = (t / n, t / t_exact)
+    return out
+
+
+def render_markdown(rows, tg, dt, s: Settings, others=(), friction=None, closures=None) -> str:
     lines = [
         "# Speed against error", "",
         f"Machine: {machine()}.",
@@ -318,6 +345,12 @@ def render_markdown(rows, tg, dt, s: Settings, others=(), friction=None) -> str:
                   f"| {fr['ratio_distinct']:.3g} |", "",
                   f"Infinite-friction limit: μ = 1e300 against `exact`, worst relative error over the outputs "
                   f"and {s.grid} values of ε: {fr['err_limit']:.2g}."]
+    if closures:
+        lines += ["", "## Closure choices", "",
+                  f"μ = ∞, {s.friction_points:.0e} points sharing 100 values of ε, after a first call (which "
+                  "builds the run-time tables in ε); medians; × `exact` on the same points.", "",
+                  "| choice | ns/point | × `exact` |", "|---|---|---|"]
+        lines += [f"| {name} | {t * 1e9:.3g} | {ratio:.2g} |" for name, (t, ratio) in closures.items()]
     lines += ["", "## Targets", "", "| measure | value | target |", "|---|---|---|"]
     for k, (v, t) in tg.items():
         lines.append(f"| {k} | {v:.3g} | {'' if t is None else f'≤ {t:g}'} |")
@@ -384,9 +417,14 @@ def run(out_dir: Path, s: Settings = Settings(), progress=print) -> list[Path]:
     fr = friction_measures(s, rng)
     tg["Walton's law, ≤ 100 distinct (ε, μ): × exact"] = (fr["ratio_100"], 3)
     tg["Walton's law, distinct points: × exact"] = (fr["ratio_distinct"], 50)
+    progress("closure choices ...")
+    cl = closure_measures(s, rng)
+    tg["closure choices at μ = ∞, worst run-time choice: × exact"] = (
+        max(r for k, (_, r) in cl.items() if "generated" not in k), 3)
+    tg["exact_flux (generated), 100 distinct ε: × exact"] = (cl["`exact_flux` (generated)"][1], 3)
     progress("derivation cost ...")
     dt = derive_times(s)
     with OutputFolder(out_dir) as stage:
         plot(rows, stage / "speed_vs_error.png")
-        write_file(stage / "report.md", render_markdown(rows, tg, dt, s, others, fr))
+        write_file(stage / "report.md", render_markdown(rows, tg, dt, s, others, fr, cl))
     return [out_dir / "report.md", out_dir / "speed_vs_error.png"]
