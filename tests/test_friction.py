@@ -581,13 +581,23 @@ def test_enskog_needs_the_flux_weighting_and_scales_with_g0():
                                 {"weighting": "flux", "rate": "enskog"},
                                 {"B": -0.4, "K": 0.3}, {"model": "exact_kinetic"}])
 def test_large_batches_use_a_chebyshev_table_that_agrees_with_the_direct_solve(kw, monkeypatch):
+    """A large batch builds the table; afterwards a single point uses it too; both agree
+    with the direct solve (tables switched off) to 1e-12."""
     eps = np.linspace(0.0, 1.0, 97)
     kw = {"model": "exact", **kw}
     tabled = roughdisks.evaluate(eps, 0.5, **kw)
-    monkeypatch.setattr(friction, "TABLE_MIN_DISTINCT", 10**9)
+    with monkeypatch.context() as m:  # served by the stored table: nothing is solved
+
+        def no_solve(*args, **kwargs):
+            raise AssertionError("solved instead of using the table")
+
+        m.setattr(friction, "solve", no_solve)
+        single = roughdisks.evaluate(eps[40], 0.5, **kw)
+    monkeypatch.setattr(friction, "_table", lambda *a, **k: None)
     direct = roughdisks.evaluate(eps, 0.5, **kw)
     for k in ("v_prime", "w_prime", "T21_star", "T22_star", "Tr_over_Tt"):
         np.testing.assert_allclose(getattr(tabled, k), getattr(direct, k), rtol=1e-12, err_msg=k)
+        np.testing.assert_allclose(getattr(single, k), getattr(direct, k)[40], rtol=1e-12, err_msg=k)
 
 
 @pytest.mark.parametrize("mu", [math.inf, 0.3])

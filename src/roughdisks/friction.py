@@ -597,7 +597,7 @@ def _fit(gen, B, K, choices, lo, hi, edge):
     return {k: _trimmed(c) for k, c in coef.items()}, sol["R"]
 
 
-def _table(gen, B: float, K: float, choices: dict) -> list | None:
+def _table(gen, B: float, K: float, choices: dict, build: bool = True) -> list | None:
     """Chebyshev tables in epsilon of every solve() result, at mu = inf and one (B, K), as
     pieces [{"lo", "hi", "edge", "coef"}]: solved once at the interpolation points, then
     kept in the on-disk derivation cache (keyed by the generated module, this file and
@@ -608,7 +608,7 @@ def _table(gen, B: float, K: float, choices: dict) -> list | None:
     single table would be good to only 1e-7): two pieces then, split at eps* (where
     R = 1, Chandrupatla's method on the solve), each in the variable u of
     :func:`_nodes_to_eps` (coefficients below 1e-15 by degree 55).  None where neither
-    converges."""
+    converges, or where no table is stored yet and ``build`` is false."""
     import json
 
     from .derivation import cache
@@ -618,6 +618,8 @@ def _table(gen, B: float, K: float, choices: dict) -> list | None:
     if key in _TABLES:
         return _TABLES[key]
     stored = cache.load("run_time_table", key)
+    if stored is None and not build:
+        return None
     if stored is None:
         coef, R = _fit(gen, B, K, choices, 0.0, 1.0, "none")
         table = None if coef is None else [{"lo": 0.0, "hi": 1.0, "edge": "none", "coef": coef}]
@@ -674,9 +676,10 @@ def outputs(eps, C, Co, mu, B, K, weighting="uniform", spins="mean", distributio
 
     Everything but the stresses depends on (epsilon, mu, B, K) alone, so it is found
     once per distinct set and gathered; the stresses then take C point by point.  A
-    batch at mu = inf with one (B < 1, K) and at least TABLE_MIN_DISTINCT distinct
-    epsilon is evaluated from a Chebyshev table in epsilon (built once, cached on disk;
-    agrees with the direct solve to about 1e-13, see tests), any other by solving once
+    batch at mu = inf with one (B < 1, K) is evaluated from a Chebyshev table in
+    epsilon (agrees with the direct solve to about 1e-13, see tests) where one is
+    stored, in memory or on disk, or where the batch has at least TABLE_MIN_DISTINCT
+    distinct epsilon (the table is then built and stored); any other by solving once
     per distinct set."""
     if distribution == "maxwellian":  # the closed-form half-plane where nothing slides
         base = "maxwell" if np.all(np.isinf(np.asarray(mu))) else "maxwell_walton"
@@ -694,8 +697,9 @@ def outputs(eps, C, Co, mu, B, K, weighting="uniform", spins="mean", distributio
         unique, inverse = np.unique(np.stack(flat, axis=-1), axis=0, return_inverse=True)
     e, m, k, b = unique.T
     table = None
-    if one_law and np.isinf(m[0]) and b[0] < 1 and not np.isnan(e).any() and e.size >= TABLE_MIN_DISTINCT:
-        table = _table(gen, float(b[0]), float(k[0]), choices)
+    if one_law and np.isinf(m[0]) and b[0] < 1 and not np.isnan(e).any():
+        # a stored table serves any batch; a new one is built for a large batch only
+        table = _table(gen, float(b[0]), float(k[0]), choices, build=e.size >= TABLE_MIN_DISTINCT)
     if table is not None:
         needed = ("R", "w", "dM1", "dM2", "dE") + (("flux", "dM1_sin", "dM2_sin") if rate == "enskog" else ())
         at = _table_values(table, e, needed)
