@@ -135,7 +135,8 @@ def test_thin_sliding_pieces_keep_their_digits():
     assert gaps[1] / gaps[2] == pytest.approx(100, rel=0.05)
 
 
-@pytest.mark.parametrize("kw", [{"mu": 0.0}, {"B": 1.0}, {"B": 1.0, "mu": 0.0}])
+@pytest.mark.parametrize("kw", [{"mu": 0.0}, {"B": 1.0}, {"B": 1.0, "mu": 0.0}, {"mu": 0.0, "distribution": "maxwellian"},
+                                {"B": 1.0, "mu": 0.5, "distribution": "maxwellian", "spins": "fluctuating"}])
 def test_no_torque_leaves_w_prime_free(kw):
     res = roughdisks.evaluate([0.5, 0.8], 0.5, model="exact", **kw)
     assert np.isnan(res.w_prime).all() and np.isnan(res.Tr_over_Tt).all()
