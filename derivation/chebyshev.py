@@ -10,6 +10,7 @@ generated code evaluates it with Clenshaw's recurrence (numerically stable).
 from __future__ import annotations
 
 import mpmath as mp
+import numpy
 
 
 def coefficients(f, n: int, dps: int = 40) -> list:
@@ -47,3 +48,30 @@ def clenshaw(coeffs, epsilon):
     for c in coeffs[:0:-1]:
         b1, b2 = c + t2 * b1 - b2, b1
     return coeffs[0] + 0.5 * t2 * b1 - b2
+
+
+def chebyshev_sums(tables, epsilon):
+    """(sum_k c[k] T_k(2 epsilon - 1) for each coefficient tuple c in ``tables``), all at
+    once: for an array, the polynomials T_k by their three-term recurrence on chunks of
+    16384 points (small enough to stay in cache), then one matrix product per chunk;
+    for a scalar, Clenshaw's recurrence per series.  Both are stable on [0, 1]."""
+    eps = numpy.asarray(epsilon, dtype=float)
+    if eps.ndim == 0:
+        return tuple(clenshaw(c, epsilon) for c in tables)
+    n = max(2, max(len(c) for c in tables))
+    coef = numpy.zeros((len(tables), n))
+    for j, c in enumerate(tables):
+        coef[j, :len(c)] = c
+    flat = eps.ravel()
+    out = numpy.empty((len(tables), flat.size))
+    T = numpy.empty((n, min(16384, flat.size)))
+    for start in range(0, flat.size, 16384):
+        t = 2.0 * flat[start:start + 16384] - 1.0
+        Tm = T[:, :t.size]
+        Tm[0], Tm[1] = 1.0, t
+        t2 = 2.0 * t
+        for k in range(2, n):
+            numpy.multiply(t2, Tm[k - 1], out=Tm[k])
+            Tm[k] -= Tm[k - 2]
+        out[:, start:start + t.size] = coef @ Tm
+    return tuple(row.reshape(eps.shape) for row in out)

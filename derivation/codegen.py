@@ -297,9 +297,16 @@ def _function(name: str, exprs: list, names: list | None, blocks: dict, intermed
         return tuple(sorted("concentration" if v == C else str(v) for v in e.free_symbols))
 
     ops = p.operation_count({b: n for b, (_, n) in blocks.items()})
+    # several Chebyshev series: evaluated together (chebyshev.chebyshev_sums); the
+    # statements keep one per block, for roughdisks.kernels
+    series = [sym for sym in p.blocks if blocks[sym][0].startswith("_clenshaw(")]
+    if len(series) > 1:
+        tables = ", ".join(blocks[sym][0].removeprefix("_clenshaw(").split(",")[0] for sym in series)
+        lines.append(f"    {', '.join(map(str, series))} = _chebyshev_sums(({tables}), epsilon)")
     for sym in p.blocks:
         src, _ = blocks[sym]
-        lines.append(f"    {sym} = {src}")
+        if not (len(series) > 1 and sym in series):
+            lines.append(f"    {sym} = {src}")
         statements.append((str(sym), src, ("epsilon",)))  # a polynomial or Chebyshev series in epsilon
     for sym, e in p.assignments:
         code = printer.doprint(e)
@@ -410,8 +417,10 @@ COEFFICIENTS = {{
     return header + "\n\n".join(funcs) + "\n\n" + kernel
 
 
-#: the generated modules' copy of chebyshev.clenshaw (one definition, printed)
-CLENSHAW_SOURCE = "\n" + inspect.getsource(chebyshev.clenshaw).replace("def clenshaw(", "def _clenshaw(") + "\n"
+#: the generated modules' copies of chebyshev.clenshaw and chebyshev_sums (one definition each, printed)
+CLENSHAW_SOURCE = ("\n" + inspect.getsource(chebyshev.clenshaw).replace("def clenshaw(", "def _clenshaw(") + "\n\n"
+                   + inspect.getsource(chebyshev.chebyshev_sums).replace("def chebyshev_sums(", "def _chebyshev_sums(")
+                   .replace("clenshaw(c, epsilon)", "_clenshaw(c, epsilon)") + "\n")
 
 
 def load_source(source: str, name: str) -> types.ModuleType:

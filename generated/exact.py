@@ -1,7 +1,7 @@
 # ---------------------------------------------------------------------------
 # GENERATED FILE -- DO NOT EDIT.  Regenerate with:  roughdisks derive
 # Model: exact (B=0;K=1/2;asin=exact;averages=derived;contact=rough;distribution=constant;maclaurin_terms=4;name=exact;panel_nodes=32;r_order=None;theta_nodes=64;trig=exact;wedge_nodes=32;weighting=uniform)
-# SymPy 1.14.0; derivation inputs sha256: f11b83f19f9b2ddbd4d219f68c55615e513559ba79e1d2d5e90bbeb6fe86c37d
+# SymPy 1.14.0; derivation inputs sha256: 72a112cedebaeeb72bd82020a8679219e5752bb1bb9d6bb4bc9215d0e5bb0791
 # Operation count (after CSE): R: 16, v_prime: 12, w_prime: 17, delta_M1: 2, delta_M2: 87, delta_E: 15, T21_star: 22, T22_star: 98, Tr_over_Tt: 17, evaluate: 115, derivatives: 211
 # ---------------------------------------------------------------------------
 """Constitutive relations of the 'exact' model (Shen & Hopkins, rough disks).
@@ -33,7 +33,7 @@ import numpy
 MODEL = 'exact'
 CONFIG = {'name': 'exact', 'asin': 'exact', 'trig': 'exact', 'maclaurin_terms': '4', 'r_order': 'None', 'K': '1/2', 'B': '0', 'averages': 'derived', 'weighting': 'uniform', 'contact': 'rough', 'distribution': 'constant', 'theta_nodes': '64', 'panel_nodes': '32', 'wedge_nodes': '32'}
 SYMPY_VERSION = '1.14.0'
-INPUTS_SHA256 = 'f11b83f19f9b2ddbd4d219f68c55615e513559ba79e1d2d5e90bbeb6fe86c37d'
+INPUTS_SHA256 = '72a112cedebaeeb72bd82020a8679219e5752bb1bb9d6bb4bc9215d0e5bb0791'
 OPERATION_COUNT = {'R': 16, 'v_prime': 12, 'w_prime': 17, 'delta_M1': 2, 'delta_M2': 87, 'delta_E': 15, 'T21_star': 22, 'T22_star': 98, 'Tr_over_Tt': 17, 'evaluate': 115, 'derivatives': 211}
 OUTPUTS = ('R', 'v_prime', 'w_prime', 'delta_M1', 'delta_M2', 'delta_E', 'T21_star', 'T22_star', 'Tr_over_Tt')
 
@@ -135,6 +135,33 @@ def _clenshaw(coeffs, epsilon):
     for c in coeffs[:0:-1]:
         b1, b2 = c + t2 * b1 - b2, b1
     return coeffs[0] + 0.5 * t2 * b1 - b2
+
+
+def _chebyshev_sums(tables, epsilon):
+    """(sum_k c[k] T_k(2 epsilon - 1) for each coefficient tuple c in ``tables``), all at
+    once: for an array, the polynomials T_k by their three-term recurrence on chunks of
+    16384 points (small enough to stay in cache), then one matrix product per chunk;
+    for a scalar, Clenshaw's recurrence per series.  Both are stable on [0, 1]."""
+    eps = numpy.asarray(epsilon, dtype=float)
+    if eps.ndim == 0:
+        return tuple(_clenshaw(c, epsilon) for c in tables)
+    n = max(2, max(len(c) for c in tables))
+    coef = numpy.zeros((len(tables), n))
+    for j, c in enumerate(tables):
+        coef[j, :len(c)] = c
+    flat = eps.ravel()
+    out = numpy.empty((len(tables), flat.size))
+    T = numpy.empty((n, min(16384, flat.size)))
+    for start in range(0, flat.size, 16384):
+        t = 2.0 * flat[start:start + 16384] - 1.0
+        Tm = T[:, :t.size]
+        Tm[0], Tm[1] = 1.0, t
+        t2 = 2.0 * t
+        for k in range(2, n):
+            numpy.multiply(t2, Tm[k - 1], out=Tm[k])
+            Tm[k] -= Tm[k - 2]
+        out[:, start:start + t.size] = coef @ Tm
+    return tuple(row.reshape(eps.shape) for row in out)
 
 
 def R(epsilon):
@@ -344,14 +371,13 @@ def derivatives(epsilon, concentration, Co):
 
     Returns a dict keyed by name; units of T* per unit of C or of epsilon.
     """
+    dM2_R, dM2_R_deps = _chebyshev_sums((_DM2_R, _DM2_R_DEPS), epsilon)
     dE_0 = (-0.25 * epsilon) * epsilon + 0.3888888888888889
     dE_0_deps = -0.5 * epsilon
     dE_2 = (-0.03125 * epsilon) * epsilon + 0.04861111111111111
     dE_2_deps = -0.0625 * epsilon
     dM1_1 = 0.1061032953945969 * epsilon + 0.12378717796036304
     dM1_1_deps = 0.1061032953945969
-    dM2_R = _clenshaw(_DM2_R, epsilon)
-    dM2_R_deps = _clenshaw(_DM2_R_DEPS, epsilon)
     x0 = 1/(dE_0)
     x1 = dM1_1 - dE_2
     x2 = x0*x1

@@ -1,7 +1,7 @@
 # ---------------------------------------------------------------------------
 # GENERATED FILE -- DO NOT EDIT.  Regenerate with:  roughdisks derive
 # Model: exact_flux (B=0;K=1/2;asin=exact;averages=derived;contact=rough;distribution=constant;maclaurin_terms=4;name=exact_flux;panel_nodes=32;r_order=None;theta_nodes=64;trig=exact;wedge_nodes=32;weighting=flux)
-# SymPy 1.14.0; derivation inputs sha256: a2188e60d92b2a6ecff82f1b96f9bc69623208ab384941c59ffaf65f671192bc
+# SymPy 1.14.0; derivation inputs sha256: 604749be4a077b8abf5bf58f8a817ede4cd8fc75b9158522c05121d0c7dbf2dc
 # Operation count (after CSE): R: 159, v_prime: 155, w_prime: 229, delta_M1: 293, delta_M2: 224, delta_E: 228, T21_star: 303, T22_star: 235, Tr_over_Tt: 72, evaluate: 526, derivatives: 749
 # ---------------------------------------------------------------------------
 """Constitutive relations of the 'exact_flux' model (Shen & Hopkins, rough disks).
@@ -37,7 +37,7 @@ import numpy
 MODEL = 'exact_flux'
 CONFIG = {'name': 'exact_flux', 'asin': 'exact', 'trig': 'exact', 'maclaurin_terms': '4', 'r_order': 'None', 'K': '1/2', 'B': '0', 'averages': 'derived', 'weighting': 'flux', 'contact': 'rough', 'distribution': 'constant', 'theta_nodes': '64', 'panel_nodes': '32', 'wedge_nodes': '32'}
 SYMPY_VERSION = '1.14.0'
-INPUTS_SHA256 = 'a2188e60d92b2a6ecff82f1b96f9bc69623208ab384941c59ffaf65f671192bc'
+INPUTS_SHA256 = '604749be4a077b8abf5bf58f8a817ede4cd8fc75b9158522c05121d0c7dbf2dc'
 OPERATION_COUNT = {'R': 159, 'v_prime': 155, 'w_prime': 229, 'delta_M1': 293, 'delta_M2': 224, 'delta_E': 228, 'T21_star': 303, 'T22_star': 235, 'Tr_over_Tt': 72, 'evaluate': 526, 'derivatives': 749}
 OUTPUTS = ('R', 'v_prime', 'w_prime', 'delta_M1', 'delta_M2', 'delta_E', 'T21_star', 'T22_star', 'Tr_over_Tt')
 
@@ -359,6 +359,33 @@ def _clenshaw(coeffs, epsilon):
     return coeffs[0] + 0.5 * t2 * b1 - b2
 
 
+def _chebyshev_sums(tables, epsilon):
+    """(sum_k c[k] T_k(2 epsilon - 1) for each coefficient tuple c in ``tables``), all at
+    once: for an array, the polynomials T_k by their three-term recurrence on chunks of
+    16384 points (small enough to stay in cache), then one matrix product per chunk;
+    for a scalar, Clenshaw's recurrence per series.  Both are stable on [0, 1]."""
+    eps = numpy.asarray(epsilon, dtype=float)
+    if eps.ndim == 0:
+        return tuple(_clenshaw(c, epsilon) for c in tables)
+    n = max(2, max(len(c) for c in tables))
+    coef = numpy.zeros((len(tables), n))
+    for j, c in enumerate(tables):
+        coef[j, :len(c)] = c
+    flat = eps.ravel()
+    out = numpy.empty((len(tables), flat.size))
+    T = numpy.empty((n, min(16384, flat.size)))
+    for start in range(0, flat.size, 16384):
+        t = 2.0 * flat[start:start + 16384] - 1.0
+        Tm = T[:, :t.size]
+        Tm[0], Tm[1] = 1.0, t
+        t2 = 2.0 * t
+        for k in range(2, n):
+            numpy.multiply(t2, Tm[k - 1], out=Tm[k])
+            Tm[k] -= Tm[k - 2]
+        out[:, start:start + t.size] = coef @ Tm
+    return tuple(row.reshape(eps.shape) for row in out)
+
+
 def R(epsilon):
     """R = D gamma / (2 sqrt(2) v') (eq 16), dimensionless.
 
@@ -397,8 +424,7 @@ def w_prime(epsilon):
 
     Broadcasts like a numpy ufunc over its array arguments.
     """
-    v_hat = _clenshaw(_V_HAT, epsilon)
-    w2_R = _clenshaw(_W2_R, epsilon)
+    v_hat, w2_R = _chebyshev_sums((_V_HAT, _W2_R), epsilon)
     return v_hat*numpy.sqrt(w2_R)
 
 
@@ -412,8 +438,7 @@ def delta_M1(epsilon):
 
     Broadcasts like a numpy ufunc over its array arguments.
     """
-    dM1_R = _clenshaw(_DM1_R, epsilon)
-    v_hat = _clenshaw(_V_HAT, epsilon)
+    dM1_R, v_hat = _chebyshev_sums((_DM1_R, _V_HAT), epsilon)
     return dM1_R*v_hat
 
 
@@ -427,8 +452,7 @@ def delta_M2(epsilon):
 
     Broadcasts like a numpy ufunc over its array arguments.
     """
-    dM2_R = _clenshaw(_DM2_R, epsilon)
-    v_hat = _clenshaw(_V_HAT, epsilon)
+    dM2_R, v_hat = _chebyshev_sums((_DM2_R, _V_HAT), epsilon)
     return dM2_R*v_hat
 
 
@@ -442,8 +466,7 @@ def delta_E(epsilon):
 
     Broadcasts like a numpy ufunc over its array arguments.
     """
-    dE_R = _clenshaw(_DE_R, epsilon)
-    v_hat = _clenshaw(_V_HAT, epsilon)
+    dE_R, v_hat = _chebyshev_sums((_DE_R, _V_HAT), epsilon)
     return dE_R*v_hat**2
 
 
@@ -457,8 +480,7 @@ def T21_star(epsilon, concentration, Co):
 
     Broadcasts like a numpy ufunc over its array arguments.
     """
-    dM1_R = _clenshaw(_DM1_R, epsilon)
-    v_hat = _clenshaw(_V_HAT, epsilon)
+    dM1_R, v_hat = _chebyshev_sums((_DM1_R, _V_HAT), epsilon)
     x0 = numpy.sqrt(concentration)
     inv_gap = x0*(numpy.sqrt(Co) + x0)/(Co - concentration)
     return dM1_R*inv_gap*v_hat**2
@@ -474,8 +496,7 @@ def T22_star(epsilon, concentration, Co):
 
     Broadcasts like a numpy ufunc over its array arguments.
     """
-    dM2_R = _clenshaw(_DM2_R, epsilon)
-    v_hat = _clenshaw(_V_HAT, epsilon)
+    dM2_R, v_hat = _chebyshev_sums((_DM2_R, _V_HAT), epsilon)
     x0 = numpy.sqrt(concentration)
     inv_gap = x0*(numpy.sqrt(Co) + x0)/(Co - concentration)
     return -dM2_R*inv_gap*v_hat**2
@@ -500,11 +521,7 @@ def evaluate(epsilon, concentration, Co):
 
     Returns a dict keyed by output name; see each single-output function.
     """
-    dE_R = _clenshaw(_DE_R, epsilon)
-    dM1_R = _clenshaw(_DM1_R, epsilon)
-    dM2_R = _clenshaw(_DM2_R, epsilon)
-    v_hat = _clenshaw(_V_HAT, epsilon)
-    w2_R = _clenshaw(_W2_R, epsilon)
+    dE_R, dM1_R, dM2_R, v_hat, w2_R = _chebyshev_sums((_DE_R, _DM1_R, _DM2_R, _V_HAT, _W2_R), epsilon)
     x0 = numpy.sqrt(concentration)
     x1 = v_hat**2
     inv_gap = x0*(numpy.sqrt(Co) + x0)/(Co - concentration)
@@ -532,12 +549,7 @@ def derivatives(epsilon, concentration, Co):
 
     Returns a dict keyed by name; units of T* per unit of C or of epsilon.
     """
-    dM1_R = _clenshaw(_DM1_R, epsilon)
-    dM1_R_deps = _clenshaw(_DM1_R_DEPS, epsilon)
-    dM2_R = _clenshaw(_DM2_R, epsilon)
-    dM2_R_deps = _clenshaw(_DM2_R_DEPS, epsilon)
-    v_hat = _clenshaw(_V_HAT, epsilon)
-    v_hat_deps = _clenshaw(_V_HAT_DEPS, epsilon)
+    dM1_R, dM1_R_deps, dM2_R, dM2_R_deps, v_hat, v_hat_deps = _chebyshev_sums((_DM1_R, _DM1_R_DEPS, _DM2_R, _DM2_R_DEPS, _V_HAT, _V_HAT_DEPS), epsilon)
     x0 = v_hat**2
     x1 = dM1_R*x0
     x2 = Co - concentration

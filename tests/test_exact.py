@@ -219,3 +219,27 @@ def test_clenshaw_matches_numpy_chebval():
     eps = np.linspace(0, 1, 101)
     np.testing.assert_allclose(clenshaw(tuple(c), eps), np.polynomial.chebyshev.chebval(2 * eps - 1, c),
                                rtol=0, atol=1e-13)
+
+
+def test_chebyshev_sums_match_mpmath_for_every_shape():
+    """Several series at once (the generated evaluate's path) against mpmath's T_k, across
+    a chunk boundary (16384 points), for a 2-D array, a scalar and an empty array."""
+    import mpmath
+
+    from roughdisks.derivation.chebyshev import chebyshev_sums
+
+    rng = np.random.default_rng(3)
+    tables = (tuple(rng.normal(size=51) * 0.7 ** np.arange(51)), (0.3,), tuple(rng.normal(size=7)))
+    eps = np.concatenate([rng.uniform(0, 1, 16384 + 37), [0.0, 1.0]])
+    got = chebyshev_sums(tables, eps)
+    pick = np.r_[0:5, 16380:16390, -2, -1]
+    for c, g in zip(tables, got):
+        ref = [float(mpmath.fsum(ck * mpmath.chebyt(k, 2 * mpmath.mpf(float(e)) - 1) for k, ck in enumerate(c)))
+               for e in eps[pick]]
+        np.testing.assert_allclose(g[pick], ref, rtol=1e-13, atol=1e-15)
+    square = chebyshev_sums(tables, eps[:6].reshape(2, 3))
+    assert all(s.shape == (2, 3) for s in square)
+    np.testing.assert_allclose(square[0].ravel(), got[0][:6], rtol=1e-14)
+    assert [float(s) for s in chebyshev_sums(tables, 0.25)] == pytest.approx(
+        [float(np.polynomial.chebyshev.chebval(-0.5, c)) for c in tables], rel=1e-14)
+    assert all(s.shape == (0,) for s in chebyshev_sums(tables, np.zeros(0)))
