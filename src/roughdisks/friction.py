@@ -642,13 +642,24 @@ def _table(gen, B: float, K: float, choices: dict, build: bool = True) -> list |
 
 
 def _table_values(table: list, e: np.ndarray, keys) -> dict:
-    """The tabled results at epsilon values e (within [0, 1])."""
+    """The tabled results at epsilon values e (within [0, 1]), every key at once: a few
+    points by T_k(t) = cos(k arccos t) and one matrix product, many by
+    :func:`chebyshev_sums` (the generated models' recurrence)."""
+    from .derivation.chebyshev import chebyshev_sums
+
     out = {k: np.empty(e.shape) for k in keys}
     for n, piece in enumerate(table):
         inside = (e >= piece["lo"]) & ((e < piece["hi"]) | (n == len(table) - 1))
         t = _eps_to_nodes(e[inside], piece["lo"], piece["hi"], piece["edge"])
-        for k in keys:
-            out[k][inside] = np.polynomial.chebyshev.chebval(t, piece["coef"][k])
+        series = [piece["coef"][k] for k in keys]
+        if t.size <= 64:
+            degree = max(c.size for c in series)
+            T = np.cos(np.arange(degree)[:, None] * np.arccos(np.clip(t, -1.0, 1.0)))
+            values = [c @ T[:c.size] for c in series]
+        else:
+            values = chebyshev_sums(series, (t + 1) / 2)
+        for k, v in zip(keys, values):
+            out[k][inside] = v
     return out
 
 
