@@ -4,7 +4,10 @@ inertia K) and the closure choices (weighting, distribution, spins, rate).
 The generated modules hold the closed-form alpha integrals of every average:
 ``generated/walton.py`` (or ``walton_flux.py``) per piece of the collision arc
 (derivation/friction.py), ``generated/maxwell.py`` (``maxwell_flux.py``) the
-Gaussian averages at one theta (derivation/maxwell.py).  What depends on the
+Gaussian averages at one theta with the report's law (derivation/maxwell.py),
+``generated/maxwell_walton.py`` (``maxwell_walton_flux.py``) those with Walton's
+law as linear combinations of Gaussian wedge moments (derivation/maxwell_walton.py,
+:func:`wedge_moments`, :class:`MaxwellWaltonAverages`).  What depends on the
 numbers is done here:
 
 1. :func:`pieces` -- plane geometry: at each theta the sticking cone
