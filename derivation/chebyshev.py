@@ -55,9 +55,9 @@ def chebyshev_sums(tables, epsilon):
     once: for an array, the polynomials T_k by their three-term recurrence on chunks of
     16384 points (small enough to stay in cache), then one matrix product per chunk;
     for a scalar, Clenshaw's recurrence per series.  Both are stable on [0, 1]."""
+    if type(epsilon) is float or numpy.ndim(epsilon) == 0:
+        return tuple([clenshaw(c, epsilon) for c in tables])
     eps = numpy.asarray(epsilon, dtype=float)
-    if eps.ndim == 0:
-        return tuple(clenshaw(c, epsilon) for c in tables)
     n = max(2, max(len(c) for c in tables))
     coef = numpy.zeros((len(tables), n))
     for j, c in enumerate(tables):

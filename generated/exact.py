@@ -1,7 +1,7 @@
 # ---------------------------------------------------------------------------
 # GENERATED FILE -- DO NOT EDIT.  Regenerate with:  roughdisks derive
 # Model: exact (B=0;K=1/2;asin=exact;averages=derived;contact=rough;distribution=constant;maclaurin_terms=4;name=exact;panel_nodes=32;r_order=None;theta_nodes=64;trig=exact;wedge_nodes=32;weighting=uniform)
-# SymPy 1.14.0; derivation inputs sha256: 72a112cedebaeeb72bd82020a8679219e5752bb1bb9d6bb4bc9215d0e5bb0791
+# SymPy 1.14.0; derivation inputs sha256: ac14da12d4b5616399131e2513db94c8bdbe1cb1d181f08763f111c22dd184e2
 # Operation count (after CSE): R: 16, v_prime: 12, w_prime: 17, delta_M1: 2, delta_M2: 87, delta_E: 15, T21_star: 22, T22_star: 98, Tr_over_Tt: 17, evaluate: 115, derivatives: 211
 # ---------------------------------------------------------------------------
 """Constitutive relations of the 'exact' model (Shen & Hopkins, rough disks).
@@ -33,7 +33,7 @@ import numpy
 MODEL = 'exact'
 CONFIG = {'name': 'exact', 'asin': 'exact', 'trig': 'exact', 'maclaurin_terms': '4', 'r_order': 'None', 'K': '1/2', 'B': '0', 'averages': 'derived', 'weighting': 'uniform', 'contact': 'rough', 'distribution': 'constant', 'theta_nodes': '64', 'panel_nodes': '32', 'wedge_nodes': '32'}
 SYMPY_VERSION = '1.14.0'
-INPUTS_SHA256 = '72a112cedebaeeb72bd82020a8679219e5752bb1bb9d6bb4bc9215d0e5bb0791'
+INPUTS_SHA256 = 'ac14da12d4b5616399131e2513db94c8bdbe1cb1d181f08763f111c22dd184e2'
 OPERATION_COUNT = {'R': 16, 'v_prime': 12, 'w_prime': 17, 'delta_M1': 2, 'delta_M2': 87, 'delta_E': 15, 'T21_star': 22, 'T22_star': 98, 'Tr_over_Tt': 17, 'evaluate': 115, 'derivatives': 211}
 OUTPUTS = ('R', 'v_prime', 'w_prime', 'delta_M1', 'delta_M2', 'delta_E', 'T21_star', 'T22_star', 'Tr_over_Tt')
 
@@ -142,9 +142,9 @@ def _chebyshev_sums(tables, epsilon):
     once: for an array, the polynomials T_k by their three-term recurrence on chunks of
     16384 points (small enough to stay in cache), then one matrix product per chunk;
     for a scalar, Clenshaw's recurrence per series.  Both are stable on [0, 1]."""
+    if type(epsilon) is float or numpy.ndim(epsilon) == 0:
+        return tuple([_clenshaw(c, epsilon) for c in tables])
     eps = numpy.asarray(epsilon, dtype=float)
-    if eps.ndim == 0:
-        return tuple(_clenshaw(c, epsilon) for c in tables)
     n = max(2, max(len(c) for c in tables))
     coef = numpy.zeros((len(tables), n))
     for j, c in enumerate(tables):

@@ -1,7 +1,7 @@
 # ---------------------------------------------------------------------------
 # GENERATED FILE -- DO NOT EDIT.  Regenerate with:  roughdisks derive
 # Model: exact_flux (B=0;K=1/2;asin=exact;averages=derived;contact=rough;distribution=constant;maclaurin_terms=4;name=exact_flux;panel_nodes=32;r_order=None;theta_nodes=64;trig=exact;wedge_nodes=32;weighting=flux)
-# SymPy 1.14.0; derivation inputs sha256: 604749be4a077b8abf5bf58f8a817ede4cd8fc75b9158522c05121d0c7dbf2dc
+# SymPy 1.14.0; derivation inputs sha256: d47844700842e2a9fee343f16c889f4ad24c75e478c3f257737f55b438c3aa4c
 # Operation count (after CSE): R: 159, v_prime: 155, w_prime: 229, delta_M1: 293, delta_M2: 224, delta_E: 228, T21_star: 303, T22_star: 235, Tr_over_Tt: 72, evaluate: 526, derivatives: 749
 # ---------------------------------------------------------------------------
 """Constitutive relations of the 'exact_flux' model (Shen & Hopkins, rough disks).
@@ -37,7 +37,7 @@ import numpy
 MODEL = 'exact_flux'
 CONFIG = {'name': 'exact_flux', 'asin': 'exact', 'trig': 'exact', 'maclaurin_terms': '4', 'r_order': 'None', 'K': '1/2', 'B': '0', 'averages': 'derived', 'weighting': 'flux', 'contact': 'rough', 'distribution': 'constant', 'theta_nodes': '64', 'panel_nodes': '32', 'wedge_nodes': '32'}
 SYMPY_VERSION = '1.14.0'
-INPUTS_SHA256 = '604749be4a077b8abf5bf58f8a817ede4cd8fc75b9158522c05121d0c7dbf2dc'
+INPUTS_SHA256 = 'd47844700842e2a9fee343f16c889f4ad24c75e478c3f257737f55b438c3aa4c'
 OPERATION_COUNT = {'R': 159, 'v_prime': 155, 'w_prime': 229, 'delta_M1': 293, 'delta_M2': 224, 'delta_E': 228, 'T21_star': 303, 'T22_star': 235, 'Tr_over_Tt': 72, 'evaluate': 526, 'derivatives': 749}
 OUTPUTS = ('R', 'v_prime', 'w_prime', 'delta_M1', 'delta_M2', 'delta_E', 'T21_star', 'T22_star', 'Tr_over_Tt')
 
@@ -364,9 +364,9 @@ def _chebyshev_sums(tables, epsilon):
     once: for an array, the polynomials T_k by their three-term recurrence on chunks of
     16384 points (small enough to stay in cache), then one matrix product per chunk;
     for a scalar, Clenshaw's recurrence per series.  Both are stable on [0, 1]."""
+    if type(epsilon) is float or numpy.ndim(epsilon) == 0:
+        return tuple([_clenshaw(c, epsilon) for c in tables])
     eps = numpy.asarray(epsilon, dtype=float)
-    if eps.ndim == 0:
-        return tuple(_clenshaw(c, epsilon) for c in tables)
     n = max(2, max(len(c) for c in tables))
     coef = numpy.zeros((len(tables), n))
     for j, c in enumerate(tables):

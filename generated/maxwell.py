@@ -1,7 +1,7 @@
 # ---------------------------------------------------------------------------
 # GENERATED FILE -- DO NOT EDIT.  Regenerate with:  roughdisks derive
 # Model: maxwell (B=0;K=1/2;asin=exact;averages=derived;contact=rough;distribution=maxwellian;maclaurin_terms=4;name=maxwell;panel_nodes=32;r_order=None;theta_nodes=64;trig=exact;wedge_nodes=32;weighting=uniform)
-# SymPy 1.14.0; derivation inputs sha256: 7e23ea1597b0a7c6128e170585c7a38bf5181971b1c66d431b887df97390e132
+# SymPy 1.14.0; derivation inputs sha256: 1804473764c6d93d4ff12d36a224b5679becc08bb0b7107007230191dbe1b18b
 # ---------------------------------------------------------------------------
 """Maxwellian fluctuations in the collision averages (report's contact law, K and B at run time).
 
@@ -16,7 +16,7 @@ import scipy.special
 MODEL = 'maxwell'
 CONFIG = {'name': 'maxwell', 'asin': 'exact', 'trig': 'exact', 'maclaurin_terms': '4', 'r_order': 'None', 'K': '1/2', 'B': '0', 'averages': 'derived', 'weighting': 'uniform', 'contact': 'rough', 'distribution': 'maxwellian', 'theta_nodes': '64', 'panel_nodes': '32', 'wedge_nodes': '32'}
 SYMPY_VERSION = '1.14.0'
-INPUTS_SHA256 = '7e23ea1597b0a7c6128e170585c7a38bf5181971b1c66d431b887df97390e132'
+INPUTS_SHA256 = '1804473764c6d93d4ff12d36a224b5679becc08bb0b7107007230191dbe1b18b'
 #: the theta rules of roughdisks.friction (ModelConfig.theta_nodes, .panel_nodes)
 THETA_NODES = 64
 PANEL_NODES = 32
