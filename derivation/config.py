@@ -65,8 +65,11 @@ class ModelConfig:
         The run-time modules' theta rules (roughdisks.friction): Gauss-Legendre
         nodes on [0, pi] where the integrand is analytic in theta (64: relative
         error below 7e-14 for R <= 0.9), and per panel for the same-sign spin
-        pairs, whose pieces change at breakpoints (32 on 11 panels: below 5e-11
-        for mu >= 0.001).  Unused by the generated closed-form models.
+        pairs, whose pieces change at breakpoints (40 on 11 panels; worst of
+        2000 random cases with mu >= 0.001 against 96 nodes: 2e-14 for the eq 9
+        average, 4.4e-12 for dM1, dM2, dE with the spins, where 32 nodes left
+        2.2e-10 with the apex nearly touching the circle).  Unused by the
+        generated closed-form models.
     wedge_nodes:
         Gauss-Legendre nodes on each sticking or sliding wedge of the Gaussian
         (V_AN, g) plane (distribution="maxwellian" with contact="walton"; 32:
@@ -85,7 +88,7 @@ class ModelConfig:
     contact: Literal["rough", "walton"] = "rough"
     distribution: Literal["constant", "maxwellian"] = "constant"
     theta_nodes: int = 64
-    panel_nodes: int = 32
+    panel_nodes: int = 40
     wedge_nodes: int = 32
 
     def __post_init__(self):

@@ -89,7 +89,12 @@ def test_averages_agree_with_a_monte_carlo_of_raw_collisions(case):
                                                   ((0.7, 0.4, 0.05, -0.5, 0.3, 1.5), (1, -1), "uniform"),
                                                   # R > 1 (Enskog's rate at small eps): the arc
                                                   # vanishes near theta = pi/4, fills the circle near 3 pi/4
-                                                  ((1.15, 0.2, 0.4, -0.2, 0.4, 0.3), (1, 1), "flux")])
+                                                  ((1.15, 0.2, 0.4, -0.2, 0.4, 0.3), (1, 1), "flux"),
+                                                  # the apex nearly touches the circle (R + w = 0.984), small
+                                                  # mu: the worst of 2000 random cases, 2.2e-10 with 32 panel nodes
+                                                  ((0.8884846204658681, 0.7387970571800582, 0.002797588948119514,
+                                                    -0.013849961631904217, 0.46355998984302305,
+                                                    0.09581380440193998), (1, 1), "uniform")])
 def test_averages_agree_with_high_precision_quadrature(case, signs, weighting):
     R, eps, mu, B, K, w = case
     gen = importlib.import_module(f"roughdisks.generated.walton{'_flux' if weighting == 'flux' else ''}")
