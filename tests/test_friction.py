@@ -504,6 +504,13 @@ def test_scene_closure_choices(tmp_path):
                               distribution="maxwellian")
     assert float(row["T21_star"]) == pytest.approx(float(ref.T21_star), rel=1e-12)
     assert parse_scene(_scene({}, model="exact_kinetic")).contact == ((math.inf, 0.0, 0.5),)
+    kinetic = parse_scene(_scene({"mu": [0.1]}, model="exact_kinetic", name="kinetic"), base=tmp_path)
+    run(kinetic, progress_bar=False, echo=lambda *a: None)  # the Maxwellian at finite mu, through a scene
+    with open(kinetic.out_dir / "results.csv", encoding="utf-8") as fh:
+        row = next(csv.DictReader(fh))
+    assert row["model"] == "exact_kinetic(mu=0.1,B=0,K=0.5)"
+    ref = roughdisks.evaluate(float(row["epsilon"]), float(row["concentration"]), model="exact_kinetic", mu=0.1)
+    assert float(row["T21_star"]) == pytest.approx(float(ref.T21_star), rel=1e-12)
     with pytest.raises(SceneError, match="scene.spins: expected one of 'mean', 'fluctuating'"):
         parse_scene(_scene({}, spins="random"))
     with pytest.raises(SceneError, match='scene.model: expected model = "exact" or "exact_kinetic"'):
