@@ -206,12 +206,28 @@ def _function(name: str, args: str, unpack: list[str], exprs: dict[str, sp.Expr]
     return "\n".join(lines) + "\n"
 
 
+def contact_function() -> str:
+    """The generated ``contact(epsilon, K, B)`` of every Walton-law module: :func:`contact_law`."""
+    from .codegen import _Printer
+
+    printer = _Printer()
+    a, b = contact_law()
+    return f'''def contact(epsilon, K, B):
+    """(a, b): a sticking contact takes tangential impulse J_t/m = a g, every contact
+    normal impulse J_n/m = b V_AN (B at rest); it sticks while a |g| <= mu b V_AN.
+
+    a = {a}
+    b = {b}
+    """
+    return {printer.doprint(a)}, {printer.doprint(b)}
+'''
+
+
 def render(config: ModelConfig) -> str:
     """The text of ``generated/<name>.py`` for a Walton-law configuration."""
     from .codegen import _Printer
 
     printer = _Printer()
-    a, b = contact_law()
     x0, y0, g = apex_and_slip()
     names = [f"M{p}{q}" for p, q in MONOMIALS]
     unpack = [f"{', '.join(str(m) for m in moment_symbols(piece).values())} = {'M' if piece == 'stick' else 'N'}_{piece}"
@@ -220,15 +236,7 @@ def render(config: ModelConfig) -> str:
     piece_args = "M_stick, N_slide, N_signed, s_theta, c_theta, R, epsilon, mu, K, B"
     weight = "V_AN" if config.weighting == "flux" else "1"
     funcs = [
-        f'''def contact(epsilon, K, B):
-    """(a, b): a sticking contact takes tangential impulse J_t/m = a g, every contact
-    normal impulse J_n/m = b V_AN (B at rest); it sticks while a |g| <= mu b V_AN.
-
-    a = {a}
-    b = {b}
-    """
-    return {printer.doprint(a)}, {printer.doprint(b)}
-''',
+        contact_function(),
         f'''def apex(s_theta, c_theta, R, w_prime, s_A, s_B):
     """(x0, y0): V_AN = cos(alpha) - x0 and g = sin(alpha) - y0 (units sqrt(2) v' = D = 1).
 

@@ -29,9 +29,10 @@ from __future__ import annotations
 import sympy as sp
 
 from .config import ModelConfig
-from .friction import KINDS, MONOMIALS, _function, apex_and_slip, c_alpha, contact_law, integrands as arc_integrands
+from .friction import KINDS, MONOMIALS, _function, apex_and_slip, c_alpha, contact_function
+from .friction import integrands as arc_integrands
 from .friction import module_text, s_alpha
-from .symbols import R, sA, sB, slip_sign, w
+from .symbols import sA, sB, slip_sign, w
 
 V_AN, g = sp.symbols("V_AN g", real=True)
 eta, delta = sp.symbols("eta delta", real=True)
@@ -114,7 +115,6 @@ def render(config: ModelConfig) -> str:
     from .codegen import _Printer
 
     printer = _Printer()
-    a, b = contact_law()
     x0, y0, _ = apex_and_slip()
     y0 = y0.subs(w, 0)
     st = spin_statistics()
@@ -124,15 +124,7 @@ def render(config: ModelConfig) -> str:
     args = "N_stick, N_slide, N_signed, s_theta, c_theta, R, epsilon, mu, K, B"
     weight = "V_AN" if config.weighting == "flux" else "1"
     funcs = [
-        f'''def contact(epsilon, K, B):
-    """(a, b): a sticking contact takes tangential impulse J_t/m = a g, every contact
-    normal impulse J_n/m = b V_AN (B at rest); it sticks while a |g| <= mu b V_AN.
-
-    a = {a}
-    b = {b}
-    """
-    return {printer.doprint(a)}, {printer.doprint(b)}
-''',
+        contact_function(),
         f'''def apex(s_theta, c_theta, R):
     """(x0, y0): V_AN = c - x0 and g = G - y0, (c, G) the centred Gaussian relative
     velocity and slip (units sqrt(2) v' = D = 1, mean spins).

@@ -1,7 +1,7 @@
 # ---------------------------------------------------------------------------
 # GENERATED FILE -- DO NOT EDIT.  Regenerate with:  roughdisks derive
 # Model: maxwell (B=0;K=1/2;asin=exact;averages=derived;contact=rough;distribution=maxwellian;maclaurin_terms=4;name=maxwell;panel_nodes=40;r_order=None;theta_nodes=64;trig=exact;wedge_nodes=32;weighting=uniform)
-# SymPy 1.14.0; derivation inputs sha256: 7b689034864b01c656287f82796e3d35108d685b019b99b4595b59c0a8439a99
+# SymPy 1.14.0; derivation inputs sha256: 3b50f67ea4a1bb7bffb4019d5be48ead975d231dcb27e9164e451b3ae82c3c4d
 # ---------------------------------------------------------------------------
 """Maxwellian fluctuations in the collision averages (report's contact law, K and B at run time).
 
@@ -16,7 +16,7 @@ import scipy.special
 MODEL = 'maxwell'
 CONFIG = {'name': 'maxwell', 'asin': 'exact', 'trig': 'exact', 'maclaurin_terms': '4', 'r_order': 'None', 'K': '1/2', 'B': '0', 'averages': 'derived', 'weighting': 'uniform', 'contact': 'rough', 'distribution': 'maxwellian', 'theta_nodes': '64', 'panel_nodes': '40', 'wedge_nodes': '32'}
 SYMPY_VERSION = '1.14.0'
-INPUTS_SHA256 = '7b689034864b01c656287f82796e3d35108d685b019b99b4595b59c0a8439a99'
+INPUTS_SHA256 = '3b50f67ea4a1bb7bffb4019d5be48ead975d231dcb27e9164e451b3ae82c3c4d'
 #: the theta rules of roughdisks.friction (ModelConfig.theta_nodes, .panel_nodes)
 THETA_NODES = 64
 PANEL_NODES = 40

@@ -96,11 +96,7 @@ def _monte_carlo(R, eps, n, rng, w2=None):
     th, al = _sample_collisions(n, rng, R)
     VAN, VAP, Om, z = _pre_collision(th, al, R)
     vAN, vAP, vBN, vBP, _, _ = reference.collision_map(VAN, VAP, z, z, Om + z, Om + z, eps=eps)
-    samples = {
-        "dM1": -vBN * np.cos(th) + vBP * np.sin(th),
-        "dM2": -vBN * np.sin(th) - vBP * np.cos(th),
-        "dE": (VAN**2 + VAP**2 - vAN**2 - vAP**2 - vBN**2 - vBP**2) / 2,
-    }
+    samples = reference.transfers(VAN, VAP, vAN, vAP, vBN, vBP, np.sin(th), np.cos(th))
     if w2 is not None:
         w = math.sqrt(w2)
         sA, sB = rng.choice([-1.0, 1.0], n), rng.choice([-1.0, 1.0], n)

@@ -14,7 +14,7 @@ import pytest
 
 import roughdisks
 from roughdisks import friction
-from roughdisks.references import averages, mp_walton_averages, outputs, walton_map
+from roughdisks.references import averages, mp_walton_averages, outputs, transfers, walton_map
 
 OUTPUTS = ("v_prime", "w_prime", "T21_star", "T22_star", "Tr_over_Tt", "delta_M1", "delta_M2", "delta_E", "R")
 GEN = importlib.import_module("roughdisks.generated.walton")
@@ -50,22 +50,25 @@ def test_infinite_friction_with_B_and_K_is_the_constant_roughness_law(B, K):
         assert getattr(got, k) == pytest.approx(ref[k], rel=1e-11), k
 
 
+def _draw_arc(R, n, rng):
+    """theta uniform, alpha uniform over the collision arc (weight alpha2, normalised):
+    theta, weight, V_AN, V_AP; units sqrt(2) v' = D = 1."""
+    th = rng.uniform(0, np.pi, n)
+    a2 = np.arccos(R * np.sin(2 * th))
+    al = a2 * rng.uniform(-1, 1, n)
+    return th, a2 / a2.mean(), np.cos(al) - R * np.sin(2 * th), 2 * R * np.sin(th) ** 2 + np.sin(al)
+
+
 def monte_carlo(R, eps, mu, B, K, w, n, seed):
     """Raw Walton collisions: theta uniform, alpha uniform over the collision domain,
     spin signs drawn; units sqrt(2) v' = D = 1 (D gamma = 2R, Omega = -R)."""
     rng = np.random.default_rng(seed)
-    th = rng.uniform(0, np.pi, n)
-    a2 = np.arccos(R * np.sin(2 * th))
-    al = a2 * rng.uniform(-1, 1, n)
-    wt = a2 / a2.mean()
-    VAN = np.cos(al) - R * np.sin(2 * th)
-    VAP = 2 * R * np.sin(th) ** 2 + np.sin(al)
+    th, wt, VAN, VAP = _draw_arc(R, n, rng)
     Om = -R + 0 * VAN
     vAN, vAP, vBN, vBP, _, _, _ = walton_map(VAN, VAP, Om, Om, K, eps, B, mu)
     sA, sB = rng.choice([-1.0, 1.0], n), rng.choice([-1.0, 1.0], n)
     *_, wBs, _ = walton_map(VAN, VAP, Om + sA * w, Om + sB * w, K, eps, B, mu)
-    samples = {"dM1": -vBN * np.cos(th) + vBP * np.sin(th), "dM2": -vBN * np.sin(th) - vBP * np.cos(th),
-               "dE": (VAN**2 + VAP**2 - vAN**2 - vAP**2 - vBN**2 - vBP**2) / 2, "spin": (wBs - Om) ** 2}
+    samples = {**transfers(VAN, VAP, vAN, vAP, vBN, vBP, np.sin(th), np.cos(th)), "spin": (wBs - Om) ** 2}
     return {k: ((v * wt).mean(), (v * wt).std() / np.sqrt(n)) for k, v in samples.items()}
 
 
@@ -283,16 +286,10 @@ def test_fluctuating_averages_agree_with_a_monte_carlo(case):
     R, eps, mu, B, K, w = case
     rng = np.random.default_rng(17)
     n = 400_000
-    th = rng.uniform(0, np.pi, n)
-    a2 = np.arccos(R * np.sin(2 * th))
-    al = a2 * rng.uniform(-1, 1, n)
-    wt = a2 / a2.mean()
-    VAN = np.cos(al) - R * np.sin(2 * th)
-    VAP = 2 * R * np.sin(th) ** 2 + np.sin(al)
+    th, wt, VAN, VAP = _draw_arc(R, n, rng)
     sA, sB = rng.choice([-1.0, 1.0], n), rng.choice([-1.0, 1.0], n)
     vAN, vAP, vBN, vBP, *_ = walton_map(VAN, VAP, -R + sA * w, -R + sB * w, K, eps, B, mu)
-    samples = {"dM1": -vBN * np.cos(th) + vBP * np.sin(th), "dM2": -vBN * np.sin(th) - vBP * np.cos(th),
-               "dE": (VAN**2 + VAP**2 - vAN**2 - vAP**2 - vBN**2 - vBP**2) / 2}
+    samples = transfers(VAN, VAP, vAN, vAP, vBN, vBP, np.sin(th), np.cos(th))
     got = friction.fluct_averages(GEN, *_one(R, w, eps, mu, K, B))
     for k, v in samples.items():
         mean, se = (v * wt).mean(), (v * wt).std() / np.sqrt(n)
@@ -340,8 +337,7 @@ def test_maxwellian_averages_agree_with_a_monte_carlo(module, R, eps, K, B, w):
     one, Rr, ww = np.array([0]), np.array([R]), np.array([w / np.sqrt(2)])
     for kind, (a, b) in (("mean", (z, z)), ("fluct", (fa, fb))):
         vAN, vAP, vBN, vBP, _, wB = collision_map(VAN, VAP, z, z, Om + a, Om + b, K, eps, B)
-        samples = {"dM1": -vBN * np.cos(th) + vBP * np.sin(th), "dM2": -vBN * np.sin(th) - vBP * np.cos(th),
-                   "dE": (VAN**2 + VAP**2 - vAN**2 - vAP**2 - vBN**2 - vBP**2) / 2}
+        samples = transfers(VAN, VAP, vAN, vAP, vBN, vBP, np.sin(th), np.cos(th))
         got = at._theta(kind, Rr, one, None if kind == "mean" else ww)
         if kind == "fluct":
             samples["spin"] = (wB - Om) ** 2
@@ -424,9 +420,7 @@ def test_maxwellian_with_walton_agrees_with_a_monte_carlo(weighting):
     samples = {}
     for tag, (a, b) in (("", (z, z)), ("fluct_", (w * rng.normal(size=VAN.size), w * rng.normal(size=VAN.size)))):
         vAN, vAP, vBN, vBP, _, wB, _ = walton_map(VAN, VAP, -R + a, -R + b, K, eps, B, mu)
-        samples.update({f"{tag}dM1": -vBN * np.cos(th) + vBP * np.sin(th),
-                        f"{tag}dM2": -vBN * np.sin(th) - vBP * np.cos(th),
-                        f"{tag}dE": (VAN**2 + VAP**2 - vAN**2 - vAP**2 - vBN**2 - vBP**2) / 2})
+        samples.update({tag + k: v for k, v in transfers(VAN, VAP, vAN, vAP, vBN, vBP, np.sin(th), np.cos(th)).items()})
     samples["spin"] = (wB + R) ** 2
     got = _all_averages(_maxwell_walton(weighting, eps, mu, K, B), R, w)
     for k, v in samples.items():
@@ -568,9 +562,10 @@ def test_enskog_transfer_agrees_with_a_monte_carlo(module):
     z = 0 * VAN
     vAN, vAP, vBN, vBP, _, _ = collision_map(VAN, VAP, z, z, -R + z, -R + z, K, eps, B)
     hit = VAN > 0
-    J1 = np.where(hit, VAN * np.sin(th) * (-vBN * np.cos(th) + vBP * np.sin(th)), 0.0) * np.pi
-    J2 = np.where(hit, VAN * np.sin(th) * (-vBN * np.sin(th) - vBP * np.cos(th)), 0.0) * np.pi
-    dE = np.where(hit, VAN * (VAN**2 + VAP**2 - vAN**2 - vAP**2 - vBN**2 - vBP**2) / 2, 0.0) * np.pi
+    t = transfers(VAN, VAP, vAN, vAP, vBN, vBP, np.sin(th), np.cos(th))
+    J1 = np.where(hit, VAN * np.sin(th) * t["dM1"], 0.0) * np.pi
+    J2 = np.where(hit, VAN * np.sin(th) * t["dM2"], 0.0) * np.pi
+    dE = np.where(hit, VAN * t["dE"], 0.0) * np.pi
     a = _at(module, eps, K, B).mean(np.array([R]), np.array([0]))
     flux = float(a["flux"][0]) / (2 * np.pi)
     for samples, got in ((J1, flux * a["dM1_sin"][0]), (J2, flux * a["dM2_sin"][0]), (dE, flux * a["dE"][0])):

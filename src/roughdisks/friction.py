@@ -67,6 +67,12 @@ def _rule(n: int) -> tuple[np.ndarray, np.ndarray]:
     return np.polynomial.legendre.leggauss(n)
 
 
+def _theta_rule(n: int) -> tuple[np.ndarray, np.ndarray]:
+    """(theta, weights): the n-point Gauss-Legendre rule on [0, pi], where the integrand is analytic."""
+    x, wq = _rule(n)
+    return np.pi / 2 * (x + 1), np.pi / 2 * wq
+
+
 def cone(gen, eps, mu, K, B):
     """(cos phi, sin phi): the direction of the sticking cone's upper edge, slope
     tan phi = mu b / a; phi = pi/2 (sticking everywhere) for mu = inf."""
@@ -191,8 +197,11 @@ def _sums(f: dict, theta, weights) -> dict:
     """The theta integrals of the alpha integrals ``f``: dM1, dM2, dE averaged (divided by
     the integral of the weight); dM1_sin, dM2_sin the same with the factor sin(theta)
     (Enskog's transfer across a line: the pair straddles it with probability
-    D sin(theta)); flux the integral of the weight itself."""
+    D sin(theta)); flux the integral of the weight itself.  For the eq 9 integrand
+    ("spin" in ``f``): {"spin": its average}."""
     norm = (f["norm"] * weights).sum(axis=-1)
+    if "spin" in f:
+        return {"spin": (f["spin"] * weights).sum(axis=-1) / norm}
     out = {k: (f[k] * weights).sum(axis=-1) / norm for k in ("dM1", "dM2", "dE")}
     for k in ("dM1", "dM2"):
         out[f"{k}_sin"] = (f[k] * np.sin(theta) * weights).sum(axis=-1) / norm
@@ -269,12 +278,9 @@ def pair_sums(gen, kind, R, w, eps, mu, K, B, sA=0, sB=0) -> dict:
         if panels:
             theta, weights = _panels(Ri[..., 0], wi[..., 0], np.arctan2(sphi, cphi)[..., 0], sA + sB, gen.PANEL_NODES)
         else:
-            x, wq = _rule(gen.THETA_NODES)
-            theta, weights = np.pi / 2 * (x + 1), np.pi / 2 * wq
+            theta, weights = _theta_rule(gen.THETA_NODES)
         f = _integrands(gen, kind, theta, Ri, *law, cphi, sphi, wi, sA, sB)
-        part = ({"spin": (f["spin"] * weights).sum(axis=-1) / (f["norm"] * weights).sum(axis=-1)} if kind == "spin"
-                else _sums(f, theta, weights))
-        for k, v in part.items():
+        for k, v in _sums(f, theta, weights).items():
             out.setdefault(k, np.empty(need.shape))[i] = v
     return out
 
@@ -368,17 +374,13 @@ class MaxwellAverages(Averages):
     v' = D = 1, converted here: velocities / sqrt 2, energies and spins^2 / 2)."""
 
     def _theta(self, kind, R, i, w=None):
-        x, wq = _rule(self.gen.THETA_NODES)
-        theta = np.pi / 2 * (x + 1)
+        theta, weights = _theta_rule(self.gen.THETA_NODES)
         st, ct = np.sin(theta), np.cos(theta)
         R = np.asarray(R, dtype=float)[..., None]
         eps, _, K, B = (a[..., None] for a in self._p(i))
         H = self.gen.moments(self.gen.shift(st, ct, R))
         args = (H, st, ct, R, eps, K, B) + (() if w is None else (np.sqrt(2) * np.asarray(w)[..., None],))
-        f = getattr(self.gen, kind)(*args)
-        if kind == "spin":
-            return {"spin": (f["spin"] @ wq) / (f["norm"] @ wq)}
-        return _sums(f, theta, np.pi / 2 * wq)
+        return _sums(getattr(self.gen, kind)(*args), theta, weights)
 
     def _units(self, a):
         """v' = 1 to sqrt(2) v' = 1: velocities / sqrt 2, energies / 2; the flux (of V_AN
@@ -436,8 +438,7 @@ class MaxwellWaltonAverages(Averages):
 
     def _theta(self, kind, R, i, w=None):
         gen = self.gen
-        x, wq = _rule(gen.THETA_NODES)
-        theta = np.pi / 2 * (x + 1)
+        theta, weights = _theta_rule(gen.THETA_NODES)
         st, ct = np.sin(theta), np.cos(theta)
         R = np.asarray(R, dtype=float)[..., None]
         eps, mu, K, B = (a[..., None] for a in self._p(i))
@@ -454,11 +455,9 @@ class MaxwellWaltonAverages(Averages):
         N_slide = tuple(c * (a + b) for c, a, b in zip(scale, plus, minus))
         N_signed = tuple(c * (a - b) for c, a, b in zip(scale, plus, minus))
         args = (N_stick, N_slide, N_signed, st, ct, R, eps, np.minimum(mu, MU_CAP), K, B)
-        f = gen.mean(*args) if kind == "mean" else getattr(gen, kind)(*args, w)
-        if kind == "spin":
-            return (f["spin"] @ wq) / (f["norm"] @ wq)
-        out = _sums(f, theta, np.pi / 2 * wq)
-        out["flux"] = out["flux"] * 2 * np.pi  # per unit alpha measure, as the constant distribution's
+        out = _sums(gen.mean(*args) if kind == "mean" else getattr(gen, kind)(*args, w), theta, weights)
+        if "flux" in out:
+            out["flux"] = out["flux"] * 2 * np.pi  # per unit alpha measure, as the constant distribution's
         return out
 
     def mean(self, R, i):
@@ -468,7 +467,7 @@ class MaxwellWaltonAverages(Averages):
         return self._theta("fluct", R, i, w)
 
     def spin(self, R, w, i):
-        return self._theta("spin", R, i, w)
+        return self._theta("spin", R, i, w)["spin"]
 
 
 def _spin_fixed_point(avg: Averages, R, start=None, points=None, tol=W_STEP_TOL, iters=40) -> np.ndarray:
@@ -530,7 +529,6 @@ def solve(gen, eps, mu, K, B, spins: str = "mean", distribution: str = "constant
     hi = np.full(eps.shape, R_MAX if distribution == "constant" and rate == "free_path" else 5.0)
     R = _chandrupatla(balance, lo, hi)
     Rs = np.where(np.isnan(R), 0.5, R)
-    avg = at.mean(Rs, everywhere)
     torque = (mu > 0) & (B < 1)
     W = _spin_fixed_point(at, Rs)
     if spins == "fluctuating":
@@ -551,6 +549,8 @@ def solve(gen, eps, mu, K, B, spins: str = "mean", distribution: str = "constant
         W = W_at.copy()
         W[torque] = _spin_fixed_point(at, Rs[torque], start=W_at[torque], points=everywhere[torque])
         avg = at.fluct(Rs, np.sqrt(W), everywhere)
+    else:
+        avg = at.mean(Rs, everywhere)
     W = np.where(torque & ~np.isnan(R), W, np.nan)
     return {"R": R, "w": np.sqrt(W), **{k: np.where(np.isnan(R), np.nan, v) for k, v in avg.items()}}
 

@@ -54,6 +54,15 @@ def walton_map(VAN, VAP, wA, wB, K=0.5, eps=0.8, B=0.0, mu=np.inf, D=1.0):
     return VAN - Jn, VAP - Jt, Jn, Jt, wA - Jt / h, wB - Jt / h, stick
 
 
+def transfers(VAN, VAP, vAN, vAP, vBN, vBP, st, ct) -> dict:
+    """What one collision (B at rest before) carries, per unit mass, from its pre- and
+    post-collision velocities and sin, cos of the contact angle: dM1 = -V*_BN cos theta +
+    V*_BP sin theta (eq 19-23), dM2 = -V*_BN sin theta - V*_BP cos theta (eq 24-25) and
+    dE the translational energy lost (eq 30-32).  numpy arrays and mpmath numbers alike."""
+    return {"dM1": -vBN * ct + vBP * st, "dM2": -vBN * st - vBP * ct,
+            "dE": (VAN**2 + VAP**2 - vAN**2 - vAP**2 - vBN**2 - vBP**2) / 2}
+
+
 def _nodes(n):
     x, w = np.polynomial.legendre.leggauss(n)
     return x, w
@@ -87,9 +96,10 @@ def averages(R, eps, n=48, K=0.5, B=0.0, weighting="uniform", w=None):
     pairs = [(0, 0)] if w is None else [(sa * w, sb * w) for sa in (1, -1) for sb in (1, -1)]
     for fa, fb in pairs:
         vAN, vAP, vBN, vBP, _, _ = collision_map(VAN, VAP, zero, zero, Omega + fa + zero, Omega + fb + zero, K, eps, B)
-        dM1 = dM1 + avg(-vBN * np.cos(th) + vBP * np.sin(th)) / len(pairs)
-        dM2 = dM2 + avg(-vBN * np.sin(th) - vBP * np.cos(th)) / len(pairs)
-        dE = dE + avg((VAN**2 + VAP**2 - vAN**2 - vAP**2 - vBN**2 - vBP**2) / 2) / len(pairs)
+        tr = transfers(VAN, VAP, vAN, vAP, vBN, vBP, np.sin(th), np.cos(th))
+        dM1 = dM1 + avg(tr["dM1"]) / len(pairs)
+        dM2 = dM2 + avg(tr["dM2"]) / len(pairs)
+        dE = dE + avg(tr["dE"]) / len(pairs)
 
     def spin_fluct(w):
         total = 0.0
@@ -146,9 +156,10 @@ def mp_averages(R, eps, dps=30, K="1/2", B=0, alpha_nodes=40):
                 post = Minv * rhs
                 vAN, vAP, vBN, vBP, _, wB = post
                 wq = wgt * a2
-                acc[0] += wq * (-vBN * ct + vBP * st)
-                acc[1] += wq * (-vBN * st - vBP * ct)
-                acc[2] += wq * (VAN**2 + VAP**2 - vAN**2 - vAP**2 - vBN**2 - vBP**2) / 2
+                tr = transfers(VAN, VAP, vAN, vAP, vBN, vBP, st, ct)
+                acc[0] += wq * tr["dM1"]
+                acc[1] += wq * tr["dM2"]
+                acc[2] += wq * tr["dE"]
                 acc[3] += wq * (wB - Omega) ** 2  # spin fluctuation at w' = 0
                 acc[4] += wq
             memo[t] = acc
@@ -184,11 +195,7 @@ def monte_carlo(R, eps, n, seed=0, K=0.5, B=0.0, weighting="uniform"):
     z = np.zeros_like(VAN)
     vAN, vAP, vBN, vBP, _, wB0 = collision_map(VAN, VAP, z, z, Om + z, Om + z, K, eps, B)
     *_, wB1 = collision_map(VAN, VAP, z, z, Om + sA, Om + sB, K, eps, B)  # at w' = 1
-    samples = {
-        "dM1": -vBN * np.cos(th) + vBP * np.sin(th),
-        "dM2": -vBN * np.sin(th) - vBP * np.cos(th),
-        "dE": (VAN**2 + VAP**2 - vAN**2 - vAP**2 - vBN**2 - vBP**2) / 2,
-    }
+    samples = transfers(VAN, VAP, vAN, vAP, vBN, vBP, np.sin(th), np.cos(th))
     out = {k: float((v * wt).mean()) for k, v in samples.items()}
     se = {k: float((v * wt).std(ddof=1) / np.sqrt(n)) for k, v in samples.items()}
     a0 = float(((wB0 - Om) ** 2 * wt).mean())
@@ -308,12 +315,13 @@ def mp_walton_averages(R, eps, mu, B=0, K="1/2", w=0, signs=(1, -1), dps=20, wei
                     if weighting == "flux":
                         wt *= VAN
                     acc[0] += wt
-                    acc[1] += wt * (-vBN * ct + vBP * st)
-                    acc[2] += wt * (-vBN * st - vBP * ct)
-                    acc[3] += wt * (VAN**2 + VAP**2 - vAN**2 - vAP**2 - vBN**2 - vBP**2) / 2
+                    tr = transfers(VAN, VAP, vAN, vAP, vBN, vBP, st, ct)
+                    acc[1] += wt * tr["dM1"]
+                    acc[2] += wt * tr["dM2"]
+                    acc[3] += wt * tr["dE"]
                     acc[4] += wt * (wB - Jt / (K / 2) + R) ** 2
-                    acc[5] += wt * st * (-vBN * ct + vBP * st)
-                    acc[6] += wt * st * (-vBN * st - vBP * ct)
+                    acc[5] += wt * st * tr["dM1"]
+                    acc[6] += wt * st * tr["dM2"]
             return acc
 
         def theta_splits(spin):
@@ -386,8 +394,7 @@ def maxwell_averages(R, eps, K=0.5, B=0.0, w=0.0, weighting="uniform", n_theta=9
     zero = np.zeros_like(VAN)
     vAN, vAP, vBN, vBP, _, wBs = collision_map(VAN, VAP, zero, zero, Om + w * zA, Om + w * zB, K, eps, B)
     st, ct = np.sin(th), np.cos(th)
-    samples = {"dM1": -vBN * ct + vBP * st, "dM2": -vBN * st - vBP * ct,
-               "dE": (VAN**2 + VAP**2 - vAN**2 - vAP**2 - vBN**2 - vBP**2) / 2, "spin": (wBs - Om) ** 2}
+    samples = {**transfers(VAN, VAP, vAN, vAP, vBN, vBP, st, ct), "spin": (wBs - Om) ** 2}
     norm = (weight * np.ones_like(VAN)).sum()
     return {k: float((v * weight).sum() / norm) for k, v in samples.items()}
 
@@ -444,8 +451,7 @@ def maxwell_walton_averages(R, eps, mu, K=0.5, B=0.0, w=0.0, weighting="uniform"
             weight = weight * VAN
         vAN, vAP, vBN, vBP, _, wBs, _ = walton_map(VAN, VAP, wA, wB, K, eps, B, mu)
         st, ct = np.sin(th), np.cos(th)
-        samples = {"dM1": -vBN * ct + vBP * st, "dM2": -vBN * st - vBP * ct,
-                   "dE": (VAN**2 + VAP**2 - vAN**2 - vAP**2 - vBN**2 - vBP**2) / 2}
+        samples = transfers(VAN, VAP, vAN, vAP, vBN, vBP, st, ct)
         samples.update({"dM1_sin": samples["dM1"] * st, "dM2_sin": samples["dM2"] * st})
         if spin:
             samples = {"fluct_" + k: v for k, v in samples.items()}
