@@ -661,3 +661,52 @@ def test_hard_parameter_corners_give_finite_physical_outputs(kw):
         assert np.isfinite(v).all(), (k, v)
     for k in ("v_prime", "w_prime", "Tr_over_Tt", "T21_star"):
         assert (getattr(res, k) > 0).all(), k
+
+
+@pytest.mark.parametrize("kw", [{}, {"B": -0.4, "K": 0.3}, {"weighting": "flux"},
+                                {"distribution": "maxwellian", "weighting": "flux", "rate": "enskog"}])
+def test_finite_mu_batches_use_a_plane_table_that_agrees_with_the_direct_solve(kw, monkeypatch):
+    """A batch of at least 64 distinct (eps, mu) with the mean spins builds the
+    (epsilon, phi) table of R and the averages; the stresses then need no solve at all,
+    w' only eq 9 at the tabled R; everything agrees with the direct solve to 1e-12,
+    mu = 0 and mu = inf and the corner eps -> 1, mu -> 0 (where R -> 0) included."""
+    rng = np.random.default_rng(7)
+    eps = np.r_[rng.uniform(0, 1, 70), 1.0, 0.999, 0.4, 0.0, 1.0]
+    mu = np.r_[10 ** rng.uniform(-3, 2, 70), 1e-5, 0.0, math.inf, 0.0, 0.0]
+    C = rng.uniform(0.05, 0.85, eps.size)
+    kw = {"model": "exact", **kw}
+    tabled = roughdisks.evaluate(eps, C, mu=mu, **kw)
+    stresses = ("v_prime", "T21_star", "T22_star", "delta_E")
+    with monkeypatch.context() as m:  # a later call of the stresses only: no solve, no eq 9
+
+        def refuse(*args, **kwargs):
+            raise AssertionError("solved instead of using the table")
+
+        m.setattr(friction, "solve", refuse)
+        m.setattr(friction, "steady_spins", refuse)
+        fast = roughdisks.evaluate(eps[:5], C[:5], mu=mu[:5], outputs=stresses, **kw)
+        assert fast.w_prime is None
+    monkeypatch.setattr(friction, "_plane", lambda *a, **k: None)
+    direct = roughdisks.evaluate(eps, C, mu=mu, **kw)
+    for k in OUTPUTS:
+        np.testing.assert_allclose(getattr(tabled, k), getattr(direct, k), rtol=1e-12, err_msg=k)
+    for k in stresses:
+        np.testing.assert_allclose(getattr(fast, k), getattr(direct, k)[:5], rtol=1e-12, err_msg=k)
+    assert np.isnan(tabled.R[-1])  # eps = 1, mu = 0: nothing dissipates
+    assert np.isnan(tabled.w_prime[-2]) and np.isfinite(tabled.T21_star[-2])  # mu = 0: no torque
+
+
+def test_the_plane_table_is_left_out_where_R_crosses_one():
+    """The constant distribution with Enskog's rate has R crossing 1 along a curve of the
+    (epsilon, mu) plane: no plane table is built for it (a large batch is solved)."""
+    gen = importlib.import_module("roughdisks.generated.walton_flux")
+    calls = []
+    real = friction._plane
+    try:
+        friction._plane = lambda *a, **k: calls.append(a) or real(*a, **k)
+        eps = np.linspace(0.2, 0.9, 64)
+        res = roughdisks.evaluate(eps, 0.5, model="exact", mu=np.linspace(0.1, 2, 64), weighting="flux",
+                                  rate="enskog", outputs=("v_prime",))
+    finally:
+        friction._plane = real
+    assert calls == [] and np.isfinite(res.v_prime).all() and gen.MODEL == "walton_flux"

@@ -229,14 +229,16 @@ def _walton(epsilon, concentration, Co: float, contact, weighting: str, outputs,
     except ValueError:
         raise ValueError("epsilon, concentration, mu, B and K must broadcast together; got shapes "
                          + ", ".join(f"{k} {a.shape}" for k, a in arrays.items())) from None
+    if outputs is None:
+        names = None
+    else:
+        from .kernels import check_outputs
+
+        names = check_outputs("exact", outputs)  # the run-time path has the exact model's outputs
     with np.errstate(invalid="ignore", divide="ignore", over="ignore"):
         out = friction.outputs(eps, conc, Co, *contact, weighting=weighting, spins=spins, distribution=distribution,
-                               rate=rate)
-    names = list(out) if outputs is None else list(outputs)
-    unknown = [n for n in names if n not in out]
-    if unknown:
-        raise ValueError(f"outputs must be names from {', '.join(out)}; got {unknown[0]!r}")
-    return Result(**{k: (np.float64(out[k]) if shape == () else out[k].reshape(shape)) for k in names})
+                               rate=rate, names=names)
+    return Result(**{k: (np.float64(out[k]) if shape == () else out[k].reshape(shape)) for k in names or out})
 
 
 def evaluate(epsilon, concentration, *, model: str = "paper", Co: float = CO_DEFAULT,

@@ -500,13 +500,33 @@ def _spin_fixed_point(avg: Averages, R, start=None, points=None, tol=W_STEP_TOL,
     return W1
 
 
-def solve(gen, eps, mu, K, B, spins: str = "mean", distribution: str = "constant", rate: str = "free_path") -> dict:
+def averages_for(gen, eps, mu, K, B) -> Averages:
+    """The averaging class of the generated module ``gen`` (by its distribution)."""
+    cls = {"maxwell": MaxwellAverages, "maxwell_walton": MaxwellWaltonAverages}.get(gen.MODEL.removesuffix("_flux"),
+                                                                                    Averages)
+    return cls(gen, *(np.asarray(a, dtype=float) for a in (eps, mu, K, B)))
+
+
+def steady_spins(at: Averages, R) -> np.ndarray:
+    """w solving eq 9 with the mean spins at R (every point of ``at``): NaN where collisions
+    exert no torque (mu = 0 or B = 1: eq 9 leaves w' free) or R is NaN."""
+    torque = (at.mu > 0) & (at.B < 1) & ~np.isnan(R)
+    W = np.full(R.shape, np.nan)
+    i = np.nonzero(torque)[0]
+    if i.size:
+        W[i] = _spin_fixed_point(at, R[i], points=i)
+    return np.sqrt(W)
+
+
+def solve(gen, eps, mu, K, B, spins: str = "mean", distribution: str = "constant", rate: str = "free_path",
+          spin: bool = True) -> dict:
     """R, w and the averages at R for 1-D arrays of distinct (eps, mu, K, B).
 
     R: the root of 2 R dM1 - dE (eq 14 with D gamma = 2 R) in (0, 1); NaN where
     there is none (collisions that dissipate nothing: eps = 1 with mu = 0 or B = 1).
     w: the root of <(omega*_B - Omega)^2>(w) = w^2 (eq 9); NaN where collisions
-    exert no torque (mu = 0 or B = 1), since eq 9 then leaves w' free.
+    exert no torque (mu = 0 or B = 1), since eq 9 then leaves w' free.  With
+    ``spin=False`` (mean spins only) eq 9 is not solved and there is no "w".
     ``spins="fluctuating"``: dM1, dM2, dE averaged over the spin signs too, so eq 14
     depends on w and eq 9 on R: eq 14 is solved in R with, at every trial R, the w of
     eq 9 at that R (where no torque acts the spins do not enter, and w = 0 is used).
@@ -514,10 +534,8 @@ def solve(gen, eps, mu, K, B, spins: str = "mean", distribution: str = "constant
     against <V_AN dE> (flux-weighted averages), so dM1 is replaced by dM1_sin.
     """
     transfer = "dM1_sin" if rate == "enskog" else "dM1"
-    eps, mu, K, B = (np.asarray(a, dtype=float) for a in (eps, mu, K, B))
-    at = {"maxwell": MaxwellAverages, "maxwell_walton": MaxwellWaltonAverages}.get(
-        gen.MODEL.removesuffix("_flux"), Averages)(gen, eps, mu, K, B)
-    everywhere = np.arange(eps.size)
+    at = averages_for(gen, eps, mu, K, B)
+    everywhere = np.arange(at.eps.size)
 
     def balance(R, i):
         a = at.mean(R, i)
@@ -525,17 +543,15 @@ def solve(gen, eps, mu, K, B, spins: str = "mean", distribution: str = "constant
 
     # the free-path closures' roots are below R_MAX, where the single theta rule holds
     # (:func:`needs_panels`); Enskog's (and the Maxwellian's) reach past 1
-    lo = np.full(eps.shape, 1e-3)
-    hi = np.full(eps.shape, R_MAX if distribution == "constant" and rate == "free_path" else 5.0)
-    R = _chandrupatla(balance, lo, hi)
-    Rs = np.where(np.isnan(R), 0.5, R)
-    torque = (mu > 0) & (B < 1)
-    W = _spin_fixed_point(at, Rs)
+    lo = np.full(at.eps.shape, 1e-3)
+    hi = np.full(at.eps.shape, R_MAX if distribution == "constant" and rate == "free_path" else 5.0)
     if spins == "fluctuating":
         # eq 14 by Chandrupatla in R, each trial R with its own steady spins W(R) (eq 9,
         # warm-started from the last W at that point): a W held fixed while R moves can
         # feed translation from rotation and leave eq 14 without a root
-        W_at = np.where(torque, W, 0.0)
+        torque = (at.mu > 0) & (at.B < 1)
+        R0 = _chandrupatla(balance, lo, hi)
+        W_at = np.where(torque, _spin_fixed_point(at, np.where(np.isnan(R0), 0.5, R0)), 0.0)
 
         def coupled(R, i):
             t = torque[i]
@@ -549,10 +565,12 @@ def solve(gen, eps, mu, K, B, spins: str = "mean", distribution: str = "constant
         W = W_at.copy()
         W[torque] = _spin_fixed_point(at, Rs[torque], start=W_at[torque], points=everywhere[torque])
         avg = at.fluct(Rs, np.sqrt(W), everywhere)
+        w = {"w": np.sqrt(np.where(torque & ~np.isnan(R), W, np.nan))}
     else:
-        avg = at.mean(Rs, everywhere)
-    W = np.where(torque & ~np.isnan(R), W, np.nan)
-    return {"R": R, "w": np.sqrt(W), **{k: np.where(np.isnan(R), np.nan, v) for k, v in avg.items()}}
+        R = _chandrupatla(balance, lo, hi)
+        avg = at.mean(np.where(np.isnan(R), 0.5, R), everywhere)
+        w = {"w": steady_spins(at, R)} if spin else {}
+    return {"R": R, **w, **{k: np.where(np.isnan(R), np.nan, v) for k, v in avg.items()}}
 
 
 def henderson_g0(C):
@@ -585,38 +603,43 @@ def _eps_to_nodes(e, lo, hi, edge):
     return 2 * x - 1
 
 
+def _chebyshev_points(degree: int) -> np.ndarray:
+    """The degree + 1 Chebyshev points of the first kind on [-1, 1] (interpolation nodes)."""
+    return np.cos(np.pi * (np.arange(degree + 1) + 0.5) / (degree + 1))
+
+
+def _converged(c: np.ndarray) -> bool:
+    """Whether a Chebyshev series (1-D, or 2-D: along both axes) has its last four
+    coefficients below TABLE_TAIL relative to the largest."""
+    tail = max(np.abs(np.take(c, range(-4, 0), axis=ax)).max() for ax in range(c.ndim))
+    return bool(tail <= TABLE_TAIL * np.abs(c).max())
+
+
 def _fit(gen, B, K, choices, lo, hi, edge):
     """(Chebyshev coefficients of every solve() result on one piece, R at the nodes), or
     (None, R) where some epsilon has no solution (a NaN would spoil every coefficient)
     or the series has not converged by its last coefficients."""
-    t = np.cos(np.pi * (np.arange(TABLE_DEGREE + 1) + 0.5) / (TABLE_DEGREE + 1))
+    t = _chebyshev_points(TABLE_DEGREE)
     n = t.size
     sol = solve(gen, _nodes_to_eps(t, lo, hi, edge), np.full(n, np.inf), np.full(n, K), np.full(n, B), **choices)
     if not all(np.isfinite(v).all() for v in sol.values()):
         return None, sol["R"]
     coef = {k: np.polynomial.chebyshev.chebfit(t, v, TABLE_DEGREE) for k, v in sol.items()}
-    if not all(np.abs(c[-4:]).max() <= TABLE_TAIL * np.abs(c).max() for c in coef.values()):
+    if not all(_converged(c) for c in coef.values()):
         return None, sol["R"]
     return {k: _trimmed(c) for k, c in coef.items()}, sol["R"]
 
 
-def _table(gen, B: float, K: float, choices: dict, build: bool = True) -> list | None:
-    """Chebyshev tables in epsilon of every solve() result, at mu = inf and one (B, K), as
-    pieces [{"lo", "hi", "edge", "coef"}]: solved once at the interpolation points, then
-    kept in the on-disk derivation cache (keyed by the generated module, this file and
-    the choices) and in memory.
-
-    One piece on [0, 1] where that converges.  The constant distribution with Enskog's
-    rate has R crossing 1 at some eps*, where the averages are not analytic in R (a
-    single table would be good to only 1e-7): two pieces then, split at eps* (where
-    R = 1, Chandrupatla's method on the solve), each in the variable u of
-    :func:`_nodes_to_eps` (coefficients below 1e-15 by degree 55).  None where neither
-    converges, or where no table is stored yet and ``build`` is false."""
+def _stored(kind: str, gen, B: float, K: float, choices: dict, build: bool, make) -> list | None:
+    """The table that ``make()`` builds (a list of pieces, each with a dict "coef" of
+    coefficient lists, or None where it does not converge), kept in memory and in the
+    on-disk derivation cache, keyed by ``kind``, the generated module, this file, B, K
+    and the choices; None where none is stored yet and ``build`` is false."""
     import json
 
     from .derivation import cache
 
-    text = f"{gen.INPUTS_SHA256}\n{_source_hash()}\n{B!r} {K!r} {choices}"
+    text = f"{kind}\n{gen.INPUTS_SHA256}\n{_source_hash()}\n{B!r} {K!r} {choices}"
     key = hashlib.sha256(text.encode()).hexdigest()
     if key in _TABLES:
         return _TABLES[key]
@@ -624,24 +647,115 @@ def _table(gen, B: float, K: float, choices: dict, build: bool = True) -> list |
     if stored is None and not build:
         return None
     if stored is None:
-        coef, R = _fit(gen, B, K, choices, 0.0, 1.0, "none")
-        table = None if coef is None else [{"lo": 0.0, "hi": 1.0, "edge": "none", "coef": coef}]
-        if coef is None and np.isfinite(R).all() and R.max() > 1 > R.min():
-            def past_one(e, i):  # 1 - R(eps): increasing in eps
-                return 1 - solve(gen, e, np.full(e.size, np.inf), np.full(e.size, K), np.full(e.size, B),
-                                 **choices)["R"]
-
-            e_star = float(_chandrupatla(past_one, np.array([0.0]), np.array([1.0]))[0])
-            pieces = [(0.0, e_star, "hi"), (e_star, 1.0, "lo")]
-            fits = [_fit(gen, B, K, choices, *piece)[0] for piece in pieces]
-            if all(f is not None for f in fits):
-                table = [{"lo": lo, "hi": hi, "edge": edge, "coef": f} for (lo, hi, edge), f in zip(pieces, fits)]
+        table = make()
         cache.store("run_time_table", key, json.dumps(table))
     else:
         table = json.loads(stored)
     _TABLES[key] = None if table is None else [{**p, "coef": {k: np.array(v) for k, v in p["coef"].items()}}
                                                for p in table]
     return _TABLES[key]
+
+
+def _table(gen, B: float, K: float, choices: dict, build: bool = True) -> list | None:
+    """Chebyshev tables in epsilon of every solve() result, at mu = inf and one (B, K), as
+    pieces [{"lo", "hi", "edge", "coef"}]: solved once at the interpolation points, then
+    kept (:func:`_stored`).
+
+    One piece on [0, 1] where that converges.  The constant distribution with Enskog's
+    rate has R crossing 1 at some eps*, where the averages are not analytic in R (a
+    single table would be good to only 1e-7): two pieces then, split at eps* (where
+    R = 1, Chandrupatla's method on the solve), each in the variable u of
+    :func:`_nodes_to_eps` (coefficients below 1e-15 by degree 55).  None where neither
+    converges, or where no table is stored yet and ``build`` is false."""
+
+    def make():
+        coef, R = _fit(gen, B, K, choices, 0.0, 1.0, "none")
+        if coef is not None:
+            return [{"lo": 0.0, "hi": 1.0, "edge": "none", "coef": coef}]
+        if not (np.isfinite(R).all() and R.max() > 1 > R.min()):
+            return None
+
+        def past_one(e, i):  # 1 - R(eps): increasing in eps
+            return 1 - solve(gen, e, np.full(e.size, np.inf), np.full(e.size, K), np.full(e.size, B), **choices)["R"]
+
+        e_star = float(_chandrupatla(past_one, np.array([0.0]), np.array([1.0]))[0])
+        pieces = [(0.0, e_star, "hi"), (e_star, 1.0, "lo")]
+        fits = [_fit(gen, B, K, choices, *piece)[0] for piece in pieces]
+        if any(f is None for f in fits):
+            return None
+        return [{"lo": lo, "hi": hi, "edge": edge, "coef": f} for (lo, hi, edge), f in zip(pieces, fits)]
+
+    return _stored("epsilon", gen, B, K, choices, build, make)
+
+
+#: the averages odd in R (shear reversed): a plane table holds them divided by R, since
+#: R itself is not analytic where it vanishes
+ODD = ("dM1", "dM1_sin")
+#: Chebyshev degrees in epsilon and in the cone angle phi of the plane tables (finite mu)
+PLANE_DEGREE = (39, 27)
+#: R below which a plane table's value is not used (R^2 is tabled to about 5e-16
+#: absolute: near eps = 1, mu = 0, where R -> 0, its relative error would grow)
+PLANE_R_MIN = 0.05
+
+
+def cone_angle(gen, eps, mu, K, B) -> np.ndarray:
+    """phi in [0, pi/2], tan phi = mu b / a: the sticking cone's half-angle (pi/2 at mu = inf)."""
+    cphi, sphi = cone(gen, eps, mu, K, B)
+    return np.arctan2(sphi, cphi)
+
+
+def _plane(gen, B: float, K: float, choices: dict, build: bool = True) -> list | None:
+    """A Chebyshev table in (epsilon, phi) (:func:`cone_angle`) over [0, 1] x [0, pi/2] of
+    R^2, the averages even in R and those odd in R (:data:`ODD`) divided by R, with the
+    mean spins, at one (B, K): the mean-spin closure at any mu (kept as :func:`_stored`;
+    None where it does not converge).
+
+    With the mean spins eq 14 does not involve w, and these are analytic in
+    (epsilon, phi) over the whole square, mu = 0 and mu = inf included: at B = 0,
+    K = 1/2 their coefficients fall below 1e-15 relative by degree 20 in both variables
+    (38 for R^2 in epsilon, its solve's rounding).  R itself is not: R -> 0 like a
+    square root where eps -> 1 and mu -> 0, and with it dM1.  Solved at the
+    40 x 28 interpolation points (PLANE_DEGREE): about 4 s for the constant
+    distribution, 20 s for the Maxwellian.  w (eq 9) is not tabled: it
+    has kinks in (epsilon, phi) where the apex of the same-sign spin pairs leaves the
+    circle (R + w = 1), see :func:`outputs`."""
+
+    def make():
+        te, tp = (_chebyshev_points(d) for d in PLANE_DEGREE)
+        e, phi = (a.ravel() for a in np.meshgrid((te + 1) / 2, np.pi / 4 * (tp + 1), indexing="ij"))
+        a, b = gen.contact(e, K, B)
+        mu = np.tan(phi) * a / b  # phi inside (0, pi/2): the first-kind points miss the ends
+        n = e.size
+        sol = solve(gen, e, mu, np.full(n, K), np.full(n, B), spin=False, **choices)
+        R = sol.pop("R")
+        values = {"R2": R * R, **{k: v / R if k in ODD else v for k, v in sol.items()}}
+        if not all(np.isfinite(v).all() for v in values.values()):
+            return None
+        coef = {}
+        for k, v in values.items():
+            in_eps = np.polynomial.chebyshev.chebfit(te, v.reshape(te.size, tp.size), PLANE_DEGREE[0])
+            coef[k] = np.polynomial.chebyshev.chebfit(tp, in_eps.T, PLANE_DEGREE[1]).T  # [eps degree, phi degree]
+        if not all(_converged(c) for c in coef.values()):
+            return None
+        return [{"coef": {k: _trimmed2(c) for k, c in coef.items()}}]
+
+    return _stored("plane", gen, B, K, choices, build, make)
+
+
+def _plane_values(table: list, e: np.ndarray, phi: np.ndarray, keys) -> dict:
+    """The plane table's values at (e, phi) (1-D arrays): sum c_jk T_j(2e - 1) T_k(4 phi/pi - 1)
+    as one matrix product per key and chunk of points."""
+    coef = table[0]["coef"]
+    out = {k: np.empty(e.shape) for k in keys}
+    nx = max(coef[k].shape[0] for k in keys)
+    ny = max(coef[k].shape[1] for k in keys)
+    for s in range(0, e.size, 16384):
+        Tx = np.polynomial.chebyshev.chebvander(2 * e[s:s + 16384] - 1, nx - 1)
+        Ty = np.polynomial.chebyshev.chebvander(4 / np.pi * phi[s:s + 16384] - 1, ny - 1)
+        for k in keys:
+            c = coef[k]
+            out[k][s:s + 16384] = np.einsum("ij,ij->i", Tx[:, :c.shape[0]] @ c, Ty[:, :c.shape[1]])
+    return out
 
 
 def _table_values(table: list, e: np.ndarray, keys) -> dict:
@@ -677,24 +791,86 @@ def _source_hash() -> str:
     return hashlib.sha256(Path(__file__).read_bytes()).hexdigest()
 
 
+def _trimmed2(c: np.ndarray) -> list:
+    """A 2-D series cut to the last row and column holding a coefficient above 1e-15 of the largest."""
+    big = np.argwhere(np.abs(c) > 1e-15 * np.abs(c).max())
+    return c[: big[:, 0].max() + 1, : big[:, 1].max() + 1].tolist() if big.size else [[0.0]]
+
+
 def _trimmed(c: np.ndarray) -> list:
     """The coefficients up to the last above 1e-15 of the largest (the rest is the solve's rounding)."""
     big = np.nonzero(np.abs(c) > 1e-15 * np.abs(c).max())[0]
     return c[: big[-1] + 1].tolist() if big.size else [0.0]
 
 
+#: the outputs of :func:`outputs` that need eq 9 (w), which the plane tables do not hold
+SPIN_OUTPUTS = ("w_prime", "Tr_over_Tt")
+
+
+def _distinct(flat: list) -> tuple[np.ndarray, np.ndarray]:
+    """(unique rows of the columns ``flat`` = (eps, mu, K, B), inverse): by epsilon alone
+    where mu, K, B are single values, by (eps, mu) as complex numbers where K, B are (a
+    sort of 1-D values: several times faster than rows), else by rows."""
+    eps, mu, K, B = flat
+    if all(a.min() == a.max() for a in (K, B)):
+        if mu.min() == mu.max():
+            ue, inverse = np.unique(eps, return_inverse=True)
+            return np.stack([ue] + [np.full(ue.size, a[0]) for a in flat[1:]], axis=-1), inverse
+        z = eps.astype(complex)
+        z.imag = mu  # (not eps + 1j * mu: 1j * inf has a NaN real part)
+        uz, inverse = np.unique(z, return_inverse=True)
+        return np.stack([uz.real, uz.imag] + [np.full(uz.size, a[0]) for a in flat[2:]], axis=-1), inverse
+    return np.unique(np.stack(flat, axis=-1), axis=0, return_inverse=True)
+
+
+def _per_law(gen, e, m, k, b, choices: dict, enskog: bool, spin: bool) -> dict:
+    """R, w (if ``spin``) and the averages at distinct (e, m, k, b): from a table where one
+    applies (see :func:`outputs`), else by :func:`solve`."""
+    needed = ("R", "dM1", "dM2", "dE") + (("flux", "dM1_sin", "dM2_sin") if enskog else ())
+    one_law = e.size > 0 and (k.min() == k.max()) and (b.min() == b.max()) and b[0] < 1 and not np.isnan(e).any()
+    build = e.size >= TABLE_MIN_DISTINCT
+    if one_law and np.isinf(m).all():
+        table = _table(gen, float(b[0]), float(k[0]), choices, build=build)
+        return solve(gen, e, m, k, b, spin=spin, **choices) if table is None else \
+            _table_values(table, e, needed[1:] + ("R", "w"))
+    plane = None
+    # (the constant distribution with Enskog's rate is left out: its R crosses 1 along a
+    # curve in the plane, where the averages are not analytic)
+    if (one_law and choices["spins"] == "mean" and not np.isnan(m).any()
+            and not (choices["distribution"] == "constant" and enskog)):
+        plane = _plane(gen, float(b[0]), float(k[0]), choices, build=build)
+    if plane is None:
+        return solve(gen, e, m, k, b, spin=spin, **choices)
+    at = _plane_values(plane, e, cone_angle(gen, e, m, k, b), ("R2",) + needed[1:])
+    at["R"] = np.sqrt(np.maximum(at.pop("R2"), 0.0))
+    for key in ODD:
+        if key in at:
+            at[key] *= at["R"]
+    low = np.nonzero(at["R"] < PLANE_R_MIN)[0]  # near eps = 1, mu = 0: solved
+    if low.size:
+        direct = solve(gen, e[low], m[low], k[low], b[low], spin=False, **choices)
+        for key in needed:
+            at[key][low] = direct[key]
+    if spin:
+        at["w"] = steady_spins(averages_for(gen, e, m, k, b), at["R"])
+    return at
+
+
 def outputs(eps, C, Co, mu, B, K, weighting="uniform", spins="mean", distribution="constant",
-            rate="free_path") -> dict:
+            rate="free_path", names=None) -> dict:
     """The constitutive relations with Walton's law and the closure choices (units of
-    roughdisks.evaluate); arrays already broadcast to one shape.
+    roughdisks.evaluate); arrays already broadcast to one shape; ``names``: the outputs
+    wanted (None: all; w_prime and Tr_over_Tt cost the eq 9 solve, the rest not).
 
     Everything but the stresses depends on (epsilon, mu, B, K) alone, so it is found
-    once per distinct set and gathered; the stresses then take C point by point.  A
-    batch at mu = inf with one (B < 1, K) is evaluated from a Chebyshev table in
-    epsilon (agrees with the direct solve to about 1e-13, see tests) where one is
-    stored, in memory or on disk, or where the batch has at least TABLE_MIN_DISTINCT
-    distinct epsilon (the table is then built and stored); any other by solving once
-    per distinct set."""
+    once per distinct set and gathered; the stresses then take C point by point.  For
+    a batch with one (B < 1, K) the per-law values come from Chebyshev tables, kept in
+    memory and on disk, where one is stored or the batch has at least
+    TABLE_MIN_DISTINCT distinct sets (the table is then built): at mu = inf a table in
+    epsilon of everything (:func:`_table`); at other mu, with the mean spins, a table in
+    (epsilon, phi) of R and the averages (:func:`_plane`), w then by eq 9 at that R.
+    Both agree with the direct solve to about 1e-13 (see tests).  Otherwise solved
+    once per distinct set."""
     if distribution == "maxwellian":  # the closed-form half-plane where nothing slides
         base = "maxwell" if np.all(np.isinf(np.asarray(mu))) else "maxwell_walton"
     else:
@@ -702,27 +878,19 @@ def outputs(eps, C, Co, mu, B, K, weighting="uniform", spins="mean", distributio
     gen = importlib.import_module(f"roughdisks.generated.{base}{'_flux' if weighting == 'flux' else ''}")
     eps, C, mu, B, K = np.broadcast_arrays(*(np.asarray(a, dtype=float) for a in (eps, C, mu, B, K)))
     choices = {"spins": spins, "distribution": distribution, "rate": rate}
-    flat = [a.ravel() for a in (eps, mu, K, B)]
-    one_law = eps.size > 0 and all(a.min() == a.max() for a in flat[1:])  # one (mu, K, B): sort epsilon alone
-    if one_law:
-        ue, inverse = np.unique(flat[0], return_inverse=True)
-        unique = np.stack([ue] + [np.full(ue.size, a[0]) for a in flat[1:]], axis=-1)
+    spin = names is None or any(n in SPIN_OUTPUTS for n in names)
+    if eps.size:
+        unique, inverse = _distinct([a.ravel() for a in (eps, mu, K, B)])
     else:
-        unique, inverse = np.unique(np.stack(flat, axis=-1), axis=0, return_inverse=True)
+        unique, inverse = np.empty((0, 4)), np.empty(0, dtype=int)
     e, m, k, b = unique.T
-    table = None
-    if one_law and np.isinf(m[0]) and b[0] < 1 and not np.isnan(e).any():
-        # a stored table serves any batch; a new one is built for a large batch only
-        table = _table(gen, float(b[0]), float(k[0]), choices, build=e.size >= TABLE_MIN_DISTINCT)
-    if table is not None:
-        needed = ("R", "w", "dM1", "dM2", "dE") + (("flux", "dM1_sin", "dM2_sin") if rate == "enskog" else ())
-        at = _table_values(table, e, needed)
-    else:
-        at = solve(gen, e, m, k, b, **choices)
+    at = _per_law(gen, e, m, k, b, choices, rate == "enskog", spin)
     R = at["R"]
     per_law = {"R": R, "v_prime": 1 / (2 * np.sqrt(2) * R),  # v' / (D gamma)
-               "w_prime": at["w"] / (2 * R), "delta_M1": at["dM1"] / (2 * R),  # per m D gamma
-               "delta_M2": at["dM2"] / (2 * R), "delta_E": at["dE"] / (4 * R * R), "Tr_over_Tt": k * at["w"] ** 2 / 2}
+               "delta_M1": at["dM1"] / (2 * R), "delta_M2": at["dM2"] / (2 * R),  # per m D gamma
+               "delta_E": at["dE"] / (4 * R * R)}
+    if spin:
+        per_law.update(w_prime=at["w"] / (2 * R), Tr_over_Tt=k * at["w"] ** 2 / 2)
     if rate == "enskog":
         # T21 = n^2 g0 D^2 int_0^pi dtheta sin(theta) <(V_AN)+ J_1> (n = 4C/(pi D^2)); with the
         # averages above, int_0^pi <(V_AN)+ J_1 sin> = flux dM1_sin / (2 pi), so
