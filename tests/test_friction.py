@@ -686,6 +686,12 @@ def test_finite_mu_batches_use_a_plane_table_that_agrees_with_the_direct_solve(k
         m.setattr(friction, "steady_spins", refuse)
         fast = roughdisks.evaluate(eps[:5], C[:5], mu=mu[:5], outputs=stresses, **kw)
         assert fast.w_prime is None
+        if "weighting" not in kw and "distribution" not in kw:  # w' too, where R + w <= 1 (uniform weighting)
+            low = roughdisks.evaluate([0.9, 0.5, 0.2], 0.5, mu=[0.1, 0.05, 0.01], **kw)
+    if "weighting" not in kw and "distribution" not in kw:
+        monkeypatch.setattr(friction, "_plane", lambda *a, **k: None)
+        direct_low = roughdisks.evaluate([0.9, 0.5, 0.2], 0.5, mu=[0.1, 0.05, 0.01], **kw)
+        np.testing.assert_allclose(low.w_prime, direct_low.w_prime, rtol=1e-12)
     monkeypatch.setattr(friction, "_plane", lambda *a, **k: None)
     direct = roughdisks.evaluate(eps, C, mu=mu, **kw)
     for k in OUTPUTS:
@@ -710,3 +716,19 @@ def test_the_plane_table_is_left_out_where_R_crosses_one():
     finally:
         friction._plane = real
     assert calls == [] and np.isfinite(res.v_prime).all() and gen.MODEL == "walton_flux"
+
+
+def test_eq9_average_is_linear_in_w_squared_while_the_apex_is_inside():
+    """Under the uniform weighting the eq 9 average of a same-sign pair is linear in
+    W = w^2 for R + w <= 1 (what the plane tables use to give w' in closed form there),
+    by mpmath; under the flux weighting it is not (the module's own quadrature, 1e-2 off
+    a line: so the check can fail)."""
+    R, eps, mu, B, K = 0.45, 0.7, 0.3, -0.2, 0.4
+    ws = [(1 - R) * x for x in (0.0, 0.5, 0.95)]
+
+    def off_line(S):
+        return abs((S[0] + (S[1] - S[0]) / ws[1] ** 2 * ws[2] ** 2) / S[2] - 1)
+
+    assert off_line([mp_walton_averages(R, eps, mu, B, K, w, (1, 1), dps=12)["spin"] for w in ws]) < 1e-12
+    flux = importlib.import_module("roughdisks.generated.walton_flux")
+    assert off_line([spin_pair(R, w, eps, mu, K, B, (1, 1), gen=flux) for w in ws]) > 1e-3

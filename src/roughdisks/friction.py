@@ -729,6 +729,11 @@ def _plane(gen, B: float, K: float, choices: dict, build: bool = True) -> list |
         sol = solve(gen, e, mu, np.full(n, K), np.full(n, B), spin=False, **choices)
         R = sol.pop("R")
         values = {"R2": R * R, **{k: v / R if k in ODD else v for k, v in sol.items()}}
+        if gen.MODEL == "walton":  # eq 9 is linear in W while the apex stays inside (:func:`_spins_inside`)
+            at, i = averages_for(gen, e, mu, np.full(n, K), np.full(n, B)), np.arange(n)
+            S0, half = at.spin(R, 0 * R, i), ((1 - R) / 2) ** 2
+            values["spin0"] = S0 / phi**2
+            values["spin_gap"] = (half - at.spin(R, (1 - R) / 2, i) + S0) / half / phi
         if not all(np.isfinite(v).all() for v in values.values()):
             return None
         coef = {}
@@ -852,8 +857,35 @@ def _per_law(gen, e, m, k, b, choices: dict, enskog: bool, spin: bool) -> dict:
         for key in needed:
             at[key][low] = direct[key]
     if spin:
-        at["w"] = steady_spins(averages_for(gen, e, m, k, b), at["R"])
+        at["w"] = _spins_inside(plane, e, m, b, at["R"], cone_angle(gen, e, m, k, b))
+        at["w"][low] = np.nan  # (solved there, like R)
+        rest = np.nonzero(np.isnan(at["w"]) & (m > 0))[0]
+        if rest.size:
+            at["w"][rest] = steady_spins(averages_for(gen, e[rest], m[rest], k[rest], b[rest]), at["R"][rest])
     return at
+
+
+def _spins_inside(plane: list, e, m, b, R, phi) -> np.ndarray:
+    """w of eq 9 from a plane table where the steady spins keep the cone's apex inside the
+    circle for every theta (R + w <= 1), NaN elsewhere (and where there is no torque).
+
+    With the constant distribution and the uniform weighting the eq 9 average of every
+    sign pair is linear in W = w^2 as long as R + w <= 1 (to 2e-14 in 400 random cases
+    of (eps, mu, B, K, w), and exactly by mpmath in a test; not so under the flux
+    weighting), though the sticking and sliding pieces move with w: S(W) = S0 + S1 W
+    with S0 = S(0), S1 from S((1 - R)^2 / 4).  S0 ~ phi^2 and 1 - S1 ~ phi as mu -> 0, so
+    S0 / phi^2 and (1 - S1) / phi are tabled (analytic in (epsilon, phi)), and
+    W = phi (S0 / phi^2) / ((1 - S1) / phi) keeps its digits at small mu.  That is the
+    root where it is at most (1 - R)^2: the low-friction side of the curve R + w = 1
+    (mu below 0.05 at eps = 0, 0.35 at 0.8, 1.8 at 1 for B = 0, K = 1/2)."""
+    w = np.full(R.shape, np.nan)
+    if "spin0" not in plane[0]["coef"]:
+        return w
+    c = _plane_values(plane, e, phi, ("spin0", "spin_gap"))
+    W = phi * c["spin0"] / c["spin_gap"]
+    inside = (m > 0) & (b < 1) & (W >= 0) & (W <= (1 - R) ** 2)
+    w[inside] = np.sqrt(W[inside])
+    return w
 
 
 def outputs(eps, C, Co, mu, B, K, weighting="uniform", spins="mean", distribution="constant",
