@@ -30,7 +30,9 @@ numbers is done here:
    secant in w^2 (coupled, with fluctuating spins); once per distinct
    (epsilon, mu, B, K).
 6. :func:`outputs` -- the constitutive relations, free-path or Enskog stresses;
-   a large batch at mu = inf from Chebyshev tables in epsilon (:func:`_table`).
+   a large batch at mu = inf from Chebyshev tables in epsilon (:func:`_table`), at
+   finite mu with the mean spins from tables in (epsilon, cone angle) of R and the
+   averages (:func:`_plane`) and of w where they hold it (:func:`_tabled_spins`).
 
 Units inside: sqrt(2) v' = 1 and D = 1, so D gamma = 2 R and w = w' D / (sqrt(2) v').
 """
@@ -507,14 +509,15 @@ def averages_for(gen, eps, mu, K, B) -> Averages:
     return cls(gen, *(np.asarray(a, dtype=float) for a in (eps, mu, K, B)))
 
 
-def steady_spins(at: Averages, R) -> np.ndarray:
-    """w solving eq 9 with the mean spins at R (every point of ``at``): NaN where collisions
-    exert no torque (mu = 0 or B = 1: eq 9 leaves w' free) or R is NaN."""
+def steady_spins(at: Averages, R, start=None) -> np.ndarray:
+    """w solving eq 9 with the mean spins at R (every point of ``at``), the iteration from
+    W = ``start`` (else 0): NaN where collisions exert no torque (mu = 0 or B = 1: eq 9
+    leaves w' free) or R is NaN."""
     torque = (at.mu > 0) & (at.B < 1) & ~np.isnan(R)
     W = np.full(R.shape, np.nan)
     i = np.nonzero(torque)[0]
     if i.size:
-        W[i] = _spin_fixed_point(at, R[i], points=i)
+        W[i] = _spin_fixed_point(at, R[i], start=None if start is None else start[i], points=i)
     return np.sqrt(W)
 
 
@@ -723,44 +726,111 @@ def _plane(gen, B: float, K: float, choices: dict, build: bool = True) -> list |
     def make():
         te, tp = (_chebyshev_points(d) for d in PLANE_DEGREE)
         e, phi = (a.ravel() for a in np.meshgrid((te + 1) / 2, np.pi / 4 * (tp + 1), indexing="ij"))
-        a, b = gen.contact(e, K, B)
-        mu = np.tan(phi) * a / b  # phi inside (0, pi/2): the first-kind points miss the ends
         n = e.size
-        sol = solve(gen, e, mu, np.full(n, K), np.full(n, B), spin=False, **choices)
+        mu, Ks, Bs = _mu_at(gen, e, phi, K, B), np.full(n, K), np.full(n, B)
+        sol = solve(gen, e, mu, Ks, Bs, spin=False, **choices)
         R = sol.pop("R")
         values = {"R2": R * R, **{k: v / R if k in ODD else v for k, v in sol.items()}}
-        if gen.MODEL == "walton":  # eq 9 is linear in W while the apex stays inside (:func:`_spins_inside`)
-            at, i = averages_for(gen, e, mu, np.full(n, K), np.full(n, B)), np.arange(n)
+        if gen.MODEL == "walton":  # eq 9 is linear in W while the apex stays inside (:func:`_tabled_spins`)
+            at, i = averages_for(gen, e, mu, Ks, Bs), np.arange(n)
             S0, half = at.spin(R, 0 * R, i), ((1 - R) / 2) ** 2
             values["spin0"] = S0 / phi**2
             values["spin_gap"] = (half - at.spin(R, (1 - R) / 2, i) + S0) / half / phi
-        if not all(np.isfinite(v).all() for v in values.values()):
+        coef = _fit2(values, te, tp)
+        if coef is None:
             return None
-        coef = {}
-        for k, v in values.items():
-            in_eps = np.polynomial.chebyshev.chebfit(te, v.reshape(te.size, tp.size), PLANE_DEGREE[0])
-            coef[k] = np.polynomial.chebyshev.chebfit(tp, in_eps.T, PLANE_DEGREE[1]).T  # [eps degree, phi degree]
-        if not all(_converged(c) for c in coef.values()):
-            return None
-        return [{"coef": {k: _trimmed2(c) for k, c in coef.items()}}]
+        table = [{"coef": coef}]
+        if gen.MODEL == "walton":
+            outside = _outside_fit(gen, [{"coef": {k: np.array(v) for k, v in coef.items()}}], K, B)
+            table += [outside] if outside is not None else []
+        return table
 
     return _stored("plane", gen, B, K, choices, build, make)
 
 
-def _plane_values(table: list, e: np.ndarray, phi: np.ndarray, keys) -> dict:
-    """The plane table's values at (e, phi) (1-D arrays): sum c_jk T_j(2e - 1) T_k(4 phi/pi - 1)
-    as one matrix product per key and chunk of points."""
-    coef = table[0]["coef"]
-    out = {k: np.empty(e.shape) for k in keys}
+def _mu_at(gen, e, phi, K, B):
+    """mu of the cone angle phi (inside (0, pi/2)) at eps: tan(phi) a / b."""
+    a, b = gen.contact(e, K, B)
+    return np.tan(phi) * a / b
+
+
+def _fit2(values: dict, te, tp) -> dict | None:
+    """2-D Chebyshev coefficients [x degree, y degree] of values at the tensor grid of
+    interpolation points te x tp (flattened with te outer), trimmed; None where some
+    value is not finite or some series has not converged."""
+    if not all(np.isfinite(v).all() for v in values.values()):
+        return None
+    coef = {}
+    for k, v in values.items():
+        in_x = np.polynomial.chebyshev.chebfit(te, v.reshape(te.size, tp.size), te.size - 1)
+        coef[k] = np.polynomial.chebyshev.chebfit(tp, in_x.T, tp.size - 1).T
+    if not all(_converged(c) for c in coef.values()):
+        return None
+    return {k: _trimmed2(c) for k, c in coef.items()}
+
+
+#: the outside table (R + w > 1): its epsilon range [OUTSIDE_EPS, 1] and degrees in
+#: (epsilon, u).  Below about eps = 0.34 (B = 0, K = 1/2) a second event appears (a cone
+#: edge touches the circle, w cos phi = 1 - R) in a lens of the plane whose fold would
+#: spoil the series; from 0.4 the coefficients fall below 1e-15 by degree 30 and 33
+OUTSIDE_EPS = 0.4
+OUTSIDE_DEGREE = (39, 43)
+
+
+def _first_outside(table: list, e: np.ndarray) -> np.ndarray:
+    """phi_1(e): the cone angle where the steady spins reach R + w = 1, from the tabled
+    closed form of :func:`_tabled_spins` (bisection: its W rises through (1 - R)^2)."""
+    lo, hi = np.full(e.shape, 1e-9), np.full(e.shape, np.pi / 2)
+    for _ in range(56):
+        mid = (lo + hi) / 2
+        c = _series2(table[0]["coef"], 2 * e - 1, 4 / np.pi * mid - 1, ("R2", "spin0", "spin_gap"))
+        below = mid * c["spin0"] / c["spin_gap"] < (1 - np.sqrt(c["R2"])) ** 2
+        lo, hi = np.where(below, mid, lo), np.where(below, hi, mid)
+    return (lo + hi) / 2
+
+
+def _outside_fit(gen, table: list, K: float, B: float) -> dict | None:
+    """The table of W = w^2 beyond the curve phi_1(eps) (R + w > 1), for eps in
+    [OUTSIDE_EPS, 1]: phi_1 as a Chebyshev series in eps, and W in (eps, u) with
+    phi = phi_1 + (pi/2 - phi_1) u^2, since W - its inside continuation grows like
+    (phi - phi_1)^(5/2) (the apex leaving the circle), analytic in u.  None where it does
+    not converge."""
+    te, tu = (_chebyshev_points(d) for d in OUTSIDE_DEGREE)
+    E = OUTSIDE_EPS + (1 - OUTSIDE_EPS) * (te + 1) / 2
+    phi1 = _first_outside(table, E)
+    curve = np.polynomial.chebyshev.chebfit(te, phi1, te.size - 1)
+    if not _converged(curve):
+        return None
+    u = (tu + 1) / 2
+    phi = (phi1[:, None] + (np.pi / 2 - phi1[:, None]) * u * u).ravel()
+    e = np.repeat(E, tu.size)
+    n = e.size
+    c = _plane_values(table, e, phi, ("R2", "spin0", "spin_gap"))  # R, and the start: W continued
+    at = averages_for(gen, e, _mu_at(gen, e, phi, K, B), np.full(n, K), np.full(n, B))
+    w = steady_spins(at, np.sqrt(c["R2"]), start=phi * c["spin0"] / c["spin_gap"])
+    coef = _fit2({"W": w * w}, te, tu)
+    return None if coef is None else {"lo": OUTSIDE_EPS, "coef": {"phi1": _trimmed(curve), **coef}}
+
+
+def _series2(coef: dict, x: np.ndarray, y: np.ndarray, keys) -> dict:
+    """sum c_jk T_j(x) T_k(y) of the 2-D series coef[key] at (x, y) (1-D arrays in [-1, 1]),
+    one matrix product per key and chunk of points."""
+    out = {k: np.empty(x.shape) for k in keys}
+    coef = {k: np.asarray(coef[k]) for k in keys}
     nx = max(coef[k].shape[0] for k in keys)
     ny = max(coef[k].shape[1] for k in keys)
-    for s in range(0, e.size, 16384):
-        Tx = np.polynomial.chebyshev.chebvander(2 * e[s:s + 16384] - 1, nx - 1)
-        Ty = np.polynomial.chebyshev.chebvander(4 / np.pi * phi[s:s + 16384] - 1, ny - 1)
+    for s in range(0, x.size, 16384):
+        Tx = np.polynomial.chebyshev.chebvander(x[s:s + 16384], nx - 1)
+        Ty = np.polynomial.chebyshev.chebvander(y[s:s + 16384], ny - 1)
         for k in keys:
             c = coef[k]
             out[k][s:s + 16384] = np.einsum("ij,ij->i", Tx[:, :c.shape[0]] @ c, Ty[:, :c.shape[1]])
     return out
+
+
+def _plane_values(table: list, e: np.ndarray, phi: np.ndarray, keys) -> dict:
+    """The plane table's values at (e, phi) (1-D arrays)."""
+    return _series2(table[0]["coef"], 2 * e - 1, 4 / np.pi * phi - 1, keys)
 
 
 def _table_values(table: list, e: np.ndarray, keys) -> dict:
@@ -857,21 +927,26 @@ def _per_law(gen, e, m, k, b, choices: dict, enskog: bool, spin: bool) -> dict:
         for key in needed:
             at[key][low] = direct[key]
     if spin:
-        at["w"] = _spins_inside(plane, e, m, b, at["R"], cone_angle(gen, e, m, k, b))
-        at["w"][low] = np.nan  # (solved there, like R)
+        at["w"], start = _tabled_spins(plane, e, m, b, at["R"], cone_angle(gen, e, m, k, b))
+        at["w"][low] = np.nan  # solved there from W = 0, like R by the direct solve
+        if start is not None:
+            start[low] = 0.0
         rest = np.nonzero(np.isnan(at["w"]) & (m > 0))[0]
         if rest.size:
-            at["w"][rest] = steady_spins(averages_for(gen, e[rest], m[rest], k[rest], b[rest]), at["R"][rest])
+            at["w"][rest] = steady_spins(averages_for(gen, e[rest], m[rest], k[rest], b[rest]), at["R"][rest],
+                                         None if start is None else start[rest])
     return at
 
 
-def _spins_inside(plane: list, e, m, b, R, phi) -> np.ndarray:
-    """w of eq 9 from a plane table where the steady spins keep the cone's apex inside the
-    circle for every theta (R + w <= 1), NaN elsewhere (and where there is no torque).
+def _tabled_spins(plane: list, e, m, b, R, phi) -> tuple[np.ndarray, np.ndarray | None]:
+    """(w of eq 9, a start for its iteration) from a plane table of the constant
+    distribution with the uniform weighting: w in closed form where the steady spins
+    keep the cone's apex inside the circle for every theta (R + w <= 1), from the
+    outside table beyond (eps >= OUTSIDE_EPS), NaN elsewhere and where there is no
+    torque; the start is the closed form continued (within 3 % of W in the rest).
 
-    With the constant distribution and the uniform weighting the eq 9 average of every
-    sign pair is linear in W = w^2 as long as R + w <= 1 (to 2e-14 in 400 random cases
-    of (eps, mu, B, K, w), and exactly by mpmath in a test; not so under the flux
+    Inside, the eq 9 average of every sign pair is linear in W = w^2 (to 2e-14 in 400
+    random cases of (eps, mu, B, K, w), and by mpmath in a test; not so under the flux
     weighting), though the sticking and sliding pieces move with w: S(W) = S0 + S1 W
     with S0 = S(0), S1 from S((1 - R)^2 / 4).  S0 ~ phi^2 and 1 - S1 ~ phi as mu -> 0, so
     S0 / phi^2 and (1 - S1) / phi are tabled (analytic in (epsilon, phi)), and
@@ -880,12 +955,21 @@ def _spins_inside(plane: list, e, m, b, R, phi) -> np.ndarray:
     (mu below 0.05 at eps = 0, 0.35 at 0.8, 1.8 at 1 for B = 0, K = 1/2)."""
     w = np.full(R.shape, np.nan)
     if "spin0" not in plane[0]["coef"]:
-        return w
+        return w, None
     c = _plane_values(plane, e, phi, ("spin0", "spin_gap"))
     W = phi * c["spin0"] / c["spin_gap"]
-    inside = (m > 0) & (b < 1) & (W >= 0) & (W <= (1 - R) ** 2)
+    torque = (m > 0) & (b < 1)
+    inside = torque & (W >= 0) & (W <= (1 - R) ** 2)
     w[inside] = np.sqrt(W[inside])
-    return w
+    if len(plane) > 1:
+        piece = plane[1]
+        lo = piece["lo"]
+        i = np.nonzero(torque & ~inside & (e >= lo))[0]
+        x = 2 * (e[i] - lo) / (1 - lo) - 1
+        phi1 = np.polynomial.chebyshev.chebval(x, piece["coef"]["phi1"])
+        u = np.sqrt(np.clip((phi[i] - phi1) / (np.pi / 2 - phi1), 0.0, 1.0))
+        w[i] = np.sqrt(np.maximum(_series2(piece["coef"], x, 2 * u - 1, ("W",))["W"], 0.0))
+    return w, np.maximum(W, 0.0)
 
 
 def outputs(eps, C, Co, mu, B, K, weighting="uniform", spins="mean", distribution="constant",

@@ -10,6 +10,7 @@ timeit runs in this process; the machine is stated in the report.
 
 from __future__ import annotations
 
+import importlib
 import os
 import platform
 import statistics
@@ -44,12 +45,15 @@ class Settings:
     mc_sizes: tuple = (10**4, 10**6)
     quadrature_eps: tuple = (0.8,)
     derive_repeats: int = 3
+    #: time the mean-spin closure choices at finite mu too (each builds its plane table)
+    finite_mu_closures: bool = True
     friction_points: int = 10**5
     friction_distinct: int = 300
 
 
 QUICK = Settings(points=10**4, repeats=3, scalar_calls=200, grid=11, mc_sizes=(10**3, 10**4),
-                 quadrature_eps=(), derive_repeats=0, friction_points=10**3, friction_distinct=10)
+                 quadrature_eps=(), derive_repeats=0, friction_points=10**3, friction_distinct=10,
+                 finite_mu_closures=False)
 
 
 @dataclass
@@ -252,24 +256,52 @@ def machine() -> str:
             f"numpy {np.__version__}, sympy {sympy.__version__}, {time.strftime('%Y-%m-%d')}")
 
 
+#: the outputs that need no eq 9 solve with Walton's law (all but w_prime, Tr_over_Tt)
+STRESSES = ("v_prime", "R", "T21_star", "T22_star", "delta_M1", "delta_M2", "delta_E")
+
+
 def friction_measures(s: Settings, rng) -> dict:
     """Walton's law (evaluate(model="exact", mu=...)): time against exact on the same
-    points, with at most 100 distinct (eps, mu) and with all distinct; its error at
+    points, with at most 100 distinct (eps, mu) and with all distinct, all outputs and
+    the stresses alone (STRESSES: no eq 9), after a first call (which builds or loads
+    the plane table); the table's build time in an empty cache; its error at
     mu = 1e300 against exact (the infinite-friction limit)."""
+    from . import friction
+
     n, m = s.friction_points, s.friction_distinct
     eps, C = rng.uniform(0, 1, n), rng.uniform(0.05, 0.85, n)
     combos = rng.integers(0, 100, n)
     eps100, mu100 = rng.uniform(0, 1, 100)[combos], 10 ** rng.uniform(-2, 1, 100)[combos]
-    mu_m = 10 ** rng.uniform(-2, 1, m)
+    mu_n = 10 ** rng.uniform(-2, 1, n)
+    old = os.environ.get("ROUGHDISKS_CACHE_DIR")
+    with tempfile.TemporaryDirectory() as empty:  # the build, timed in an empty cache (kept in memory after)
+        os.environ["ROUGHDISKS_CACHE_DIR"] = empty
+        friction._TABLES.clear()
+        t0 = time.perf_counter()
+        evaluate(eps100, C, model="exact", mu=mu100, outputs=STRESSES)
+        t_build = time.perf_counter() - t0
+    os.environ.pop("ROUGHDISKS_CACHE_DIR") if old is None else os.environ.update(ROUGHDISKS_CACHE_DIR=old)
+    evaluate(eps100, C, model="exact", mu=mu100)  # the first call
     t_exact = median_time(lambda: evaluate(eps, C, model="exact"), 1, s.repeats)
     t_100 = median_time(lambda: evaluate(eps100, C, model="exact", mu=mu100), 1, max(1, s.repeats // 2))
+    t_100s = median_time(lambda: evaluate(eps100, C, model="exact", mu=mu100, outputs=STRESSES), 1, s.repeats)
+    t_ns = median_time(lambda: evaluate(eps, C, model="exact", mu=mu_n, outputs=STRESSES), 1, s.repeats)
     t_exact_m = median_time(lambda: evaluate(eps[:m], C[:m], model="exact"), 10, s.repeats)
-    t_m = median_time(lambda: evaluate(eps[:m], C[:m], model="exact", mu=mu_m), 1, max(1, s.repeats // 2))
+    t_m = median_time(lambda: evaluate(eps[:m], C[:m], model="exact", mu=mu_n[:m]), 1, max(1, s.repeats // 2))
+    # the share of those points whose w' eq 9 solves (beyond the tables: eps < OUTSIDE_EPS, R + w > 1)
+    gen = importlib.import_module("roughdisks.generated.walton")
+    plane = friction._plane(gen, 0.0, 0.5, {"spins": "mean", "distribution": "constant", "rate": "free_path"})
+    e_m, mu_m, zero = eps[:m], mu_n[:m], np.zeros(m)
+    R = evaluate(e_m, 0.5, model="exact", mu=mu_m, outputs=("R",)).R
+    w, _ = friction._tabled_spins(plane, e_m, mu_m, zero, R, friction.cone_angle(gen, e_m, mu_m, zero + 0.5, zero))
+    solved = np.isnan(w)
     grid = np.linspace(0, 1, s.grid)
     ref, lim = evaluate(grid, 0.5, model="exact"), evaluate(grid, 0.5, model="exact", mu=1e300, B=1e-300)
     err = max(float(np.max(np.abs(getattr(lim, o) / getattr(ref, o) - 1))) for o in OUTPUTS)
     return {"n": n, "m": m, "t_exact": t_exact / n, "t_100": t_100 / n, "ratio_100": t_100 / t_exact,
-            "t_distinct": t_m / m, "ratio_distinct": t_m / t_exact_m, "err_limit": err}
+            "t_100s": t_100s / n, "ratio_100s": t_100s / t_exact, "t_ns": t_ns / n, "ratio_ns": t_ns / t_exact,
+            "t_distinct": t_m / m, "ratio_distinct": t_m / t_exact_m, "err_limit": err, "t_build": t_build,
+            "solved": float(solved.mean())}
 
 
 #: the closure choices timed by :func:`closure_measures` (issue 13): name -> evaluate keywords
@@ -285,17 +317,24 @@ CLOSURES = {
 
 
 def closure_measures(s: Settings, rng) -> dict:
-    """The closure choices at mu = inf: time on friction_points points sharing 100 values of
-    epsilon, after a first call (which builds the run-time tables), against exact on the
-    same points: {name: (s per point, x exact)}."""
+    """The closure choices: time on friction_points points sharing 100 values of epsilon at
+    mu = inf, and (the mean-spin choices, which the plane tables serve) sharing 100
+    distinct (epsilon, mu), after a first call (which builds the run-time tables),
+    against exact on the same points: {name: (s per point, x exact, at finite mu or None)}."""
     n = s.friction_points
-    eps, C = rng.uniform(0, 1, 100)[rng.integers(0, 100, n)], rng.uniform(0.05, 0.85, n)
+    pick = rng.integers(0, 100, n)
+    eps, C = rng.uniform(0, 1, 100)[pick], rng.uniform(0.05, 0.85, n)
+    mu = 10 ** rng.uniform(-2, 1, 100)[pick]
     t_exact = median_time(lambda: evaluate(eps, C, model="exact"), 1, s.repeats)
     out = {}
     for name, kw in CLOSURES.items():
         evaluate(eps, C, **kw)
         t = median_time(lambda kw=kw: evaluate(eps, C, **kw), 1, s.repeats)
-        out[name] = (t / n, t / t_exact)
+        finite = None
+        if s.finite_mu_closures and kw["model"] == "exact" and "spins" not in kw:
+            evaluate(eps, C, mu=mu, **kw)
+            finite = median_time(lambda kw=kw: evaluate(eps, C, mu=mu, **kw), 1, s.repeats) / t_exact
+        out[name] = (t / n, t / t_exact, finite)
     return out
 
 
@@ -334,23 +373,36 @@ def render_markdown(rows, tg, dt, s: Settings, others=(), friction=None, closure
     if friction:
         fr = friction
         lines += ["", "## Friction: Walton's law at run time", "",
-                  "`evaluate(eps, C, model=\"exact\", mu=..., B=..., K=...)` (roughdisks.friction): eq 14 and "
-                  "eq 9 solved once per distinct (eps, mu, B, K), by theta quadrature of the generated alpha "
-                  "integrals. Times per point, vectorised, medians; × `exact` on the same points.", "",
+                  "`evaluate(eps, C, model=\"exact\", mu=..., B=..., K=...)` (roughdisks.friction). With the "
+                  "mean spins, R and the averages come from a Chebyshev table in (ε, cone angle φ), and w′ from "
+                  "its closed form where R + w ≤ 1 or from a second table beyond that curve for ε ≥ 0.4; eq 9 is "
+                  "solved for the rest. The tables are built once per (B, K, choices) and kept on disk "
+                  f"(build in an empty cache: {fr['t_build']:.0f} s). Times per point, vectorised, medians, after a "
+                  "first call; × `exact` on the same points. \"stresses\": `outputs=` without w_prime and "
+                  "Tr_over_Tt, which need no eq 9.", "",
                   "| case | ns/point | × `exact` |", "|---|---|---|",
                   f"| `exact`, μ = ∞ ({fr['n']:.0e} points) | {fr['t_exact'] * 1e9:.3g} | 1 |",
-                  f"| Walton, {fr['n']:.0e} points, 100 distinct (ε, μ) | {fr['t_100'] * 1e9:.3g} "
+                  f"| Walton, {fr['n']:.0e} points, 100 distinct (ε, μ), all outputs | {fr['t_100'] * 1e9:.3g} "
                   f"| {fr['ratio_100']:.3g} |",
-                  f"| Walton, {fr['m']} points, all distinct (ε, μ) | {fr['t_distinct'] * 1e9:.3g} "
+                  f"| Walton, {fr['n']:.0e} points, 100 distinct (ε, μ), stresses | {fr['t_100s'] * 1e9:.3g} "
+                  f"| {fr['ratio_100s']:.3g} |",
+                  f"| Walton, {fr['n']:.0e} points, all distinct (ε, μ), stresses | {fr['t_ns'] * 1e9:.3g} "
+                  f"| {fr['ratio_ns']:.3g} |",
+                  f"| Walton, {fr['m']} points, all distinct (ε, μ), all outputs | {fr['t_distinct'] * 1e9:.3g} "
                   f"| {fr['ratio_distinct']:.3g} |", "",
+                  f"Of those {fr['m']} points, {fr['solved']:.0%} have w′ by eq 9 solved (ε < 0.4 beyond the curve "
+                  "R + w = 1); the rest cost what the stresses cost.",
                   f"Infinite-friction limit: μ = 1e300 against `exact`, worst relative error over the outputs "
                   f"and {s.grid} values of ε: {fr['err_limit']:.2g}."]
     if closures:
         lines += ["", "## Closure choices", "",
                   f"μ = ∞, {s.friction_points:.0e} points sharing 100 values of ε, after a first call (which "
-                  "builds the run-time tables in ε); medians; × `exact` on the same points.", "",
-                  "| choice | ns/point | × `exact` |", "|---|---|---|"]
-        lines += [f"| {name} | {t * 1e9:.3g} | {ratio:.2g} |" for name, (t, ratio) in closures.items()]
+                  "builds the run-time tables in ε); medians; × `exact` on the same points. Last column: the "
+                  "same points with 100 distinct (ε, μ), μ in [0.01, 10], for the mean-spin choices (the plane "
+                  "tables; the constant distribution with Enskog's rate is solved).", "",
+                  "| choice | ns/point | × `exact` | × `exact`, finite μ |", "|---|---|---|---|"]
+        lines += [f"| {name} | {t * 1e9:.3g} | {ratio:.2g} | {'' if fin is None else f'{fin:.3g}'} |"
+                  for name, (t, ratio, fin) in closures.items()]
     lines += ["", "## Targets", "", "| measure | value | target |", "|---|---|---|"]
     for k, (v, t) in tg.items():
         lines.append(f"| {k} | {v:.3g} | {'' if t is None else f'≤ {t:g}'} |")
@@ -415,12 +467,14 @@ def run(out_dir: Path, s: Settings = Settings(), progress=print) -> list[Path]:
     tg = targets(s, rng)
     progress("friction (Walton's law) ...")
     fr = friction_measures(s, rng)
-    tg["Walton's law, ≤ 100 distinct (ε, μ): × exact"] = (fr["ratio_100"], 3)
-    tg["Walton's law, distinct points: × exact"] = (fr["ratio_distinct"], 50)
+    tg["Walton's law, ≤ 100 distinct (ε, μ), all outputs: × exact"] = (fr["ratio_100"], 3)
+    tg["Walton's law, distinct points, all outputs: × exact"] = (fr["ratio_distinct"], 50)
+    tg["Walton's law, ≤ 100 distinct (ε, μ), stresses: × exact"] = (fr["ratio_100s"], 3)
+    tg["Walton's law, distinct points, stresses: × exact"] = (fr["ratio_ns"], 50)
     progress("closure choices ...")
     cl = closure_measures(s, rng)
     tg["closure choices at μ = ∞, worst run-time choice: × exact"] = (
-        max(r for k, (_, r) in cl.items() if "generated" not in k), 3)
+        max(r for k, (_, r, _) in cl.items() if "generated" not in k), 3)
     tg["exact_flux (generated), 100 distinct ε: × exact"] = (cl["`exact_flux` (generated)"][1], 3)
     progress("derivation cost ...")
     dt = derive_times(s)
