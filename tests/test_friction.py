@@ -686,9 +686,12 @@ def test_finite_mu_batches_use_a_plane_table_that_agrees_with_the_direct_solve(k
         m.setattr(friction, "steady_spins", refuse)
         fast = roughdisks.evaluate(eps[:5], C[:5], mu=mu[:5], outputs=stresses, **kw)
         assert fast.w_prime is None
-        if "weighting" not in kw and "distribution" not in kw:  # w' too, where R + w <= 1 (uniform weighting)
+        # w' from the tables too: everywhere for the Maxwellian, where R + w <= 1 for the
+        # constant distribution with the uniform weighting
+        tabled_w = "distribution" in kw or "weighting" not in kw
+        if tabled_w:
             low = roughdisks.evaluate([0.9, 0.5, 0.2], 0.5, mu=[0.1, 0.05, 0.01], **kw)
-    if "weighting" not in kw and "distribution" not in kw:
+    if tabled_w:
         monkeypatch.setattr(friction, "_plane", lambda *a, **k: None)
         direct_low = roughdisks.evaluate([0.9, 0.5, 0.2], 0.5, mu=[0.1, 0.05, 0.01], **kw)
         np.testing.assert_allclose(low.w_prime, direct_low.w_prime, rtol=1e-12)

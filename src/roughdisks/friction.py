@@ -695,7 +695,7 @@ def _table(gen, B: float, K: float, choices: dict, build: bool = True) -> list |
 #: R itself is not analytic where it vanishes
 ODD = ("dM1", "dM1_sin")
 #: Chebyshev degrees in epsilon and in the cone angle phi of the plane tables (finite mu)
-PLANE_DEGREE = (39, 27)
+PLANE_DEGREE = (39, 31)
 #: R below which a plane table's value is not used (R^2 is tabled to about 5e-16
 #: absolute: near eps = 1, mu = 0, where R -> 0, its relative error would grow)
 PLANE_R_MIN = 0.05
@@ -718,10 +718,12 @@ def _plane(gen, B: float, K: float, choices: dict, build: bool = True) -> list |
     K = 1/2 their coefficients fall below 1e-15 relative by degree 20 in both variables
     (38 for R^2 in epsilon, its solve's rounding).  R itself is not: R -> 0 like a
     square root where eps -> 1 and mu -> 0, and with it dM1.  Solved at the
-    40 x 28 interpolation points (PLANE_DEGREE): about 4 s for the constant
-    distribution, 20 s for the Maxwellian.  w (eq 9) is not tabled: it
-    has kinks in (epsilon, phi) where the apex of the same-sign spin pairs leaves the
-    circle (R + w = 1), see :func:`outputs`."""
+    40 x 32 interpolation points (PLANE_DEGREE), once per (B, K, choices): 5 s for the
+    constant distribution under the flux weighting; with w (:func:`_tabled_spins`) 20 s
+    under the uniform weighting and 30 s for the Maxwellian.  For the constant
+    distribution w is not analytic in the plane: it has kinks where the apex of the
+    same-sign spin pairs leaves the circle (R + w = 1) and, below eps = 0.34, where a
+    cone edge touches it (w cos phi = 1 - R)."""
 
     def make():
         te, tp = (_chebyshev_points(d) for d in PLANE_DEGREE)
@@ -739,6 +741,9 @@ def _plane(gen, B: float, K: float, choices: dict, build: bool = True) -> list |
         coef = _fit2(values, te, tp)
         if coef is None:
             return None
+        if gen.MODEL.startswith("maxwell_walton"):  # Gaussian spins: W is smooth, W/phi tabled if it converges
+            w = steady_spins(averages_for(gen, e, mu, Ks, Bs), R)
+            coef.update(_fit2({"W_phi": w * w / phi}, te, tp) or {})
         table = [{"coef": coef}]
         if gen.MODEL == "walton":
             outside = _outside_fit(gen, [{"coef": {k: np.array(v) for k, v in coef.items()}}], K, B)
@@ -939,11 +944,14 @@ def _per_law(gen, e, m, k, b, choices: dict, enskog: bool, spin: bool) -> dict:
 
 
 def _tabled_spins(plane: list, e, m, b, R, phi) -> tuple[np.ndarray, np.ndarray | None]:
-    """(w of eq 9, a start for its iteration) from a plane table of the constant
-    distribution with the uniform weighting: w in closed form where the steady spins
-    keep the cone's apex inside the circle for every theta (R + w <= 1), from the
-    outside table beyond (eps >= OUTSIDE_EPS), NaN elsewhere and where there is no
-    torque; the start is the closed form continued (within 3 % of W in the rest).
+    """(w of eq 9, a start for its iteration, or None) from a plane table, NaN where the
+    table does not hold it and where there is no torque.
+
+    The Maxwellian (Gaussian spins smooth every edge): W / phi tabled over the whole
+    plane (W ~ phi as mu -> 0).  The constant distribution with the uniform weighting:
+    w in closed form where the steady spins keep the cone's apex inside the circle for
+    every theta (R + w <= 1), from the outside table beyond (eps >= OUTSIDE_EPS); the
+    start is the closed form continued (within 3 % of W in the rest).
 
     Inside, the eq 9 average of every sign pair is linear in W = w^2 (to 2e-14 in 400
     random cases of (eps, mu, B, K, w), and by mpmath in a test; not so under the flux
@@ -954,11 +962,15 @@ def _tabled_spins(plane: list, e, m, b, R, phi) -> tuple[np.ndarray, np.ndarray 
     root where it is at most (1 - R)^2: the low-friction side of the curve R + w = 1
     (mu below 0.05 at eps = 0, 0.35 at 0.8, 1.8 at 1 for B = 0, K = 1/2)."""
     w = np.full(R.shape, np.nan)
+    torque = (m > 0) & (b < 1)
+    if "W_phi" in plane[0]["coef"]:  # the Maxwellian: W = phi (W / phi) everywhere
+        W = phi * _plane_values(plane, e, phi, ("W_phi",))["W_phi"]
+        w[torque] = np.sqrt(np.maximum(W[torque], 0.0))
+        return w, None
     if "spin0" not in plane[0]["coef"]:
         return w, None
     c = _plane_values(plane, e, phi, ("spin0", "spin_gap"))
     W = phi * c["spin0"] / c["spin_gap"]
-    torque = (m > 0) & (b < 1)
     inside = torque & (W >= 0) & (W <= (1 - R) ** 2)
     w[inside] = np.sqrt(W[inside])
     if len(plane) > 1:
