@@ -230,6 +230,9 @@ def targets(s: Settings, rng) -> dict:
         t0 = time.perf_counter()
         evaluate(eps[:10], C[:10], model=model, backend="numba")
         compile_s = time.perf_counter() - t0
+        # one untimed call at full size first: the first large allocations of the nine
+        # outputs fault their pages in (the floor copies into arrays it already has)
+        evaluate(eps, C, model=model, backend="numba")
         t_numba = median_time(lambda m=model: evaluate(eps, C, model=m, backend="numba"), 1, s.repeats)
         numba_rows[f"numba {model} / memory floor (np.copyto of nine arrays)"] = (t_numba / t_floor, 2.5)
         numba_rows[f"numba {model}: first call in this process, compile or cached load (s)"] = (compile_s, None)
