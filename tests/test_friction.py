@@ -705,19 +705,16 @@ def test_finite_mu_batches_use_a_plane_table_that_agrees_with_the_direct_solve(k
     assert np.isnan(tabled.w_prime[-2]) and np.isfinite(tabled.T21_star[-2])  # mu = 0: no torque
 
 
-def test_the_plane_table_is_left_out_where_R_crosses_one():
+def test_the_plane_table_is_left_out_where_R_crosses_one(monkeypatch):
     """The constant distribution with Enskog's rate has R crossing 1 along a curve of the
     (epsilon, mu) plane: no plane table is built for it (a large batch is solved)."""
     gen = importlib.import_module("roughdisks.generated.walton_flux")
     calls = []
     real = friction._plane
-    try:
-        friction._plane = lambda *a, **k: calls.append(a) or real(*a, **k)
-        eps = np.linspace(0.2, 0.9, 64)
-        res = roughdisks.evaluate(eps, 0.5, model="exact", mu=np.linspace(0.1, 2, 64), weighting="flux",
-                                  rate="enskog", outputs=("v_prime",))
-    finally:
-        friction._plane = real
+    monkeypatch.setattr(friction, "_plane", lambda *a, **k: calls.append(a) or real(*a, **k))
+    eps = np.linspace(0.2, 0.9, 64)
+    res = roughdisks.evaluate(eps, 0.5, model="exact", mu=np.linspace(0.1, 2, 64), weighting="flux",
+                              rate="enskog", outputs=("v_prime",))
     assert calls == [] and np.isfinite(res.v_prime).all() and gen.MODEL == "walton_flux"
 
 

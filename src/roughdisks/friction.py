@@ -509,11 +509,16 @@ def averages_for(gen, eps, mu, K, B) -> Averages:
     return cls(gen, *(np.asarray(a, dtype=float) for a in (eps, mu, K, B)))
 
 
+def exerts_torque(mu, B) -> np.ndarray:
+    """Whether collisions exert a torque: mu > 0 and B < 1 (else eq 9 leaves w' free)."""
+    return (mu > 0) & (B < 1)
+
+
 def steady_spins(at: Averages, R, start=None) -> np.ndarray:
     """w solving eq 9 with the mean spins at R (every point of ``at``), the iteration from
     W = ``start`` (else 0): NaN where collisions exert no torque (mu = 0 or B = 1: eq 9
     leaves w' free) or R is NaN."""
-    torque = (at.mu > 0) & (at.B < 1) & ~np.isnan(R)
+    torque = exerts_torque(at.mu, at.B) & ~np.isnan(R)
     W = np.full(R.shape, np.nan)
     i = np.nonzero(torque)[0]
     if i.size:
@@ -552,7 +557,7 @@ def solve(gen, eps, mu, K, B, spins: str = "mean", distribution: str = "constant
         # eq 14 by Chandrupatla in R, each trial R with its own steady spins W(R) (eq 9,
         # warm-started from the last W at that point): a W held fixed while R moves can
         # feed translation from rotation and leave eq 14 without a root
-        torque = (at.mu > 0) & (at.B < 1)
+        torque = exerts_torque(at.mu, at.B)
         R0 = _chandrupatla(balance, lo, hi)
         W_at = np.where(torque, _spin_fixed_point(at, np.where(np.isnan(R0), 0.5, R0)), 0.0)
 
@@ -746,7 +751,7 @@ def _plane(gen, B: float, K: float, choices: dict, build: bool = True) -> list |
             coef.update(_fit2({"W_phi": w * w / phi}, te, tp) or {})
         table = [{"coef": coef}]
         if gen.MODEL == "walton":
-            outside = _outside_fit(gen, [{"coef": {k: np.array(v) for k, v in coef.items()}}], K, B)
+            outside = _outside_fit(gen, table, K, B)
             table += [outside] if outside is not None else []
         return table
 
@@ -771,7 +776,7 @@ def _fit2(values: dict, te, tp) -> dict | None:
         coef[k] = np.polynomial.chebyshev.chebfit(tp, in_x.T, tp.size - 1).T
     if not all(_converged(c) for c in coef.values()):
         return None
-    return {k: _trimmed2(c) for k, c in coef.items()}
+    return {k: _trimmed(c) for k, c in coef.items()}
 
 
 #: the outside table (R + w > 1): its epsilon range [OUTSIDE_EPS, 1] and degrees in
@@ -871,19 +876,16 @@ def _source_hash() -> str:
     return hashlib.sha256(Path(__file__).read_bytes()).hexdigest()
 
 
-def _trimmed2(c: np.ndarray) -> list:
-    """A 2-D series cut to the last row and column holding a coefficient above 1e-15 of the largest."""
-    big = np.argwhere(np.abs(c) > 1e-15 * np.abs(c).max())
-    return c[: big[:, 0].max() + 1, : big[:, 1].max() + 1].tolist() if big.size else [[0.0]]
-
-
 def _trimmed(c: np.ndarray) -> list:
-    """The coefficients up to the last above 1e-15 of the largest (the rest is the solve's rounding)."""
-    big = np.nonzero(np.abs(c) > 1e-15 * np.abs(c).max())[0]
-    return c[: big[-1] + 1].tolist() if big.size else [0.0]
+    """A Chebyshev series (1-D or 2-D) cut, along each axis, after the last coefficient
+    above 1e-15 of the largest (the rest is the solve's rounding), as nested lists."""
+    big = np.argwhere(np.abs(c) > 1e-15 * np.abs(c).max())
+    if not big.size:
+        return np.zeros((1,) * c.ndim).tolist()
+    return c[tuple(slice(0, n + 1) for n in big.max(axis=0))].tolist()
 
 
-#: the outputs of :func:`outputs` that need eq 9 (w), which the plane tables do not hold
+#: the outputs of :func:`outputs` that need w (eq 9), the costly part off the tables
 SPIN_OUTPUTS = ("w_prime", "Tr_over_Tt")
 
 
@@ -921,7 +923,8 @@ def _per_law(gen, e, m, k, b, choices: dict, enskog: bool, spin: bool) -> dict:
         plane = _plane(gen, float(b[0]), float(k[0]), choices, build=build)
     if plane is None:
         return solve(gen, e, m, k, b, spin=spin, **choices)
-    at = _plane_values(plane, e, cone_angle(gen, e, m, k, b), ("R2",) + needed[1:])
+    phi = cone_angle(gen, e, m, k, b)
+    at = _plane_values(plane, e, phi, ("R2",) + needed[1:])
     at["R"] = np.sqrt(np.maximum(at.pop("R2"), 0.0))
     for key in ODD:
         if key in at:
@@ -932,11 +935,11 @@ def _per_law(gen, e, m, k, b, choices: dict, enskog: bool, spin: bool) -> dict:
         for key in needed:
             at[key][low] = direct[key]
     if spin:
-        at["w"], start = _tabled_spins(plane, e, m, b, at["R"], cone_angle(gen, e, m, k, b))
+        at["w"], start = _tabled_spins(plane, e, m, b, at["R"], phi)
         at["w"][low] = np.nan  # solved there from W = 0, like R by the direct solve
         if start is not None:
             start[low] = 0.0
-        rest = np.nonzero(np.isnan(at["w"]) & (m > 0))[0]
+        rest = np.nonzero(np.isnan(at["w"]) & exerts_torque(m, b))[0]
         if rest.size:
             at["w"][rest] = steady_spins(averages_for(gen, e[rest], m[rest], k[rest], b[rest]), at["R"][rest],
                                          None if start is None else start[rest])
@@ -962,7 +965,7 @@ def _tabled_spins(plane: list, e, m, b, R, phi) -> tuple[np.ndarray, np.ndarray 
     root where it is at most (1 - R)^2: the low-friction side of the curve R + w = 1
     (mu below 0.05 at eps = 0, 0.35 at 0.8, 1.8 at 1 for B = 0, K = 1/2)."""
     w = np.full(R.shape, np.nan)
-    torque = (m > 0) & (b < 1)
+    torque = exerts_torque(m, b)
     if "W_phi" in plane[0]["coef"]:  # the Maxwellian: W = phi (W / phi) everywhere
         W = phi * _plane_values(plane, e, phi, ("W_phi",))["W_phi"]
         w[torque] = np.sqrt(np.maximum(W[torque], 0.0))
@@ -996,7 +999,8 @@ def outputs(eps, C, Co, mu, B, K, weighting="uniform", spins="mean", distributio
     memory and on disk, where one is stored or the batch has at least
     TABLE_MIN_DISTINCT distinct sets (the table is then built): at mu = inf a table in
     epsilon of everything (:func:`_table`); at other mu, with the mean spins, a table in
-    (epsilon, phi) of R and the averages (:func:`_plane`), w then by eq 9 at that R.
+    (epsilon, phi) of R and the averages (:func:`_plane`), w from it where it holds w
+    (:func:`_tabled_spins`), else by eq 9 at that R.
     Both agree with the direct solve to about 1e-13 (see tests).  Otherwise solved
     once per distinct set."""
     if distribution == "maxwellian":  # the closed-form half-plane where nothing slides
