@@ -663,7 +663,12 @@ def test_hard_parameter_corners_give_finite_physical_outputs(kw):
         assert (getattr(res, k) > 0).all(), k
 
 
-@pytest.mark.parametrize("kw", [{}, {"B": -0.4, "K": 0.3}, {"weighting": "flux"},
+#: the tests that build the report's law's tables of w (about 100 s), in one xdist worker
+REPORT_LAW_TABLES = pytest.mark.xdist_group("report_law_tables")
+
+
+@pytest.mark.parametrize("kw", [pytest.param({}, marks=REPORT_LAW_TABLES), {"B": -0.4, "K": 0.3},
+                                {"weighting": "flux"},
                                 {"distribution": "maxwellian", "weighting": "flux", "rate": "enskog"}])
 def test_finite_mu_batches_use_a_plane_table_that_agrees_with_the_direct_solve(kw, monkeypatch):
     """A batch of at least 64 distinct (eps, mu) with the mean spins builds the
@@ -732,3 +737,35 @@ def test_eq9_average_is_linear_in_w_squared_while_the_apex_is_inside():
     assert off_line([mp_walton_averages(R, eps, mu, B, K, w, (1, 1), dps=12)["spin"] for w in ws]) < 1e-12
     flux = importlib.import_module("roughdisks.generated.walton_flux")
     assert off_line([spin_pair(R, w, eps, mu, K, B, (1, 1), gen=flux) for w in ws]) > 1e-3
+
+
+@REPORT_LAW_TABLES
+def test_low_epsilon_w_beyond_the_apex_curve_comes_from_the_low_table(monkeypatch):
+    """Below eps = OUTSIDE_EPS, beyond R + w = 1 (the report's choices, B = 0, K = 1/2), a
+    batch of at least 64 distinct (eps, mu) builds the four-piece table of w (the lens
+    where the cone edges reach the circle, above it, beside it); a later call takes w'
+    from it without eq 9, in every piece and at the edges (eps = 0, mu = inf, the
+    lens's corners), and agrees with the direct solve to 1e-12."""
+    rng = np.random.default_rng(11)
+    n = 70
+    eps, mu = rng.uniform(0, friction.OUTSIDE_EPS, n), 10 ** rng.uniform(-1.5, 2, n)
+    roughdisks.evaluate(eps, 0.5, model="exact", mu=mu)  # builds the tables
+    # and just beyond the curve R + w = 1 (mu = 0.084 at eps = 0.2, 0.069 at 0.1): "left"
+    e = np.r_[eps[:24], 0.0, 0.0, 0.0, 0.2, friction.OUTSIDE_EPS - 1e-12, 0.05, 0.2, 0.2, 0.1, 0.1]
+    m = np.r_[mu[:24], 0.1, 1.0, 30.0, math.inf, 2.0, 1e6, 0.0845, 0.0849, 0.069, 0.0695]
+    used = set()
+    real = friction._series2
+    with monkeypatch.context() as p:
+
+        def refuse(*args, **kwargs):
+            raise AssertionError("solved instead of using the table")
+
+        p.setattr(friction, "solve", refuse)
+        p.setattr(friction, "steady_spins", refuse)
+        p.setattr(friction, "_series2", lambda coef, x, y, keys: used.update(keys) or real(coef, x, y, keys))
+        tabled = roughdisks.evaluate(e, 0.5, model="exact", mu=m)
+    assert {"lens", "upper", "left", "right"} <= used
+    monkeypatch.setattr(friction, "_plane", lambda *a, **k: None)
+    direct = roughdisks.evaluate(e, 0.5, model="exact", mu=m)
+    for k in ("w_prime", "Tr_over_Tt"):
+        np.testing.assert_allclose(getattr(tabled, k), getattr(direct, k), rtol=1e-12, err_msg=k)

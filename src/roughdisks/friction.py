@@ -758,6 +758,17 @@ def _plane(gen, B: float, K: float, choices: dict, build: bool = True) -> list |
     return _stored("plane", gen, B, K, choices, build, make)
 
 
+def _low(gen, B: float, K: float, choices: dict, plane: list, build: bool = True) -> list | None:
+    """The low-epsilon outside table of w (:func:`_low_fit`) of the report's distribution
+    and weighting at one (B, K), kept as :func:`_stored`; built apart from its plane
+    (70 s more) and only once a batch needs it."""
+    def make():
+        piece = _low_fit(gen, plane, K, B)
+        return None if piece is None else [piece]
+
+    return _stored("low", gen, B, K, choices, build, make)
+
+
 def _mu_at(gen, e, phi, K, B):
     """mu of the cone angle phi (inside (0, pi/2)) at eps: tan(phi) a / b."""
     a, b = gen.contact(e, K, B)
@@ -799,10 +810,26 @@ def _first_outside(table: list, e: np.ndarray) -> np.ndarray:
     return (lo + hi) / 2
 
 
+def _outside_phi(phi1, u):
+    """The cone angle at u beyond the curve phi_1: phi = phi_1 + (pi/2 - phi_1) u^2."""
+    return phi1 + (np.pi / 2 - phi1) * u * u
+
+
+def _steady_outside(gen, table: list, K: float, B: float, e, phi):
+    """(W, G) by eq 9 at (e, phi) (1-D arrays) for a table's build: R from the plane
+    table, the iteration from its closed form continued; G = w cos(phi) -
+    (1 - R), positive where a cone edge of the same-sign spin pairs reaches the circle."""
+    c = _plane_values(table, e, phi, ("R2", "spin0", "spin_gap"))
+    R, n = np.sqrt(c["R2"]), e.size
+    at = averages_for(gen, e, _mu_at(gen, e, phi, K, B), np.full(n, K), np.full(n, B))
+    W = _spin_fixed_point(at, R, start=phi * c["spin0"] / c["spin_gap"])
+    return W, np.sqrt(W) * np.cos(phi) - (1 - R)
+
+
 def _outside_fit(gen, table: list, K: float, B: float) -> dict | None:
     """The table of W = w^2 beyond the curve phi_1(eps) (R + w > 1), for eps in
-    [OUTSIDE_EPS, 1]: phi_1 as a Chebyshev series in eps, and W in (eps, u) with
-    phi = phi_1 + (pi/2 - phi_1) u^2, since W - its inside continuation grows like
+    [OUTSIDE_EPS, 1]: phi_1 as a Chebyshev series in eps, and W in (eps, u)
+    (:func:`_outside_phi`), since W - its inside continuation grows like
     (phi - phi_1)^(5/2) (the apex leaving the circle), analytic in u.  None where it does
     not converge."""
     te, tu = (_chebyshev_points(d) for d in OUTSIDE_DEGREE)
@@ -811,15 +838,111 @@ def _outside_fit(gen, table: list, K: float, B: float) -> dict | None:
     curve = np.polynomial.chebyshev.chebfit(te, phi1, te.size - 1)
     if not _converged(curve):
         return None
-    u = (tu + 1) / 2
-    phi = (phi1[:, None] + (np.pi / 2 - phi1[:, None]) * u * u).ravel()
-    e = np.repeat(E, tu.size)
-    n = e.size
-    c = _plane_values(table, e, phi, ("R2", "spin0", "spin_gap"))  # R, and the start: W continued
-    at = averages_for(gen, e, _mu_at(gen, e, phi, K, B), np.full(n, K), np.full(n, B))
-    w = steady_spins(at, np.sqrt(c["R2"]), start=phi * c["spin0"] / c["spin_gap"])
-    coef = _fit2({"W": w * w}, te, tu)
+    phi = _outside_phi(phi1[:, None], (tu[None, :] + 1) / 2).ravel()
+    coef = _fit2({"W": _steady_outside(gen, table, K, B, np.repeat(E, tu.size), phi)[0]}, te, tu)
     return None if coef is None else {"lo": OUTSIDE_EPS, "coef": {"phi1": _trimmed(curve), **coef}}
+
+
+#: the low-epsilon outside table (:func:`_low_fit`): its pieces and their degrees
+#: (along, across the curve where a cone edge reaches the circle)
+LOW_DEGREE = {"lens": (71, 39), "upper": (55, 39), "left": (23, 31), "right": (31, 39)}
+
+
+def _smoothstep(s):
+    return s * s * (3 - 2 * s)
+
+
+def _smoothstep_inverse(r):
+    """s in [0, 1] with 3 s^2 - 2 s^3 = r."""
+    return 0.5 - np.sin(np.arcsin(np.clip(1 - 2 * r, -1.0, 1.0)) / 3)
+
+
+def _low_map(name: str, s, t, piece: dict):
+    """(eps, u) of the point (s, t) in [0, 1]^2 of the low table's piece ``name``; the
+    inverse is in :func:`_low_values`.  The lens is eps < eps_c(u) for u in [u_a, u_b]
+    (eps_c the curve G = 0 as a series in s); "upper" lies above it, "left" and "right"
+    beside it.  Squares put the curve G = 0 (where W has half-integer powers of G on
+    both sides) and the corners where it meets eps = 0 at s = 0 or t = 0."""
+    ua, ub, top = piece["ua0"], piece["ub0"], OUTSIDE_EPS
+    if name in ("lens", "upper"):
+        u = ua + (ub - ua) * _smoothstep(s)
+        ec = np.polynomial.chebyshev.chebval(2 * s - 1, piece["coef"]["eps_c"])
+        return (ec * (1 - t * t) if name == "lens" else ec + (top - ec) * t * t), u
+    u = ua * (1 - s * s) if name == "left" else ub + (1 - ub) * s * s
+    return top * t * t, u
+
+
+def _low_fit(gen, table: list, K: float, B: float) -> dict | None:
+    """The table of W beyond phi_1 (R + w > 1) for eps in [0, OUTSIDE_EPS], in (eps, u)
+    (:func:`_outside_phi`).  Below eps = 0.34 (B = 0, K = 1/2) W is not analytic there:
+    where a cone edge of the same-sign spin pairs reaches the circle, G = w cos(phi) -
+    (1 - R) = 0, the eq 9 average has half-integer powers of the distance on both sides
+    (measured: fits across it stall near 1e-7).  G > 0 on a lens reaching eps = 0 at
+    u_a, u_b; the table has four pieces mapped to squares (:func:`_low_map`), each
+    Chebyshev in both variables (LOW_DEGREE).  The lens's edge eps_c(u) comes from
+    Chandrupatla's method on G.  None where this picture does not hold (another number
+    of sign changes of G) or a series does not converge."""
+    cheb = np.polynomial.chebyshev
+    te = _chebyshev_points(OUTSIDE_DEGREE[0])
+    curve = cheb.chebfit(te, _first_outside(table, OUTSIDE_EPS * (te + 1) / 2), te.size - 1)
+    if not _converged(curve):
+        return None
+    curve = np.array(_trimmed(curve))  # (the series the evaluation uses)
+
+    def gap(e, u):
+        return _steady_outside(gen, table, K, B, e, _outside_phi(cheb.chebval(2 * e / OUTSIDE_EPS - 1, curve), u))
+
+    u = np.linspace(0, 1, 33)
+    lens = gap(np.zeros(u.size), u)[1] > 0
+    edges = np.nonzero(np.diff(lens.astype(int)))[0]
+    if edges.size != 2 or lens[0] or (gap(np.full(u.size, OUTSIDE_EPS), u)[1] > 0).any():
+        return None
+    sign = np.array([1.0, -1.0])  # G rises through 0 at u_a, falls at u_b
+    ua, ub = _chandrupatla(lambda x, i: sign[i] * gap(0 * x, x)[1], u[edges], u[edges + 1])
+    piece = {"lo": 0.0, "ua0": float(ua), "ub0": float(ub), "coef": {"phi1": np.array(_trimmed(curve))}}
+    ts = _chebyshev_points(LOW_DEGREE["lens"][0])
+    at_s = ua + (ub - ua) * _smoothstep((ts + 1) / 2)
+    ec = _chandrupatla(lambda x, i: -gap(x, at_s[i])[1], np.zeros(ts.size), np.full(ts.size, OUTSIDE_EPS))
+    series = cheb.chebfit(ts, ec, ts.size - 1)
+    if not _converged(series):
+        return None
+    piece["coef"]["eps_c"] = np.array(_trimmed(series))
+    for name, degrees in LOW_DEGREE.items():
+        tx, ty = (_chebyshev_points(d) for d in degrees)
+        s, t = (a.ravel() for a in np.meshgrid((tx + 1) / 2, (ty + 1) / 2, indexing="ij"))
+        fit = _fit2({name: gap(*_low_map(name, s, t, piece))[0]}, tx, ty)
+        if fit is None:
+            return None
+        piece["coef"].update(fit)
+    piece["coef"] = {k: v if isinstance(v, list) else _trimmed(v) for k, v in piece["coef"].items()}
+    return piece
+
+
+def _low_values(piece: dict, e, phi) -> np.ndarray:
+    """W from the low table at (e, phi) (1-D arrays, e < OUTSIDE_EPS, phi beyond phi_1)."""
+    cheb = np.polynomial.chebyshev
+    coef, ua, ub, top = piece["coef"], piece["ua0"], piece["ub0"], OUTSIDE_EPS
+    phi1 = cheb.chebval(2 * e / top - 1, coef["phi1"])
+    u = np.sqrt(np.clip((phi - phi1) / (np.pi / 2 - phi1), 0.0, 1.0))
+    names = list(LOW_DEGREE)  # the piece of each point, by its index in LOW_DEGREE
+    s, t = np.empty(e.shape), np.sqrt(e / top)
+    piece_of = np.where(u < ua, names.index("left"), np.where(u > ub, names.index("right"), names.index("lens")))
+    side = u < ua
+    s[side] = np.sqrt(1 - u[side] / ua)
+    side = u > ub
+    s[side] = np.sqrt((u[side] - ub) / (1 - ub))
+    mid = np.nonzero((u >= ua) & (u <= ub))[0]
+    s[mid] = _smoothstep_inverse((u[mid] - ua) / (ub - ua))
+    ec = cheb.chebval(2 * s[mid] - 1, coef["eps_c"])
+    above = e[mid] >= ec
+    piece_of[mid[above]] = names.index("upper")
+    t[mid] = np.sqrt(np.where(above, (e[mid] - ec) / (top - ec), 1 - e[mid] / ec))
+    W = np.empty(e.shape)
+    for n, key in enumerate(names):
+        i = np.nonzero(piece_of == n)[0]
+        if i.size:
+            W[i] = _series2(coef, 2 * s[i] - 1, 2 * t[i] - 1, (key,))[key]
+    return W
 
 
 def _series2(coef: dict, x: np.ndarray, y: np.ndarray, keys) -> dict:
@@ -890,18 +1013,25 @@ SPIN_OUTPUTS = ("w_prime", "Tr_over_Tt")
 
 
 def _distinct(flat: list) -> tuple[np.ndarray, np.ndarray]:
-    """(unique rows of the columns ``flat`` = (eps, mu, K, B), inverse): by epsilon alone
-    where mu, K, B are single values, by (eps, mu) as complex numbers where K, B are (a
-    sort of 1-D values: several times faster than rows), else by rows."""
+    """(unique rows of the columns ``flat`` = (eps, mu, K, B), inverse).  Where K and B are
+    single values: by epsilon alone where mu is the same at equal epsilon (then also by
+    mu alone where epsilon is the same at equal mu), else by (eps, mu) as complex
+    numbers (a sort of floats is 5 times faster than of complex numbers, which is
+    several times faster than of rows); else by rows."""
     eps, mu, K, B = flat
     if all(a.min() == a.max() for a in (K, B)):
-        if mu.min() == mu.max():
-            ue, inverse = np.unique(eps, return_inverse=True)
-            return np.stack([ue] + [np.full(ue.size, a[0]) for a in flat[1:]], axis=-1), inverse
+        law = [np.full(1, a[0]) for a in (K, B)]
+        for by, other in ((0, 1), (1, 0)):
+            keys, inverse = np.unique(flat[by], return_inverse=True)
+            partner = np.empty(keys.size)
+            partner[inverse] = flat[other]
+            if np.array_equal(partner[inverse], flat[other], equal_nan=True):
+                pair = (keys, partner) if by == 0 else (partner, keys)
+                return np.stack(np.broadcast_arrays(*pair, *law), axis=-1), inverse
         z = eps.astype(complex)
         z.imag = mu  # (not eps + 1j * mu: 1j * inf has a NaN real part)
         uz, inverse = np.unique(z, return_inverse=True)
-        return np.stack([uz.real, uz.imag] + [np.full(uz.size, a[0]) for a in flat[2:]], axis=-1), inverse
+        return np.stack(np.broadcast_arrays(uz.real, uz.imag, *law), axis=-1), inverse
     return np.unique(np.stack(flat, axis=-1), axis=0, return_inverse=True)
 
 
@@ -940,6 +1070,12 @@ def _per_law(gen, e, m, k, b, choices: dict, enskog: bool, spin: bool) -> dict:
         if start is not None:
             start[low] = 0.0
         rest = np.nonzero(np.isnan(at["w"]) & exerts_torque(m, b))[0]
+        deep = rest[e[rest] < OUTSIDE_EPS]  # beyond R + w = 1 at low eps: the low table
+        if deep.size and gen.MODEL == "walton" and len(plane) > 1:
+            low = _low(gen, float(b[0]), float(k[0]), choices, plane, build=build)
+            if low is not None:
+                at["w"][deep] = np.sqrt(np.maximum(_low_values(low[0], e[deep], phi[deep]), 0.0))
+                rest = np.setdiff1d(rest, deep)
         if rest.size:
             at["w"][rest] = steady_spins(averages_for(gen, e[rest], m[rest], k[rest], b[rest]), at["R"][rest],
                                          None if start is None else start[rest])

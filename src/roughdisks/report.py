@@ -10,7 +10,6 @@ timeit runs in this process; the machine is stated in the report.
 
 from __future__ import annotations
 
-import importlib
 import os
 import platform
 import statistics
@@ -48,11 +47,13 @@ class Settings:
     #: time the mean-spin closure choices at finite mu too (each builds its plane table)
     finite_mu_closures: bool = True
     friction_points: int = 10**5
-    friction_distinct: int = 300
+    #: distinct (eps, mu) shared by the friction batch (at least TABLE_MIN_DISTINCT = 64
+    #: builds the run-time tables, about 100 s in an empty cache)
+    friction_combos: int = 100
 
 
 QUICK = Settings(points=10**4, repeats=3, scalar_calls=200, grid=11, mc_sizes=(10**3, 10**4),
-                 quadrature_eps=(), derive_repeats=0, friction_points=10**3, friction_distinct=10,
+                 quadrature_eps=(), derive_repeats=0, friction_points=60, friction_combos=10,
                  finite_mu_closures=False)
 
 
@@ -265,46 +266,40 @@ STRESSES = ("v_prime", "R", "T21_star", "T22_star", "delta_M1", "delta_M2", "del
 
 def friction_measures(s: Settings, rng) -> dict:
     """Walton's law (evaluate(model="exact", mu=...)): time against exact on the same
-    points, with at most 100 distinct (eps, mu) and with all distinct, all outputs and
-    the stresses alone (STRESSES: no eq 9), after a first call (which builds or loads
-    the plane table); the table's build time in an empty cache; its error at
-    mu = 1e300 against exact (the infinite-friction limit)."""
-    from . import friction
-
-    n, m = s.friction_points, s.friction_distinct
+    points, sharing friction_combos distinct (eps, mu) and all distinct, all outputs and
+    the stresses alone (STRESSES: no eq 9), after a first call; the first calls' times
+    in an empty cache (the stresses build the plane table, all outputs the tables of w
+    too); its error at mu = 1e300 against exact (the infinite-friction limit)."""
+    n, k = s.friction_points, s.friction_combos
     eps, C = rng.uniform(0, 1, n), rng.uniform(0.05, 0.85, n)
-    combos = rng.integers(0, 100, n)
-    eps100, mu100 = rng.uniform(0, 1, 100)[combos], 10 ** rng.uniform(-2, 1, 100)[combos]
+    combos = rng.integers(0, k, n)
+    eps_k, mu_k = rng.uniform(0, 1, k)[combos], 10 ** rng.uniform(-2, 1, k)[combos]
     mu_n = 10 ** rng.uniform(-2, 1, n)
     old = os.environ.get("ROUGHDISKS_CACHE_DIR")
-    with tempfile.TemporaryDirectory() as empty:  # the build, timed in an empty cache (kept in memory after)
+    with tempfile.TemporaryDirectory() as empty:  # the builds, timed in an empty cache (kept in memory after)
+        from . import friction
+
         os.environ["ROUGHDISKS_CACHE_DIR"] = empty
         friction._TABLES.clear()
         t0 = time.perf_counter()
-        evaluate(eps100, C, model="exact", mu=mu100, outputs=STRESSES)
-        t_build = time.perf_counter() - t0
+        evaluate(eps_k, C, model="exact", mu=mu_k, outputs=STRESSES)
+        t1 = time.perf_counter()
+        evaluate(eps_k, C, model="exact", mu=mu_k)
+        t_build, t_build_w = t1 - t0, time.perf_counter() - t1
     os.environ.pop("ROUGHDISKS_CACHE_DIR") if old is None else os.environ.update(ROUGHDISKS_CACHE_DIR=old)
-    evaluate(eps100, C, model="exact", mu=mu100)  # the first call
+    evaluate(eps, C, model="exact", mu=mu_n)  # the first call (no build: the same (B, K))
     t_exact = median_time(lambda: evaluate(eps, C, model="exact"), 1, s.repeats)
-    t_100 = median_time(lambda: evaluate(eps100, C, model="exact", mu=mu100), 1, max(1, s.repeats // 2))
-    t_100s = median_time(lambda: evaluate(eps100, C, model="exact", mu=mu100, outputs=STRESSES), 1, s.repeats)
+    t_k = median_time(lambda: evaluate(eps_k, C, model="exact", mu=mu_k), 1, s.repeats)
+    t_ks = median_time(lambda: evaluate(eps_k, C, model="exact", mu=mu_k, outputs=STRESSES), 1, s.repeats)
+    t_n = median_time(lambda: evaluate(eps, C, model="exact", mu=mu_n), 1, s.repeats)
     t_ns = median_time(lambda: evaluate(eps, C, model="exact", mu=mu_n, outputs=STRESSES), 1, s.repeats)
-    t_exact_m = median_time(lambda: evaluate(eps[:m], C[:m], model="exact"), 10, s.repeats)
-    t_m = median_time(lambda: evaluate(eps[:m], C[:m], model="exact", mu=mu_n[:m]), 1, max(1, s.repeats // 2))
-    # the share of those points whose w' eq 9 solves (beyond the tables: eps < OUTSIDE_EPS, R + w > 1)
-    gen = importlib.import_module("roughdisks.generated.walton")
-    plane = friction._plane(gen, 0.0, 0.5, {"spins": "mean", "distribution": "constant", "rate": "free_path"})
-    e_m, mu_m, zero = eps[:m], mu_n[:m], np.zeros(m)
-    R = evaluate(e_m, 0.5, model="exact", mu=mu_m, outputs=("R",)).R
-    w, _ = friction._tabled_spins(plane, e_m, mu_m, zero, R, friction.cone_angle(gen, e_m, mu_m, zero + 0.5, zero))
-    solved = np.isnan(w)
     grid = np.linspace(0, 1, s.grid)
     ref, lim = evaluate(grid, 0.5, model="exact"), evaluate(grid, 0.5, model="exact", mu=1e300, B=1e-300)
     err = max(float(np.max(np.abs(getattr(lim, o) / getattr(ref, o) - 1))) for o in OUTPUTS)
-    return {"n": n, "m": m, "t_exact": t_exact / n, "t_100": t_100 / n, "ratio_100": t_100 / t_exact,
-            "t_100s": t_100s / n, "ratio_100s": t_100s / t_exact, "t_ns": t_ns / n, "ratio_ns": t_ns / t_exact,
-            "t_distinct": t_m / m, "ratio_distinct": t_m / t_exact_m, "err_limit": err, "t_build": t_build,
-            "solved": float(solved.mean())}
+    return {"n": n, "k": k, "t_exact": t_exact / n, "t_k": t_k / n, "ratio_k": t_k / t_exact,
+            "t_ks": t_ks / n, "ratio_ks": t_ks / t_exact, "t_n": t_n / n, "ratio_n": t_n / t_exact,
+            "t_ns": t_ns / n, "ratio_ns": t_ns / t_exact, "err_limit": err, "t_build": t_build,
+            "t_build_w": t_build_w}
 
 
 #: the closure choices timed by :func:`closure_measures` (issue 13): name -> evaluate keywords
@@ -378,23 +373,23 @@ def render_markdown(rows, tg, dt, s: Settings, others=(), friction=None, closure
         lines += ["", "## Friction: Walton's law at run time", "",
                   "`evaluate(eps, C, model=\"exact\", mu=..., B=..., K=...)` (roughdisks.friction). With the "
                   "mean spins, R and the averages come from a Chebyshev table in (ε, cone angle φ), and w′ from "
-                  "its closed form where R + w ≤ 1 or from a second table beyond that curve for ε ≥ 0.4; eq 9 is "
-                  "solved for the rest. The tables are built once per (B, K, choices) and kept on disk "
-                  f"(build in an empty cache: {fr['t_build']:.0f} s). Times per point, vectorised, medians, after a "
-                  "first call; × `exact` on the same points. \"stresses\": `outputs=` without w_prime and "
-                  "Tr_over_Tt, which need no eq 9.", "",
+                  "its closed form where R + w ≤ 1, beyond that curve from a table for ε ≥ 0.4 and a four-piece "
+                  "one for ε < 0.4 (split where a cone edge reaches the circle); eq 9 is solved only where the "
+                  "tabled R < 0.05. A batch of at least 64 distinct (ε, μ) builds the tables, once per "
+                  "(B, K, choices), kept on disk (first call in an empty cache: "
+                  f"{fr['t_build']:.2g} s for the stresses, {fr['t_build_w']:.2g} s more with w′, {fr['k']} "
+                  "distinct (ε, μ)). Times per point, vectorised, medians, after a first call; × `exact` on the "
+                  "same points. \"stresses\": `outputs=` without w_prime and Tr_over_Tt, which need no eq 9.", "",
                   "| case | ns/point | × `exact` |", "|---|---|---|",
                   f"| `exact`, μ = ∞ ({fr['n']:.0e} points) | {fr['t_exact'] * 1e9:.3g} | 1 |",
-                  f"| Walton, {fr['n']:.0e} points, 100 distinct (ε, μ), all outputs | {fr['t_100'] * 1e9:.3g} "
-                  f"| {fr['ratio_100']:.3g} |",
-                  f"| Walton, {fr['n']:.0e} points, 100 distinct (ε, μ), stresses | {fr['t_100s'] * 1e9:.3g} "
-                  f"| {fr['ratio_100s']:.3g} |",
+                  f"| Walton, {fr['n']:.0e} points, {fr['k']} distinct (ε, μ), all outputs | {fr['t_k'] * 1e9:.3g} "
+                  f"| {fr['ratio_k']:.3g} |",
+                  f"| Walton, {fr['n']:.0e} points, {fr['k']} distinct (ε, μ), stresses | {fr['t_ks'] * 1e9:.3g} "
+                  f"| {fr['ratio_ks']:.3g} |",
+                  f"| Walton, {fr['n']:.0e} points, all distinct (ε, μ), all outputs | {fr['t_n'] * 1e9:.3g} "
+                  f"| {fr['ratio_n']:.3g} |",
                   f"| Walton, {fr['n']:.0e} points, all distinct (ε, μ), stresses | {fr['t_ns'] * 1e9:.3g} "
-                  f"| {fr['ratio_ns']:.3g} |",
-                  f"| Walton, {fr['m']} points, all distinct (ε, μ), all outputs | {fr['t_distinct'] * 1e9:.3g} "
-                  f"| {fr['ratio_distinct']:.3g} |", "",
-                  f"Of those {fr['m']} points, {fr['solved']:.0%} have w′ by eq 9 solved (ε < 0.4 beyond the curve "
-                  "R + w = 1); the rest cost what the stresses cost.",
+                  f"| {fr['ratio_ns']:.3g} |", "",
                   f"Infinite-friction limit: μ = 1e300 against `exact`, worst relative error over the outputs "
                   f"and {s.grid} values of ε: {fr['err_limit']:.2g}."]
     if closures:
@@ -470,9 +465,9 @@ def run(out_dir: Path, s: Settings = Settings(), progress=print) -> list[Path]:
     tg = targets(s, rng)
     progress("friction (Walton's law) ...")
     fr = friction_measures(s, rng)
-    tg["Walton's law, ≤ 100 distinct (ε, μ), all outputs: × exact"] = (fr["ratio_100"], 3)
-    tg["Walton's law, distinct points, all outputs: × exact"] = (fr["ratio_distinct"], 50)
-    tg["Walton's law, ≤ 100 distinct (ε, μ), stresses: × exact"] = (fr["ratio_100s"], 3)
+    tg["Walton's law, ≤ 100 distinct (ε, μ), all outputs: × exact"] = (fr["ratio_k"], 3)
+    tg["Walton's law, distinct points, all outputs: × exact"] = (fr["ratio_n"], 50)
+    tg["Walton's law, ≤ 100 distinct (ε, μ), stresses: × exact"] = (fr["ratio_ks"], 3)
     tg["Walton's law, distinct points, stresses: × exact"] = (fr["ratio_ns"], 50)
     progress("closure choices ...")
     cl = closure_measures(s, rng)
