@@ -669,10 +669,12 @@ REPORT_LAW_TABLES = pytest.mark.xdist_group("report_law_tables")
 
 @pytest.mark.parametrize("kw", [pytest.param({}, marks=REPORT_LAW_TABLES), {"B": -0.4, "K": 0.3},
                                 {"weighting": "flux"},
-                                {"distribution": "maxwellian", "weighting": "flux", "rate": "enskog"}])
+                                {"distribution": "maxwellian", "weighting": "flux", "rate": "enskog"},
+                                {"model": "exact_kinetic"}])
 def test_finite_mu_batches_use_a_plane_table_that_agrees_with_the_direct_solve(kw, monkeypatch):
-    """A batch of at least 64 distinct (eps, mu) with the mean spins builds the
-    (epsilon, phi) table of R and the averages; the stresses then need no solve at all,
+    """A batch of at least 64 distinct (eps, mu) with the mean spins (or the Maxwellian's
+    fluctuating ones: exact_kinetic) builds the (epsilon, phi) table of R and the
+    averages; the stresses then need no solve at all,
     w' only eq 9 at the tabled R; everything agrees with the direct solve to 1e-12,
     mu = 0 and mu = inf and the corner eps -> 1, mu -> 0 (where R -> 0) included."""
     rng = np.random.default_rng(7)

@@ -32,7 +32,8 @@ numbers is done here:
 6. :func:`outputs` -- the constitutive relations, free-path or Enskog stresses;
    a large batch at mu = inf from Chebyshev tables in epsilon (:func:`_table`), at
    finite mu with the mean spins from tables in (epsilon, cone angle) of R and the
-   averages (:func:`_plane`) and of w where they hold it (:func:`_tabled_spins`).
+   averages (:func:`_plane`) and of w where they hold it (:func:`_tabled_spins`,
+   :func:`_low_fit`).
 
 Units inside: sqrt(2) v' = 1 and D = 1, so D gamma = 2 R and w = w' D / (sqrt(2) v').
 """
@@ -560,25 +561,72 @@ def solve(gen, eps, mu, K, B, spins: str = "mean", distribution: str = "constant
         torque = exerts_torque(at.mu, at.B)
         R0 = _chandrupatla(balance, lo, hi)
         W_at = np.where(torque, _spin_fixed_point(at, np.where(np.isnan(R0), 0.5, R0)), 0.0)
+        # first Newton's method on both from the mean-spin solution; the points it does
+        # not settle (and those without torque) by the bracketing below
+        i = everywhere[torque & ~np.isnan(R0)]
+        R = np.full(R0.shape, np.nan)
+        R[i], W_at[i], settled = _coupled_newton(at, transfer, R0[i], W_at[i], i)
+        R[i[~settled]] = np.nan
+        rest = everywhere[np.isnan(R)]
 
-        def coupled(R, i):
-            t = torque[i]
+        def coupled(R, j):
+            j = rest[j]
+            t = torque[j]
             if t.any():
-                W_at[i[t]] = _spin_fixed_point(at, R[t], start=W_at[i[t]], points=i[t])
-            a = at.fluct(R, np.sqrt(W_at[i]), i)
+                W_at[j[t]] = _spin_fixed_point(at, R[t], start=W_at[j[t]], points=j[t])
+            a = at.fluct(R, np.sqrt(W_at[j]), j)
             return 2 * R * a[transfer] - a["dE"]
 
-        R = _chandrupatla(coupled, lo, hi)
-        Rs = np.where(np.isnan(R), 0.5, R)
-        W = W_at.copy()
-        W[torque] = _spin_fixed_point(at, Rs[torque], start=W_at[torque], points=everywhere[torque])
-        avg = at.fluct(Rs, np.sqrt(W), everywhere)
-        w = {"w": np.sqrt(np.where(torque & ~np.isnan(R), W, np.nan))}
+        if rest.size:
+            R[rest] = _chandrupatla(coupled, lo[rest], hi[rest])
+            j = rest[torque[rest]]
+            Rs = np.where(np.isnan(R[j]), 0.5, R[j])
+            W_at[j] = _spin_fixed_point(at, Rs, start=W_at[j], points=j)
+        avg = at.fluct(np.where(np.isnan(R), 0.5, R), np.sqrt(W_at), everywhere)
+        w = {"w": np.sqrt(np.where(torque & ~np.isnan(R), W_at, np.nan))}
     else:
         R = _chandrupatla(balance, lo, hi)
         avg = at.mean(np.where(np.isnan(R), 0.5, R), everywhere)
         w = {"w": steady_spins(at, R)} if spin else {}
     return {"R": R, **w, **{k: np.where(np.isnan(R), np.nan, v) for k, v in avg.items()}}
+
+
+def _coupled_newton(at: Averages, transfer: str, R, W, points, tol=1e-13, iters=10):
+    """(R, W, settled): eq 14 (2 R transfer = dE, the averages over the spins) and eq 9
+    (the eq 9 average = W) together, by Newton's method in (R, W) from (R, W) at the
+    parameter points ``points`` (the Jacobian by forward differences, step 1e-7
+    relative: each step one batch of three evaluations).  A point has settled once both
+    steps are below ``tol`` relative, or, after ``iters`` steps, below 1e-9 (the
+    rounding floor: as mu -> 0 eq 9's residual cancels like 1/phi); the others (NaN, W
+    driven below 0) are left to the bracketing of :func:`solve`.  From the mean-spin
+    solution it takes 4-5 steps, where the bracketing takes about 14 trial R, each with
+    its own eq 9."""
+    R, W = R.copy(), W.copy()
+    settled = np.zeros(R.shape, dtype=bool)
+    step = np.full(R.shape, np.inf)
+    active = np.arange(R.size)
+    for _ in range(iters):
+        if active.size == 0:
+            break
+        r, w = R[active], W[active]
+        hr, hw = 1e-7 * r, 1e-7 * np.maximum(w, 1e-300)
+        Rs, Ws = np.r_[r, r + hr, r], np.r_[w, w, w + hw]
+        at_pts = np.tile(points[active], 3)
+        a = at.fluct(Rs, np.sqrt(Ws), at_pts)
+        f = (2 * Rs * a[transfer] - a["dE"], at.spin(Rs, np.sqrt(Ws), at_pts) - Ws)
+        (f1, a1, b1), (f2, a2, b2) = (np.split(x, 3) for x in f)
+        j11, j21, j12, j22 = (a1 - f1) / hr, (a2 - f2) / hr, (b1 - f1) / hw, (b2 - f2) / hw
+        with np.errstate(invalid="ignore", divide="ignore"):
+            det = j11 * j22 - j12 * j21
+            dR, dW = (f1 * j22 - f2 * j12) / det, (j11 * f2 - j21 * f1) / det
+            R[active], W[active] = r - dR, w - dW
+            step[active] = np.maximum(np.abs(dR) / R[active], np.abs(dW) / W[active])
+        ok = np.isfinite(dR) & np.isfinite(dW) & (W[active] >= 0) & (R[active] > 0)
+        small = ok & (step[active] <= tol)
+        settled[active[small]] = True
+        active = active[ok & ~small]
+    settled[active[step[active] <= 1e-9]] = True
+    return R, W, settled
 
 
 def henderson_g0(C):
@@ -715,8 +763,9 @@ def cone_angle(gen, eps, mu, K, B) -> np.ndarray:
 def _plane(gen, B: float, K: float, choices: dict, build: bool = True) -> list | None:
     """A Chebyshev table in (epsilon, phi) (:func:`cone_angle`) over [0, 1] x [0, pi/2] of
     R^2, the averages even in R and those odd in R (:data:`ODD`) divided by R, with the
-    mean spins, at one (B, K): the mean-spin closure at any mu (kept as :func:`_stored`;
-    None where it does not converge).
+    mean spins (or the Maxwellian's fluctuating spins, whose coupled solution is
+    analytic too: exact_kinetic), at one (B, K): the closure at any mu (kept as
+    :func:`_stored`; None where it does not converge).
 
     With the mean spins eq 14 does not involve w, and these are analytic in
     (epsilon, phi) over the whole square, mu = 0 and mu = inf included: at B = 0,
@@ -725,7 +774,9 @@ def _plane(gen, B: float, K: float, choices: dict, build: bool = True) -> list |
     square root where eps -> 1 and mu -> 0, and with it dM1.  Solved at the
     40 x 32 interpolation points (PLANE_DEGREE), once per (B, K, choices): 5 s for the
     constant distribution under the flux weighting; with w (:func:`_tabled_spins`) 20 s
-    under the uniform weighting and 30 s for the Maxwellian.  For the constant
+    under the uniform weighting and 30 s for the Maxwellian (80 s with its
+    fluctuating spins, which hold W / phi to 1e-13 only from a solve to that
+    tolerance: :func:`_coupled_newton`).  For the constant
     distribution w is not analytic in the plane: it has kinks where the apex of the
     same-sign spin pairs leaves the circle (R + w = 1) and, below eps = 0.34, where a
     cone edge touches it (w cos phi = 1 - R)."""
@@ -736,7 +787,7 @@ def _plane(gen, B: float, K: float, choices: dict, build: bool = True) -> list |
         n = e.size
         mu, Ks, Bs = _mu_at(gen, e, phi, K, B), np.full(n, K), np.full(n, B)
         sol = solve(gen, e, mu, Ks, Bs, spin=False, **choices)
-        R = sol.pop("R")
+        R, w = sol.pop("R"), sol.pop("w", None)  # (w: the coupled solve of the fluctuating spins)
         values = {"R2": R * R, **{k: v / R if k in ODD else v for k, v in sol.items()}}
         if gen.MODEL == "walton":  # eq 9 is linear in W while the apex stays inside (:func:`_tabled_spins`)
             at, i = averages_for(gen, e, mu, Ks, Bs), np.arange(n)
@@ -747,7 +798,7 @@ def _plane(gen, B: float, K: float, choices: dict, build: bool = True) -> list |
         if coef is None:
             return None
         if gen.MODEL.startswith("maxwell_walton"):  # Gaussian spins: W is smooth, W/phi tabled if it converges
-            w = steady_spins(averages_for(gen, e, mu, Ks, Bs), R)
+            w = steady_spins(averages_for(gen, e, mu, Ks, Bs), R) if w is None else w
             coef.update(_fit2({"W_phi": w * w / phi}, te, tp) or {})
         table = [{"coef": coef}]
         if gen.MODEL == "walton":
@@ -1048,7 +1099,9 @@ def _per_law(gen, e, m, k, b, choices: dict, enskog: bool, spin: bool) -> dict:
     plane = None
     # (the constant distribution with Enskog's rate is left out: its R crosses 1 along a
     # curve in the plane, where the averages are not analytic)
-    if (one_law and choices["spins"] == "mean" and not np.isnan(m).any()
+    # (and the fluctuating spins with the constant distribution: the cone's apex leaves the
+    # circle inside the averages, which are not analytic then)
+    if (one_law and (choices["spins"] == "mean" or choices["distribution"] == "maxwellian") and not np.isnan(m).any()
             and not (choices["distribution"] == "constant" and enskog)):
         plane = _plane(gen, float(b[0]), float(k[0]), choices, build=build)
     if plane is None:
@@ -1089,8 +1142,9 @@ def _tabled_spins(plane: list, e, m, b, R, phi) -> tuple[np.ndarray, np.ndarray 
     The Maxwellian (Gaussian spins smooth every edge): W / phi tabled over the whole
     plane (W ~ phi as mu -> 0).  The constant distribution with the uniform weighting:
     w in closed form where the steady spins keep the cone's apex inside the circle for
-    every theta (R + w <= 1), from the outside table beyond (eps >= OUTSIDE_EPS); the
-    start is the closed form continued (within 3 % of W in the rest).
+    every theta (R + w <= 1), from the outside table beyond (eps >= OUTSIDE_EPS; below
+    it :func:`_per_law` takes the low table, :func:`_low_fit`); the start is the closed
+    form continued (within 3 % of W where eq 9 is still solved).
 
     Inside, the eq 9 average of every sign pair is linear in W = w^2 (to 2e-14 in 400
     random cases of (eps, mu, B, K, w), and by mpmath in a test; not so under the flux
@@ -1135,8 +1189,9 @@ def outputs(eps, C, Co, mu, B, K, weighting="uniform", spins="mean", distributio
     memory and on disk, where one is stored or the batch has at least
     TABLE_MIN_DISTINCT distinct sets (the table is then built): at mu = inf a table in
     epsilon of everything (:func:`_table`); at other mu, with the mean spins, a table in
-    (epsilon, phi) of R and the averages (:func:`_plane`), w from it where it holds w
-    (:func:`_tabled_spins`), else by eq 9 at that R.
+    (epsilon, phi) of R and the averages (:func:`_plane`), w from it and from the
+    low-epsilon table (:func:`_low`) where they hold w (:func:`_tabled_spins`), else by
+    eq 9 at that R.
     Both agree with the direct solve to about 1e-13 (see tests).  Otherwise solved
     once per distinct set."""
     if distribution == "maxwellian":  # the closed-form half-plane where nothing slides

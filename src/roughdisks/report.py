@@ -44,7 +44,7 @@ class Settings:
     mc_sizes: tuple = (10**4, 10**6)
     quadrature_eps: tuple = (0.8,)
     derive_repeats: int = 3
-    #: time the mean-spin closure choices at finite mu too (each builds its plane table)
+    #: time the run-time closure choices at finite mu too (most build a plane table)
     finite_mu_closures: bool = True
     friction_points: int = 10**5
     #: distinct (eps, mu) shared by the friction batch (at least TABLE_MIN_DISTINCT = 64
@@ -316,8 +316,8 @@ CLOSURES = {
 
 def closure_measures(s: Settings, rng) -> dict:
     """The closure choices: time on friction_points points sharing 100 values of epsilon at
-    mu = inf, and (the mean-spin choices, which the plane tables serve) sharing 100
-    distinct (epsilon, mu), after a first call (which builds the run-time tables),
+    mu = inf, and (those the run-time path takes) sharing 100 distinct (epsilon, mu),
+    after a first call (which builds the run-time tables),
     against exact on the same points: {name: (s per point, x exact, at finite mu or None)}."""
     n = s.friction_points
     pick = rng.integers(0, 100, n)
@@ -329,7 +329,7 @@ def closure_measures(s: Settings, rng) -> dict:
         evaluate(eps, C, **kw)
         t = median_time(lambda kw=kw: evaluate(eps, C, **kw), 1, s.repeats)
         finite = None
-        if s.finite_mu_closures and kw["model"] == "exact" and "spins" not in kw:
+        if s.finite_mu_closures and kw["model"] in ("exact", "exact_kinetic"):
             evaluate(eps, C, mu=mu, **kw)
             finite = median_time(lambda kw=kw: evaluate(eps, C, mu=mu, **kw), 1, s.repeats) / t_exact
         out[name] = (t / n, t / t_exact, finite)
@@ -396,8 +396,9 @@ def render_markdown(rows, tg, dt, s: Settings, others=(), friction=None, closure
         lines += ["", "## Closure choices", "",
                   f"μ = ∞, {s.friction_points:.0e} points sharing 100 values of ε, after a first call (which "
                   "builds the run-time tables in ε); medians; × `exact` on the same points. Last column: the "
-                  "same points with 100 distinct (ε, μ), μ in [0.01, 10], for the mean-spin choices (the plane "
-                  "tables; the constant distribution with Enskog's rate is solved).", "",
+                  "same points with 100 distinct (ε, μ), μ in [0.01, 10]: the plane tables serve the mean-spin "
+                  "choices and the Maxwellian's fluctuating spins; the constant distribution with Enskog's rate "
+                  "or with fluctuating spins is solved once per distinct set.", "",
                   "| choice | ns/point | × `exact` | × `exact`, finite μ |", "|---|---|---|---|"]
         lines += [f"| {name} | {t * 1e9:.3g} | {ratio:.2g} | {'' if fin is None else f'{fin:.3g}'} |"
                   for name, (t, ratio, fin) in closures.items()]
