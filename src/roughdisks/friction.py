@@ -528,7 +528,7 @@ def steady_spins(at: Averages, R, start=None) -> np.ndarray:
 
 
 def solve(gen, eps, mu, K, B, spins: str = "mean", distribution: str = "constant", rate: str = "free_path",
-          spin: bool = True) -> dict:
+          spin: bool = True, start: tuple | None = None) -> dict:
     """R, w and the averages at R for 1-D arrays of distinct (eps, mu, K, B).
 
     R: the root of 2 R dM1 - dE (eq 14 with D gamma = 2 R) in (0, 1); NaN where
@@ -538,7 +538,9 @@ def solve(gen, eps, mu, K, B, spins: str = "mean", distribution: str = "constant
     ``spin=False`` (mean spins only) eq 9 is not solved and there is no "w".
     ``spins="fluctuating"``: dM1, dM2, dE averaged over the spin signs too, so eq 14
     depends on w and eq 9 on R: eq 14 is solved in R with, at every trial R, the w of
-    eq 9 at that R (where no torque acts the spins do not enter, and w = 0 is used).
+    eq 9 at that R (where no torque acts the spins do not enter, and w = 0 is used);
+    first, though, both together by :func:`_coupled_newton`, from ``start`` = (R, w^2)
+    where given (else the mean-spin solution).
     ``rate="enskog"``: the shear work in eq 14 is Enskog's, D gamma <V_AN sin(theta) J_1>
     against <V_AN dE> (flux-weighted averages), so dM1 is replaced by dM1_sin.
     """
@@ -559,10 +561,14 @@ def solve(gen, eps, mu, K, B, spins: str = "mean", distribution: str = "constant
         # warm-started from the last W at that point): a W held fixed while R moves can
         # feed translation from rotation and leave eq 14 without a root
         torque = exerts_torque(at.mu, at.B)
-        R0 = _chandrupatla(balance, lo, hi)
-        W_at = np.where(torque, _spin_fixed_point(at, np.where(np.isnan(R0), 0.5, R0)), 0.0)
-        # first Newton's method on both from the mean-spin solution; the points it does
-        # not settle (and those without torque) by the bracketing below
+        if start is None:
+            R0 = _chandrupatla(balance, lo, hi)
+            W_at = np.where(torque, _spin_fixed_point(at, np.where(np.isnan(R0), 0.5, R0)), 0.0)
+        else:
+            R0, W_at = (np.array(a, dtype=float) for a in start)
+            W_at[~torque] = 0.0
+        # first Newton's method on both from that start; the points it does not settle
+        # (and those without torque) by the bracketing below
         i = everywhere[torque & ~np.isnan(R0)]
         R = np.full(R0.shape, np.nan)
         R[i], W_at[i], settled = _coupled_newton(at, transfer, R0[i], W_at[i], i)
@@ -774,9 +780,10 @@ def _plane(gen, B: float, K: float, choices: dict, build: bool = True) -> list |
     square root where eps -> 1 and mu -> 0, and with it dM1.  Solved at the
     40 x 32 interpolation points (PLANE_DEGREE), once per (B, K, choices): 5 s for the
     constant distribution under the flux weighting; with w (:func:`_tabled_spins`) 20 s
-    under the uniform weighting and 30 s for the Maxwellian (80 s with its
+    under the uniform weighting and 30 s for the Maxwellian (40 s with its
     fluctuating spins, which hold W / phi to 1e-13 only from a solve to that
-    tolerance: :func:`_coupled_newton`).  For the constant
+    tolerance, :func:`_coupled_newton`, started from :func:`_coarse_start`).  For the
+    constant
     distribution w is not analytic in the plane: it has kinks where the apex of the
     same-sign spin pairs leaves the circle (R + w = 1) and, below eps = 0.34, where a
     cone edge touches it (w cos phi = 1 - R)."""
@@ -786,7 +793,7 @@ def _plane(gen, B: float, K: float, choices: dict, build: bool = True) -> list |
         e, phi = (a.ravel() for a in np.meshgrid((te + 1) / 2, np.pi / 4 * (tp + 1), indexing="ij"))
         n = e.size
         mu, Ks, Bs = _mu_at(gen, e, phi, K, B), np.full(n, K), np.full(n, B)
-        sol = solve(gen, e, mu, Ks, Bs, spin=False, **choices)
+        sol = solve(gen, e, mu, Ks, Bs, spin=False, start=_coarse_start(gen, K, B, choices, te, tp), **choices)
         R, w = sol.pop("R"), sol.pop("w", None)  # (w: the coupled solve of the fluctuating spins)
         values = {"R2": R * R, **{k: v / R if k in ODD else v for k, v in sol.items()}}
         if gen.MODEL == "walton":  # eq 9 is linear in W while the apex stays inside (:func:`_tabled_spins`)
@@ -818,6 +825,27 @@ def _low(gen, B: float, K: float, choices: dict, plane: list, build: bool = True
         return None if piece is None else [piece]
 
     return _stored("low", gen, B, K, choices, build, make)
+
+
+def _coarse_start(gen, K: float, B: float, choices: dict, te, tp, degree=(9, 7)) -> tuple | None:
+    """For the coupled closure (fluctuating spins) on the plane grid te x tp: (R, W)
+    interpolated from a full solve on a coarse Chebyshev grid (``degree``; R^2 and
+    W / phi, which are analytic), a start for Newton's method within about 1e-4, which
+    then takes 2-3 steps where the mean-spin start takes 4-5 after its own solves:
+    the 40 x 32 solve in about half the time.  None for the mean spins."""
+    if choices["spins"] != "fluctuating":
+        return None
+    cx, cy = (_chebyshev_points(d) for d in degree)
+    e, phi = (a.ravel() for a in np.meshgrid((cx + 1) / 2, np.pi / 4 * (cy + 1), indexing="ij"))
+    n = e.size
+    sol = solve(gen, e, _mu_at(gen, e, phi, K, B), np.full(n, K), np.full(n, B), **choices)
+    cheb = np.polynomial.chebyshev
+    start = []
+    for v in (sol["R"] ** 2, np.nan_to_num(sol["w"] ** 2 / phi)):
+        c = cheb.chebfit(cy, cheb.chebfit(cx, v.reshape(cx.size, cy.size), cx.size - 1).T, cy.size - 1).T
+        start.append(cheb.chebgrid2d(te, tp, c).ravel())
+    phi_fine = np.pi / 4 * (np.repeat(tp[None, :], te.size, axis=0).ravel() + 1)
+    return np.sqrt(np.maximum(start[0], 1e-6)), np.maximum(start[1], 0.0) * phi_fine
 
 
 def _mu_at(gen, e, phi, K, B):
