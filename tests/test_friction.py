@@ -771,3 +771,19 @@ def test_low_epsilon_w_beyond_the_apex_curve_comes_from_the_low_table(monkeypatc
     direct = roughdisks.evaluate(e, 0.5, model="exact", mu=m)
     for k in ("w_prime", "Tr_over_Tt"):
         np.testing.assert_allclose(getattr(tabled, k), getattr(direct, k), rtol=1e-12, err_msg=k)
+
+
+def test_coupled_solve_falls_back_to_bracketing_where_newton_does_not_settle(monkeypatch):
+    """The fluctuating spins' closure by Newton's method in (R, w^2) and, where it does
+    not settle (here forced everywhere, its iterates spoilt), by the bracketing in R with
+    eq 9 at every trial R: two algorithms, one solution."""
+    gen = importlib.import_module("roughdisks.generated.maxwell_walton_flux")
+    e, mu = np.array([0.05, 0.5, 0.9, 0.7]), np.array([0.05, 0.5, 3.0, 20.0])
+    args = (gen, e, mu, np.full(4, 0.5), np.array([0.0, 0.0, -0.3, 0.2]))
+    choices = {"spins": "fluctuating", "distribution": "maxwellian", "rate": "enskog"}
+    newton = friction.solve(*args, **choices)
+    monkeypatch.setattr(friction, "_coupled_newton",
+                        lambda at, transfer, R, W, points, **kw: (R * np.nan, W * np.nan, np.zeros(R.shape, bool)))
+    bracketed = friction.solve(*args, **choices)
+    for k, v in newton.items():
+        np.testing.assert_allclose(v, bracketed[k], rtol=1e-11, err_msg=k)

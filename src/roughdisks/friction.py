@@ -570,9 +570,10 @@ def solve(gen, eps, mu, K, B, spins: str = "mean", distribution: str = "constant
         # first Newton's method on both from that start; the points it does not settle
         # (and those without torque) by the bracketing below
         i = everywhere[torque & ~np.isnan(R0)]
-        R = np.full(R0.shape, np.nan)
+        R, W_start = np.full(R0.shape, np.nan), W_at.copy()
         R[i], W_at[i], settled = _coupled_newton(at, transfer, R0[i], W_at[i], i)
         R[i[~settled]] = np.nan
+        W_at[i[~settled]] = np.nan_to_num(W_start[i[~settled]])  # (the bracketing's start)
         rest = everywhere[np.isnan(R)]
 
         def coupled(R, j):
@@ -783,10 +784,10 @@ def _plane(gen, B: float, K: float, choices: dict, build: bool = True) -> list |
     under the uniform weighting and 30 s for the Maxwellian (40 s with its
     fluctuating spins, which hold W / phi to 1e-13 only from a solve to that
     tolerance, :func:`_coupled_newton`, started from :func:`_coarse_start`).  For the
-    constant
-    distribution w is not analytic in the plane: it has kinks where the apex of the
-    same-sign spin pairs leaves the circle (R + w = 1) and, below eps = 0.34, where a
-    cone edge touches it (w cos phi = 1 - R)."""
+    constant distribution w is not analytic in the plane: it has kinks where the apex
+    of the same-sign spin pairs leaves the circle (R + w = 1) and, below eps = 0.34,
+    where a cone edge touches it (w cos phi = 1 - R); :func:`_tabled_spins` and
+    :func:`_low_fit` take them into account."""
 
     def make():
         te, tp = (_chebyshev_points(d) for d in PLANE_DEGREE)
