@@ -663,6 +663,17 @@ def test_hard_parameter_corners_give_finite_physical_outputs(kw):
         assert (getattr(res, k) > 0).all(), k
 
 
+def refuse_solving(patch) -> None:
+    """Make the run-time path's solves (eq 14 and eq 9) fail, through the monkeypatch
+    ``patch``: what is then computed comes from the tables."""
+
+    def refuse(*args, **kwargs):
+        raise AssertionError("solved instead of using the table")
+
+    patch.setattr(friction, "solve", refuse)
+    patch.setattr(friction, "steady_spins", refuse)
+
+
 #: the tests that build the report's law's tables of w (about 100 s), in one xdist worker
 REPORT_LAW_TABLES = pytest.mark.xdist_group("report_law_tables")
 
@@ -685,12 +696,7 @@ def test_finite_mu_batches_use_a_plane_table_that_agrees_with_the_direct_solve(k
     tabled = roughdisks.evaluate(eps, C, mu=mu, **kw)
     stresses = ("v_prime", "T21_star", "T22_star", "delta_E")
     with monkeypatch.context() as m:  # a later call of the stresses only: no solve, no eq 9
-
-        def refuse(*args, **kwargs):
-            raise AssertionError("solved instead of using the table")
-
-        m.setattr(friction, "solve", refuse)
-        m.setattr(friction, "steady_spins", refuse)
+        refuse_solving(m)
         fast = roughdisks.evaluate(eps[:5], C[:5], mu=mu[:5], outputs=stresses, **kw)
         assert fast.w_prime is None
         # w' from the tables too: everywhere for the Maxwellian, where R + w <= 1 for the
@@ -758,12 +764,7 @@ def test_low_epsilon_w_beyond_the_apex_curve_comes_from_the_low_table(monkeypatc
     used = set()
     real = friction._series2
     with monkeypatch.context() as p:
-
-        def refuse(*args, **kwargs):
-            raise AssertionError("solved instead of using the table")
-
-        p.setattr(friction, "solve", refuse)
-        p.setattr(friction, "steady_spins", refuse)
+        refuse_solving(p)
         p.setattr(friction, "_series2", lambda coef, x, y, keys: used.update(keys) or real(coef, x, y, keys))
         tabled = roughdisks.evaluate(e, 0.5, model="exact", mu=m)
     assert {"lens", "upper", "left", "right"} <= used

@@ -794,7 +794,7 @@ def _plane(gen, B: float, K: float, choices: dict, build: bool = True) -> list |
         e, phi = (a.ravel() for a in np.meshgrid((te + 1) / 2, np.pi / 4 * (tp + 1), indexing="ij"))
         n = e.size
         mu, Ks, Bs = _mu_at(gen, e, phi, K, B), np.full(n, K), np.full(n, B)
-        sol = solve(gen, e, mu, Ks, Bs, spin=False, start=_coarse_start(gen, K, B, choices, te, tp), **choices)
+        sol = solve(gen, e, mu, Ks, Bs, spin=False, start=_coarse_start(gen, K, B, choices, te, tp, phi), **choices)
         R, w = sol.pop("R"), sol.pop("w", None)  # (w: the coupled solve of the fluctuating spins)
         values = {"R2": R * R, **{k: v / R if k in ODD else v for k, v in sol.items()}}
         if gen.MODEL == "walton":  # eq 9 is linear in W while the apex stays inside (:func:`_tabled_spins`)
@@ -820,7 +820,7 @@ def _plane(gen, B: float, K: float, choices: dict, build: bool = True) -> list |
 def _low(gen, B: float, K: float, choices: dict, plane: list, build: bool = True) -> list | None:
     """The low-epsilon outside table of w (:func:`_low_fit`) of the report's distribution
     and weighting at one (B, K), kept as :func:`_stored`; built apart from its plane
-    (70 s more) and only once a batch needs it."""
+    (about 80 s more) and only once a batch needs it."""
     def make():
         piece = _low_fit(gen, plane, K, B)
         return None if piece is None else [piece]
@@ -828,8 +828,9 @@ def _low(gen, B: float, K: float, choices: dict, plane: list, build: bool = True
     return _stored("low", gen, B, K, choices, build, make)
 
 
-def _coarse_start(gen, K: float, B: float, choices: dict, te, tp, degree=(9, 7)) -> tuple | None:
-    """For the coupled closure (fluctuating spins) on the plane grid te x tp: (R, W)
+def _coarse_start(gen, K: float, B: float, choices: dict, te, tp, phi, degree=(9, 7)) -> tuple | None:
+    """For the coupled closure (fluctuating spins) on the plane grid te x tp (cone angles
+    ``phi``, flattened with te outer): (R, W)
     interpolated from a full solve on a coarse Chebyshev grid (``degree``; R^2 and
     W / phi, which are analytic), a start for Newton's method within about 1e-4, which
     then takes 2-3 steps where the mean-spin start takes 4-5 after its own solves:
@@ -837,16 +838,12 @@ def _coarse_start(gen, K: float, B: float, choices: dict, te, tp, degree=(9, 7))
     if choices["spins"] != "fluctuating":
         return None
     cx, cy = (_chebyshev_points(d) for d in degree)
-    e, phi = (a.ravel() for a in np.meshgrid((cx + 1) / 2, np.pi / 4 * (cy + 1), indexing="ij"))
+    e, coarse = (a.ravel() for a in np.meshgrid((cx + 1) / 2, np.pi / 4 * (cy + 1), indexing="ij"))
     n = e.size
-    sol = solve(gen, e, _mu_at(gen, e, phi, K, B), np.full(n, K), np.full(n, B), **choices)
-    cheb = np.polynomial.chebyshev
-    start = []
-    for v in (sol["R"] ** 2, np.nan_to_num(sol["w"] ** 2 / phi)):
-        c = cheb.chebfit(cy, cheb.chebfit(cx, v.reshape(cx.size, cy.size), cx.size - 1).T, cy.size - 1).T
-        start.append(cheb.chebgrid2d(te, tp, c).ravel())
-    phi_fine = np.pi / 4 * (np.repeat(tp[None, :], te.size, axis=0).ravel() + 1)
-    return np.sqrt(np.maximum(start[0], 1e-6)), np.maximum(start[1], 0.0) * phi_fine
+    sol = solve(gen, e, _mu_at(gen, e, coarse, K, B), np.full(n, K), np.full(n, B), **choices)
+    R2, W_phi = (np.polynomial.chebyshev.chebgrid2d(te, tp, _coef2(v, cx, cy)).ravel()
+                 for v in (sol["R"] ** 2, np.nan_to_num(sol["w"] ** 2 / coarse)))
+    return np.sqrt(np.maximum(R2, 1e-6)), np.maximum(W_phi, 0.0) * phi
 
 
 def _mu_at(gen, e, phi, K, B):
@@ -855,16 +852,19 @@ def _mu_at(gen, e, phi, K, B):
     return np.tan(phi) * a / b
 
 
+def _coef2(v: np.ndarray, te, tp) -> np.ndarray:
+    """2-D Chebyshev coefficients [x degree, y degree] of the values v at the tensor grid
+    of interpolation points te x tp (flattened with te outer)."""
+    cheb = np.polynomial.chebyshev
+    return cheb.chebfit(tp, cheb.chebfit(te, v.reshape(te.size, tp.size), te.size - 1).T, tp.size - 1).T
+
+
 def _fit2(values: dict, te, tp) -> dict | None:
-    """2-D Chebyshev coefficients [x degree, y degree] of values at the tensor grid of
-    interpolation points te x tp (flattened with te outer), trimmed; None where some
-    value is not finite or some series has not converged."""
+    """The :func:`_coef2` of every value, trimmed; None where some value is not finite or
+    some series has not converged."""
     if not all(np.isfinite(v).all() for v in values.values()):
         return None
-    coef = {}
-    for k, v in values.items():
-        in_x = np.polynomial.chebyshev.chebfit(te, v.reshape(te.size, tp.size), te.size - 1)
-        coef[k] = np.polynomial.chebyshev.chebfit(tp, in_x.T, tp.size - 1).T
+    coef = {k: _coef2(v, te, tp) for k, v in values.items()}
     if not all(_converged(c) for c in coef.values()):
         return None
     return {k: _trimmed(c) for k, c in coef.items()}
@@ -895,6 +895,11 @@ def _outside_phi(phi1, u):
     return phi1 + (np.pi / 2 - phi1) * u * u
 
 
+def _outside_u(phi1, phi):
+    """u of the cone angle phi (:func:`_outside_phi`), clipped to [0, 1]."""
+    return np.sqrt(np.clip((phi - phi1) / (np.pi / 2 - phi1), 0.0, 1.0))
+
+
 def _steady_outside(gen, table: list, K: float, B: float, e, phi):
     """(W, G) by eq 9 at (e, phi) (1-D arrays) for a table's build: R from the plane
     table, the iteration from its closed form continued; G = w cos(phi) -
@@ -906,6 +911,14 @@ def _steady_outside(gen, table: list, K: float, B: float, e, phi):
     return W, np.sqrt(W) * np.cos(phi) - (1 - R)
 
 
+def _phi1_curve(table: list, t, e) -> tuple[np.ndarray, np.ndarray | None]:
+    """(phi_1 at the epsilon values e, the Chebyshev series through them at the nodes t,
+    trimmed, or None where it has not converged)."""
+    phi1 = _first_outside(table, e)
+    curve = np.polynomial.chebyshev.chebfit(t, phi1, t.size - 1)
+    return phi1, np.array(_trimmed(curve)) if _converged(curve) else None
+
+
 def _outside_fit(gen, table: list, K: float, B: float) -> dict | None:
     """The table of W = w^2 beyond the curve phi_1(eps) (R + w > 1), for eps in
     [OUTSIDE_EPS, 1]: phi_1 as a Chebyshev series in eps, and W in (eps, u)
@@ -914,13 +927,12 @@ def _outside_fit(gen, table: list, K: float, B: float) -> dict | None:
     not converge."""
     te, tu = (_chebyshev_points(d) for d in OUTSIDE_DEGREE)
     E = OUTSIDE_EPS + (1 - OUTSIDE_EPS) * (te + 1) / 2
-    phi1 = _first_outside(table, E)
-    curve = np.polynomial.chebyshev.chebfit(te, phi1, te.size - 1)
-    if not _converged(curve):
+    phi1, curve = _phi1_curve(table, te, E)
+    if curve is None:
         return None
     phi = _outside_phi(phi1[:, None], (tu[None, :] + 1) / 2).ravel()
     coef = _fit2({"W": _steady_outside(gen, table, K, B, np.repeat(E, tu.size), phi)[0]}, te, tu)
-    return None if coef is None else {"lo": OUTSIDE_EPS, "coef": {"phi1": _trimmed(curve), **coef}}
+    return None if coef is None else {"lo": OUTSIDE_EPS, "coef": {"phi1": curve.tolist(), **coef}}
 
 
 #: the low-epsilon outside table (:func:`_low_fit`): its pieces and their degrees
@@ -964,10 +976,9 @@ def _low_fit(gen, table: list, K: float, B: float) -> dict | None:
     of sign changes of G) or a series does not converge."""
     cheb = np.polynomial.chebyshev
     te = _chebyshev_points(OUTSIDE_DEGREE[0])
-    curve = cheb.chebfit(te, _first_outside(table, OUTSIDE_EPS * (te + 1) / 2), te.size - 1)
-    if not _converged(curve):
+    curve = _phi1_curve(table, te, OUTSIDE_EPS * (te + 1) / 2)[1]
+    if curve is None:
         return None
-    curve = np.array(_trimmed(curve))  # (the series the evaluation uses)
 
     def gap(e, u):
         return _steady_outside(gen, table, K, B, e, _outside_phi(cheb.chebval(2 * e / OUTSIDE_EPS - 1, curve), u))
@@ -979,7 +990,7 @@ def _low_fit(gen, table: list, K: float, B: float) -> dict | None:
         return None
     sign = np.array([1.0, -1.0])  # G rises through 0 at u_a, falls at u_b
     ua, ub = _chandrupatla(lambda x, i: sign[i] * gap(0 * x, x)[1], u[edges], u[edges + 1])
-    piece = {"lo": 0.0, "ua0": float(ua), "ub0": float(ub), "coef": {"phi1": np.array(_trimmed(curve))}}
+    piece = {"lo": 0.0, "ua0": float(ua), "ub0": float(ub), "coef": {"phi1": curve}}
     ts = _chebyshev_points(LOW_DEGREE["lens"][0])
     at_s = ua + (ub - ua) * _smoothstep((ts + 1) / 2)
     ec = _chandrupatla(lambda x, i: -gap(x, at_s[i])[1], np.zeros(ts.size), np.full(ts.size, OUTSIDE_EPS))
@@ -994,7 +1005,7 @@ def _low_fit(gen, table: list, K: float, B: float) -> dict | None:
         if fit is None:
             return None
         piece["coef"].update(fit)
-    piece["coef"] = {k: v if isinstance(v, list) else _trimmed(v) for k, v in piece["coef"].items()}
+    piece["coef"] = {k: np.asarray(v).tolist() for k, v in piece["coef"].items()}  # (as stored)
     return piece
 
 
@@ -1002,8 +1013,7 @@ def _low_values(piece: dict, e, phi) -> np.ndarray:
     """W from the low table at (e, phi) (1-D arrays, e < OUTSIDE_EPS, phi beyond phi_1)."""
     cheb = np.polynomial.chebyshev
     coef, ua, ub, top = piece["coef"], piece["ua0"], piece["ub0"], OUTSIDE_EPS
-    phi1 = cheb.chebval(2 * e / top - 1, coef["phi1"])
-    u = np.sqrt(np.clip((phi - phi1) / (np.pi / 2 - phi1), 0.0, 1.0))
+    u = _outside_u(cheb.chebval(2 * e / top - 1, coef["phi1"]), phi)
     names = list(LOW_DEGREE)  # the piece of each point, by its index in LOW_DEGREE
     s, t = np.empty(e.shape), np.sqrt(e / top)
     piece_of = np.where(u < ua, names.index("left"), np.where(u > ub, names.index("right"), names.index("lens")))
@@ -1154,9 +1164,9 @@ def _per_law(gen, e, m, k, b, choices: dict, enskog: bool, spin: bool) -> dict:
         rest = np.nonzero(np.isnan(at["w"]) & exerts_torque(m, b))[0]
         deep = rest[e[rest] < OUTSIDE_EPS]  # beyond R + w = 1 at low eps: the low table
         if deep.size and gen.MODEL == "walton" and len(plane) > 1:
-            low = _low(gen, float(b[0]), float(k[0]), choices, plane, build=build)
-            if low is not None:
-                at["w"][deep] = np.sqrt(np.maximum(_low_values(low[0], e[deep], phi[deep]), 0.0))
+            low_table = _low(gen, float(b[0]), float(k[0]), choices, plane, build=build)
+            if low_table is not None:
+                at["w"][deep] = np.sqrt(np.maximum(_low_values(low_table[0], e[deep], phi[deep]), 0.0))
                 rest = np.setdiff1d(rest, deep)
         if rest.size:
             at["w"][rest] = steady_spins(averages_for(gen, e[rest], m[rest], k[rest], b[rest]), at["R"][rest],
@@ -1201,7 +1211,7 @@ def _tabled_spins(plane: list, e, m, b, R, phi) -> tuple[np.ndarray, np.ndarray 
         i = np.nonzero(torque & ~inside & (e >= lo))[0]
         x = 2 * (e[i] - lo) / (1 - lo) - 1
         phi1 = np.polynomial.chebyshev.chebval(x, piece["coef"]["phi1"])
-        u = np.sqrt(np.clip((phi[i] - phi1) / (np.pi / 2 - phi1), 0.0, 1.0))
+        u = _outside_u(phi1, phi[i])
         w[i] = np.sqrt(np.maximum(_series2(piece["coef"], x, 2 * u - 1, ("W",))["W"], 0.0))
     return w, np.maximum(W, 0.0)
 

@@ -18,13 +18,13 @@ import sys
 import tempfile
 import time
 import timeit
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, fields
 from pathlib import Path
 
 import numpy as np
 
-from . import references
-from .api import evaluate
+from . import friction, references
+from .api import Result, evaluate
 from .files import OutputFolder, check_folder, write_file
 from .models import available_models, load_model
 
@@ -260,8 +260,8 @@ def machine() -> str:
             f"numpy {np.__version__}, sympy {sympy.__version__}, {time.strftime('%Y-%m-%d')}")
 
 
-#: the outputs that need no eq 9 solve with Walton's law (all but w_prime, Tr_over_Tt)
-STRESSES = ("v_prime", "R", "T21_star", "T22_star", "delta_M1", "delta_M2", "delta_E")
+#: the outputs that need no eq 9 solve with Walton's law (all but friction.SPIN_OUTPUTS)
+STRESSES = tuple(f.name for f in fields(Result) if f.name not in friction.SPIN_OUTPUTS)
 
 
 def friction_measures(s: Settings, rng) -> dict:
@@ -277,8 +277,6 @@ def friction_measures(s: Settings, rng) -> dict:
     mu_n = 10 ** rng.uniform(-2, 1, n)
     old = os.environ.get("ROUGHDISKS_CACHE_DIR")
     with tempfile.TemporaryDirectory() as empty:  # the builds, timed in an empty cache (kept in memory after)
-        from . import friction
-
         os.environ["ROUGHDISKS_CACHE_DIR"] = empty
         friction._TABLES.clear()
         t0 = time.perf_counter()
