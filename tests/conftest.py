@@ -41,3 +41,12 @@ def rendered(session_cache):
     from roughdisks import derivation
 
     return derivation.render_all()
+
+
+@pytest.fixture(autouse=True)
+def _no_kept_per_law_values():
+    """Each test starts without the per-law values kept by earlier one-point calls of the
+    run-time path (a test that switches tables or solves off must see its own calls)."""
+    from roughdisks import friction
+
+    friction._law_at.cache_clear()

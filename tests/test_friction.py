@@ -608,6 +608,36 @@ def test_large_batches_use_a_chebyshev_table_that_agrees_with_the_direct_solve(k
         np.testing.assert_allclose(getattr(single, k), getattr(direct, k)[40], rtol=1e-12, err_msg=k)
 
 
+@pytest.mark.parametrize("kw", [{"distribution": "maxwellian"}, {"spins": "fluctuating"},
+                                {"weighting": "flux", "rate": "enskog"}, {"model": "exact_kinetic", "mu": 0.4},
+                                {"mu": 2.0, "B": -0.4, "K": 0.3}])
+def test_one_point_calls_agree_with_a_batch_and_keep_their_per_law_values(kw, monkeypatch):
+    """Python numbers take the one-point path (float arithmetic, the per-law values kept
+    for the next call at the same (epsilon, mu, B, K)): it gives a batch's values, and a
+    second call at the same law but another C uses neither a table nor a solve."""
+    kw = {"model": "exact", **kw}
+    eps, C = [0.15, 0.5, 0.93], [0.2, 0.5, 0.88]
+    batch = roughdisks.evaluate(np.array(eps), np.array(C), **kw)
+    other_C = roughdisks.evaluate(np.array(eps[1:2]), np.array([0.3]), **kw)
+    for i, (e, c) in enumerate(zip(eps, C)):
+        one = roughdisks.evaluate(e, c, **kw)
+        for k in OUTPUTS:
+            assert type(getattr(one, k)) is np.float64, k
+            assert getattr(one, k) == pytest.approx(getattr(batch, k)[i], rel=1e-13), k
+    with monkeypatch.context() as m:
+        refuse_solving(m)
+        for name in ("_table", "_plane"):
+            m.setattr(friction, name, lambda *a, **k: pytest.fail("looked up a table"))
+        again = roughdisks.evaluate(eps[1], 0.3, **kw)
+    for k in OUTPUTS:
+        assert getattr(again, k) == pytest.approx(getattr(other_C, k)[0], rel=1e-13), k
+    with pytest.raises(ValueError, match=r"^epsilon must be in \[0, 1\]; got 1.5$"):
+        roughdisks.evaluate(1.5, 0.5, **kw)
+    with pytest.raises(ValueError, match=r"^concentration must be in \(0, 0.906\); got 0.95$"):
+        roughdisks.evaluate(0.5, 0.95, **kw)
+    assert np.isnan(roughdisks.evaluate(math.nan, 0.5, **kw).T21_star)
+
+
 @pytest.mark.parametrize("mu", [math.inf, 0.3])
 def test_constant_distribution_with_enskog_reaches_past_R_one(mu):
     """Enskog's rate with the constant distribution has R > 1 for eps < 0.10, where the

@@ -8,7 +8,6 @@ import sys
 import numpy as np
 
 from roughdisks import report
-from roughdisks.models import available_models
 
 
 def test_quick_report_writes_table_and_plot(tmp_path):

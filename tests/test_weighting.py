@@ -5,7 +5,6 @@ and its own secant closure; Monte Carlo of collisions weighted by V_AN."""
 
 import math
 
-import numpy as np
 import pytest
 
 import roughdisks

@@ -88,6 +88,17 @@ def _check_range(name: str, arr: np.ndarray, lo: float, hi: float, lo_open: bool
 _SCALARS = (float, int)
 
 
+def _real(name: str, value, lo: float, hi: float, lo_open: bool, hi_open: bool, allow_inf: bool = False):
+    """``value`` checked as by :func:`_check_range`: a float where it is a Python number in
+    the range (the scalar fast path), else a float64 array (NaN allowed)."""
+    if type(value) in _SCALARS and (lo < value if lo_open else lo <= value) and (
+            value < hi if hi_open else value <= hi) and (allow_inf or math.isfinite(value)):
+        return float(value)
+    arr = _as_float_array(name, value)
+    _check_range(name, arr, lo, hi, lo_open, hi_open, allow_inf=allow_inf)
+    return arr
+
+
 def _check_Co(Co) -> float:
     if isinstance(Co, bool) or not isinstance(Co, (int, float, np.floating, np.integer)):
         raise ValueError(f"Co must be a real number in (0, {format_bound(CO_MAX)}]; got {Co!r}")
@@ -194,12 +205,8 @@ def _contact(model: str, mu, B, K, spins: str = "mean", distribution: str = "con
     if rate == "enskog" and weighting != "flux":
         raise ValueError("rate='enskog' counts collisions by their approach speed, which is weighting='flux'; "
                          f"got weighting={weighting!r}")
-    values = {}
-    for name, value, lo, hi, lo_open in (("mu", mu, 0.0, math.inf, False), ("B", B, -1.0, 1.0, False),
-                                         ("K", K, 0.0, 1.0, True)):
-        arr = _as_float_array(name, value)
-        _check_range(name, arr, lo, hi, lo_open, False, allow_inf=name == "mu")
-        values[name] = arr
+    values = {"mu": _real("mu", mu, 0.0, math.inf, False, False, allow_inf=True),
+              "B": _real("B", B, -1.0, 1.0, False, False), "K": _real("K", K, 0.0, 1.0, True, False)}
     differs = [k for k in ("spins", "distribution", "rate") if chosen[k] != _REPORT_CHOICES[k]]
     if not differs and all(np.all(values[k] == v) for k, v in REPORT_CONTACT.items()):
         return None
@@ -219,22 +226,24 @@ def _walton(epsilon, concentration, Co: float, contact, weighting: str, outputs,
     """evaluate() with Walton's law (:mod:`roughdisks.friction`)."""
     from . import friction
 
-    eps = _as_float_array("epsilon", epsilon)
-    conc = _as_float_array("concentration", concentration)
-    _check_range("epsilon", eps, 0.0, 1.0, False, False)
-    _check_range("concentration", conc, 0.0, Co, True, True)
-    arrays = {"epsilon": eps, "concentration": conc, "mu": contact[0], "B": contact[1], "K": contact[2]}
-    try:
-        shape = np.broadcast_shapes(*(a.shape for a in arrays.values()))
-    except ValueError:
-        raise ValueError("epsilon, concentration, mu, B and K must broadcast together; got shapes "
-                         + ", ".join(f"{k} {a.shape}" for k, a in arrays.items())) from None
+    eps = _real("epsilon", epsilon, 0.0, 1.0, False, False)
+    conc = _real("concentration", concentration, 0.0, Co, True, True)
     if outputs is None:
         names = None
     else:
         from .kernels import check_outputs
 
         names = check_outputs("exact", outputs)  # the run-time path has the exact model's outputs
+    if all(type(v) is float for v in (eps, conc, *contact)):  # one point, checked: in float arithmetic
+        out = friction.point(eps, conc, Co, *contact, weighting=weighting, spins=spins, distribution=distribution,
+                             rate=rate, names=names)
+        return Result(**{k: np.float64(out[k]) for k in names or out})
+    arrays = {"epsilon": eps, "concentration": conc, "mu": contact[0], "B": contact[1], "K": contact[2]}
+    try:
+        shape = np.broadcast_shapes(*(np.shape(a) for a in arrays.values()))
+    except ValueError:
+        raise ValueError("epsilon, concentration, mu, B and K must broadcast together; got shapes "
+                         + ", ".join(f"{k} {np.shape(a)}" for k, a in arrays.items())) from None
     with np.errstate(invalid="ignore", divide="ignore", over="ignore"):
         out = friction.outputs(eps, conc, Co, *contact, weighting=weighting, spins=spins, distribution=distribution,
                                rate=rate, names=names)

@@ -656,13 +656,17 @@ def _nodes_to_eps(t, lo, hi, edge):
     u = (t + 1)/2 measuring sqrt(distance / width) from a singular ``edge`` ("lo" or
     "hi"), where the averages have half-integer powers of R - 1 (analytic in u)."""
     u = (t + 1) / 2
-    return {"none": lo + (hi - lo) * u, "lo": lo + (hi - lo) * u * u, "hi": hi - (hi - lo) * u * u}[edge]
+    if edge == "none":
+        return lo + (hi - lo) * u
+    return lo + (hi - lo) * u * u if edge == "lo" else hi - (hi - lo) * u * u
 
 
 def _eps_to_nodes(e, lo, hi, edge):
     """The inverse of :func:`_nodes_to_eps`."""
-    x = {"none": (e - lo) / (hi - lo), "lo": np.sqrt(np.maximum(e - lo, 0) / (hi - lo)),
-         "hi": np.sqrt(np.maximum(hi - e, 0) / (hi - lo))}[edge]
+    if edge == "none":
+        x = (e - lo) / (hi - lo)
+    else:
+        x = np.sqrt(np.maximum(e - lo if edge == "lo" else hi - e, 0) / (hi - lo))
     return 2 * x - 1
 
 
@@ -702,8 +706,7 @@ def _stored(kind: str, gen, B: float, K: float, choices: dict, build: bool, make
 
     from .derivation import cache
 
-    text = f"{kind}\n{gen.INPUTS_SHA256}\n{_source_hash()}\n{B!r} {K!r} {choices}"
-    key = hashlib.sha256(text.encode()).hexdigest()
+    key = _table_key(kind, gen.INPUTS_SHA256, B, K, tuple(choices.items()))
     if key in _TABLES:
         return _TABLES[key]
     stored = cache.load("run_time_table", key)
@@ -717,6 +720,13 @@ def _stored(kind: str, gen, B: float, K: float, choices: dict, build: bool, make
     _TABLES[key] = None if table is None else [{**p, "coef": {k: np.array(v) for k, v in p["coef"].items()}}
                                                for p in table]
     return _TABLES[key]
+
+
+@lru_cache(maxsize=256)
+def _table_key(kind: str, inputs: str, B: float, K: float, choices: tuple) -> str:
+    """The cache key of a run-time table (kept: the hash would be a tenth of a scalar call)."""
+    text = f"{kind}\n{inputs}\n{_source_hash()}\n{B!r} {K!r} {dict(choices)}"
+    return hashlib.sha256(text.encode()).hexdigest()
 
 
 def _table(gen, B: float, K: float, choices: dict, build: bool = True) -> list | None:
@@ -1035,6 +1045,15 @@ def _low_values(piece: dict, e, phi) -> np.ndarray:
     return W
 
 
+def _basis(t: np.ndarray, n: int) -> np.ndarray:
+    """T_0 .. T_{n-1} at the points t in [-1, 1], shape (t.size, n): for a few points
+    by T_k(t) = cos(k arccos t) (chebvander's Python loop over k costs 40 us at one
+    point), else by the recurrence."""
+    if t.size <= 64:
+        return np.cos(np.arccos(np.minimum(np.maximum(t, -1.0), 1.0))[:, None] * np.arange(n))
+    return np.polynomial.chebyshev.chebvander(t, n - 1)
+
+
 def _series2(coef: dict, x: np.ndarray, y: np.ndarray, keys) -> dict:
     """sum c_jk T_j(x) T_k(y) of the 2-D series coef[key] at (x, y) (1-D arrays in [-1, 1]),
     one matrix product per key and chunk of points."""
@@ -1043,8 +1062,7 @@ def _series2(coef: dict, x: np.ndarray, y: np.ndarray, keys) -> dict:
     nx = max(coef[k].shape[0] for k in keys)
     ny = max(coef[k].shape[1] for k in keys)
     for s in range(0, x.size, 16384):
-        Tx = np.polynomial.chebyshev.chebvander(x[s:s + 16384], nx - 1)
-        Ty = np.polynomial.chebyshev.chebvander(y[s:s + 16384], ny - 1)
+        Tx, Ty = _basis(x[s:s + 16384], nx), _basis(y[s:s + 16384], ny)
         for k in keys:
             c = coef[k]
             out[k][s:s + 16384] = np.einsum("ij,ij->i", Tx[:, :c.shape[0]] @ c, Ty[:, :c.shape[1]])
@@ -1058,27 +1076,35 @@ def _plane_values(table: list, e: np.ndarray, phi: np.ndarray, keys) -> dict:
 
 def _table_values(table: list, e: np.ndarray, keys) -> dict:
     """The tabled results at epsilon values e (within [0, 1]), every key at once: a few
-    points by T_k(t) = cos(k arccos t) and one matrix product, many by
-    :func:`chebyshev_sums` (the generated models' recurrence)."""
+    points by :func:`_basis` and a matrix product, many by :func:`chebyshev_sums` (the
+    generated models' recurrence)."""
     from .derivation.chebyshev import chebyshev_sums
 
-    out = {k: np.empty(e.shape) for k in keys}
+    out = {}
     for n, piece in enumerate(table):
-        inside = (e >= piece["lo"]) & ((e < piece["hi"]) | (n == len(table) - 1))
+        inside = slice(None) if len(table) == 1 else (e >= piece["lo"]) & ((e < piece["hi"]) | (n == len(table) - 1))
         t = _eps_to_nodes(e[inside], piece["lo"], piece["hi"], piece["edge"])
         series = [piece["coef"][k] for k in keys]
         if t.size <= 64:
-            degree = max(c.size for c in series)
-            T = np.cos(np.arange(degree)[:, None] * np.arccos(np.clip(t, -1.0, 1.0)))
-            values = [c @ T[:c.size] for c in series]
+            T = _basis(t, max(c.size for c in series))
+            values = [T[:, :c.size] @ c for c in series]
         else:
             values = chebyshev_sums(series, (t + 1) / 2)
+        if len(table) == 1:
+            return dict(zip(keys, values))
         for k, v in zip(keys, values):
-            out[k][inside] = v
+            out.setdefault(k, np.empty(e.shape))[inside] = v
     return out
 
 
 _TABLES: dict = {}
+
+
+def forget() -> None:
+    """Drop what this process keeps in memory: the loaded tables and the per-law values
+    of one-point calls (:func:`_law_at`); the tables on disk stay."""
+    _TABLES.clear()
+    _law_at.cache_clear()
 
 
 @lru_cache(maxsize=1)
@@ -1109,6 +1135,8 @@ def _distinct(flat: list) -> tuple[np.ndarray, np.ndarray]:
     numbers (a sort of floats is 5 times faster than of complex numbers, which is
     several times faster than of rows); else by rows."""
     eps, mu, K, B = flat
+    if eps.size == 1:
+        return np.stack(flat, axis=-1), np.zeros(1, dtype=np.intp)
     if all(a.min() == a.max() for a in (K, B)):
         law = [np.full(1, a[0]) for a in (K, B)]
         for by, other in ((0, 1), (1, 0)):
@@ -1216,6 +1244,43 @@ def _tabled_spins(plane: list, e, m, b, R, phi) -> tuple[np.ndarray, np.ndarray 
     return w, np.maximum(W, 0.0)
 
 
+def _generated(weighting: str, distribution: str, finite_mu: bool):
+    """The generated module of the averages under these choices (the Maxwellian's
+    closed-form half-plane where nothing slides at mu = inf, its wedge moments else)."""
+    base = ("maxwell_walton" if finite_mu else "maxwell") if distribution == "maxwellian" else "walton"
+    return importlib.import_module(f"roughdisks.generated.{base}{'_flux' if weighting == 'flux' else ''}")
+
+
+def _law_outputs(at: dict, k, rate: str, spin: bool) -> dict:
+    """The outputs that depend on (epsilon, mu, B, K) alone, from the per-law values
+    ``at`` of :func:`_per_law` (arrays or floats), with "T21", "T22": the stresses
+    before their factor in C (:func:`_stress_scale`)."""
+    R = at["R"]
+    out = {"R": R, "v_prime": 1 / (2 * np.sqrt(2) * R),  # v' / (D gamma)
+           "delta_M1": at["dM1"] / (2 * R), "delta_M2": at["dM2"] / (2 * R),  # per m D gamma
+           "delta_E": at["dE"] / (4 * R * R)}
+    if spin:
+        out.update(w_prime=at["w"] / (2 * R), Tr_over_Tt=k * at["w"] ** 2 / 2)
+    if rate == "enskog":
+        # T21 = n^2 g0 D^2 int_0^pi dtheta sin(theta) <(V_AN)+ J_1> (n = 4C/(pi D^2)); with the
+        # averages above, int_0^pi <(V_AN)+ J_1 sin> = flux dM1_sin / (2 pi), so
+        # T21* = C g0 flux dM1_sin / (2 pi^2 R^2) in these units (D gamma = 2R)
+        out["T21"] = at["flux"] * at["dM1_sin"] / (2 * np.pi**2 * R * R)
+        out["T22"] = -at["flux"] * at["dM2_sin"] / (2 * np.pi**2 * R * R)
+    else:
+        out["T21"], out["T22"] = out["v_prime"] * out["delta_M1"], -out["v_prime"] * out["delta_M2"]
+    return out
+
+
+def _stress_scale(C, Co, rate: str):
+    """The stresses' factor in the concentration C (arrays or floats): C g0(C) for
+    Enskog's rate, 1/((Co/C)^(1/2) - 1) for the free path (eq 14), written without
+    its cancellation as C -> Co."""
+    if rate == "enskog":
+        return C * henderson_g0(C)
+    return np.sqrt(C) * (np.sqrt(Co) + np.sqrt(C)) / (Co - C)
+
+
 def outputs(eps, C, Co, mu, B, K, weighting="uniform", spins="mean", distribution="constant",
             rate="free_path", names=None) -> dict:
     """The constitutive relations with Walton's law and the closure choices (units of
@@ -1233,39 +1298,41 @@ def outputs(eps, C, Co, mu, B, K, weighting="uniform", spins="mean", distributio
     eq 9 at that R.
     Both agree with the direct solve to about 1e-13 (see tests).  Otherwise solved
     once per distinct set."""
-    if distribution == "maxwellian":  # the closed-form half-plane where nothing slides
-        base = "maxwell" if np.all(np.isinf(np.asarray(mu))) else "maxwell_walton"
-    else:
-        base = "walton"
-    gen = importlib.import_module(f"roughdisks.generated.{base}{'_flux' if weighting == 'flux' else ''}")
+    gen = _generated(weighting, distribution, not np.all(np.isinf(np.asarray(mu))))
     eps, C, mu, B, K = np.broadcast_arrays(*(np.asarray(a, dtype=float) for a in (eps, C, mu, B, K)))
-    choices = {"spins": spins, "distribution": distribution, "rate": rate}
     spin = names is None or any(n in SPIN_OUTPUTS for n in names)
     if eps.size:
         unique, inverse = _distinct([a.ravel() for a in (eps, mu, K, B)])
     else:
         unique, inverse = np.empty((0, 4)), np.empty(0, dtype=int)
     e, m, k, b = unique.T
-    at = _per_law(gen, e, m, k, b, choices, rate == "enskog", spin)
-    R = at["R"]
-    per_law = {"R": R, "v_prime": 1 / (2 * np.sqrt(2) * R),  # v' / (D gamma)
-               "delta_M1": at["dM1"] / (2 * R), "delta_M2": at["dM2"] / (2 * R),  # per m D gamma
-               "delta_E": at["dE"] / (4 * R * R)}
-    if spin:
-        per_law.update(w_prime=at["w"] / (2 * R), Tr_over_Tt=k * at["w"] ** 2 / 2)
-    if rate == "enskog":
-        # T21 = n^2 g0 D^2 int_0^pi dtheta sin(theta) <(V_AN)+ J_1> (n = 4C/(pi D^2)); with the
-        # averages above, int_0^pi <(V_AN)+ J_1 sin> = flux dM1_sin / (2 pi), so
-        # T21* = C g0 flux dM1_sin / (2 pi^2 R^2) in these units (D gamma = 2R)
-        base21 = at["flux"] * at["dM1_sin"] / (2 * np.pi**2 * R * R)
-        base22 = -at["flux"] * at["dM2_sin"] / (2 * np.pi**2 * R * R)
-    else:
-        base21, base22 = per_law["v_prime"] * per_law["delta_M1"], -per_law["v_prime"] * per_law["delta_M2"]
-    out = {key: v[inverse].reshape(eps.shape) for key, v in per_law.items()}
-    if rate == "enskog":
-        scale = C * henderson_g0(C)
-    else:
-        scale = np.sqrt(C) * (np.sqrt(Co) + np.sqrt(C)) / (Co - C)  # 1/((Co/C)^(1/2) - 1) without the cancellation
-    out["T21_star"] = base21[inverse].reshape(eps.shape) * scale
-    out["T22_star"] = base22[inverse].reshape(eps.shape) * scale
+    choices = {"spins": spins, "distribution": distribution, "rate": rate}
+    law = _law_outputs(_per_law(gen, e, m, k, b, choices, rate == "enskog", spin), k, rate, spin)
+    out = {key: v[inverse].reshape(eps.shape) for key, v in law.items()}
+    scale = _stress_scale(C, Co, rate)
+    out["T21_star"], out["T22_star"] = out.pop("T21") * scale, out.pop("T22") * scale
     return out
+
+
+def point(eps: float, C: float, Co: float, mu: float, B: float, K: float, weighting="uniform", spins="mean",
+          distribution="constant", rate="free_path", names=None) -> dict:
+    """:func:`outputs` at one point, of checked floats, as floats: the per-law values
+    kept for the next call at the same (epsilon, mu, B, K) (:func:`_law_at`: a solver's
+    cells share them and differ in C), the rest in float arithmetic."""
+    spin = names is None or any(n in SPIN_OUTPUTS for n in names)
+    at = _law_at(weighting, distribution, spins, rate, eps, mu, K, B, spin)
+    out = _law_outputs(at, K, rate, spin)
+    scale = _stress_scale(C, Co, rate)
+    out["T21_star"], out["T22_star"] = out.pop("T21") * scale, out.pop("T22") * scale
+    return out
+
+
+@lru_cache(maxsize=4096)
+def _law_at(weighting: str, distribution: str, spins: str, rate: str, e: float, m: float, k: float, b: float,
+            spin: bool) -> dict:
+    """:func:`_per_law` at one (e, m, k, b), as floats (from a table where one is stored,
+    else solved), kept for the 4096 most recent."""
+    gen = _generated(weighting, distribution, m != np.inf)
+    at = _per_law(gen, *(np.array([v]) for v in (e, m, k, b)), {"spins": spins, "distribution": distribution,
+                                                                   "rate": rate}, rate == "enskog", spin)
+    return {key: float(v[0]) for key, v in at.items()}

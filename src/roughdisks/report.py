@@ -10,6 +10,7 @@ timeit runs in this process; the machine is stated in the report.
 
 from __future__ import annotations
 
+import itertools
 import os
 import platform
 import statistics
@@ -278,7 +279,7 @@ def friction_measures(s: Settings, rng) -> dict:
     old = os.environ.get("ROUGHDISKS_CACHE_DIR")
     with tempfile.TemporaryDirectory() as empty:  # the builds, timed in an empty cache (kept in memory after)
         os.environ["ROUGHDISKS_CACHE_DIR"] = empty
-        friction._TABLES.clear()
+        friction.forget()
         t0 = time.perf_counter()
         evaluate(eps_k, C, model="exact", mu=mu_k, outputs=STRESSES)
         t1 = time.perf_counter()
@@ -315,22 +316,35 @@ CLOSURES = {
 def closure_measures(s: Settings, rng) -> dict:
     """The closure choices: time on friction_points points sharing 100 values of epsilon at
     mu = inf, and (those the run-time path takes) sharing 100 distinct (epsilon, mu),
-    after a first call (which builds the run-time tables),
-    against exact on the same points: {name: (s per point, x exact, at finite mu or None)}."""
-    n = s.friction_points
+    after a first call (which builds the run-time tables), against exact on the same
+    points; and scalar calls (Python numbers) at mu = inf against exact's scalar call:
+    at one (epsilon, mu) with C changing from call to call (a solver's cells), and at a
+    new epsilon every call (only where the batch built the tables).  {name: {"t", "ratio",
+    "finite", "scalar_same", "scalar_new"}} (s per point, x exact, x exact at finite mu or
+    None, x exact's scalar call twice, the last None without tables)."""
+    n, calls = s.friction_points, s.scalar_calls
     pick = rng.integers(0, 100, n)
     eps, C = rng.uniform(0, 1, 100)[pick], rng.uniform(0.05, 0.85, n)
     mu = 10 ** rng.uniform(-2, 1, 100)[pick]
     t_exact = median_time(lambda: evaluate(eps, C, model="exact"), 1, s.repeats)
+    cells = itertools.cycle(rng.uniform(0.05, 0.85, 97).tolist())
+    t_scalar = median_time(lambda: evaluate(0.8, next(cells), model="exact"), calls, s.repeats)
+    tabled = np.unique(eps).size >= friction.TABLE_MIN_DISTINCT  # the first batch call builds the tables
     out = {}
     for name, kw in CLOSURES.items():
         evaluate(eps, C, **kw)
         t = median_time(lambda kw=kw: evaluate(eps, C, **kw), 1, s.repeats)
-        finite = None
+        row = {"t": t / n, "ratio": t / t_exact, "finite": None}
         if s.finite_mu_closures and kw["model"] in ("exact", "exact_kinetic"):
             evaluate(eps, C, mu=mu, **kw)
-            finite = median_time(lambda kw=kw: evaluate(eps, C, mu=mu, **kw), 1, s.repeats) / t_exact
-        out[name] = (t / n, t / t_exact, finite)
+            row["finite"] = median_time(lambda kw=kw: evaluate(eps, C, mu=mu, **kw), 1, s.repeats) / t_exact
+        row["scalar_same"] = median_time(lambda kw=kw: evaluate(0.8, next(cells), **kw), calls, s.repeats) / t_scalar
+        row["scalar_new"] = None
+        if tabled:  # (else every call is a solve: tens of ms)
+            new_eps = iter(rng.uniform(0, 1, calls * s.repeats).tolist())
+            row["scalar_new"] = median_time(lambda kw=kw: evaluate(next(new_eps), 0.5, **kw), calls,
+                                            s.repeats) / t_scalar
+        out[name] = row
     return out
 
 
@@ -396,10 +410,14 @@ def render_markdown(rows, tg, dt, s: Settings, others=(), friction=None, closure
                   "builds the run-time tables in ε); medians; × `exact` on the same points. Last column: the "
                   "same points with 100 distinct (ε, μ), μ in [0.01, 10]: the plane tables serve the mean-spin "
                   "choices and the Maxwellian's fluctuating spins; the constant distribution with Enskog's rate "
-                  "or with fluctuating spins is solved once per distinct set.", "",
-                  "| choice | ns/point | × `exact` | × `exact`, finite μ |", "|---|---|---|---|"]
-        lines += [f"| {name} | {t * 1e9:.3g} | {ratio:.2g} | {'' if fin is None else f'{fin:.3g}'} |"
-                  for name, (t, ratio, fin) in closures.items()]
+                  "or with fluctuating spins is solved once per distinct set. Scalar calls (Python numbers, "
+                  f"medians over {s.scalar_calls} calls), μ = ∞, × `exact`'s scalar call: at one (ε, μ) with C "
+                  "changing from call to call (the per-law values are kept), and at a new ε every call.", "",
+                  "| choice | ns/point | × `exact` | × `exact`, finite μ | scalar, one (ε, μ): × `exact` "
+                  "| scalar, new ε: × `exact` |", "|---|---|---|---|---|---|"]
+        lines += [f"| {name} | {r['t'] * 1e9:.3g} | {r['ratio']:.2g} | "
+                  f"{'' if r['finite'] is None else format(r['finite'], '.3g')} | {r['scalar_same']:.2g} | "
+                  f"{'' if r['scalar_new'] is None else format(r['scalar_new'], '.2g')} |" for name, r in closures.items()]
     lines += ["", "## Targets", "", "| measure | value | target |", "|---|---|---|"]
     for k, (v, t) in tg.items():
         lines.append(f"| {k} | {v:.3g} | {'' if t is None else f'≤ {t:g}'} |")
@@ -470,9 +488,14 @@ def run(out_dir: Path, s: Settings = Settings(), progress=print) -> list[Path]:
     tg["Walton's law, distinct points, stresses: × exact"] = (fr["ratio_ns"], 50)
     progress("closure choices ...")
     cl = closure_measures(s, rng)
-    tg["closure choices at μ = ∞, worst run-time choice: × exact"] = (
-        max(r for k, (_, r, _) in cl.items() if "generated" not in k), 3)
-    tg["exact_flux (generated), 100 distinct ε: × exact"] = (cl["`exact_flux` (generated)"][1], 3)
+    run_time = [row for k, row in cl.items() if "generated" not in k]
+    tg["closure choices at μ = ∞, worst run-time choice: × exact"] = (max(r["ratio"] for r in run_time), 3)
+    tg["closure choices at μ = ∞, scalar calls at one (ε, μ), worst: × exact's scalar call"] = (
+        max(r["scalar_same"] for r in run_time), 3)
+    if run_time[0]["scalar_new"] is not None:
+        tg["closure choices at μ = ∞, scalar calls at a new ε each, worst: × exact's scalar call"] = (
+            max(r["scalar_new"] for r in run_time), 3)
+    tg["exact_flux (generated), 100 distinct ε: × exact"] = (cl["`exact_flux` (generated)"]["ratio"], 3)
     progress("derivation cost ...")
     dt = derive_times(s)
     with OutputFolder(out_dir) as stage:
