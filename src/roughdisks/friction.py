@@ -1045,12 +1045,15 @@ def _low_values(piece: dict, e, phi) -> np.ndarray:
     return W
 
 
+_K = np.arange(128.0)
+
+
 def _basis(t: np.ndarray, n: int) -> np.ndarray:
     """T_0 .. T_{n-1} at the points t in [-1, 1], shape (t.size, n): for a few points
     by T_k(t) = cos(k arccos t) (chebvander's Python loop over k costs 40 us at one
     point), else by the recurrence."""
-    if t.size <= 64:
-        return np.cos(np.arccos(np.minimum(np.maximum(t, -1.0), 1.0))[:, None] * np.arange(n))
+    if t.size <= 64 and n <= _K.size:
+        return np.cos(np.arccos(np.minimum(np.maximum(t, -1.0), 1.0))[:, None] * _K[:n])
     return np.polynomial.chebyshev.chebvander(t, n - 1)
 
 
@@ -1074,6 +1077,18 @@ def _plane_values(table: list, e: np.ndarray, phi: np.ndarray, keys) -> dict:
     return _series2(table[0]["coef"], 2 * e - 1, 4 / np.pi * phi - 1, keys)
 
 
+def _stack(piece: dict, keys: tuple) -> np.ndarray:
+    """The 1-D series of ``keys`` as the rows of one zero-padded matrix, kept in the piece
+    (in memory): one matrix product evaluates them all."""
+    stacks = piece.setdefault("stacks", {})
+    if keys not in stacks:
+        series = [piece["coef"][k] for k in keys]
+        stacks[keys] = np.zeros((len(keys), max(c.size for c in series)))
+        for row, c in zip(stacks[keys], series):
+            row[:c.size] = c
+    return stacks[keys]
+
+
 def _table_values(table: list, e: np.ndarray, keys) -> dict:
     """The tabled results at epsilon values e (within [0, 1]), every key at once: a few
     points by :func:`_basis` and a matrix product, many by :func:`chebyshev_sums` (the
@@ -1084,12 +1099,11 @@ def _table_values(table: list, e: np.ndarray, keys) -> dict:
     for n, piece in enumerate(table):
         inside = slice(None) if len(table) == 1 else (e >= piece["lo"]) & ((e < piece["hi"]) | (n == len(table) - 1))
         t = _eps_to_nodes(e[inside], piece["lo"], piece["hi"], piece["edge"])
-        series = [piece["coef"][k] for k in keys]
         if t.size <= 64:
-            T = _basis(t, max(c.size for c in series))
-            values = [T[:, :c.size] @ c for c in series]
+            S = _stack(piece, tuple(keys))
+            values = list((_basis(t, S.shape[1]) @ S.T).T)
         else:
-            values = chebyshev_sums(series, (t + 1) / 2)
+            values = chebyshev_sums([piece["coef"][k] for k in keys], (t + 1) / 2)
         if len(table) == 1:
             return dict(zip(keys, values))
         for k, v in zip(keys, values):
@@ -1157,7 +1171,8 @@ def _per_law(gen, e, m, k, b, choices: dict, enskog: bool, spin: bool) -> dict:
     """R, w (if ``spin``) and the averages at distinct (e, m, k, b): from a table where one
     applies (see :func:`outputs`), else by :func:`solve`."""
     needed = ("R", "dM1", "dM2", "dE") + (("flux", "dM1_sin", "dM2_sin") if enskog else ())
-    one_law = e.size > 0 and (k.min() == k.max()) and (b.min() == b.max()) and b[0] < 1 and not np.isnan(e).any()
+    one_law = (e.size > 0 and b[0] < 1 and (e.size == 1 or (k.min() == k.max() and b.min() == b.max()))
+               and not np.isnan(e).any())
     build = e.size >= TABLE_MIN_DISTINCT
     if one_law and np.isinf(m).all():
         table = _table(gen, float(b[0]), float(k[0]), choices, build=build)
