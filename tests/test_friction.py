@@ -589,8 +589,9 @@ def test_enskog_needs_the_flux_weighting_and_scales_with_g0():
                                 {"weighting": "flux", "rate": "enskog"},
                                 {"B": -0.4, "K": 0.3}, {"model": "exact_kinetic"}])
 def test_large_batches_use_a_chebyshev_table_that_agrees_with_the_direct_solve(kw, monkeypatch):
-    """A large batch builds the table; afterwards a single point uses it too; both agree
-    with the direct solve (tables switched off) to 1e-12."""
+    """A large batch builds the table; afterwards single points (Python numbers, the
+    one-point path; one on each side of R = 1 for the constant distribution with Enskog's
+    rate) use it too; all agree with the direct solve (tables switched off) to 1e-12."""
     eps = np.linspace(0.0, 1.0, 97)
     kw = {"model": "exact", **kw}
     tabled = roughdisks.evaluate(eps, 0.5, **kw)
@@ -600,12 +601,13 @@ def test_large_batches_use_a_chebyshev_table_that_agrees_with_the_direct_solve(k
             raise AssertionError("solved instead of using the table")
 
         m.setattr(friction, "solve", no_solve)
-        single = roughdisks.evaluate(eps[40], 0.5, **kw)
+        singles = {i: roughdisks.evaluate(float(eps[i]), 0.5, **kw) for i in (3, 40)}
     monkeypatch.setattr(friction, "_table", lambda *a, **k: None)
     direct = roughdisks.evaluate(eps, 0.5, **kw)
     for k in ("v_prime", "w_prime", "T21_star", "T22_star", "Tr_over_Tt"):
         np.testing.assert_allclose(getattr(tabled, k), getattr(direct, k), rtol=1e-12, err_msg=k)
-        np.testing.assert_allclose(getattr(single, k), getattr(direct, k)[40], rtol=1e-12, err_msg=k)
+        for i, single in singles.items():
+            np.testing.assert_allclose(getattr(single, k), getattr(direct, k)[i], rtol=1e-12, err_msg=(k, i))
 
 
 @pytest.mark.parametrize("kw", [{"distribution": "maxwellian"}, {"spins": "fluctuating"},

@@ -42,6 +42,7 @@ from __future__ import annotations
 
 import hashlib
 import importlib
+import math
 from functools import lru_cache
 from math import comb
 
@@ -1111,6 +1112,14 @@ def _table_values(table: list, e: np.ndarray, keys) -> dict:
     return out
 
 
+def _table_point(table: list, e: float, keys: tuple) -> dict:
+    """:func:`_table_values` at one epsilon in [0, 1], as floats."""
+    piece = next((p for p in table[:-1] if e < p["hi"]), table[-1])
+    t = float(_eps_to_nodes(e, piece["lo"], piece["hi"], piece["edge"]))
+    S = _stack(piece, keys)
+    return dict(zip(keys, (S @ np.cos(np.arange(S.shape[1]) * math.acos(min(max(t, -1.0), 1.0)))).tolist()))
+
+
 _TABLES: dict = {}
 
 
@@ -1167,17 +1176,22 @@ def _distinct(flat: list) -> tuple[np.ndarray, np.ndarray]:
     return np.unique(np.stack(flat, axis=-1), axis=0, return_inverse=True)
 
 
+def _averages(enskog: bool) -> tuple:
+    """The averages the outputs need (:func:`_law_outputs`): Enskog's rate its flux ones too."""
+    return ("dM1", "dM2", "dE") + (("flux", "dM1_sin", "dM2_sin") if enskog else ())
+
+
 def _per_law(gen, e, m, k, b, choices: dict, enskog: bool, spin: bool) -> dict:
     """R, w (if ``spin``) and the averages at distinct (e, m, k, b): from a table where one
     applies (see :func:`outputs`), else by :func:`solve`."""
-    needed = ("R", "dM1", "dM2", "dE") + (("flux", "dM1_sin", "dM2_sin") if enskog else ())
+    needed = ("R",) + _averages(enskog)
     one_law = (e.size > 0 and b[0] < 1 and (e.size == 1 or (k.min() == k.max() and b.min() == b.max()))
                and not np.isnan(e).any())
     build = e.size >= TABLE_MIN_DISTINCT
     if one_law and np.isinf(m).all():
         table = _table(gen, float(b[0]), float(k[0]), choices, build=build)
         return solve(gen, e, m, k, b, spin=spin, **choices) if table is None else \
-            _table_values(table, e, needed[1:] + ("R", "w"))
+            _table_values(table, e, _averages(enskog) + ("R", "w"))
     plane = None
     # (the constant distribution with Enskog's rate is left out: its R crosses 1 along a
     # curve in the plane, where the averages are not analytic)
@@ -1348,6 +1362,10 @@ def _law_at(weighting: str, distribution: str, spins: str, rate: str, e: float, 
     """:func:`_per_law` at one (e, m, k, b), as floats (from a table where one is stored,
     else solved), kept for the 4096 most recent."""
     gen = _generated(weighting, distribution, m != np.inf)
-    at = _per_law(gen, *(np.array([v]) for v in (e, m, k, b)), {"spins": spins, "distribution": distribution,
-                                                                   "rate": rate}, rate == "enskog", spin)
+    choices = {"spins": spins, "distribution": distribution, "rate": rate}
+    if m == np.inf and b < 1:  # the table in epsilon, where one is stored, in float arithmetic
+        table = _table(gen, b, k, choices, build=False)
+        if table is not None:
+            return _table_point(table, e, _averages(rate == "enskog") + ("R", "w"))
+    at = _per_law(gen, *(np.array([v]) for v in (e, m, k, b)), choices, rate == "enskog", spin)
     return {key: float(v[0]) for key, v in at.items()}
