@@ -45,8 +45,8 @@ def rendered(session_cache):
 
 @pytest.fixture(autouse=True)
 def _no_kept_per_law_values():
-    """Each test starts without the per-law values kept by earlier one-point calls of the
-    run-time path (a test that switches tables or solves off must see its own calls)."""
+    """Each test starts without the per-law values kept by earlier calls of the run-time
+    path (a test that switches tables or solves off must see its own calls)."""
     from roughdisks import friction
 
-    friction._law_at.cache_clear()
+    friction._KEPT.clear()

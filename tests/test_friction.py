@@ -596,13 +596,9 @@ def test_large_batches_use_a_chebyshev_table_that_agrees_with_the_direct_solve(k
     kw = {"model": "exact", **kw}
     tabled = roughdisks.evaluate(eps, 0.5, **kw)
     with monkeypatch.context() as m:  # served by the stored table: nothing is solved
-
-        def no_solve(*args, **kwargs):
-            raise AssertionError("solved instead of using the table")
-
-        m.setattr(friction, "solve", no_solve)
+        refuse_solving(m)
         singles = {i: roughdisks.evaluate(float(eps[i]), 0.5, **kw) for i in (3, 40)}
-    monkeypatch.setattr(friction, "_table", lambda *a, **k: None)
+    tables_off(monkeypatch)
     direct = roughdisks.evaluate(eps, 0.5, **kw)
     for k in ("v_prime", "w_prime", "T21_star", "T22_star", "Tr_over_Tt"):
         np.testing.assert_allclose(getattr(tabled, k), getattr(direct, k), rtol=1e-12, err_msg=k)
@@ -621,13 +617,14 @@ def test_one_point_calls_agree_with_a_batch_and_keep_their_per_law_values(kw, mo
     eps, C = [0.15, 0.5, 0.93], [0.2, 0.5, 0.88]
     batch = roughdisks.evaluate(np.array(eps), np.array(C), **kw)
     other_C = roughdisks.evaluate(np.array(eps[1:2]), np.array([0.3]), **kw)
+    friction._KEPT.clear()  # (the one-point calls find their own per-law values)
     for i, (e, c) in enumerate(zip(eps, C)):
         one = roughdisks.evaluate(e, c, **kw)
         for k in OUTPUTS:
             assert type(getattr(one, k)) is np.float64, k
             assert getattr(one, k) == pytest.approx(getattr(batch, k)[i], rel=1e-13), k
     with monkeypatch.context() as m:
-        refuse_solving(m)
+        refuse_solving(m, forget=False)
         for name in ("_table", "_plane"):
             m.setattr(friction, name, lambda *a, **k: pytest.fail("looked up a table"))
         again = roughdisks.evaluate(eps[1], 0.3, **kw)
@@ -638,6 +635,29 @@ def test_one_point_calls_agree_with_a_batch_and_keep_their_per_law_values(kw, mo
     with pytest.raises(ValueError, match=r"^concentration must be in \(0, 0.906\); got 0.95$"):
         roughdisks.evaluate(0.5, 0.95, **kw)
     assert np.isnan(roughdisks.evaluate(math.nan, 0.5, **kw).T21_star)
+
+
+def test_later_calls_at_the_same_laws_reuse_the_per_law_values(monkeypatch):
+    """A batch keeps the per-law values of its distinct (eps, mu, B, K) (up to KEEP of
+    them; a batch of more keeps none): a later call at those laws and another C solves
+    nothing and gives what a fresh solve gives; the oldest are dropped first."""
+    kw = {"model": "exact", "weighting": "flux", "rate": "enskog", "B": -0.2}  # solved at every law
+    eps, mu = np.repeat([0.3, 0.7, 0.9], 4), np.repeat([0.2, 1.0, 5.0], 4)
+    C, C2 = np.linspace(0.1, 0.8, 12), np.linspace(0.8, 0.1, 12)
+    monkeypatch.setattr(friction, "KEEP", 3)
+    roughdisks.evaluate(eps, C, mu=mu, **kw)
+    with monkeypatch.context() as m:
+        refuse_solving(m, forget=False)
+        kept = roughdisks.evaluate(eps, C2, mu=mu, **kw)
+    friction._KEPT.clear()
+    fresh = roughdisks.evaluate(eps, C2, mu=mu, **kw)
+    for k in OUTPUTS:
+        np.testing.assert_array_equal(getattr(kept, k), getattr(fresh, k), err_msg=k)
+    roughdisks.evaluate([0.5, 0.6], 0.5, mu=[0.3, 0.4], **kw)  # drops the two oldest laws
+    assert [row[1:3] for row in friction._KEPT] == [(0.9, 5.0), (0.5, 0.3), (0.6, 0.4)]
+    friction._KEPT.clear()
+    roughdisks.evaluate(np.r_[eps, 0.1], 0.5, mu=np.r_[mu, 9.0], **kw)  # four laws: more than KEEP
+    assert not friction._KEPT
 
 
 @pytest.mark.parametrize("mu", [math.inf, 0.3])
@@ -695,15 +715,26 @@ def test_hard_parameter_corners_give_finite_physical_outputs(kw):
         assert (getattr(res, k) > 0).all(), k
 
 
-def refuse_solving(patch) -> None:
+def refuse_solving(patch, forget: bool = True) -> None:
     """Make the run-time path's solves (eq 14 and eq 9) fail, through the monkeypatch
-    ``patch``: what is then computed comes from the tables."""
+    ``patch``: what is then computed comes from the tables (or, with ``forget`` false,
+    from the per-law values kept from earlier calls)."""
 
     def refuse(*args, **kwargs):
         raise AssertionError("solved instead of using the table")
 
+    if forget:
+        friction._KEPT.clear()
     patch.setattr(friction, "solve", refuse)
     patch.setattr(friction, "steady_spins", refuse)
+
+
+def tables_off(patch) -> None:
+    """Switch the run-time tables off through the monkeypatch ``patch``, the per-law
+    values kept from earlier calls forgotten: what is then computed is solved."""
+    friction._KEPT.clear()
+    for name in ("_table", "_plane"):
+        patch.setattr(friction, name, lambda *a, **k: None)
 
 
 #: the tests that build the report's law's tables of w (about 100 s), in one xdist worker
@@ -737,10 +768,10 @@ def test_finite_mu_batches_use_a_plane_table_that_agrees_with_the_direct_solve(k
         if tabled_w:
             low = roughdisks.evaluate([0.9, 0.5, 0.2], 0.5, mu=[0.1, 0.05, 0.01], **kw)
     if tabled_w:
-        monkeypatch.setattr(friction, "_plane", lambda *a, **k: None)
+        tables_off(monkeypatch)
         direct_low = roughdisks.evaluate([0.9, 0.5, 0.2], 0.5, mu=[0.1, 0.05, 0.01], **kw)
         np.testing.assert_allclose(low.w_prime, direct_low.w_prime, rtol=1e-12)
-    monkeypatch.setattr(friction, "_plane", lambda *a, **k: None)
+    tables_off(monkeypatch)
     direct = roughdisks.evaluate(eps, C, mu=mu, **kw)
     for k in OUTPUTS:
         np.testing.assert_allclose(getattr(tabled, k), getattr(direct, k), rtol=1e-12, err_msg=k)
@@ -800,7 +831,7 @@ def test_low_epsilon_w_beyond_the_apex_curve_comes_from_the_low_table(monkeypatc
         p.setattr(friction, "_series2", lambda coef, x, y, keys: used.update(keys) or real(coef, x, y, keys))
         tabled = roughdisks.evaluate(e, 0.5, model="exact", mu=m)
     assert {"lens", "upper", "left", "right"} <= used
-    monkeypatch.setattr(friction, "_plane", lambda *a, **k: None)
+    tables_off(monkeypatch)
     direct = roughdisks.evaluate(e, 0.5, model="exact", mu=m)
     for k in ("w_prime", "Tr_over_Tt"):
         np.testing.assert_allclose(getattr(tabled, k), getattr(direct, k), rtol=1e-12, err_msg=k)

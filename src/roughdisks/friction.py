@@ -43,6 +43,7 @@ from __future__ import annotations
 import hashlib
 import importlib
 import math
+from collections import OrderedDict
 from functools import lru_cache
 from math import comb
 
@@ -1112,22 +1113,22 @@ def _table_values(table: list, e: np.ndarray, keys) -> dict:
     return out
 
 
-def _table_point(table: list, e: float, keys: tuple) -> dict:
-    """:func:`_table_values` at one epsilon in [0, 1], as floats."""
+def _table_point(table: list, e: float, keys: tuple) -> list:
+    """:func:`_table_values` at one epsilon in [0, 1], as floats in the order of ``keys``."""
     piece = next((p for p in table[:-1] if e < p["hi"]), table[-1])
     t = float(_eps_to_nodes(e, piece["lo"], piece["hi"], piece["edge"]))
     S = _stack(piece, keys)
-    return dict(zip(keys, (S @ np.cos(np.arange(S.shape[1]) * math.acos(min(max(t, -1.0), 1.0)))).tolist()))
+    return (S @ np.cos(np.arange(S.shape[1]) * math.acos(min(max(t, -1.0), 1.0)))).tolist()
 
 
 _TABLES: dict = {}
 
 
 def forget() -> None:
-    """Drop what this process keeps in memory: the loaded tables and the per-law values
-    of one-point calls (:func:`_law_at`); the tables on disk stay."""
+    """Drop what this process keeps in memory: the loaded tables and the kept per-law
+    values (:data:`_KEPT`); the tables on disk stay."""
     _TABLES.clear()
-    _law_at.cache_clear()
+    _KEPT.clear()
 
 
 @lru_cache(maxsize=1)
@@ -1326,7 +1327,8 @@ def outputs(eps, C, Co, mu, B, K, weighting="uniform", spins="mean", distributio
     low-epsilon table (:func:`_low`) where they hold w (:func:`_tabled_spins`), else by
     eq 9 at that R.
     Both agree with the direct solve to about 1e-13 (see tests).  Otherwise solved
-    once per distinct set."""
+    once per distinct set.  The per-law values of the KEEP most recent distinct sets
+    are kept for later calls (:func:`_per_law_kept`)."""
     gen = _generated(weighting, distribution, not np.all(np.isinf(np.asarray(mu))))
     eps, C, mu, B, K = np.broadcast_arrays(*(np.asarray(a, dtype=float) for a in (eps, C, mu, B, K)))
     spin = names is None or any(n in SPIN_OUTPUTS for n in names)
@@ -1336,7 +1338,7 @@ def outputs(eps, C, Co, mu, B, K, weighting="uniform", spins="mean", distributio
         unique, inverse = np.empty((0, 4)), np.empty(0, dtype=int)
     e, m, k, b = unique.T
     choices = {"spins": spins, "distribution": distribution, "rate": rate}
-    law = _law_outputs(_per_law(gen, e, m, k, b, choices, rate == "enskog", spin), k, rate, spin)
+    law = _law_outputs(_per_law_kept(gen, e, m, k, b, choices, rate == "enskog", spin), k, rate, spin)
     out = {key: v[inverse].reshape(eps.shape) for key, v in law.items()}
     scale = _stress_scale(C, Co, rate)
     out["T21_star"], out["T22_star"] = out.pop("T21") * scale, out.pop("T22") * scale
@@ -1346,26 +1348,74 @@ def outputs(eps, C, Co, mu, B, K, weighting="uniform", spins="mean", distributio
 def point(eps: float, C: float, Co: float, mu: float, B: float, K: float, weighting="uniform", spins="mean",
           distribution="constant", rate="free_path", names=None) -> dict:
     """:func:`outputs` at one point, of checked floats, as floats: the per-law values
-    kept for the next call at the same (epsilon, mu, B, K) (:func:`_law_at`: a solver's
-    cells share them and differ in C), the rest in float arithmetic."""
+    kept (:data:`_KEPT`; found by :func:`_law_point` the first time), the rest in float
+    arithmetic."""
     spin = names is None or any(n in SPIN_OUTPUTS for n in names)
-    at = _law_at(weighting, distribution, spins, rate, eps, mu, K, B, spin)
-    out = _law_outputs(at, K, rate, spin)
+    gen = _generated(weighting, distribution, mu != math.inf)
+    row = ((gen.__name__, spins, rate, spin), eps, mu, K, B)
+    values = _recall(row)
+    if values is None:
+        values = _keep(row, _law_point(gen, eps, mu, K, B, {"spins": spins, "distribution": distribution,
+                                                             "rate": rate}, spin))
+    out = _law_outputs(dict(zip(_kept_keys(rate == "enskog", spin), values)), K, rate, spin)
     scale = _stress_scale(C, Co, rate)
     out["T21_star"], out["T22_star"] = out.pop("T21") * scale, out.pop("T22") * scale
     return out
 
 
-@lru_cache(maxsize=4096)
-def _law_at(weighting: str, distribution: str, spins: str, rate: str, e: float, m: float, k: float, b: float,
-            spin: bool) -> dict:
-    """:func:`_per_law` at one (e, m, k, b), as floats (from a table where one is stored,
-    else solved), kept for the 4096 most recent."""
-    gen = _generated(weighting, distribution, m != np.inf)
-    choices = {"spins": spins, "distribution": distribution, "rate": rate}
-    if m == np.inf and b < 1:  # the table in epsilon, where one is stored, in float arithmetic
+def _law_point(gen, e: float, m: float, k: float, b: float, choices: dict, spin: bool) -> list:
+    """:func:`_per_law` at one (e, m, k, b) in the order of :func:`_kept_keys`, as floats:
+    at mu = inf from the table in epsilon in float arithmetic where one is stored."""
+    keys = _kept_keys(choices["rate"] == "enskog", spin)
+    if m == math.inf and b < 1:
         table = _table(gen, b, k, choices, build=False)
         if table is not None:
-            return _table_point(table, e, _averages(rate == "enskog") + ("R", "w"))
-    at = _per_law(gen, *(np.array([v]) for v in (e, m, k, b)), choices, rate == "enskog", spin)
-    return {key: float(v[0]) for key, v in at.items()}
+            return _table_point(table, e, keys)
+    at = _per_law(gen, *(np.array([v]) for v in (e, m, k, b)), choices, choices["rate"] == "enskog", spin)
+    return [float(at[key][0]) for key in keys]
+
+
+#: the per-law values of the KEEP most recently used (epsilon, mu, K, B) of each set of
+#: choices, kept between calls (a solver's later calls, at the same materials and a new
+#: C, then look up instead of solving): (choices, e, m, k, b) -> floats (:func:`_kept_keys`)
+_KEPT: OrderedDict = OrderedDict()
+KEEP = 4096
+
+
+def _kept_keys(enskog: bool, spin: bool) -> tuple:
+    """The per-law values :data:`_KEPT` holds, in order."""
+    return ("R",) + _averages(enskog) + (("w",) if spin else ())
+
+
+def _recall(row: tuple) -> list | None:
+    """The kept values of ``row``, now the most recent, or None."""
+    values = _KEPT.get(row)
+    if values is not None:
+        _KEPT.move_to_end(row)
+    return values
+
+
+def _keep(row: tuple, values: list) -> list:
+    """Keep ``values`` for ``row`` (not where e, mu, K or B is NaN), the oldest dropped past KEEP."""
+    if all(x == x for x in row[1:]):
+        _KEPT[row] = values
+        if len(_KEPT) > KEEP:
+            _KEPT.popitem(last=False)
+    return values
+
+
+def _per_law_kept(gen, e, m, k, b, choices: dict, enskog: bool, spin: bool) -> dict:
+    """:func:`_per_law` at distinct rows, those kept from earlier calls (:data:`_KEPT`) not
+    found again; batches of more than KEEP distinct sets bypass it."""
+    if not 0 < e.size <= KEEP:
+        return _per_law(gen, e, m, k, b, choices, enskog, spin)
+    keys, tag = _kept_keys(enskog, spin), (gen.__name__, choices["spins"], choices["rate"], spin)
+    rows = [(tag, *r) for r in zip(e.tolist(), m.tolist(), k.tolist(), b.tolist())]
+    values = [_recall(r) for r in rows]
+    missing = [j for j, v in enumerate(values) if v is None]
+    if missing:
+        i = np.array(missing)
+        at = _per_law(gen, e[i], m[i], k[i], b[i], choices, enskog, spin)
+        for j, v in zip(missing, np.stack([at[key] for key in keys], axis=1).tolist()):
+            values[j] = _keep(rows[j], v)
+    return dict(zip(keys, np.array(values).T))

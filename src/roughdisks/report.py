@@ -288,8 +288,9 @@ def friction_measures(s: Settings, rng) -> dict:
     os.environ.pop("ROUGHDISKS_CACHE_DIR") if old is None else os.environ.update(ROUGHDISKS_CACHE_DIR=old)
     evaluate(eps, C, model="exact", mu=mu_n)  # the first call (no build: the same (B, K))
     t_exact = median_time(lambda: evaluate(eps, C, model="exact"), 1, s.repeats)
-    t_k = median_time(lambda: evaluate(eps_k, C, model="exact", mu=mu_k), 1, s.repeats)
-    t_ks = median_time(lambda: evaluate(eps_k, C, model="exact", mu=mu_k, outputs=STRESSES), 1, s.repeats)
+    t_k = median_time(unkept(lambda: evaluate(eps_k, C, model="exact", mu=mu_k)), 1, s.repeats)
+    t_ks = median_time(unkept(lambda: evaluate(eps_k, C, model="exact", mu=mu_k, outputs=STRESSES)), 1, s.repeats)
+    t_kept = median_time(lambda: evaluate(eps_k, C, model="exact", mu=mu_k), 1, s.repeats)
     t_n = median_time(lambda: evaluate(eps, C, model="exact", mu=mu_n), 1, s.repeats)
     t_ns = median_time(lambda: evaluate(eps, C, model="exact", mu=mu_n, outputs=STRESSES), 1, s.repeats)
     grid = np.linspace(0, 1, s.grid)
@@ -298,7 +299,16 @@ def friction_measures(s: Settings, rng) -> dict:
     return {"n": n, "k": k, "t_exact": t_exact / n, "t_k": t_k / n, "ratio_k": t_k / t_exact,
             "t_ks": t_ks / n, "ratio_ks": t_ks / t_exact, "t_n": t_n / n, "ratio_n": t_n / t_exact,
             "t_ns": t_ns / n, "ratio_ns": t_ns / t_exact, "err_limit": err, "t_build": t_build,
-            "t_build_w": t_build_w}
+            "t_build_w": t_build_w, "t_kept": t_kept / n, "ratio_kept": t_kept / t_exact}
+
+
+def unkept(fn):
+    """``fn`` called after forgetting the per-law values kept by earlier calls (friction._KEPT):
+    the cost of a call at (epsilon, mu) not met before."""
+    def call():
+        friction._KEPT.clear()
+        return fn()
+    return call
 
 
 #: the closure choices timed by :func:`closure_measures` (issue 13): name -> evaluate keywords
@@ -333,11 +343,12 @@ def closure_measures(s: Settings, rng) -> dict:
     out = {}
     for name, kw in CLOSURES.items():
         evaluate(eps, C, **kw)
-        t = median_time(lambda kw=kw: evaluate(eps, C, **kw), 1, s.repeats)
-        row = {"t": t / n, "ratio": t / t_exact, "finite": None}
+        t = median_time(unkept(lambda kw=kw: evaluate(eps, C, **kw)), 1, s.repeats)
+        row = {"t": t / n, "ratio": t / t_exact, "finite": None, "finite_kept": None}
         if s.finite_mu_closures and kw["model"] in ("exact", "exact_kinetic"):
             evaluate(eps, C, mu=mu, **kw)
-            row["finite"] = median_time(lambda kw=kw: evaluate(eps, C, mu=mu, **kw), 1, s.repeats) / t_exact
+            row["finite"] = median_time(unkept(lambda kw=kw: evaluate(eps, C, mu=mu, **kw)), 1, s.repeats) / t_exact
+            row["finite_kept"] = median_time(lambda kw=kw: evaluate(eps, C, mu=mu, **kw), 1, s.repeats) / t_exact
         row["scalar_same"] = median_time(lambda kw=kw: evaluate(0.8, next(cells), **kw), calls, s.repeats) / t_scalar
         row["scalar_new"] = None
         if tabled:  # (else every call is a solve: tens of ms)
@@ -346,6 +357,11 @@ def closure_measures(s: Settings, rng) -> dict:
                                             s.repeats) / t_scalar
         out[name] = row
     return out
+
+
+def _blank(value, fmt: str) -> str:
+    """A table cell: ``value`` formatted, or empty for None."""
+    return "" if value is None else format(value, fmt)
 
 
 def render_markdown(rows, tg, dt, s: Settings, others=(), friction=None, closures=None) -> str:
@@ -390,7 +406,8 @@ def render_markdown(rows, tg, dt, s: Settings, others=(), friction=None, closure
                   "tabled R < 0.05. A batch of at least 64 distinct (ε, μ) builds the tables, once per "
                   "(B, K, choices), kept on disk (first call in an empty cache: "
                   f"{fr['t_build']:.2g} s for the stresses, {fr['t_build_w']:.2g} s more with w′, {fr['k']} "
-                  "distinct (ε, μ)). Times per point, vectorised, medians, after a first call; × `exact` on the "
+                  "distinct (ε, μ)). Times per point, vectorised, medians, after a first call, the per-law "
+                  "values kept by earlier calls forgotten before each (but in the last row); × `exact` on the "
                   "same points. \"stresses\": `outputs=` without w_prime and Tr_over_Tt, which need no eq 9.", "",
                   "| case | ns/point | × `exact` |", "|---|---|---|",
                   f"| `exact`, μ = ∞ ({fr['n']:.0e} points) | {fr['t_exact'] * 1e9:.3g} | 1 |",
@@ -401,23 +418,27 @@ def render_markdown(rows, tg, dt, s: Settings, others=(), friction=None, closure
                   f"| Walton, {fr['n']:.0e} points, all distinct (ε, μ), all outputs | {fr['t_n'] * 1e9:.3g} "
                   f"| {fr['ratio_n']:.3g} |",
                   f"| Walton, {fr['n']:.0e} points, all distinct (ε, μ), stresses | {fr['t_ns'] * 1e9:.3g} "
-                  f"| {fr['ratio_ns']:.3g} |", "",
+                  f"| {fr['ratio_ns']:.3g} |",
+                  f"| Walton, {fr['k']} distinct (ε, μ), all outputs, called again (per-law values kept) "
+                  f"| {fr['t_kept'] * 1e9:.3g} | {fr['ratio_kept']:.3g} |", "",
                   f"Infinite-friction limit: μ = 1e300 against `exact`, worst relative error over the outputs "
                   f"and {s.grid} values of ε: {fr['err_limit']:.2g}."]
     if closures:
         lines += ["", "## Closure choices", "",
                   f"μ = ∞, {s.friction_points:.0e} points sharing 100 values of ε, after a first call (which "
-                  "builds the run-time tables in ε); medians; × `exact` on the same points. Last column: the "
-                  "same points with 100 distinct (ε, μ), μ in [0.01, 10]: the plane tables serve the mean-spin "
-                  "choices and the Maxwellian's fluctuating spins; the constant distribution with Enskog's rate "
-                  "or with fluctuating spins is solved once per distinct set. Scalar calls (Python numbers, "
-                  f"medians over {s.scalar_calls} calls), μ = ∞, × `exact`'s scalar call: at one (ε, μ) with C "
-                  "changing from call to call (the per-law values are kept), and at a new ε every call.", "",
-                  "| choice | ns/point | × `exact` | × `exact`, finite μ | scalar, one (ε, μ): × `exact` "
-                  "| scalar, new ε: × `exact` |", "|---|---|---|---|---|---|"]
-        lines += [f"| {name} | {r['t'] * 1e9:.3g} | {r['ratio']:.2g} | "
-                  f"{'' if r['finite'] is None else format(r['finite'], '.3g')} | {r['scalar_same']:.2g} | "
-                  f"{'' if r['scalar_new'] is None else format(r['scalar_new'], '.2g')} |" for name, r in closures.items()]
+                  "builds the run-time tables in ε), the per-law values kept by earlier calls forgotten "
+                  "before each; medians; × `exact` on the same points. \"finite μ\": the same points with 100 "
+                  "distinct (ε, μ), μ in [0.01, 10]: the plane tables serve the mean-spin choices and the "
+                  "Maxwellian's fluctuating spins; the constant distribution with Enskog's rate or with "
+                  "fluctuating spins is solved once per distinct set; \"kept\": called again at the same "
+                  "(ε, μ), whose per-law values the first call kept. Scalar calls (Python numbers, medians over "
+                  f"{s.scalar_calls} calls), μ = ∞, × `exact`'s scalar call: at one (ε, μ) with C changing from "
+                  "call to call (the per-law values kept), and at a new ε every call.", "",
+                  "| choice | ns/point | × `exact` | × `exact`, finite μ | × `exact`, finite μ, kept "
+                  "| scalar, one (ε, μ): × `exact` | scalar, new ε: × `exact` |", "|---|---|---|---|---|---|---|"]
+        lines += [f"| {name} | {r['t'] * 1e9:.3g} | {r['ratio']:.2g} | {_blank(r['finite'], '.3g')} | "
+                  f"{_blank(r['finite_kept'], '.3g')} | {r['scalar_same']:.2g} | {_blank(r['scalar_new'], '.2g')} |"
+                  for name, r in closures.items()]
     lines += ["", "## Targets", "", "| measure | value | target |", "|---|---|---|"]
     for k, (v, t) in tg.items():
         lines.append(f"| {k} | {v:.3g} | {'' if t is None else f'≤ {t:g}'} |")
