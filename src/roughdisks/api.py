@@ -350,17 +350,10 @@ def derivatives(epsilon, concentration, *, model: str = "paper", Co: float = CO_
 def _call(fn, epsilon, concentration, Co: float) -> dict:
     """``fn(epsilon, concentration, Co)`` after the input checks, as float64 scalars
     or full-shape arrays of the broadcast shape."""
-    if type(epsilon) in _SCALARS and type(concentration) in _SCALARS:  # fast path, same checks
-        if not (0.0 <= epsilon <= 1.0 or epsilon != epsilon):
-            _check_range("epsilon", _as_float_array("epsilon", epsilon), 0.0, 1.0, False, False)
-        if not (0.0 < concentration < Co or concentration != concentration):
-            _check_range("concentration", _as_float_array("concentration", concentration), 0.0, Co, True, True)
-        out = fn(float(epsilon), float(concentration), Co)
-        return {k: np.float64(v) for k, v in out.items()}
-    eps = _as_float_array("epsilon", epsilon)
-    conc = _as_float_array("concentration", concentration)
-    _check_range("epsilon", eps, 0.0, 1.0, False, False)
-    _check_range("concentration", conc, 0.0, Co, True, True)
+    eps = _real("epsilon", epsilon, 0.0, 1.0, False, False)
+    conc = _real("concentration", concentration, 0.0, Co, True, True)
+    if type(eps) is float and type(conc) is float:  # fast path: Python numbers, checked
+        return {k: np.float64(v) for k, v in fn(eps, conc, Co).items()}
     try:
         eps, conc = np.broadcast_arrays(eps, conc)
     except ValueError:

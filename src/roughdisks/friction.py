@@ -33,7 +33,8 @@ numbers is done here:
    a large batch at mu = inf from Chebyshev tables in epsilon (:func:`_table`), at
    finite mu with the mean spins from tables in (epsilon, cone angle) of R and the
    averages (:func:`_plane`) and of w where they hold it (:func:`_tabled_spins`,
-   :func:`_low_fit`).
+   :func:`_low_fit`); the per-law values of recent distinct sets kept for later calls
+   (:data:`_KEPT`); one point of Python numbers in float arithmetic (:func:`point`).
 
 Units inside: sqrt(2) v' = 1 and D = 1, so D gamma = 2 R and w = w' D / (sqrt(2) v').
 """

@@ -313,7 +313,7 @@ def unkept(fn):
 
 #: the closure choices timed by :func:`closure_measures` (issue 13): name -> evaluate keywords
 CLOSURES = {
-    "`exact_flux` (generated)": {"model": "exact_flux"},
+    "`exact_flux` (generated; at finite μ `weighting=\"flux\"`)": {"model": "exact", "weighting": "flux"},
     "`distribution=\"maxwellian\"`": {"model": "exact", "distribution": "maxwellian"},
     "`spins=\"fluctuating\"`": {"model": "exact", "spins": "fluctuating"},
     "`weighting=\"flux\", rate=\"enskog\"`": {"model": "exact", "weighting": "flux", "rate": "enskog"},
@@ -430,7 +430,8 @@ def render_markdown(rows, tg, dt, s: Settings, others=(), friction=None, closure
                   "before each; medians; × `exact` on the same points. \"finite μ\": the same points with 100 "
                   "distinct (ε, μ), μ in [0.01, 10]: the plane tables serve the mean-spin choices and the "
                   "Maxwellian's fluctuating spins; the constant distribution with Enskog's rate or with "
-                  "fluctuating spins is solved once per distinct set; \"kept\": called again at the same "
+                  "fluctuating spins is solved once per distinct set, and so is its w′ under the flux "
+                  "weighting; \"kept\": called again at the same "
                   "(ε, μ), whose per-law values the first call kept. Scalar calls (Python numbers, medians over "
                   f"{s.scalar_calls} calls), μ = ∞, × `exact`'s scalar call: at one (ε, μ) with C changing from "
                   "call to call (the per-law values kept), and at a new ε every call.", "",
@@ -516,7 +517,8 @@ def run(out_dir: Path, s: Settings = Settings(), progress=print) -> list[Path]:
     if run_time[0]["scalar_new"] is not None:
         tg["closure choices at μ = ∞, scalar calls at a new ε each, worst: × exact's scalar call"] = (
             max(r["scalar_new"] for r in run_time), 3)
-    tg["exact_flux (generated), 100 distinct ε: × exact"] = (cl["`exact_flux` (generated)"]["ratio"], 3)
+    tg["exact_flux (generated), 100 distinct ε: × exact"] = (next(r["ratio"] for k, r in cl.items()
+                                                                  if "generated" in k), 3)
     progress("derivation cost ...")
     dt = derive_times(s)
     with OutputFolder(out_dir) as stage:
