@@ -16,6 +16,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from . import friction
 from .models import load_model
 
 #: densest area concentration of the report (hexagonal packing, rounded as printed)
@@ -224,8 +225,6 @@ def _contact(model: str, mu, B, K, spins: str = "mean", distribution: str = "con
 def _walton(epsilon, concentration, Co: float, contact, weighting: str, outputs, spins: str = "mean",
             distribution: str = "constant", rate: str = "free_path") -> Result:
     """evaluate() with Walton's law (:mod:`roughdisks.friction`)."""
-    from . import friction
-
     eps = _real("epsilon", epsilon, 0.0, 1.0, False, False)
     conc = _real("concentration", concentration, 0.0, Co, True, True)
     if outputs is None:

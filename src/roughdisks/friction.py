@@ -705,13 +705,13 @@ def _stored(kind: str, gen, B: float, K: float, choices: dict, build: bool, make
     coefficient lists, or None where it does not converge), kept in memory and in the
     on-disk derivation cache, keyed by ``kind``, the generated module, this file, B, K
     and the choices; None where none is stored yet and ``build`` is false."""
+    key = _table_key(kind, gen.INPUTS_SHA256, B, K, tuple(choices.items()))
+    if key in _TABLES:
+        return _TABLES[key]
     import json
 
     from .derivation import cache
 
-    key = _table_key(kind, gen.INPUTS_SHA256, B, K, tuple(choices.items()))
-    if key in _TABLES:
-        return _TABLES[key]
     stored = cache.load("run_time_table", key)
     if stored is None and not build:
         return None
@@ -1275,6 +1275,7 @@ def _tabled_spins(plane: list, e, m, b, R, phi) -> tuple[np.ndarray, np.ndarray 
     return w, np.maximum(W, 0.0)
 
 
+@lru_cache(maxsize=None)
 def _generated(weighting: str, distribution: str, finite_mu: bool):
     """The generated module of the averages under these choices (the Maxwellian's
     closed-form half-plane where nothing slides at mu = inf, its wedge moments else)."""
@@ -1287,7 +1288,7 @@ def _law_outputs(at: dict, k, rate: str, spin: bool) -> dict:
     ``at`` of :func:`_per_law` (arrays or floats), with "T21", "T22": the stresses
     before their factor in C (:func:`_stress_scale`)."""
     R = at["R"]
-    out = {"R": R, "v_prime": 1 / (2 * np.sqrt(2) * R),  # v' / (D gamma)
+    out = {"R": R, "v_prime": 1 / (2 * math.sqrt(2) * R),  # v' / (D gamma)
            "delta_M1": at["dM1"] / (2 * R), "delta_M2": at["dM2"] / (2 * R),  # per m D gamma
            "delta_E": at["dE"] / (4 * R * R)}
     if spin:
@@ -1383,6 +1384,7 @@ _KEPT: OrderedDict = OrderedDict()
 KEEP = 4096
 
 
+@lru_cache(maxsize=None)
 def _kept_keys(enskog: bool, spin: bool) -> tuple:
     """The per-law values :data:`_KEPT` holds, in order."""
     return ("R",) + _averages(enskog) + (("w",) if spin else ())
