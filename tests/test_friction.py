@@ -660,6 +660,44 @@ def test_later_calls_at_the_same_laws_reuse_the_per_law_values(monkeypatch):
     assert not friction._KEPT
 
 
+def test_threads_share_the_kept_values_safely(monkeypatch):
+    """Threads calling at once (a solver's thread pool), with the interpreter switching
+    threads every microsecond and room for two laws, so that one thread drops what
+    another is about to find: no error, and every value is the one a lone call gives
+    (to rounding: the one-point path sums the table apart)."""
+    import sys
+    import threading
+
+    kw = {"model": "exact", "distribution": "maxwellian"}
+    eps = np.linspace(0.0, 1.0, 100)
+    monkeypatch.setattr(friction, "KEEP", 2)
+    roughdisks.evaluate(eps, 0.5, **kw)  # (builds the table in epsilon; more laws than KEEP: none kept)
+    points = [float(x) for x in eps[:12]]
+    alone = {x: float(roughdisks.evaluate(np.array([x]), 0.5, **kw).T21_star[0]) for x in points}
+    problems = []
+
+    def work(seed):
+        rng = np.random.default_rng(seed)
+        try:
+            for x in rng.choice(points, 3000):
+                if abs(float(roughdisks.evaluate(float(x), 0.5, **kw).T21_star) / alone[x] - 1) > 1e-14:
+                    problems.append(x)
+        except Exception as err:  # (reported below, with the others)
+            problems.append(repr(err))
+
+    interval = sys.getswitchinterval()
+    sys.setswitchinterval(1e-6)
+    try:
+        threads = [threading.Thread(target=work, args=(seed,)) for seed in range(8)]
+        for t in threads:
+            t.start()
+        for t in threads:
+            t.join()
+    finally:
+        sys.setswitchinterval(interval)
+    assert problems == []
+
+
 @pytest.mark.parametrize("mu", [math.inf, 0.3])
 def test_constant_distribution_with_enskog_reaches_past_R_one(mu):
     """Enskog's rate with the constant distribution has R > 1 for eps < 0.10, where the

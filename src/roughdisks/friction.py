@@ -44,6 +44,7 @@ from __future__ import annotations
 import hashlib
 import importlib
 import math
+import threading
 from collections import OrderedDict
 from functools import lru_cache
 from math import comb
@@ -1129,7 +1130,8 @@ def forget() -> None:
     """Drop what this process keeps in memory: the loaded tables and the kept per-law
     values (:data:`_KEPT`); the tables on disk stay."""
     _TABLES.clear()
-    _KEPT.clear()
+    with _KEPT_LOCK:
+        _KEPT.clear()
 
 
 @lru_cache(maxsize=1)
@@ -1382,6 +1384,8 @@ def _law_point(gen, e: float, m: float, k: float, b: float, choices: dict, spin:
 #: C, then look up instead of solving): (choices, e, m, k, b) -> floats (:func:`_kept_keys`)
 _KEPT: OrderedDict = OrderedDict()
 KEEP = 4096
+#: held while _KEPT is read or changed (threads share it: a solver's dask or thread pool)
+_KEPT_LOCK = threading.Lock()
 
 
 @lru_cache(maxsize=None)
@@ -1392,18 +1396,20 @@ def _kept_keys(enskog: bool, spin: bool) -> tuple:
 
 def _recall(row: tuple) -> list | None:
     """The kept values of ``row``, now the most recent, or None."""
-    values = _KEPT.get(row)
-    if values is not None:
-        _KEPT.move_to_end(row)
+    with _KEPT_LOCK:
+        values = _KEPT.get(row)
+        if values is not None:
+            _KEPT.move_to_end(row)
     return values
 
 
 def _keep(row: tuple, values: list) -> list:
     """Keep ``values`` for ``row`` (not where e, mu, K or B is NaN), the oldest dropped past KEEP."""
     if all(x == x for x in row[1:]):
-        _KEPT[row] = values
-        if len(_KEPT) > KEEP:
-            _KEPT.popitem(last=False)
+        with _KEPT_LOCK:
+            _KEPT[row] = values
+            while len(_KEPT) > KEEP:
+                _KEPT.popitem(last=False)
     return values
 
 
