@@ -1356,11 +1356,11 @@ def point(eps: float, C: float, Co: float, mu: float, B: float, K: float, weight
     arithmetic."""
     spin = names is None or any(n in SPIN_OUTPUTS for n in names)
     gen = _generated(weighting, distribution, mu != math.inf)
-    row = ((gen.__name__, spins, rate, spin), eps, mu, K, B)
+    choices = {"spins": spins, "distribution": distribution, "rate": rate}
+    row = (_law_tag(gen, choices, spin), eps, mu, K, B)
     values = _recall(row)
     if values is None:
-        values = _keep(row, _law_point(gen, eps, mu, K, B, {"spins": spins, "distribution": distribution,
-                                                             "rate": rate}, spin))
+        values = _keep(row, _law_point(gen, eps, mu, K, B, choices, spin))
     out = _law_outputs(dict(zip(_kept_keys(rate == "enskog", spin), values)), K, rate, spin)
     scale = _stress_scale(C, Co, rate)
     out["T21_star"], out["T22_star"] = out.pop("T21") * scale, out.pop("T22") * scale
@@ -1381,11 +1381,18 @@ def _law_point(gen, e: float, m: float, k: float, b: float, choices: dict, spin:
 
 #: the per-law values of the KEEP most recently used (epsilon, mu, K, B) of each set of
 #: choices, kept between calls (a solver's later calls, at the same materials and a new
-#: C, then look up instead of solving): (choices, e, m, k, b) -> floats (:func:`_kept_keys`)
+#: C, then look up instead of solving): (:func:`_law_tag`, e, mu, K, B) -> floats in the
+#: order of :func:`_kept_keys`
 _KEPT: OrderedDict = OrderedDict()
 KEEP = 4096
 #: held while _KEPT is read or changed (threads share it: a solver's dask or thread pool)
 _KEPT_LOCK = threading.Lock()
+
+
+def _law_tag(gen, choices: dict, spin: bool) -> tuple:
+    """What besides (epsilon, mu, K, B) sets the kept values: the generated module (the
+    weighting, the distribution, the Maxwellian's finite-mu form), spins, rate, and whether w is in."""
+    return gen.__name__, choices["spins"], choices["rate"], spin
 
 
 @lru_cache(maxsize=None)
@@ -1418,7 +1425,7 @@ def _per_law_kept(gen, e, m, k, b, choices: dict, enskog: bool, spin: bool) -> d
     found again; batches of more than KEEP distinct sets bypass it."""
     if not 0 < e.size <= KEEP:
         return _per_law(gen, e, m, k, b, choices, enskog, spin)
-    keys, tag = _kept_keys(enskog, spin), (gen.__name__, choices["spins"], choices["rate"], spin)
+    keys, tag = _kept_keys(enskog, spin), _law_tag(gen, choices, spin)
     rows = [(tag, *r) for r in zip(e.tolist(), m.tolist(), k.tolist(), b.tolist())]
     values = [_recall(r) for r in rows]
     missing = [j for j, v in enumerate(values) if v is None]
