@@ -1379,8 +1379,8 @@ def _law_point(gen, e: float, m: float, k: float, b: float, choices: dict, spin:
     return [float(at[key][0]) for key in keys]
 
 
-#: the per-law values of the KEEP most recently used (epsilon, mu, K, B) of each set of
-#: choices, kept between calls (a solver's later calls, at the same materials and a new
+#: the per-law values of the KEEP most recently used (epsilon, mu, K, B) with their
+#: closure choices (all choices together), kept between calls (a solver's later calls, at the same materials and a new
 #: C, then look up instead of solving): (:func:`_law_tag`, e, mu, K, B) -> floats in the
 #: order of :func:`_kept_keys`
 _KEPT: OrderedDict = OrderedDict()
