@@ -49,4 +49,4 @@ def _no_kept_per_law_values():
     path (a test that switches tables or solves off must see its own calls)."""
     from roughdisks import friction
 
-    friction._KEPT.clear()
+    friction.forget(tables=False)

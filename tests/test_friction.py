@@ -617,7 +617,7 @@ def test_one_point_calls_agree_with_a_batch_and_keep_their_per_law_values(kw, mo
     eps, C = [0.15, 0.5, 0.93], [0.2, 0.5, 0.88]
     batch = roughdisks.evaluate(np.array(eps), np.array(C), **kw)
     other_C = roughdisks.evaluate(np.array(eps[1:2]), np.array([0.3]), **kw)
-    friction._KEPT.clear()  # (the one-point calls find their own per-law values)
+    friction.forget(tables=False)  # (the one-point calls find their own per-law values)
     for i, (e, c) in enumerate(zip(eps, C)):
         one = roughdisks.evaluate(e, c, **kw)
         for k in OUTPUTS:
@@ -649,13 +649,13 @@ def test_later_calls_at_the_same_laws_reuse_the_per_law_values(monkeypatch):
     with monkeypatch.context() as m:
         refuse_solving(m, forget=False)
         kept = roughdisks.evaluate(eps, C2, mu=mu, **kw)
-    friction._KEPT.clear()
+    friction.forget(tables=False)
     fresh = roughdisks.evaluate(eps, C2, mu=mu, **kw)
     for k in OUTPUTS:
         np.testing.assert_array_equal(getattr(kept, k), getattr(fresh, k), err_msg=k)
     roughdisks.evaluate([0.5, 0.6], 0.5, mu=[0.3, 0.4], **kw)  # drops the two oldest laws
     assert [row[1:3] for row in friction._KEPT] == [(0.9, 5.0), (0.5, 0.3), (0.6, 0.4)]
-    friction._KEPT.clear()
+    friction.forget(tables=False)
     roughdisks.evaluate(np.r_[eps, 0.1], 0.5, mu=np.r_[mu, 9.0], **kw)  # four laws: more than KEEP
     assert not friction._KEPT
 
@@ -762,7 +762,7 @@ def refuse_solving(patch, forget: bool = True) -> None:
         raise AssertionError("solved instead of using the table")
 
     if forget:
-        friction._KEPT.clear()
+        friction.forget(tables=False)
     patch.setattr(friction, "solve", refuse)
     patch.setattr(friction, "steady_spins", refuse)
 
@@ -770,7 +770,7 @@ def refuse_solving(patch, forget: bool = True) -> None:
 def tables_off(patch) -> None:
     """Switch the run-time tables off through the monkeypatch ``patch``, the per-law
     values kept from earlier calls forgotten: what is then computed is solved."""
-    friction._KEPT.clear()
+    friction.forget(tables=False)
     for name in ("_table", "_plane"):
         patch.setattr(friction, name, lambda *a, **k: None)
 

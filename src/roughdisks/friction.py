@@ -1126,10 +1126,11 @@ def _table_point(table: list, e: float, keys: tuple) -> list:
 _TABLES: dict = {}
 
 
-def forget() -> None:
-    """Drop what this process keeps in memory: the loaded tables and the kept per-law
-    values (:data:`_KEPT`); the tables on disk stay."""
-    _TABLES.clear()
+def forget(tables: bool = True) -> None:
+    """Drop what this process keeps in memory: the kept per-law values (:data:`_KEPT`)
+    and, with ``tables``, the loaded tables; the tables on disk stay."""
+    if tables:
+        _TABLES.clear()
     with _KEPT_LOCK:
         _KEPT.clear()
 

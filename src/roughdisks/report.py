@@ -303,10 +303,10 @@ def friction_measures(s: Settings, rng) -> dict:
 
 
 def unkept(fn):
-    """``fn`` called after forgetting the per-law values kept by earlier calls (friction._KEPT):
-    the cost of a call at (epsilon, mu) not met before."""
+    """``fn`` called after forgetting the per-law values kept by earlier calls
+    (friction.forget): the cost of a call at (epsilon, mu) not met before."""
     def call():
-        friction._KEPT.clear()
+        friction.forget(tables=False)
         return fn()
     return call
 
