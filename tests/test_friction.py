@@ -779,8 +779,12 @@ def tables_off(patch) -> None:
 REPORT_LAW_TABLES = pytest.mark.xdist_group("report_law_tables")
 
 
+#: the tests that build the flux weighting's tables of w (about 130 s), in one xdist worker
+FLUX_TABLES = pytest.mark.xdist_group("flux_tables")
+
+
 @pytest.mark.parametrize("kw", [pytest.param({}, marks=REPORT_LAW_TABLES), {"B": -0.4, "K": 0.3},
-                                {"weighting": "flux"},
+                                pytest.param({"weighting": "flux"}, marks=FLUX_TABLES),
                                 {"distribution": "maxwellian", "weighting": "flux", "rate": "enskog"},
                                 {"model": "exact_kinetic"}])
 def test_finite_mu_batches_use_a_plane_table_that_agrees_with_the_direct_solve(kw, monkeypatch):
@@ -801,14 +805,11 @@ def test_finite_mu_batches_use_a_plane_table_that_agrees_with_the_direct_solve(k
         fast = roughdisks.evaluate(eps[:5], C[:5], mu=mu[:5], outputs=stresses, **kw)
         assert fast.w_prime is None
         # w' from the tables too: everywhere for the Maxwellian, where R + w <= 1 for the
-        # constant distribution with the uniform weighting
-        tabled_w = "distribution" in kw or "weighting" not in kw
-        if tabled_w:
-            low = roughdisks.evaluate([0.9, 0.5, 0.2], 0.5, mu=[0.1, 0.05, 0.01], **kw)
-    if tabled_w:
-        tables_off(monkeypatch)
-        direct_low = roughdisks.evaluate([0.9, 0.5, 0.2], 0.5, mu=[0.1, 0.05, 0.01], **kw)
-        np.testing.assert_allclose(low.w_prime, direct_low.w_prime, rtol=1e-12)
+        # constant distribution
+        low = roughdisks.evaluate([0.9, 0.5, 0.2], 0.5, mu=[0.1, 0.05, 0.01], **kw)
+    tables_off(monkeypatch)
+    direct_low = roughdisks.evaluate([0.9, 0.5, 0.2], 0.5, mu=[0.1, 0.05, 0.01], **kw)
+    np.testing.assert_allclose(low.w_prime, direct_low.w_prime, rtol=1e-12)
     tables_off(monkeypatch)
     direct = roughdisks.evaluate(eps, C, mu=mu, **kw)
     for k in OUTPUTS:
@@ -871,6 +872,41 @@ def test_low_epsilon_w_beyond_the_apex_curve_comes_from_the_low_table(monkeypatc
     assert {"lens", "upper", "left", "right"} <= used
     tables_off(monkeypatch)
     direct = roughdisks.evaluate(e, 0.5, model="exact", mu=m)
+    for k in ("w_prime", "Tr_over_Tt"):
+        np.testing.assert_allclose(getattr(tabled, k), getattr(direct, k), rtol=1e-12, err_msg=k)
+
+
+@FLUX_TABLES
+def test_flux_weighting_w_comes_from_its_tables_on_both_sides_of_the_apex_curve(monkeypatch):
+    """Under the flux weighting (constant distribution) eq 9 has no closed form, so w is
+    tabled in every piece (B = 0, K = 1/2): inside R + w = 1 below eps_a (where that curve
+    meets mu = inf, 0.637) and above it, beyond the curve from OUTSIDE_EPS to eps_a, and
+    the four-piece low table below OUTSIDE_EPS.  A later call takes w' from them without
+    eq 9, on both sides of the curve (mu = 0.1362 at eps = 0.2, 1.61 at 0.63), at the
+    lens's corners (mu = 0.092, 0.622 at eps = 0), about eps_a and at the edges, and
+    agrees with the direct solve to 1e-12.  (Not at mu -> 0: there the residual of eq 9,
+    S(W) - W ~ phi^2 with S, W ~ phi, leaves a solve about 1e-16 / phi relative, which the
+    table's nodes inherit: against a solve to 1e-15 the table is 1e-12 off in W at
+    mu = 1e-4, 4e-12 at 1e-5.  Near eps = 1, mu = 0 the direct solve is the path anyway,
+    PLANE_R_MIN.)"""
+    rng = np.random.default_rng(5)
+    n = 90
+    eps, mu = rng.uniform(0, 1, n), 10 ** rng.uniform(-2, 2, n)
+    kw = {"model": "exact", "weighting": "flux"}
+    roughdisks.evaluate(eps, 0.5, mu=mu, **kw)  # builds the tables
+    e = np.r_[eps[:30], 0.2, 0.2, 0.63, 0.63, 0.0, 0.0, 0.0, 0.0, 0.6366, 0.6368, 0.6368, 1.0, 1.0, 0.999,
+              friction.OUTSIDE_EPS, friction.OUTSIDE_EPS - 1e-12, 0.1, 0.5]
+    m = np.r_[mu[:30], 0.1355, 0.1370, 1.60, 1.62, 0.0918, 0.0920, 0.622, 0.623, math.inf, math.inf, 30.0,
+              0.3, 10.0, 0.1, 3.0, 3.0, math.inf, 1e-3]
+    used = set()
+    real = friction._series2
+    with monkeypatch.context() as p:
+        refuse_solving(p)
+        p.setattr(friction, "_series2", lambda coef, x, y, keys: used.update(keys) or real(coef, x, y, keys))
+        tabled = roughdisks.evaluate(e, 0.5, mu=m, **kw)
+    assert {"W_in", "W_top", "W", "lens", "upper", "left", "right"} <= used
+    tables_off(monkeypatch)
+    direct = roughdisks.evaluate(e, 0.5, mu=m, **kw)
     for k in ("w_prime", "Tr_over_Tt"):
         np.testing.assert_allclose(getattr(tabled, k), getattr(direct, k), rtol=1e-12, err_msg=k)
 

@@ -33,7 +33,7 @@ numbers is done here:
    a large batch at mu = inf from Chebyshev tables in epsilon (:func:`_table`), at
    finite mu with the mean spins from tables in (epsilon, cone angle) of R and the
    averages (:func:`_plane`) and of w where they hold it (:func:`_tabled_spins`,
-   :func:`_low_fit`); the per-law values of recent distinct sets kept for later calls
+   :func:`_inside_fit`, :func:`_outside_fit`, :func:`_low_fit`); the per-law values of recent distinct sets kept for later calls
    (:data:`_KEPT`); one point of Python numbers in float arithmetic (:func:`point`).
 
 Units inside: sqrt(2) v' = 1 and D = 1, so D gamma = 2 R and w = w' D / (sqrt(2) v').
@@ -801,7 +801,9 @@ def _plane(gen, B: float, K: float, choices: dict, build: bool = True) -> list |
     constant distribution w is not analytic in the plane: it has kinks where the apex
     of the same-sign spin pairs leaves the circle (R + w = 1) and, below eps = 0.34,
     where a cone edge touches it (w cos phi = 1 - R); :func:`_tabled_spins` and
-    :func:`_low_fit` take them into account."""
+    :func:`_low_fit` take them into account.  Under the flux weighting eq 9 has no closed
+    form, and w is tabled inside the curve too (:func:`_inside_fit`): the plane with its
+    inside and outside tables then takes about 80 s (B = 0, K = 1/2)."""
 
     def make():
         te, tp = (_chebyshev_points(d) for d in PLANE_DEGREE)
@@ -823,18 +825,20 @@ def _plane(gen, B: float, K: float, choices: dict, build: bool = True) -> list |
             w = steady_spins(averages_for(gen, e, mu, Ks, Bs), R) if w is None else w
             coef.update(_fit2({"W_phi": w * w / phi}, te, tp) or {})
         table = [{"coef": coef}]
-        if gen.MODEL == "walton":
-            outside = _outside_fit(gen, table, K, B)
-            table += [outside] if outside is not None else []
+        if gen.MODEL.startswith("walton"):  # the constant distribution: w in pieces about R + w = 1
+            top = _apex_top(gen, table, K, B)
+            fits = [] if _closed_form(table) else [_inside_fit(gen, table, K, B, top)]
+            fits += [_outside_fit(gen, table, K, B, top)] if top > OUTSIDE_EPS else []
+            table += [f for f in fits if f is not None]
         return table
 
     return _stored("plane", gen, B, K, choices, build, make)
 
 
 def _low(gen, B: float, K: float, choices: dict, plane: list, build: bool = True) -> list | None:
-    """The low-epsilon outside table of w (:func:`_low_fit`) of the report's distribution
-    and weighting at one (B, K), kept as :func:`_stored`; built apart from its plane
-    (about 80 s more) and only once a batch needs it."""
+    """The low-epsilon outside table of w (:func:`_low_fit`) of the constant distribution
+    at one (B, K), kept as :func:`_stored`; built apart from its plane (about 80 s more
+    under the uniform weighting, 50 s under the flux one) and only once a batch needs it."""
     def make():
         piece = _low_fit(gen, plane, K, B)
         return None if piece is None else [piece]
@@ -884,17 +888,56 @@ def _fit2(values: dict, te, tp) -> dict | None:
     return {k: _trimmed(c) for k, c in coef.items()}
 
 
-#: the outside table (R + w > 1): its epsilon range [OUTSIDE_EPS, 1] and degrees in
+#: the outside table (R + w > 1): its epsilon range [OUTSIDE_EPS, eps_a] and degrees in
 #: (epsilon, u).  Below about eps = 0.34 (B = 0, K = 1/2) a second event appears (a cone
 #: edge touches the circle, w cos phi = 1 - R) in a lens of the plane whose fold would
 #: spoil the series; from 0.4 the coefficients fall below 1e-15 by degree 30 and 33
 OUTSIDE_EPS = 0.4
 OUTSIDE_DEGREE = (39, 43)
+#: degrees in (epsilon, phi / phi_1) and in (epsilon, phi) of the inside table of w
+#: (:func:`_inside_fit`): below and above eps_a
+INSIDE_DEGREE = ((39, 31), (23, 31))
 
 
-def _first_outside(table: list, e: np.ndarray) -> np.ndarray:
-    """phi_1(e): the cone angle where the steady spins reach R + w = 1, from the tabled
-    closed form of :func:`_tabled_spins` (bisection: its W rises through (1 - R)^2)."""
+def _closed_form(table: list) -> bool:
+    """Whether the plane table holds w in closed form inside (:func:`_tabled_spins`)."""
+    return "spin0" in table[0]["coef"]
+
+
+def _piece(table: list, name: str) -> dict | None:
+    """The piece ``name`` of a plane table ("outside", "inside"), or None."""
+    return next((p for p in table[1:] if p["name"] == name), None)
+
+
+def _apex_gap(gen, table: list, K: float, B: float, e, phi):
+    """R + w - 1 by eq 9 at (e, phi) (1-D arrays), R from the plane table."""
+    W, G = _steady_at(gen, table, K, B, e, phi)
+    return G + np.sqrt(W) * (1 - np.cos(phi))
+
+
+def _apex_top(gen, table: list, K: float, B: float) -> float:
+    """eps_a, where the curve R + w = 1 meets mu = inf (phi = pi/2): 1 with the closed
+    form (the uniform weighting's curve spans every epsilon); under the flux weighting the
+    root at phi = pi/2 by Chandrupatla's method (0.637 at B = 0, K = 1/2), or 1 where
+    R + w > 1 there for every epsilon."""
+    if _closed_form(table):
+        return 1.0
+
+    def inside(e, i):  # 1 - R - w at mu = inf: increasing in eps
+        return -_apex_gap(gen, table, K, B, e, np.full(e.size, np.pi / 2))
+
+    if inside(np.array([1.0]), None)[0] <= 0:
+        return 1.0
+    return float(_chandrupatla(inside, np.array([0.0]), np.array([1.0]))[0])
+
+
+def _first_outside(gen, table: list, K: float, B: float, e: np.ndarray) -> np.ndarray:
+    """phi_1(e): the cone angle where the steady spins reach R + w = 1 (e <= eps_a).  With
+    the closed form of :func:`_tabled_spins` by bisection (its W rises through
+    (1 - R)^2), else by Chandrupatla's method on eq 9 solved."""
+    if not _closed_form(table):
+        return _chandrupatla(lambda p, i: _apex_gap(gen, table, K, B, e[i], p),
+                             np.full(e.shape, 1e-9), np.full(e.shape, np.pi / 2))
     lo, hi = np.full(e.shape, 1e-9), np.full(e.shape, np.pi / 2)
     for _ in range(56):
         mid = (lo + hi) / 2
@@ -914,39 +957,87 @@ def _outside_u(phi1, phi):
     return np.sqrt(np.clip((phi - phi1) / (np.pi / 2 - phi1), 0.0, 1.0))
 
 
-def _steady_outside(gen, table: list, K: float, B: float, e, phi):
+def _steady_at(gen, table: list, K: float, B: float, e, phi):
     """(W, G) by eq 9 at (e, phi) (1-D arrays) for a table's build: R from the plane
-    table, the iteration from its closed form continued; G = w cos(phi) -
-    (1 - R), positive where a cone edge of the same-sign spin pairs reaches the circle."""
-    c = _plane_values(table, e, phi, ("R2", "spin0", "spin_gap"))
+    table, the iteration from its closed form continued (else from (1 - R)^2, its value
+    on the curve R + w = 1); G = w cos(phi) - (1 - R), positive where a cone edge of the
+    same-sign spin pairs reaches the circle."""
+    keys = ("R2", "spin0", "spin_gap") if _closed_form(table) else ("R2",)
+    c = _plane_values(table, e, phi, keys)
     R, n = np.sqrt(c["R2"]), e.size
     at = averages_for(gen, e, _mu_at(gen, e, phi, K, B), np.full(n, K), np.full(n, B))
-    W = _spin_fixed_point(at, R, start=phi * c["spin0"] / c["spin_gap"])
+    W = _spin_fixed_point(at, R, start=phi * c["spin0"] / c["spin_gap"] if _closed_form(table) else (1 - R) ** 2)
     return W, np.sqrt(W) * np.cos(phi) - (1 - R)
 
 
-def _phi1_curve(table: list, t, e) -> tuple[np.ndarray, np.ndarray | None]:
-    """(phi_1 at the epsilon values e, the Chebyshev series through them at the nodes t,
-    trimmed, or None where it has not converged)."""
-    phi1 = _first_outside(table, e)
+def _edge(hi: float) -> str:
+    """The epsilon map of a piece of the curve phi_1 ending at ``hi`` = eps_a
+    (:func:`_nodes_to_eps`): where eps_a < 1 the curve meets phi = pi/2 like
+    sqrt(eps_a - eps) (everything is even in phi - pi/2 there), so the map is squared."""
+    return "none" if hi == 1.0 else "hi"
+
+
+def _phi1_curve(gen, table: list, K: float, B: float, t, lo: float, hi: float, edge: str) -> tuple:
+    """(epsilon and phi_1 at the nodes t of [lo, hi] (:func:`_nodes_to_eps`), the
+    Chebyshev series through them, trimmed, or None where it has not converged)."""
+    e = _nodes_to_eps(t, lo, hi, edge)
+    phi1 = _first_outside(gen, table, K, B, e)
     curve = np.polynomial.chebyshev.chebfit(t, phi1, t.size - 1)
-    return phi1, np.array(_trimmed(curve)) if _converged(curve) else None
+    return e, phi1, np.array(_trimmed(curve)) if _converged(curve) else None
 
 
-def _outside_fit(gen, table: list, K: float, B: float) -> dict | None:
+def _outside_fit(gen, table: list, K: float, B: float, hi: float) -> dict | None:
     """The table of W = w^2 beyond the curve phi_1(eps) (R + w > 1), for eps in
-    [OUTSIDE_EPS, 1]: phi_1 as a Chebyshev series in eps, and W in (eps, u)
+    [OUTSIDE_EPS, hi = eps_a]: phi_1 as a Chebyshev series in eps, and W in (eps, u)
     (:func:`_outside_phi`), since W - its inside continuation grows like
     (phi - phi_1)^(5/2) (the apex leaving the circle), analytic in u.  None where it does
     not converge."""
     te, tu = (_chebyshev_points(d) for d in OUTSIDE_DEGREE)
-    E = OUTSIDE_EPS + (1 - OUTSIDE_EPS) * (te + 1) / 2
-    phi1, curve = _phi1_curve(table, te, E)
+    E, phi1, curve = _phi1_curve(gen, table, K, B, te, OUTSIDE_EPS, hi, _edge(hi))
     if curve is None:
         return None
     phi = _outside_phi(phi1[:, None], (tu[None, :] + 1) / 2).ravel()
-    coef = _fit2({"W": _steady_outside(gen, table, K, B, np.repeat(E, tu.size), phi)[0]}, te, tu)
-    return None if coef is None else {"lo": OUTSIDE_EPS, "coef": {"phi1": curve.tolist(), **coef}}
+    coef = _fit2({"W": _steady_at(gen, table, K, B, np.repeat(E, tu.size), phi)[0]}, te, tu)
+    return None if coef is None else {"name": "outside", "lo": OUTSIDE_EPS, "hi": hi,
+                                      "coef": {"phi1": curve.tolist(), **coef}}
+
+
+def _inside_fit(gen, table: list, K: float, B: float, hi: float) -> dict | None:
+    """The table of W = w^2 where the steady spins keep the apex inside (R + w <= 1),
+    for a weighting without the closed form (the flux one): W / phi (analytic, W ~ phi
+    as mu -> 0) for eps below hi = eps_a in (eps, phi / phi_1(eps)) (phi_1 as a series,
+    :func:`_phi1_curve`), and above it, where the whole range of phi is inside, in
+    (eps, phi) (INSIDE_DEGREE).  At B = 0, K = 1/2 the coefficients fall below 4e-14
+    relative (phi_1: 4e-15).  None where some series does not converge."""
+    (dl, dp), (dt, dq) = INSIDE_DEGREE
+    tl, tp = _chebyshev_points(dl), _chebyshev_points(dp)
+    E, phi1, curve = _phi1_curve(gen, table, K, B, tl, 0.0, hi, _edge(hi))
+    if curve is None:
+        return None
+    phi = (phi1[:, None] * (tp[None, :] + 1) / 2).ravel()
+    W = _steady_at(gen, table, K, B, np.repeat(E, tp.size), phi)[0]
+    coef = _fit2({"W_in": W / phi}, tl, tp)
+    if hi < 1.0:
+        tt, tq = _chebyshev_points(dt), _chebyshev_points(dq)
+        e, phi = (a.ravel() for a in np.meshgrid(hi + (1 - hi) * (tt + 1) / 2, np.pi / 4 * (tq + 1), indexing="ij"))
+        top = _fit2({"W_top": _steady_at(gen, table, K, B, e, phi)[0] / phi}, tt, tq)
+        coef = None if coef is None or top is None else {**coef, **top}
+    return None if coef is None else {"name": "inside", "hi": hi, "coef": {"phi1": curve.tolist(), **coef}}
+
+
+def _inside_values(piece: dict, e, phi) -> np.ndarray:
+    """W from the inside table at (e, phi) (1-D arrays), NaN beyond the curve phi_1."""
+    hi, coef, W = piece["hi"], piece["coef"], np.full(e.shape, np.nan)
+    top = np.nonzero(e >= hi)[0]
+    if top.size:
+        x = 2 * (e[top] - hi) / (1 - hi) - 1
+        W[top] = phi[top] * _series2(coef, x, 4 / np.pi * phi[top] - 1, ("W_top",))["W_top"]
+    below = np.nonzero(e < hi)[0]
+    x = _eps_to_nodes(e[below], 0.0, hi, _edge(hi))
+    s = phi[below] / np.polynomial.chebyshev.chebval(x, coef["phi1"])
+    i = np.nonzero(s <= 1)[0]
+    W[below[i]] = phi[below[i]] * _series2(coef, x[i], 2 * s[i] - 1, ("W_in",))["W_in"]
+    return W
 
 
 #: the low-epsilon outside table (:func:`_low_fit`): its pieces and their degrees
@@ -990,12 +1081,12 @@ def _low_fit(gen, table: list, K: float, B: float) -> dict | None:
     of sign changes of G) or a series does not converge."""
     cheb = np.polynomial.chebyshev
     te = _chebyshev_points(OUTSIDE_DEGREE[0])
-    curve = _phi1_curve(table, te, OUTSIDE_EPS * (te + 1) / 2)[1]
+    curve = _phi1_curve(gen, table, K, B, te, 0.0, OUTSIDE_EPS, "none")[2]
     if curve is None:
         return None
 
     def gap(e, u):
-        return _steady_outside(gen, table, K, B, e, _outside_phi(cheb.chebval(2 * e / OUTSIDE_EPS - 1, curve), u))
+        return _steady_at(gen, table, K, B, e, _outside_phi(cheb.chebval(2 * e / OUTSIDE_EPS - 1, curve), u))
 
     u = np.linspace(0, 1, 33)
     lens = gap(np.zeros(u.size), u)[1] > 0
@@ -1225,7 +1316,7 @@ def _per_law(gen, e, m, k, b, choices: dict, enskog: bool, spin: bool) -> dict:
             start[low] = 0.0
         rest = np.nonzero(np.isnan(at["w"]) & exerts_torque(m, b))[0]
         deep = rest[e[rest] < OUTSIDE_EPS]  # beyond R + w = 1 at low eps: the low table
-        if deep.size and gen.MODEL == "walton" and len(plane) > 1:
+        if deep.size and _piece(plane, "outside") is not None:
             low_table = _low(gen, float(b[0]), float(k[0]), choices, plane, build=build)
             if low_table is not None:
                 at["w"][deep] = np.sqrt(np.maximum(_low_values(low_table[0], e[deep], phi[deep]), 0.0))
@@ -1241,11 +1332,12 @@ def _tabled_spins(plane: list, e, m, b, R, phi) -> tuple[np.ndarray, np.ndarray 
     table does not hold it and where there is no torque.
 
     The Maxwellian (Gaussian spins smooth every edge): W / phi tabled over the whole
-    plane (W ~ phi as mu -> 0).  The constant distribution with the uniform weighting:
-    w in closed form where the steady spins keep the cone's apex inside the circle for
-    every theta (R + w <= 1), from the outside table beyond (eps >= OUTSIDE_EPS; below
-    it :func:`_per_law` takes the low table, :func:`_low_fit`); the start is the closed
-    form continued (within 3 % of W where eq 9 is still solved).
+    plane (W ~ phi as mu -> 0).  The constant distribution: where the steady spins keep
+    the cone's apex inside the circle for every theta (R + w <= 1), w in closed form
+    under the uniform weighting (below), from the inside table under the flux weighting
+    (:func:`_inside_fit`); beyond, from the outside table (eps >= OUTSIDE_EPS; below it
+    :func:`_per_law` takes the low table, :func:`_low_fit`).  The start for eq 9 where
+    it is still solved is the closed form continued (within 3 % of W), or None.
 
     Inside, the eq 9 average of every sign pair is linear in W = w^2 (to 2e-14 in 400
     random cases of (eps, mu, B, K, w), and by mpmath in a test; not so under the flux
@@ -1261,21 +1353,25 @@ def _tabled_spins(plane: list, e, m, b, R, phi) -> tuple[np.ndarray, np.ndarray 
         W = phi * _plane_values(plane, e, phi, ("W_phi",))["W_phi"]
         w[torque] = np.sqrt(np.maximum(W[torque], 0.0))
         return w, None
-    if "spin0" not in plane[0]["coef"]:
+    if _closed_form(plane):
+        c = _plane_values(plane, e, phi, ("spin0", "spin_gap"))
+        W = phi * c["spin0"] / c["spin_gap"]
+        inside = torque & (W >= 0) & (W <= (1 - R) ** 2)
+    elif _piece(plane, "inside") is not None:
+        W = _inside_values(_piece(plane, "inside"), e, phi)
+        inside = torque & (W >= 0)
+    else:
         return w, None
-    c = _plane_values(plane, e, phi, ("spin0", "spin_gap"))
-    W = phi * c["spin0"] / c["spin_gap"]
-    inside = torque & (W >= 0) & (W <= (1 - R) ** 2)
     w[inside] = np.sqrt(W[inside])
-    if len(plane) > 1:
-        piece = plane[1]
-        lo = piece["lo"]
-        i = np.nonzero(torque & ~inside & (e >= lo))[0]
-        x = 2 * (e[i] - lo) / (1 - lo) - 1
+    piece = _piece(plane, "outside")
+    if piece is not None:
+        lo, hi = piece["lo"], piece["hi"]
+        i = np.nonzero(torque & ~inside & (e >= lo) & (e <= hi))[0]
+        x = _eps_to_nodes(e[i], lo, hi, _edge(hi))
         phi1 = np.polynomial.chebyshev.chebval(x, piece["coef"]["phi1"])
         u = _outside_u(phi1, phi[i])
         w[i] = np.sqrt(np.maximum(_series2(piece["coef"], x, 2 * u - 1, ("W",))["W"], 0.0))
-    return w, np.maximum(W, 0.0)
+    return w, np.maximum(W, 0.0) if _closed_form(plane) else None
 
 
 @lru_cache(maxsize=None)
