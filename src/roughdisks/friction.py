@@ -33,8 +33,9 @@ numbers is done here:
    a large batch at mu = inf from Chebyshev tables in epsilon (:func:`_table`), at
    finite mu with the mean spins from tables in (epsilon, cone angle) of R and the
    averages (:func:`_plane`) and of w where they hold it (:func:`_tabled_spins`,
-   :func:`_inside_fit`, :func:`_outside_fit`, :func:`_low_fit`); the per-law values of recent distinct sets kept for later calls
-   (:data:`_KEPT`); one point of Python numbers in float arithmetic (:func:`point`).
+   :func:`_inside_fit`, :func:`_outside_fit`, :func:`_low_fit`); the per-law values of
+   recent distinct sets kept for later calls (:data:`_KEPT`); one point of Python
+   numbers in float arithmetic (:func:`point`).
 
 Units inside: sqrt(2) v' = 1 and D = 1, so D gamma = 2 R and w = w' D / (sqrt(2) v').
 """
@@ -803,7 +804,7 @@ def _plane(gen, B: float, K: float, choices: dict, build: bool = True) -> list |
     where a cone edge touches it (w cos phi = 1 - R); :func:`_tabled_spins` and
     :func:`_low_fit` take them into account.  Under the flux weighting eq 9 has no closed
     form, and w is tabled inside the curve too (:func:`_inside_fit`): the plane with its
-    inside and outside tables then takes about 80 s (B = 0, K = 1/2)."""
+    inside and outside tables then takes about 45 s (B = 0, K = 1/2)."""
 
     def make():
         te, tp = (_chebyshev_points(d) for d in PLANE_DEGREE)
@@ -838,7 +839,7 @@ def _plane(gen, B: float, K: float, choices: dict, build: bool = True) -> list |
 def _low(gen, B: float, K: float, choices: dict, plane: list, build: bool = True) -> list | None:
     """The low-epsilon outside table of w (:func:`_low_fit`) of the constant distribution
     at one (B, K), kept as :func:`_stored`; built apart from its plane (about 80 s more
-    under the uniform weighting, 50 s under the flux one) and only once a batch needs it."""
+    under the uniform weighting, 90 s under the flux one) and only once a batch needs it."""
     def make():
         piece = _low_fit(gen, plane, K, B)
         return None if piece is None else [piece]
@@ -973,7 +974,8 @@ def _steady_at(gen, table: list, K: float, B: float, e, phi):
 def _edge(hi: float) -> str:
     """The epsilon map of a piece of the curve phi_1 ending at ``hi`` = eps_a
     (:func:`_nodes_to_eps`): where eps_a < 1 the curve meets phi = pi/2 like
-    sqrt(eps_a - eps) (everything is even in phi - pi/2 there), so the map is squared."""
+    sqrt(eps_a - eps), so the map is squared (measured at B = 0, K = 1/2: phi_1 affine
+    in eps stalls at 1e-4 by degree 39, squared it reaches 3e-15)."""
     return "none" if hi == 1.0 else "hi"
 
 

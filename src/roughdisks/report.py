@@ -430,8 +430,7 @@ def render_markdown(rows, tg, dt, s: Settings, others=(), friction=None, closure
                   "before each; medians; × `exact` on the same points. \"finite μ\": the same points with 100 "
                   "distinct (ε, μ), μ in [0.01, 10]: the plane tables serve the mean-spin choices and the "
                   "Maxwellian's fluctuating spins; the constant distribution with Enskog's rate or with "
-                  "fluctuating spins is solved once per distinct set, and so is its w′ under the flux "
-                  "weighting; \"kept\": called again at the same "
+                  "fluctuating spins is solved once per distinct set; \"kept\": called again at the same "
                   "(ε, μ), whose per-law values the first call kept. Scalar calls (Python numbers, medians over "
                   f"{s.scalar_calls} calls), μ = ∞, × `exact`'s scalar call: at one (ε, μ) with C changing from "
                   "call to call (the per-law values kept), and at a new ε every call.", "",
