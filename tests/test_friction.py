@@ -820,17 +820,35 @@ def test_finite_mu_batches_use_a_plane_table_that_agrees_with_the_direct_solve(k
     assert np.isnan(tabled.w_prime[-2]) and np.isfinite(tabled.T21_star[-2])  # mu = 0: no torque
 
 
-def test_the_plane_table_is_left_out_where_R_crosses_one(monkeypatch):
-    """The constant distribution with Enskog's rate has R crossing 1 along a curve of the
-    (epsilon, mu) plane: no plane table is built for it (a large batch is solved)."""
-    gen = importlib.import_module("roughdisks.generated.walton_flux")
-    calls = []
-    real = friction._plane
-    monkeypatch.setattr(friction, "_plane", lambda *a, **k: calls.append(a) or real(*a, **k))
-    eps = np.linspace(0.2, 0.9, 64)
-    res = roughdisks.evaluate(eps, 0.5, model="exact", mu=np.linspace(0.1, 2, 64), weighting="flux",
-                              rate="enskog", outputs=("v_prime",))
-    assert calls == [] and np.isfinite(res.v_prime).all() and gen.MODEL == "walton_flux"
+def test_enskog_rate_with_the_constant_distribution_tables_the_side_where_R_is_below_one(monkeypatch):
+    """The constant distribution with Enskog's rate has R crossing 1 along a curve
+    eps_1(phi) of the plane (0.1009 at mu = inf, B = 0, K = 1/2): a batch of at least 64
+    distinct (eps, mu) builds the table of the side R < 1, mapped from that curve; a later
+    call of the stresses solves only the points of the strip R > 1, and everything
+    agrees with the direct solve to 1e-12, just past the curve and at the edges included
+    (w' by eq 9 at the tabled R)."""
+    rng = np.random.default_rng(9)
+    kw = {"model": "exact", "weighting": "flux", "rate": "enskog"}
+    stresses = ("v_prime", "T21_star", "T22_star", "delta_E")
+    roughdisks.evaluate(rng.uniform(0, 1, 70), 0.5, mu=10 ** rng.uniform(-2, 2, 70), outputs=stresses, **kw)
+    eps = np.r_[rng.uniform(0.11, 1, 30), 0.1010, 0.1010, 1.0, 0.999, 0.5, 0.3, 0.05, 0.0, 0.1005]
+    mu = np.r_[10 ** rng.uniform(-2, 2, 30), 1e6, math.inf, 0.5, 0.1, 0.0, 1e-3, 1.0, 3.0, 1e6]
+    strip = eps < 0.1009  # R > 1: the last three
+    solved = []
+    real = friction.solve
+    with monkeypatch.context() as p:
+        friction.forget(tables=False)
+        p.setattr(friction, "solve", lambda gen, e, *a, **k: solved.extend(e) or real(gen, e, *a, **k))
+        tabled = roughdisks.evaluate(eps, 0.5, mu=mu, outputs=stresses, **kw)
+    assert sorted(solved) == sorted(eps[strip])
+    with_w = roughdisks.evaluate(eps, 0.5, mu=mu, **kw)
+    tables_off(monkeypatch)
+    direct = roughdisks.evaluate(eps, 0.5, mu=mu, **kw)
+    assert (direct.R[strip] > 1).all() and (direct.R[~strip] < 1).all()
+    for k in stresses:
+        np.testing.assert_allclose(getattr(tabled, k), getattr(direct, k), rtol=1e-12, err_msg=k)
+    for k in OUTPUTS:
+        np.testing.assert_allclose(getattr(with_w, k), getattr(direct, k), rtol=1e-12, err_msg=k)
 
 
 def test_eq9_average_is_linear_in_w_squared_while_the_apex_is_inside():

@@ -32,10 +32,10 @@ numbers is done here:
 6. :func:`outputs` -- the constitutive relations, free-path or Enskog stresses;
    a large batch at mu = inf from Chebyshev tables in epsilon (:func:`_table`), at
    finite mu with the mean spins from tables in (epsilon, cone angle) of R and the
-   averages (:func:`_plane`) and of w where they hold it (:func:`_tabled_spins`,
-   :func:`_inside_fit`, :func:`_outside_fit`, :func:`_low_fit`); the per-law values of
-   recent distinct sets kept for later calls (:data:`_KEPT`); one point of Python
-   numbers in float arithmetic (:func:`point`).
+   averages (:func:`_plane`, :func:`_below_one_fit`) and of w where they hold it
+   (:func:`_tabled_spins`, :func:`_inside_fit`, :func:`_outside_fit`,
+   :func:`_low_fit`); the per-law values of recent distinct sets kept for later calls
+   (:data:`_KEPT`); one point of Python numbers in float arithmetic (:func:`point`).
 
 Units inside: sqrt(2) v' = 1 and D = 1, so D gamma = 2 R and w = w' D / (sqrt(2) v').
 """
@@ -804,9 +804,14 @@ def _plane(gen, B: float, K: float, choices: dict, build: bool = True) -> list |
     where a cone edge touches it (w cos phi = 1 - R); :func:`_tabled_spins` and
     :func:`_low_fit` take them into account.  Under the flux weighting eq 9 has no closed
     form, and w is tabled inside the curve too (:func:`_inside_fit`): the plane with its
-    inside and outside tables then takes about 45 s (B = 0, K = 1/2)."""
+    inside and outside tables then takes about 45 s (B = 0, K = 1/2).  With Enskog's
+    rate the constant distribution's R crosses 1 in the plane: its table covers the side
+    R < 1 only (:func:`_below_one_fit`, about 25 s) and w is solved at the tabled R."""
 
     def make():
+        if gen.MODEL.startswith("walton") and choices["rate"] == "enskog":
+            below = _below_one_fit(gen, B, K, choices)
+            return None if below is None else [below]
         te, tp = (_chebyshev_points(d) for d in PLANE_DEGREE)
         e, phi = (a.ravel() for a in np.meshgrid((te + 1) / 2, np.pi / 4 * (tp + 1), indexing="ij"))
         n = e.size
@@ -834,6 +839,46 @@ def _plane(gen, B: float, K: float, choices: dict, build: bool = True) -> list |
         return table
 
     return _stored("plane", gen, B, K, choices, build, make)
+
+
+#: Chebyshev degrees in u and in phi of the table of the side R < 1 (:func:`_below_one_fit`)
+BELOW_ONE_DEGREE = (55, 23)
+#: and of its curve eps_1(phi), where R = 1
+CURVE_DEGREE = 31
+
+
+def _below_one_fit(gen, B: float, K: float, choices: dict) -> dict | None:
+    """The plane table of the constant distribution with Enskog's rate: its R crosses 1
+    along a curve eps = eps_1(phi) (from eps = 0 at mu = 0, where R = 1 exactly, to 0.101
+    at mu = inf for B = 0, K = 1/2; R > 1 below it), where the averages have half-integer
+    powers of R - 1.  On the side R < 1, eps = eps_1 + (1 - eps_1) u^2 makes R^2 and the
+    averages (those of :data:`ODD` over R) analytic in (u, phi): Chebyshev to 6e-14 by
+    degree BELOW_ONE_DEGREE (eps_1 itself to 6e-16 by CURVE_DEGREE, the root in epsilon
+    of eq 14 at R = 1 by Chandrupatla's method).  The side R > 1 is a thin strip (it
+    holds further edges, where a cone edge meets the circle: the same map reaches only
+    4e-10 there) and is solved.  A piece {"coef"} with the series "eps1" in phi; None
+    where a series does not converge or eq 14 at R = 1 has no root in [0, 1]."""
+    n = CURVE_DEGREE + 1
+    tq = _chebyshev_points(CURVE_DEGREE)
+    Ks, Bs = np.full(n, K), np.full(n, B)
+
+    def balance_at_one(e, i):  # eq 14 at R = 1: rises through 0 at eps_1
+        p = np.pi / 4 * (tq[i] + 1)
+        a = mean_averages(gen, np.ones(e.size), e, _mu_at(gen, e, p, K, B), Ks[i], Bs[i])
+        return 2 * a["dM1_sin"] - a["dE"]
+
+    e1 = _chandrupatla(balance_at_one, np.zeros(n), np.ones(n))
+    curve = np.polynomial.chebyshev.chebfit(tq, e1, CURVE_DEGREE)
+    if not (np.isfinite(e1).all() and _converged(curve)):
+        return None
+    tu, tp = (_chebyshev_points(d) for d in BELOW_ONE_DEGREE)
+    y = np.polynomial.chebyshev.chebval(tp, curve)
+    e = (y[None, :] + (1 - y[None, :]) * ((tu[:, None] + 1) / 2) ** 2).ravel()
+    phi, m = np.tile(np.pi / 4 * (tp + 1), tu.size), e.size
+    sol = solve(gen, e, _mu_at(gen, e, phi, K, B), np.full(m, K), np.full(m, B), spin=False, **choices)
+    R = sol.pop("R")
+    coef = _fit2({"R2": R * R, **{k: v / R if k in ODD else v for k, v in sol.items()}}, tu, tp)
+    return None if coef is None else {"coef": {"eps1": _trimmed(curve), **coef}}
 
 
 def _low(gen, B: float, K: float, choices: dict, plane: list, build: bool = True) -> list | None:
@@ -1170,8 +1215,17 @@ def _series2(coef: dict, x: np.ndarray, y: np.ndarray, keys) -> dict:
 
 
 def _plane_values(table: list, e: np.ndarray, phi: np.ndarray, keys) -> dict:
-    """The plane table's values at (e, phi) (1-D arrays)."""
-    return _series2(table[0]["coef"], 2 * e - 1, 4 / np.pi * phi - 1, keys)
+    """The plane table's values at (e, phi) (1-D arrays); for a table of the side R < 1
+    (:func:`_below_one_fit`), NaN past the curve R = 1."""
+    coef, y = table[0]["coef"], 4 / np.pi * phi - 1
+    if "eps1" not in coef:
+        return _series2(coef, 2 * e - 1, y, keys)
+    e1 = np.polynomial.chebyshev.chebval(y, coef["eps1"])
+    out, i = {k: np.full(e.shape, np.nan) for k in keys}, np.nonzero(e >= e1)[0]
+    u = np.sqrt((e[i] - e1[i]) / (1 - e1[i]))
+    for k, v in _series2(coef, 2 * u - 1, y[i], keys).items():
+        out[k][i] = v
+    return out
 
 
 def _stack(piece: dict, keys: tuple) -> np.ndarray:
@@ -1291,12 +1345,9 @@ def _per_law(gen, e, m, k, b, choices: dict, enskog: bool, spin: bool) -> dict:
         return solve(gen, e, m, k, b, spin=spin, **choices) if table is None else \
             _table_values(table, e, _averages(enskog) + ("R", "w"))
     plane = None
-    # (the constant distribution with Enskog's rate is left out: its R crosses 1 along a
-    # curve in the plane, where the averages are not analytic)
-    # (and the fluctuating spins with the constant distribution: the cone's apex leaves the
-    # circle inside the averages, which are not analytic then)
-    if (one_law and (choices["spins"] == "mean" or choices["distribution"] == "maxwellian") and not np.isnan(m).any()
-            and not (choices["distribution"] == "constant" and enskog)):
+    # (the fluctuating spins with the constant distribution are left out: the cone's apex
+    # leaves the circle inside the averages, which are not analytic then)
+    if one_law and (choices["spins"] == "mean" or choices["distribution"] == "maxwellian") and not np.isnan(m).any():
         plane = _plane(gen, float(b[0]), float(k[0]), choices, build=build)
     if plane is None:
         return solve(gen, e, m, k, b, spin=spin, **choices)
@@ -1306,7 +1357,7 @@ def _per_law(gen, e, m, k, b, choices: dict, enskog: bool, spin: bool) -> dict:
     for key in ODD:
         if key in at:
             at[key] *= at["R"]
-    low = np.nonzero(at["R"] < PLANE_R_MIN)[0]  # near eps = 1, mu = 0: solved
+    low = np.nonzero(~(at["R"] >= PLANE_R_MIN))[0]  # near eps = 1, mu = 0, and past R = 1: solved
     if low.size:
         direct = solve(gen, e[low], m[low], k[low], b[low], spin=False, **choices)
         for key in needed:
@@ -1426,7 +1477,8 @@ def outputs(eps, C, Co, mu, B, K, weighting="uniform", spins="mean", distributio
     memory and on disk, where one is stored or the batch has at least
     TABLE_MIN_DISTINCT distinct sets (the table is then built): at mu = inf a table in
     epsilon of everything (:func:`_table`); at other mu, with the mean spins, a table in
-    (epsilon, phi) of R and the averages (:func:`_plane`), w from it and from the
+    (epsilon, phi) of R and the averages (:func:`_plane`; the side R < 1 of it for the
+    constant distribution with Enskog's rate, the rest solved), w from it and from the
     low-epsilon table (:func:`_low`) where they hold w (:func:`_tabled_spins`), else by
     eq 9 at that R.
     Both agree with the direct solve to about 1e-13 (see tests).  Otherwise solved
