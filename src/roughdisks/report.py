@@ -429,8 +429,10 @@ def render_markdown(rows, tg, dt, s: Settings, others=(), friction=None, closure
                   "builds the run-time tables in ε), the per-law values kept by earlier calls forgotten "
                   "before each; medians; × `exact` on the same points. \"finite μ\": the same points with 100 "
                   "distinct (ε, μ), μ in [0.01, 10]: the plane tables serve the mean-spin choices and the "
-                  "Maxwellian's fluctuating spins; the constant distribution with Enskog's rate or with "
-                  "fluctuating spins is solved once per distinct set; \"kept\": called again at the same "
+                  "Maxwellian's fluctuating spins (the constant distribution with Enskog's rate: the side "
+                  "R < 1, its strip R > 1 and its w′ solved once per distinct set); the constant "
+                  "distribution with fluctuating spins is solved once per distinct set; \"kept\": called "
+                  "again at the same "
                   "(ε, μ), whose per-law values the first call kept. Scalar calls (Python numbers, medians over "
                   f"{s.scalar_calls} calls), μ = ∞, × `exact`'s scalar call: at one (ε, μ) with C changing from "
                   "call to call (the per-law values kept), and at a new ε every call.", "",
