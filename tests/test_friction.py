@@ -7,6 +7,7 @@ mpmath quadrature with its own alpha breakpoints (references.mp_walton_averages)
 """
 
 import importlib
+import logging
 import math
 
 import numpy as np
@@ -604,6 +605,24 @@ def test_large_batches_use_a_chebyshev_table_that_agrees_with_the_direct_solve(k
         np.testing.assert_allclose(getattr(tabled, k), getattr(direct, k), rtol=1e-12, err_msg=k)
         for i, single in singles.items():
             np.testing.assert_allclose(getattr(single, k), getattr(direct, k)[i], rtol=1e-12, err_msg=(k, i))
+
+
+def test_a_table_build_is_logged_once(cold_cache, caplog):
+    """Building a run-time table (once per law and choices, seconds to minutes) is logged
+    at INFO on the "roughdisks" logger, start and end; a later batch that finds it
+    in memory or on disk logs nothing."""
+    friction.forget()
+    eps = np.linspace(0.0, 1.0, 70)
+    with caplog.at_level(logging.INFO, logger="roughdisks"):
+        roughdisks.evaluate(eps, 0.5, model="exact", B=0.3, K=0.4, outputs=("v_prime",))
+        built = [r.getMessage() for r in caplog.records]
+        caplog.clear()
+        friction.forget()  # (from disk now)
+        roughdisks.evaluate(eps, 0.5, model="exact", B=0.3, K=0.4, outputs=("v_prime",))
+    assert len(built) == 2 and built[0].startswith("building the run-time epsilon table of walton at B = 0.3, K = 0.4")
+    assert built[1].startswith("built the run-time epsilon table") and " s" in built[1]
+    assert caplog.records == []
+    friction.forget()  # (the other tests' tables are on their own disk cache)
 
 
 @pytest.mark.parametrize("kw", [{"distribution": "maxwellian"}, {"spins": "fluctuating"},

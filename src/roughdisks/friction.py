@@ -44,13 +44,17 @@ from __future__ import annotations
 
 import hashlib
 import importlib
+import logging
 import math
+import time
 import threading
 from collections import OrderedDict
 from functools import lru_cache
 from math import comb
 
 import numpy as np
+
+_LOG = logging.getLogger("roughdisks")
 
 #: the largest R searched for the constant distribution (every solution of the free-path
 #: closures is below 0.85)
@@ -706,7 +710,9 @@ def _stored(kind: str, gen, B: float, K: float, choices: dict, build: bool, make
     """The table that ``make()`` builds (a list of pieces, each with a dict "coef" of
     coefficient lists, or None where it does not converge), kept in memory and in the
     on-disk derivation cache, keyed by ``kind``, the generated module, this file, B, K
-    and the choices; None where none is stored yet and ``build`` is false."""
+    and the choices; None where none is stored yet and ``build`` is false.  A build (from
+    seconds to about two minutes, once) is logged at INFO level on the "roughdisks"
+    logger, when it starts and when it ends."""
     key = _table_key(kind, gen.INPUTS_SHA256, B, K, tuple(choices.items()))
     if key in _TABLES:
         return _TABLES[key]
@@ -718,7 +724,12 @@ def _stored(kind: str, gen, B: float, K: float, choices: dict, build: bool, make
     if stored is None and not build:
         return None
     if stored is None:
+        what = f"the run-time {kind} table of {gen.MODEL} at B = {B:g}, K = {K:g}, {choices}"
+        _LOG.info("building %s (once: kept on disk)", what)
+        start = time.perf_counter()
         table = make()
+        _LOG.info("built %s in %.1f s%s", what, time.perf_counter() - start,
+                  "" if table is not None else " (not converged: those values are solved)")
         cache.store("run_time_table", key, json.dumps(table))
     else:
         table = json.loads(stored)
