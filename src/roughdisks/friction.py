@@ -883,8 +883,7 @@ def _below_one_fit(gen, B: float, K: float, choices: dict) -> dict | None:
     if not (np.isfinite(e1).all() and _converged(curve)):
         return None
     tu, tp = (_chebyshev_points(d) for d in BELOW_ONE_DEGREE)
-    y = np.polynomial.chebyshev.chebval(tp, curve)
-    e = (y[None, :] + (1 - y[None, :]) * ((tu[:, None] + 1) / 2) ** 2).ravel()
+    e = _nodes_to_eps(tu[:, None], np.polynomial.chebyshev.chebval(tp, curve)[None, :], 1.0, "lo").ravel()
     phi, m = np.tile(np.pi / 4 * (tp + 1), tu.size), e.size
     sol = solve(gen, e, _mu_at(gen, e, phi, K, B), np.full(m, K), np.full(m, B), spin=False, **choices)
     R = sol.pop("R")
@@ -1019,11 +1018,11 @@ def _steady_at(gen, table: list, K: float, B: float, e, phi):
     table, the iteration from its closed form continued (else from (1 - R)^2, its value
     on the curve R + w = 1); G = w cos(phi) - (1 - R), positive where a cone edge of the
     same-sign spin pairs reaches the circle."""
-    keys = ("R2", "spin0", "spin_gap") if _closed_form(table) else ("R2",)
-    c = _plane_values(table, e, phi, keys)
+    closed = _closed_form(table)
+    c = _plane_values(table, e, phi, ("R2", "spin0", "spin_gap") if closed else ("R2",))
     R, n = np.sqrt(c["R2"]), e.size
     at = averages_for(gen, e, _mu_at(gen, e, phi, K, B), np.full(n, K), np.full(n, B))
-    W = _spin_fixed_point(at, R, start=phi * c["spin0"] / c["spin_gap"] if _closed_form(table) else (1 - R) ** 2)
+    W = _spin_fixed_point(at, R, start=phi * c["spin0"] / c["spin_gap"] if closed else (1 - R) ** 2)
     return W, np.sqrt(W) * np.cos(phi) - (1 - R)
 
 
@@ -1077,7 +1076,8 @@ def _inside_fit(gen, table: list, K: float, B: float, hi: float) -> dict | None:
     coef = _fit2({"W_in": W / phi}, tl, tp)
     if hi < 1.0:
         tt, tq = _chebyshev_points(dt), _chebyshev_points(dq)
-        e, phi = (a.ravel() for a in np.meshgrid(hi + (1 - hi) * (tt + 1) / 2, np.pi / 4 * (tq + 1), indexing="ij"))
+        e, phi = (a.ravel() for a in np.meshgrid(_nodes_to_eps(tt, hi, 1.0, "none"), np.pi / 4 * (tq + 1),
+                                                 indexing="ij"))
         top = _fit2({"W_top": _steady_at(gen, table, K, B, e, phi)[0] / phi}, tt, tq)
         coef = None if coef is None or top is None else {**coef, **top}
     return None if coef is None else {"name": "inside", "hi": hi, "coef": {"phi1": curve.tolist(), **coef}}
@@ -1088,7 +1088,7 @@ def _inside_values(piece: dict, e, phi) -> np.ndarray:
     hi, coef, W = piece["hi"], piece["coef"], np.full(e.shape, np.nan)
     top = np.nonzero(e >= hi)[0]
     if top.size:
-        x = 2 * (e[top] - hi) / (1 - hi) - 1
+        x = _eps_to_nodes(e[top], hi, 1.0, "none")
         W[top] = phi[top] * _series2(coef, x, 4 / np.pi * phi[top] - 1, ("W_top",))["W_top"]
     below = np.nonzero(e < hi)[0]
     x = _eps_to_nodes(e[below], 0.0, hi, _edge(hi))
@@ -1233,8 +1233,7 @@ def _plane_values(table: list, e: np.ndarray, phi: np.ndarray, keys) -> dict:
         return _series2(coef, 2 * e - 1, y, keys)
     e1 = np.polynomial.chebyshev.chebval(y, coef["eps1"])
     out, i = {k: np.full(e.shape, np.nan) for k in keys}, np.nonzero(e >= e1)[0]
-    u = np.sqrt((e[i] - e1[i]) / (1 - e1[i]))
-    for k, v in _series2(coef, 2 * u - 1, y[i], keys).items():
+    for k, v in _series2(coef, _eps_to_nodes(e[i], e1[i], 1.0, "lo"), y[i], keys).items():
         out[k][i] = v
     return out
 
@@ -1417,12 +1416,13 @@ def _tabled_spins(plane: list, e, m, b, R, phi) -> tuple[np.ndarray, np.ndarray 
         W = phi * _plane_values(plane, e, phi, ("W_phi",))["W_phi"]
         w[torque] = np.sqrt(np.maximum(W[torque], 0.0))
         return w, None
-    if _closed_form(plane):
+    closed, inside_piece = _closed_form(plane), _piece(plane, "inside")
+    if closed:
         c = _plane_values(plane, e, phi, ("spin0", "spin_gap"))
         W = phi * c["spin0"] / c["spin_gap"]
         inside = torque & (W >= 0) & (W <= (1 - R) ** 2)
-    elif _piece(plane, "inside") is not None:
-        W = _inside_values(_piece(plane, "inside"), e, phi)
+    elif inside_piece is not None:
+        W = _inside_values(inside_piece, e, phi)
         inside = torque & (W >= 0)
     else:
         return w, None
@@ -1435,7 +1435,7 @@ def _tabled_spins(plane: list, e, m, b, R, phi) -> tuple[np.ndarray, np.ndarray 
         phi1 = np.polynomial.chebyshev.chebval(x, piece["coef"]["phi1"])
         u = _outside_u(phi1, phi[i])
         w[i] = np.sqrt(np.maximum(_series2(piece["coef"], x, 2 * u - 1, ("W",))["W"], 0.0))
-    return w, np.maximum(W, 0.0) if _closed_form(plane) else None
+    return w, np.maximum(W, 0.0) if closed else None
 
 
 @lru_cache(maxsize=None)
