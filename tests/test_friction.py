@@ -962,3 +962,36 @@ def test_coupled_solve_falls_back_to_bracketing_where_newton_does_not_settle(mon
     bracketed = friction.solve(*args, **choices)
     for k, v in newton.items():
         np.testing.assert_allclose(v, bracketed[k], rtol=1e-11, err_msg=k)
+
+
+@pytest.mark.parametrize("distribution", ["constant", "maxwellian"])
+def test_averages_over_many_distinct_sets_run_in_batches_of_bounded_memory(distribution):
+    """A batch of distinct sets is averaged BATCH points at a time: the values are those
+    of one pass over every point, bit for bit, while the peak memory (numpy's arrays, by
+    tracemalloc) stays that of one batch instead of growing with the number of points
+    (in one pass, 0.85 MB per point for the constant distribution's panels)."""
+    import tracemalloc
+
+    gen = friction._generated("flux", distribution, True)
+    rng = np.random.default_rng(11)
+    n = 6 * friction.BATCH
+    e, mu, R, w = rng.uniform(0, 1, n), 10 ** rng.uniform(-2, 1, n), rng.uniform(0.2, 0.8, n), rng.uniform(0, 0.5, n)
+    at, i = friction.averages_for(gen, e, mu, np.full(n, 0.5), np.zeros(n)), np.arange(n)
+
+    def peak(run):
+        tracemalloc.start()
+        try:
+            out = run()
+            return out, tracemalloc.get_traced_memory()[1]
+        finally:
+            tracemalloc.stop()
+
+    at.spin(R[:2], w[:2], i[:2])  # (what a first call allocates once: the theta rules)
+    (spin, fluct), batched = peak(lambda: (at.spin(R, w, i), at.fluct(R, w, i)))
+    (spin1, fluct1), one_pass = peak(lambda: (at._spin(R, w, i), at._fluct(R, w, i)))
+    _, one_batch = peak(lambda: (at._spin(R[:friction.BATCH], w[:friction.BATCH], i[:friction.BATCH]),
+                                 at._fluct(R[:friction.BATCH], w[:friction.BATCH], i[:friction.BATCH])))
+    np.testing.assert_array_equal(spin, spin1)
+    for k in fluct1:
+        np.testing.assert_array_equal(fluct[k], fluct1[k], err_msg=k)
+    assert batched < 1.5 * one_batch < one_pass / 2, (batched, one_batch, one_pass)

@@ -359,11 +359,20 @@ def _chandrupatla(f, lo, hi, tol=R_STEP_TOL, iters=100):
     return root
 
 
+#: points per batch of the theta-alpha averages (:class:`Averages`): their arrays take
+#: about 0.85 MB per point for the constant distribution's panels (0.22 MB for the
+#: Maxwellian's), so a batch of 10^5 distinct sets would need some 85 GB at once; in
+#: batches of 64 the peak stays near 55 MB, and batches of 32-256 points cost the same
+#: per point as one of 1024 (measured: 5.1-5.6 against 6.1 ms per eq 9 and fluctuating
+#: average)
+BATCH = 64
+
+
 class Averages:
-    """The three averages the closure needs, at points ``i`` of the parameter arrays,
-    in units sqrt(2) v' = D = 1: ``mean(R, i)`` (dM1, dM2, dE with the mean spins),
-    ``fluct(R, w, i)`` (the same over the spin fluctuations) and ``spin(R, w, i)``
-    (the eq 9 average)."""
+    """The three averages the closure needs, at points ``i`` (an index array) of the
+    parameter arrays, in units sqrt(2) v' = D = 1: ``mean(R, i)`` (dM1, dM2, dE with
+    the mean spins), ``fluct(R, w, i)`` (the same over the spin fluctuations) and
+    ``spin(R, w, i)`` (the eq 9 average); each in batches of at most BATCH points."""
 
     def __init__(self, gen, eps, mu, K, B):
         self.gen, self.eps, self.mu, self.K, self.B = gen, eps, mu, K, B
@@ -371,13 +380,34 @@ class Averages:
     def _p(self, i):
         return self.eps[i], self.mu[i], self.K[i], self.B[i]
 
+    @staticmethod
+    def _batched(average, i, *values):
+        """average(*values, i) over batches of BATCH points, joined."""
+        i = np.asarray(i)
+        if i.size <= BATCH:
+            return average(*values, i)
+        values = [np.broadcast_to(v, i.shape) for v in values]
+        parts = [average(*(v[s:s + BATCH] for v in values), i[s:s + BATCH]) for s in range(0, i.size, BATCH)]
+        if isinstance(parts[0], dict):
+            return {k: np.concatenate([p[k] for p in parts]) for k in parts[0]}
+        return np.concatenate(parts)
+
     def mean(self, R, i):
-        return mean_averages(self.gen, R, *self._p(i))
+        return self._batched(self._mean, i, R)
 
     def fluct(self, R, w, i):
-        return fluct_averages(self.gen, R, w, *self._p(i))
+        return self._batched(self._fluct, i, R, w)
 
     def spin(self, R, w, i):
+        return self._batched(self._spin, i, R, w)
+
+    def _mean(self, R, i):
+        return mean_averages(self.gen, R, *self._p(i))
+
+    def _fluct(self, R, w, i):
+        return fluct_averages(self.gen, R, w, *self._p(i))
+
+    def _spin(self, R, w, i):
         return spin_average(self.gen, R, w, *self._p(i))
 
 
@@ -402,13 +432,13 @@ class MaxwellAverages(Averages):
         return {"dM1": a["dM1"] / r2, "dM2": a["dM2"] / r2, "dE": a["dE"] / 2, "dM1_sin": a["dM1_sin"] / r2,
                 "dM2_sin": a["dM2_sin"] / r2, "flux": a["flux"] / r2 * 2 * np.pi}
 
-    def mean(self, R, i):
+    def _mean(self, R, i):
         return self._units(self._theta("mean", R, i))
 
-    def fluct(self, R, w, i):
+    def _fluct(self, R, w, i):
         return self._units(self._theta("fluct", R, i, w))
 
-    def spin(self, R, w, i):
+    def _spin(self, R, w, i):
         return self._theta("spin", R, i, w)["spin"] / 2
 
 
@@ -472,13 +502,13 @@ class MaxwellWaltonAverages(Averages):
             out["flux"] = out["flux"] * 2 * np.pi  # per unit alpha measure, as the constant distribution's
         return out
 
-    def mean(self, R, i):
+    def _mean(self, R, i):
         return self._theta("mean", R, i)
 
-    def fluct(self, R, w, i):
+    def _fluct(self, R, w, i):
         return self._theta("fluct", R, i, w)
 
-    def spin(self, R, w, i):
+    def _spin(self, R, w, i):
         return self._theta("spin", R, i, w)["spin"]
 
 
