@@ -280,6 +280,31 @@ def test_ctrl_c_is_one_line(tmp_path):
     assert not (tmp_path / "rep").exists()
 
 
+def test_a_ctrl_c_that_python_swallows_still_stops_the_command(tmp_path):
+    """Python ignores an exception raised in a ctypes callback, and numba's compiler
+    runs Python in LLVM's callbacks: a Ctrl-C landing there let `report --quick` finish
+    and write its folder, exit 0 (17 of at most 40 runs under load). Here a ctypes
+    callback takes the SIGINT while the errata are rendered: still exit 2, one line,
+    nothing written."""
+    out = tmp_path / "errata.md"
+    script = (
+        "import ctypes, signal, sys\n"
+        "from roughdisks import cli, errata\n"
+        "markdown = errata.markdown\n"
+        "hit = ctypes.CFUNCTYPE(None)(lambda: signal.raise_signal(signal.SIGINT))\n"
+        "def interrupted():\n"
+        "    hit()\n"
+        "    print('swallowed', file=sys.stderr)\n"
+        "    return markdown()\n"
+        "errata.markdown = interrupted\n"
+        f"raise SystemExit(cli.main(['errata', '--out', {str(out)!r}]))\n")
+    done = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, cwd=tmp_path)
+    assert "swallowed" in done.stderr, done.stderr  # (the interrupt did not propagate: the case in hand)
+    assert done.returncode == 2 and "Traceback" not in done.stderr, done.stderr
+    assert done.stderr.strip().splitlines()[-1] == "roughdisks: error: interrupted"
+    assert list(tmp_path.iterdir()) == []
+
+
 # --------------------------------------------------------------------------- input
 
 def test_cli_refuses_nan(tmp_path):

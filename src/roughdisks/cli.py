@@ -21,10 +21,14 @@ import argparse
 import json
 import math
 import os
+import signal
 import sys
+import threading
 import time
 import warnings
 from pathlib import Path
+
+from . import files
 
 
 class _Parser(argparse.ArgumentParser):
@@ -153,7 +157,7 @@ def cmd_report(args) -> int:
     from . import report
 
     settings = report.QUICK if args.quick else report.Settings()
-    for path in report.run(Path(args.out), settings, progress=lambda m: print(m, file=sys.stderr)):
+    for path in report.run(Path(args.out), settings, progress=_progress):
         print(f"wrote {path}")
     return 0
 
@@ -199,7 +203,7 @@ def cmd_validate(args) -> int:
     if args.figures:
         written = validation.redraw(out)
     else:
-        written = validation.run(out, progress=lambda m: print(m, file=sys.stderr), quick=args.quick)
+        written = validation.run(out, progress=_progress, quick=args.quick)
     for path in written:
         print(f"wrote {path}")
     return 0
@@ -290,13 +294,48 @@ def _first_line(exc: BaseException) -> str:
     return lines[0] if lines else type(exc).__name__
 
 
+def _progress(message: str) -> None:
+    """A long command's progress line on stderr; a Ctrl-C swallowed since the last one
+    (:mod:`roughdisks.files`) stops the command here."""
+    files.check_interrupt()
+    print(message, file=sys.stderr)
+
+
+def _interrupted():
+    """Ctrl-C: one line, then exit 2 at once.  What the interrupt unwound has been
+    cleaned up (staging folders removed); the interpreter's teardown is skipped, since
+    an interrupt inside numba's compiler can leave LLVM in a state whose teardown
+    crashes (seen: exit -11 after the message, in 1 of 30 interrupted `report --quick`
+    runs under load)."""
+    try:
+        print("roughdisks: error: interrupted", file=sys.stderr)
+        sys.stdout.flush()
+        sys.stderr.flush()
+    finally:
+        os._exit(2)
+
+
+def _unraisable(info) -> None:
+    """sys.unraisablehook: a Ctrl-C that Python could not raise (in a ctypes callback)
+    is not printed as "Exception ignored" with its traceback, since
+    :func:`files.check_interrupt` acts on it; anything else as Python would."""
+    if not isinstance(info.exc_value, KeyboardInterrupt):
+        sys.__unraisablehook__(info)
+
+
 def main(argv: list[str] | None = None) -> int:
     warnings.formatwarning = _one_line_warning
+    files._INTERRUPTED.clear()
+    handler, hook = None, sys.unraisablehook
+    if threading.current_thread() is threading.main_thread():
+        handler = signal.signal(signal.SIGINT, files.on_interrupt)
+        sys.unraisablehook = _unraisable
     try:
         args = build_parser().parse_args(argv)
         if getattr(args, "no_cache", False):
             os.environ["ROUGHDISKS_CACHE_DIR"] = "off"
         status = args.func(args)
+        files.check_interrupt()
         sys.stdout.flush()  # a closed pipe shows here, not at interpreter exit
         return status
     except ValueError as exc:
@@ -308,9 +347,13 @@ def main(argv: list[str] | None = None) -> int:
             _fail(f"{exc.filename}: {exc.strerror}" if exc.filename else exc.strerror)
         _fail(_first_line(exc))
     except KeyboardInterrupt:
-        _fail("interrupted")
+        _interrupted()
     except RuntimeError as exc:  # SimulationError: LAMMPS missing or failed
         _fail(_first_line(exc))
+    finally:
+        if handler is not None:
+            signal.signal(signal.SIGINT, handler)
+            sys.unraisablehook = hook
 
 
 def _quiet_broken_pipe():

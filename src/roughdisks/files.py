@@ -15,6 +15,14 @@ the errata) goes through here:
 Files get the permissions the umask gives (``mkstemp`` alone would give 0600).
 Faults are raised as :class:`OutputError` (an OSError) whose message names
 the path and the reason in one line.
+
+An interrupt publishes nothing: under the command line's SIGINT handler
+(:func:`on_interrupt`) a Ctrl-C is remembered as well as raised, and every
+rename into place first checks for it (:func:`check_interrupt`).  Python
+swallows an exception raised inside a ctypes callback (it prints "Exception
+ignored"), and numba's compiler runs Python in LLVM's callbacks: a Ctrl-C that
+lands there (seen under load in about one run in three of ``report --quick``)
+would otherwise let the run finish and write its output.
 """
 
 from __future__ import annotations
@@ -22,7 +30,23 @@ from __future__ import annotations
 import os
 import shutil
 import tempfile
+import threading
 from pathlib import Path
+
+_INTERRUPTED = threading.Event()
+
+
+def on_interrupt(signum, frame):
+    """A SIGINT handler: KeyboardInterrupt, as Python's own, and remembered for
+    :func:`check_interrupt` in case the place it is raised in swallows it."""
+    _INTERRUPTED.set()
+    raise KeyboardInterrupt
+
+
+def check_interrupt() -> None:
+    """Raise KeyboardInterrupt if :func:`on_interrupt` has run since the flag was cleared."""
+    if _INTERRUPTED.is_set():
+        raise KeyboardInterrupt
 
 
 class OutputError(OSError):
@@ -59,6 +83,7 @@ def write_file(path: Path, data: str | bytes | None = None, *, render=None) -> P
         if render is not None:
             render(Path(tmp))
         os.chmod(tmp, 0o666 & ~_umask())
+        check_interrupt()
         os.replace(tmp, path)
     except OSError as exc:
         Path(tmp).unlink(missing_ok=True)
@@ -119,6 +144,7 @@ class OutputFolder:
         return False
 
     def _swap(self) -> None:
+        check_interrupt()
         out, stage = self.out, self.stage
         for new in sorted(stage.iterdir()):
             if (out / new.name).is_dir() and not new.is_dir():
