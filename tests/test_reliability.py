@@ -280,12 +280,14 @@ def test_ctrl_c_is_one_line(tmp_path):
     assert not (tmp_path / "rep").exists()
 
 
-def test_a_ctrl_c_that_python_swallows_still_stops_the_command(tmp_path):
+@pytest.mark.parametrize("then", ["return markdown()", "raise RuntimeError('no compiled object yet')"])
+def test_a_ctrl_c_that_python_swallows_still_stops_the_command(tmp_path, then):
     """Python ignores an exception raised in a ctypes callback, and numba's compiler
     runs Python in LLVM's callbacks: a Ctrl-C landing there let `report --quick` finish
-    and write its folder, exit 0 (17 of at most 40 runs under load). Here a ctypes
-    callback takes the SIGINT while the errata are rendered: still exit 2, one line,
-    nothing written."""
+    and write its folder, exit 0 (17 of at most 40 runs under load), or fail later with
+    numba's own error (seen: "no compiled object yet"). Here a ctypes callback takes the
+    SIGINT while the errata are rendered, which then finish or fail: either way exit 2,
+    "interrupted" in one line, nothing written."""
     out = tmp_path / "errata.md"
     script = (
         "import ctypes, signal, sys\n"
@@ -295,7 +297,7 @@ def test_a_ctrl_c_that_python_swallows_still_stops_the_command(tmp_path):
         "def interrupted():\n"
         "    hit()\n"
         "    print('swallowed', file=sys.stderr)\n"
-        "    return markdown()\n"
+        f"    {then}\n"
         "errata.markdown = interrupted\n"
         f"raise SystemExit(cli.main(['errata', '--out', {str(out)!r}]))\n")
     done = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, cwd=tmp_path)

@@ -338,22 +338,33 @@ def main(argv: list[str] | None = None) -> int:
         files.check_interrupt()
         sys.stdout.flush()  # a closed pipe shows here, not at interpreter exit
         return status
-    except ValueError as exc:
+    except KeyboardInterrupt:
+        _interrupted()
+    except Exception as exc:
+        if files._INTERRUPTED.is_set():  # a failure the interrupt caused: numba's compiler cut short
+            _interrupted()
+        _fault(exc)
+    finally:
+        if handler is not None:
+            signal.signal(signal.SIGINT, handler)
+            sys.unraisablehook = hook
+
+
+def _fault(exc: Exception):
+    """One line and exit 2 for bad input (ValueError), a file-system fault (OSError: the
+    path and the reason) and a failed simulation (RuntimeError: LAMMPS missing or
+    failed); anything else is a bug, and raised with its traceback."""
+    if isinstance(exc, ValueError):
         _fail(_first_line(exc))
-    except OSError as exc:  # a file-system fault: name the path and the reason
+    if isinstance(exc, OSError):
         if isinstance(exc, BrokenPipeError):
             _quiet_broken_pipe()
         if exc.strerror:
             _fail(f"{exc.filename}: {exc.strerror}" if exc.filename else exc.strerror)
         _fail(_first_line(exc))
-    except KeyboardInterrupt:
-        _interrupted()
-    except RuntimeError as exc:  # SimulationError: LAMMPS missing or failed
+    if isinstance(exc, RuntimeError):
         _fail(_first_line(exc))
-    finally:
-        if handler is not None:
-            signal.signal(signal.SIGINT, handler)
-            sys.unraisablehook = hook
+    raise exc
 
 
 def _quiet_broken_pipe():
