@@ -21,8 +21,8 @@ An interrupt publishes nothing: under the command line's SIGINT handler
 rename into place first checks for it (:func:`check_interrupt`).  Python
 swallows an exception raised inside a ctypes callback (it prints "Exception
 ignored"), and numba's compiler runs Python in LLVM's callbacks: a Ctrl-C that
-lands there (seen under load in about one run in three of ``report --quick``)
-would otherwise let the run finish and write its output.
+lands there let ``report --quick`` finish and write its output in 17 of at most
+40 interrupted runs under load.
 """
 
 from __future__ import annotations
