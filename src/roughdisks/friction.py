@@ -1174,7 +1174,8 @@ def _low_fit(gen, table: list, K: float, B: float) -> dict | None:
         return None
 
     def gap(e, u):
-        return _steady_at(gen, table, K, B, e, _outside_phi(cheb.chebval(2 * e / OUTSIDE_EPS - 1, curve), u))
+        phi1 = cheb.chebval(_eps_to_nodes(e, 0.0, OUTSIDE_EPS, "none"), curve)
+        return _steady_at(gen, table, K, B, e, _outside_phi(phi1, u))
 
     u = np.linspace(0, 1, 33)
     lens = gap(np.zeros(u.size), u)[1] > 0
@@ -1206,7 +1207,7 @@ def _low_values(piece: dict, e, phi) -> np.ndarray:
     """W from the low table at (e, phi) (1-D arrays, e < OUTSIDE_EPS, phi beyond phi_1)."""
     cheb = np.polynomial.chebyshev
     coef, ua, ub, top = piece["coef"], piece["ua0"], piece["ub0"], OUTSIDE_EPS
-    u = _outside_u(cheb.chebval(2 * e / top - 1, coef["phi1"]), phi)
+    u = _outside_u(cheb.chebval(_eps_to_nodes(e, 0.0, top, "none"), coef["phi1"]), phi)
     names = list(LOW_DEGREE)  # the piece of each point, by its index in LOW_DEGREE
     s, t = np.empty(e.shape), np.sqrt(e / top)
     piece_of = np.where(u < ua, names.index("left"), np.where(u > ub, names.index("right"), names.index("lens")))
