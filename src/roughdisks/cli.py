@@ -21,9 +21,7 @@ import argparse
 import json
 import math
 import os
-import signal
 import sys
-import threading
 import time
 import warnings
 from pathlib import Path
@@ -315,39 +313,23 @@ def _interrupted():
         os._exit(2)
 
 
-def _unraisable(info) -> None:
-    """sys.unraisablehook: a Ctrl-C that Python could not raise (in a ctypes callback)
-    is not printed as "Exception ignored" with its traceback, since
-    :func:`files.check_interrupt` acts on it; anything else as Python would."""
-    if not isinstance(info.exc_value, KeyboardInterrupt):
-        sys.__unraisablehook__(info)
-
-
 def main(argv: list[str] | None = None) -> int:
     warnings.formatwarning = _one_line_warning
-    files._INTERRUPTED.clear()
-    handler, hook = None, sys.unraisablehook
-    if threading.current_thread() is threading.main_thread():
-        handler = signal.signal(signal.SIGINT, files.on_interrupt)
-        sys.unraisablehook = _unraisable
-    try:
-        args = build_parser().parse_args(argv)
-        if getattr(args, "no_cache", False):
-            os.environ["ROUGHDISKS_CACHE_DIR"] = "off"
-        status = args.func(args)
-        files.check_interrupt()
-        sys.stdout.flush()  # a closed pipe shows here, not at interpreter exit
-        return status
-    except KeyboardInterrupt:
-        _interrupted()
-    except Exception as exc:
-        if files._INTERRUPTED.is_set():  # a failure the interrupt caused: numba's compiler cut short
+    with files.interrupts_remembered():
+        try:
+            args = build_parser().parse_args(argv)
+            if getattr(args, "no_cache", False):
+                os.environ["ROUGHDISKS_CACHE_DIR"] = "off"
+            status = args.func(args)
+            files.check_interrupt()
+            sys.stdout.flush()  # a closed pipe shows here, not at interpreter exit
+            return status
+        except KeyboardInterrupt:
             _interrupted()
-        _fault(exc)
-    finally:
-        if handler is not None:
-            signal.signal(signal.SIGINT, handler)
-            sys.unraisablehook = hook
+        except Exception as exc:
+            if files.interrupted():  # a failure the interrupt caused: numba's compiler cut short
+                _interrupted()
+            _fault(exc)
 
 
 def _fault(exc: Exception):

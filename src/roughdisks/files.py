@@ -16,8 +16,8 @@ Files get the permissions the umask gives (``mkstemp`` alone would give 0600).
 Faults are raised as :class:`OutputError` (an OSError) whose message names
 the path and the reason in one line.
 
-An interrupt publishes nothing: under the command line's SIGINT handler
-(:func:`on_interrupt`) a Ctrl-C is remembered as well as raised, and every
+An interrupt publishes nothing: within :func:`interrupts_remembered` (the
+command line's) a Ctrl-C is remembered as well as raised, and every
 rename into place first checks for it (:func:`check_interrupt`).  Python
 swallows an exception raised inside a ctypes callback (it prints "Exception
 ignored"), and numba's compiler runs Python in LLVM's callbacks: a Ctrl-C that
@@ -27,8 +27,11 @@ lands there let ``report --quick`` finish and write its output in 17 of at most
 
 from __future__ import annotations
 
+import contextlib
 import os
 import shutil
+import signal
+import sys
 import tempfile
 import threading
 from pathlib import Path
@@ -36,16 +39,48 @@ from pathlib import Path
 _INTERRUPTED = threading.Event()
 
 
-def on_interrupt(signum, frame):
-    """A SIGINT handler: KeyboardInterrupt, as Python's own, and remembered for
+def _on_interrupt(signum, frame):
+    """The SIGINT handler: KeyboardInterrupt, as Python's own, and remembered for
     :func:`check_interrupt` in case the place it is raised in swallows it."""
     _INTERRUPTED.set()
     raise KeyboardInterrupt
 
 
+def _unraisable(info) -> None:
+    """sys.unraisablehook: a Ctrl-C that Python could not raise (in a ctypes callback)
+    is not printed as "Exception ignored" with its traceback, since
+    :func:`check_interrupt` acts on it; anything else as Python would."""
+    if not isinstance(info.exc_value, KeyboardInterrupt):
+        sys.__unraisablehook__(info)
+
+
+@contextlib.contextmanager
+def interrupts_remembered():
+    """Within: a Ctrl-C is remembered as well as raised (:func:`interrupted`,
+    :func:`check_interrupt`), none from before counts, and one Python swallows is not
+    printed; the previous handler and hook are put back after.  (Only the main thread
+    can install a signal handler: elsewhere this does nothing.)"""
+    _INTERRUPTED.clear()
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+    handler, hook = signal.signal(signal.SIGINT, _on_interrupt), sys.unraisablehook
+    sys.unraisablehook = _unraisable
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGINT, handler)
+        sys.unraisablehook = hook
+
+
+def interrupted() -> bool:
+    """Whether a Ctrl-C has come within :func:`interrupts_remembered`, raised or swallowed."""
+    return _INTERRUPTED.is_set()
+
+
 def check_interrupt() -> None:
-    """Raise KeyboardInterrupt if :func:`on_interrupt` has run since the flag was cleared."""
-    if _INTERRUPTED.is_set():
+    """Raise KeyboardInterrupt if :func:`interrupted`."""
+    if interrupted():
         raise KeyboardInterrupt
 
 
