@@ -7,7 +7,7 @@ import hashlib
 from pathlib import Path
 
 from ..files import OutputFolder, write_file
-from . import cache, friction, ladder, maxwell, maxwell_walton
+from . import cache, friction, kinetic, ladder, maxwell, maxwell_walton
 from .cache import inputs_hash
 from .codegen import derive, render_model, render_package_init
 from .config import CONTACT, MODELS, ModelConfig
@@ -15,6 +15,7 @@ from .config import CONTACT, MODELS, ModelConfig
 
 def render_all(configs: list[ModelConfig] | None = None, lang: str = "python") -> dict[str, str]:
     """File name -> text for every generated file of ``lang`` (python, c, fortran); nothing is written."""
+    whole = configs is None  # every model: the kinetic model's module too
     configs = [*MODELS.values(), *CONTACT.values()] if configs is None else configs
     if lang != "python":
         from .native import RENDER
@@ -29,6 +30,8 @@ def render_all(configs: list[ModelConfig] | None = None, lang: str = "python") -
     contact = {c.name: runtime_module(c) for c in configs if c.name in runtime}
     files = {f"{name}.py": text for name, text in {**sources, **contact}.items()}
     files["__init__.py"] = render_package_init(list(sources), list(contact))
+    if whole:
+        files["kinetic.py"] = kinetic.render()
     if "exact" in sources:
         files["ladder_errors.json"] = ladder.render(sources)
     return dict(sorted(files.items()))

@@ -252,7 +252,7 @@ def _walton(epsilon, concentration, Co: float, contact, weighting: str, outputs,
 def evaluate(epsilon, concentration, *, model: str = "paper", Co: float = CO_DEFAULT,
              outputs=None, backend: str = "numpy", weighting: str = "uniform",
              mu=math.inf, B=0.0, K=0.5, spins: str = "mean", distribution: str = "constant",
-             rate: str = "free_path") -> Result:
+             rate: str = "free_path", closure: str = "gaussian", g0: str = "henderson"):
     """Evaluate the outputs of ``model`` at restitution ``epsilon`` and area concentration.
 
     epsilon: coefficient of restitution, in [0, 1].
@@ -287,8 +287,16 @@ def evaluate(epsilon, concentration, *, model: str = "paper", Co: float = CO_DEF
     balance with the same rate; needs weighting="flux"; model="exact").
     model="exact_kinetic" names the combination closest to the simulations:
     exact with weighting="flux", distribution="maxwellian", spins="fluctuating".
+    model="kinetic": Enskog's dense-gas kinetic theory, kinetic and collisional
+    stress, solved with an anisotropic Gaussian (:mod:`roughdisks.kinetic`; returns a
+    :class:`roughdisks.kinetic.KineticResult`); it takes mu, B, K, closure
+    ("gaussian") and g0 ("henderson" or "shy", the pair distribution at contact),
+    not Co, outputs, backend or the closure choices of the report's framework.
     Array arguments broadcast against each other like a numpy ufunc.
     """
+    if model == "kinetic":
+        return _kinetic(epsilon, concentration, Co=Co, outputs=outputs, backend=backend, weighting=weighting,
+                        spins=spins, distribution=distribution, rate=rate, closure=closure, g0=g0, mu=mu, B=B, K=K)
     # fast path: the report's contact law and closure choices, as plain numbers and names
     report = (type(mu) is float and mu == math.inf and type(B) in _SCALARS and B == 0 and type(K) in _SCALARS
               and K == 0.5 and spins == "mean" and distribution == "constant" and rate == "free_path"
@@ -316,6 +324,20 @@ def evaluate(epsilon, concentration, *, model: str = "paper", Co: float = CO_DEF
         names = output_names(model) if outputs is None else check_outputs(model, outputs)
         fn = (numba_kernel if backend == "numba" else numpy_kernel)(model, names)
     return Result(**_call(fn, epsilon, concentration, Co))
+
+
+def _kinetic(epsilon, concentration, *, Co, outputs, backend, closure, g0, mu, B, K, **choices):
+    """evaluate(model="kinetic"): the report framework's choices are refused, not ignored."""
+    from . import kinetic
+
+    for name, value in choices.items():
+        if value != _REPORT_CHOICES[name]:
+            raise ValueError(f"{name}={value!r} is a closure choice of the report's framework; model 'kinetic' "
+                             f"takes closure= and g0= instead")
+    if Co != CO_DEFAULT or outputs is not None or backend != "numpy":
+        raise ValueError("model 'kinetic' takes no Co, outputs or backend (its concentration range is "
+                         f"(0, {format_bound(CO_MAX)}), every output is computed, numpy only)")
+    return kinetic.evaluate(epsilon, concentration, closure=closure, g0=g0, mu=mu, B=B, K=K)
 
 
 @dataclass(frozen=True)

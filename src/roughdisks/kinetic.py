@@ -1,0 +1,312 @@
+"""The kinetic model: Enskog's dense-gas theory of rough disks in steady simple shear,
+solved with an anisotropic Gaussian (model="kinetic", closure="gaussian").
+
+State: each disk's velocity fluctuation is a Gaussian of second moment M
+(Mxx, Mxy, Myy), its spin omega = Omega + xi with xi ~ N(0, W) independent of
+the velocities.  A pair at contact vector k (from disk 1 to disk 2, D apart)
+collides at the Enskog rate chi(C) n^2 D (g.k)_+ / 2 per unit area and contact
+angle, the relative velocity g carrying the mean flow's difference gamma D k_y
+across the pair.  The collision is the engine's (A1a-f with B and K, Walton's
+mu).  generated/kinetic.py holds the averages at one contact angle (derived in
+derivation/kinetic.py); this module computes the Gaussian's wedge moments, the
+contact-angle integral (trapezoidal: the integrand is smooth and pi-periodic)
+and solves, together and without linearising in the shear rate, the steady
+balances (units D = m = gamma = 1, n = 4C/pi):
+
+    xx:  0 = -2 Mxy + n chi I_Qxx        yy:  0 = n chi I_Qyy
+    xy:  0 = -Myy + n chi I_Qxy          spin energy: 0 = I_spin     torque: 0 = I_torque
+
+(I_q = int_0^pi E[(g.k)_+ q] dphi; production by the mean shear on the left,
+the collisional source on the right).  Stresses, normalised as eq 36,
+T* = T / (rho_s d C D^2 gamma^2) = T / (n m D^2 gamma^2): collisional
+T21* = n chi I_Pxy, T22* = -n chi I_Pyy, T11* = -n chi I_Pxx; kinetic -Mxy,
+Myy, Mxx added in the totals.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from functools import lru_cache
+
+import numpy as np
+
+#: the contact values of the pair distribution chi(C) that g0= names
+G0 = ("henderson", "shy")
+#: the closures that closure= names
+CLOSURES = ("gaussian",)
+#: the outputs of the kinetic model
+OUTPUTS = ("T11_star", "T21_star", "T22_star", "T11_star_total", "T21_star_total", "T22_star_total",
+           "v_prime", "w_prime", "Tr_over_Tt", "mean_spin", "collision_rate")
+#: hexagonal close packing of disks, pi / (2 sqrt 3)
+C_CLOSE = math.pi / (2 * math.sqrt(3))
+
+
+@dataclass(frozen=True)
+class KineticResult:
+    """Outputs of the kinetic model (numpy float64 scalars or arrays).
+
+    T11_star, T21_star, T22_star   collisional stresses / (rho_s d C D^2 gamma^2):
+        T21 the shear stress (-P_xy), T22 and T11 the normal stresses across and
+        along the flow (P_yy, P_xx), P the pressure tensor (eq 36's scaling).
+    T11_star_total, T21_star_total, T22_star_total   kinetic + collisional, same scaling.
+    v_prime      v' / (D gamma), v'^2 = <|v|^2> of one disk's velocity fluctuation
+    w_prime      w' / gamma, w'^2 the spin variance (NaN where collisions exert no torque)
+    Tr_over_Tt   rotational / translational fluctuation energy, K w'^2 D^2 / (4 v'^2)
+    mean_spin    Omega / gamma
+    collision_rate   collisions per disk per unit time / gamma
+    """
+
+    T11_star: np.ndarray
+    T21_star: np.ndarray
+    T22_star: np.ndarray
+    T11_star_total: np.ndarray
+    T21_star_total: np.ndarray
+    T22_star_total: np.ndarray
+    v_prime: np.ndarray
+    w_prime: np.ndarray
+    Tr_over_Tt: np.ndarray
+    mean_spin: np.ndarray
+    collision_rate: np.ndarray
+
+    def as_dict(self) -> dict:
+        return {k: getattr(self, k) for k in self.__dataclass_fields__}
+
+
+def g0(C, kind: str = "henderson"):
+    """Contact value chi of the pair distribution of hard disks at area fraction C.
+
+    henderson: (1 - 7C/16) / (1 - C)^2 (Henderson 1975).
+    shy: (Z - 1) / (2C), Z = 1 / (1 - 2C + (2 C0 - 1) C^2 / C0^2), C0 = pi / (2 sqrt 3)
+    (Santos, Lopez de Haro & Yuste 1995), written without the cancellation of Z - 1 at
+    small C: chi = (1 - (2 C0 - 1) C / (2 C0^2)) / (1 - 2C + (2 C0 - 1) C^2 / C0^2).
+    """
+    C = np.asarray(C, dtype=float)
+    if kind == "henderson":
+        return (1 - 7 * C / 16) / (1 - C) ** 2
+    if kind == "shy":
+        k = (2 * C_CLOSE - 1) / C_CLOSE**2
+        return (1 - k * C / 2) / (1 - 2 * C + k * C * C)
+    raise ValueError(f"g0 must be {' or '.join(map(repr, G0))}; got {kind!r}")
+
+
+@lru_cache(maxsize=1)
+def _gen():
+    from .generated import kinetic
+
+    return kinetic
+
+
+@lru_cache(maxsize=None)
+def _legendre(n: int):
+    return np.polynomial.legendre.leggauss(n)
+
+
+def wedge_moments(monomials, m_n, m_u, S_nn, S_nu, S_uu, lo, hi, n: int) -> list:
+    """E[X^p Y^q; the polar angle of (X, Y) in [lo, hi]] for (X, Y) ~ N((m_n, m_u), S)
+    (arrays broadcast together; -pi/2 <= lo <= hi <= pi/2).
+
+    In polar coordinates (rho, psi) the exponent is -(a rho^2 - 2 b rho + c)/2 with
+    a = e.S^-1 e, b = e.S^-1 m, c = m.S^-1 m (e = (cos psi, sin psi)), so with
+    A = b / sqrt(a) the radial integral is closed form: int_0^inf rho^(k+1) e^(...) d rho
+    = a^-(k+2)/2 F_(k+1), F_0 = sqrt(pi/2) erfc(-A/sqrt 2) exp(-(c - A^2)/2),
+    F_1 = exp(-c/2) + A F_0, F_j = A F_(j-1) + (j - 1) F_(j-2) (c >= A^2: no overflow).
+    The angle by an n-point Gauss-Legendre rule (the integrand is analytic in psi).
+    """
+    from scipy.special import erfc
+
+    x, wq = _legendre(n)
+    half, mid = ((hi - lo) / 2)[..., None], ((hi + lo) / 2)[..., None]
+    psi = mid + half * x
+    ce, se = np.cos(psi), np.sin(psi)
+    m_n, m_u, S_nn, S_nu, S_uu = (np.asarray(v)[..., None] for v in (m_n, m_u, S_nn, S_nu, S_uu))
+    det = S_nn * S_uu - S_nu * S_nu
+    i_nn, i_nu, i_uu = S_uu / det, -S_nu / det, S_nn / det
+    a = i_nn * ce * ce + 2 * i_nu * ce * se + i_uu * se * se
+    b = (i_nn * m_n + i_nu * m_u) * ce + (i_nu * m_n + i_uu * m_u) * se
+    c = i_nn * m_n * m_n + 2 * i_nu * m_n * m_u + i_uu * m_u * m_u
+    r = 1 / np.sqrt(a)
+    A = b * r
+    F = [np.sqrt(np.pi / 2) * erfc(-A / np.sqrt(2)) * np.exp(-np.maximum(c - A * A, 0) / 2)]
+    F.append(np.exp(-c / 2) + A * F[0])
+    for j in range(2, 5):
+        F.append(A * F[-1] + (j - 1) * F[-2])
+    ce, se = ce * r, se * r  # X = x ce / sqrt(a), Y = x se / sqrt(a) on the ray, x the scaled radius
+    wt = half * wq * r * r / (2 * np.pi * np.sqrt(det))
+    cp, sq = [wt], [1.0]  # wt ce^p and se^q by multiplication
+    for _ in range(3):
+        cp.append(cp[-1] * ce)
+        sq.append(sq[-1] * se)
+    return [(cp[p] * sq[q] * F[p + q + 1]).sum(axis=-1) for p, q in monomials]
+
+
+def _angle_rule(n: int):
+    """(cos phi, sin phi, weight): the n-point trapezoidal rule on [0, pi)."""
+    phi = np.pi * np.arange(n) / n
+    return np.cos(phi), np.sin(phi), np.pi / n
+
+
+def integrals(Mxx, Mxy, Myy, W, Omega, epsilon, mu, K, B) -> dict:
+    """I_q = int_0^pi E[(g.k)_+ q] dphi for every quantity q of generated/kinetic.py
+    (rate, Qxx, Qxy, Qyy, Pxx, Pxy, Pyx, Pyy, spin, torque, loss) at the state (M, W,
+    Omega) and contact law (epsilon, mu, K, B); units D = m = gamma = 1.  Arrays
+    broadcast; the contact angle is the last, summed axis."""
+    gen = _gen()
+    args = np.broadcast_arrays(*(np.asarray(v, dtype=float) for v in (Mxx, Mxy, Myy, W, Omega, epsilon, mu, K, B)))
+    Mxx, Mxy, Myy, W, Omega, eps, mu, K, B = (v[..., None] for v in args)
+    cp, sp_, weight = _angle_rule(gen.ANGLE_NODES)
+    shape = np.broadcast_shapes(Mxx.shape, cp.shape)
+    par = {k: np.broadcast_to(v, shape) for k, v in gen.gaussian(cp, sp_, Mxx, Mxy, Myy, W, Omega).items()}
+    a, b = gen.contact(eps, K, B)
+    with np.errstate(invalid="ignore"):
+        psi = np.arctan2(np.minimum(mu, 1e300) * b, a)  # the sticking cone |u_t| <= (mu b / a) g_n
+    psi = np.broadcast_to(psi, shape)
+    gauss = (par["m_n"], par["m_u"], par["S_nn"], par["S_nu"], par["S_uu"])
+    top = np.full(psi.shape, np.pi / 2)
+    stick, up, down = (wedge_moments(gen.MONOMIALS, *gauss, lo, hi, gen.WEDGE_NODES)
+                       for lo, hi in ((-psi, psi), (psi, top), (-top, -psi)))
+    slide = tuple(u + d for u, d in zip(up, down))
+    signed = tuple(u - d for u, d in zip(up, down))
+    q = gen.averages(stick, slide, signed, cp, sp_, par["m_n"], par["m_u"], par["beta_n"], par["beta_u"],
+                     par["tau2"], W, Omega, eps, np.minimum(mu, 1e100), K, B)
+    return {k: weight * np.sum(np.broadcast_to(v, psi.shape), axis=-1) for k, v in q.items()}
+
+
+def exerts_torque(mu, B) -> np.ndarray:
+    """Whether collisions change the spins at all (not for mu = 0 or B = 1: smooth disks)."""
+    return (np.asarray(mu) > 0) & (np.asarray(B) < 1)
+
+
+def _state(z):
+    """(Mxx, Mxy, Myy, W, Omega) from the unknowns z = (ln T, a, c, ln(W / T), Omega):
+    Mxx = T (1 + a), Myy = T (1 - a), Mxy = T c."""
+    T = np.exp(z[0])
+    return T * (1 + z[1]), T * z[2], T * (1 - z[1]), T * np.exp(z[3]), z[4]
+
+
+def _residuals(z, nchi, law, torque):
+    """The five balances, each scaled by its collisional size (n chi T^(3/2), T^(1/2) W,
+    T^(1/2) W^(1/2)); where collisions exert no torque the spins are pinned (W = T,
+    Omega = -1/2), their outputs NaN."""
+    Mxx, Mxy, Myy, W, Omega = _state(z)
+    I = integrals(Mxx, Mxy, Myy, W, Omega, *law)
+    T = np.exp(z[0])
+    s = nchi * T**1.5
+    r = [(-2 * Mxy + nchi * I["Qxx"]) / s, nchi * I["Qyy"] / s, (-Myy + nchi * I["Qxy"]) / s,
+         np.where(torque, I["spin"] / (np.sqrt(T) * W), z[3]),
+         np.where(torque, I["torque"] / np.sqrt(T * W), z[4] + 0.5)]
+    return np.stack(r), I
+
+
+def _start(nchi, C, chi, epsilon, B, K):
+    """A first guess: an isotropic state whose shear work balances the loss, with Gass's
+    Enskog viscosity and the smooth-disk dissipation (B's tangential loss added)."""
+    f = 1 / chi + 2 * C + (1 + 8 / np.pi) * C * C * chi
+    loss = (1 - epsilon**2) + (1 - B**2) * K / (1 + K)
+    T = f / (2 * np.pi * nchi**2 * np.maximum(loss, 1e-6)) * np.pi / 4
+    z = np.zeros((5,) + np.shape(T))
+    z[0] = np.log(T)
+    z[2] = -0.3
+    z[3] = np.log(0.25)
+    z[4] = -0.5
+    return z
+
+
+def solve(epsilon, C, mu, B, K, g0_kind: str = "henderson", tol: float = 1e-13, iters: int = 60):
+    """The steady state (Mxx, Mxy, Myy, W, Omega), the integrals there, n chi and the
+    final residual norm, by damped Newton (forward-difference Jacobian) on all points
+    at once.  Arrays broadcast; the results are flat (one entry per point)."""
+    epsilon, C, mu, B, K = (np.ravel(v) for v in np.broadcast_arrays(
+        *(np.asarray(v, dtype=float) for v in (epsilon, C, mu, B, K))))
+    chi = g0(C, g0_kind)
+    nchi = 4 * C / np.pi * chi
+    law = (epsilon, mu, K, B)
+    torque = exerts_torque(mu, B)
+    z = _start(nchi, C, chi, epsilon, B, K)
+    r, I = _residuals(z, nchi, law, torque)
+    norm = np.sqrt((r * r).sum(axis=0))
+    active = np.isfinite(norm) & (norm > tol)
+    for _ in range(iters):
+        idx = np.nonzero(active)[0]
+        if not len(idx):
+            break
+        zs, rs, ns = z[:, idx], r[:, idx], norm[idx]
+        at = (nchi[idx], tuple(v[idx] for v in law), torque[idx])
+        J = np.empty((len(idx), 5, 5))
+        for j in range(5):
+            h = 1e-7 * np.maximum(1, np.abs(zs[j]))
+            zp = zs.copy()
+            zp[j] += h
+            J[:, :, j] = ((_residuals(zp, *at)[0] - rs) / h).T
+        with np.errstate(invalid="ignore"):
+            step = np.linalg.solve(J, -rs.T[..., None])[..., 0].T
+        lam = np.ones(len(idx))
+        for _ in range(30):  # halve the step until the residual falls
+            zt = zs + lam * step
+            zt[1] = np.clip(zt[1], -0.99, 0.99)
+            rt, It = _residuals(zt, *at)
+            nt = np.sqrt((rt * rt).sum(axis=0))
+            bad = ~(nt < ns) & (lam > 1e-6)
+            if not bad.any():
+                break
+            lam = np.where(bad, lam / 2, lam)
+        z[:, idx], r[:, idx], norm[idx] = zt, rt, nt
+        for k in I:
+            I[k][idx] = It[k]
+        active[idx] = (nt > tol) & np.isfinite(nt) & (np.abs(lam * step).max(axis=0) > 1e-15)
+    return _state(z), I, nchi, norm
+
+
+def kinetic_outputs(epsilon, C, mu=math.inf, B=0.0, K=0.5, g0_kind: str = "henderson") -> dict:
+    """Every output of :class:`KineticResult` as float64 arrays of the broadcast shape."""
+    shape = np.broadcast_shapes(*(np.shape(v) for v in (epsilon, C, mu, B, K)))
+    (Mxx, Mxy, Myy, W, Omega), I, nchi, _ = solve(epsilon, C, mu, B, K, g0_kind)
+    K = np.broadcast_to(K, shape).ravel()
+    torque = exerts_torque(np.broadcast_to(mu, shape).ravel(), np.broadcast_to(B, shape).ravel())
+    v2 = Mxx + Myy
+    W = np.where(torque, W, np.nan)
+    T21, T22, T11 = nchi * I["Pxy"], -nchi * I["Pyy"], -nchi * I["Pxx"]
+    out = {"T11_star": T11, "T21_star": T21, "T22_star": T22,
+           "T11_star_total": T11 + Mxx, "T21_star_total": T21 - Mxy, "T22_star_total": T22 + Myy,
+           "v_prime": np.sqrt(v2), "w_prime": np.sqrt(W), "Tr_over_Tt": K * W / (4 * v2),
+           "mean_spin": np.where(torque, Omega, np.nan), "collision_rate": 2 * nchi * I["rate"]}
+    return {k: v.reshape(shape) for k, v in out.items()}
+
+
+def evaluate(epsilon, concentration, *, closure: str = "gaussian", g0: str = "henderson", mu=math.inf, B=0.0,
+             K=0.5) -> KineticResult:
+    """The kinetic model at restitution ``epsilon`` and area concentration (roughdisks.evaluate
+    with model="kinetic"; the same input rules).
+
+    epsilon in [0, 1]; concentration in (0, pi/(2 sqrt 3)) (chi of either g0 is finite there);
+    mu in [0, inf], B in [-1, 1], K in (0, 1] (Walton's law, as model="exact"); epsilon = 1
+    with a contact that loses no energy (mu = 0, B = 1, or B = -1 with mu = inf) has no
+    steady state and is refused.  closure: "gaussian" (the anisotropic Gaussian).
+    g0: "henderson" or "shy" (:func:`g0`).  Arrays broadcast like a numpy ufunc.
+    """
+    from .api import _real
+
+    if not isinstance(closure, str) or closure not in CLOSURES:
+        raise ValueError(f"closure must be {' or '.join(map(repr, CLOSURES))}; got {closure!r}")
+    if not isinstance(g0, str) or g0 not in G0:
+        raise ValueError(f"g0 must be {' or '.join(map(repr, G0))}; got {g0!r}")
+    values = {"epsilon": _real("epsilon", epsilon, 0.0, 1.0, False, False),
+              "concentration": _real("concentration", concentration, 0.0, C_CLOSE, True, True),
+              "mu": _real("mu", mu, 0.0, math.inf, False, False, allow_inf=True),
+              "B": _real("B", B, -1.0, 1.0, False, False), "K": _real("K", K, 0.0, 1.0, True, False)}
+    try:
+        arrays = np.broadcast_arrays(*(np.asarray(v, dtype=float) for v in values.values()))
+    except ValueError:
+        raise ValueError("epsilon, concentration, mu, B and K must broadcast together; got shapes "
+                         + ", ".join(f"{k} {np.shape(v)}" for k, v in values.items())) from None
+    e, C, m, b, k = arrays
+    lossless = (e == 1) & ((m == 0) | (b == 1) | ((b == -1) & np.isinf(m)))
+    if lossless.any():
+        idx = tuple(int(i) for i in np.argwhere(lossless)[0]) if lossless.ndim else ()
+        raise ValueError("epsilon = 1 with mu = 0, B = 1 or B = -1 at mu = inf loses no energy: simple shear has "
+                         f"no steady state (epsilon must be < 1 there){f'; at index {idx}' if idx else ''}")
+    with np.errstate(invalid="ignore", divide="ignore", over="ignore"):
+        out = kinetic_outputs(e, C, m, b, k, g0)
+    shape = e.shape
+    return KineticResult(**{name: (np.float64(v) if shape == () else np.asarray(v, dtype=float).reshape(shape))
+                            for name, v in out.items()})
