@@ -146,15 +146,17 @@ def _angle_rule(n: int):
     return np.cos(phi), np.sin(phi), np.pi / n
 
 
-def integrals(Mxx, Mxy, Myy, W, Omega, epsilon, mu, K, B) -> dict:
+def integrals(Mxx, Mxy, Myy, W, Omega, epsilon, mu, K, B, angle_nodes: int | None = None,
+              wedge_nodes: int | None = None) -> dict:
     """I_q = int_0^pi E[(g.k)_+ q] dphi for every quantity q of generated/kinetic.py
     (rate, Qxx, Qxy, Qyy, Pxx, Pxy, Pyx, Pyy, spin, torque, loss) at the state (M, W,
     Omega) and contact law (epsilon, mu, K, B); units D = m = gamma = 1.  Arrays
-    broadcast; the contact angle is the last, summed axis."""
+    broadcast.  The rules' nodes default to the generated module's (ANGLE_NODES,
+    WEDGE_NODES)."""
     gen = _gen()
     args = np.broadcast_arrays(*(np.asarray(v, dtype=float) for v in (Mxx, Mxy, Myy, W, Omega, epsilon, mu, K, B)))
     Mxx, Mxy, Myy, W, Omega, eps, mu, K, B = (v[..., None] for v in args)
-    cp, sp_, weight = _angle_rule(gen.ANGLE_NODES)
+    cp, sp_, weight = _angle_rule(angle_nodes or gen.ANGLE_NODES)
     shape = np.broadcast_shapes(Mxx.shape, cp.shape)
     par = {k: np.broadcast_to(v, shape) for k, v in gen.gaussian(cp, sp_, Mxx, Mxy, Myy, W, Omega).items()}
     a, b = gen.contact(eps, K, B)
@@ -163,7 +165,7 @@ def integrals(Mxx, Mxy, Myy, W, Omega, epsilon, mu, K, B) -> dict:
     psi = np.broadcast_to(psi, shape)
     gauss = (par["m_n"], par["m_u"], par["S_nn"], par["S_nu"], par["S_uu"])
     top = np.full(psi.shape, np.pi / 2)
-    stick, up, down = (wedge_moments(gen.MONOMIALS, *gauss, lo, hi, gen.WEDGE_NODES)
+    stick, up, down = (wedge_moments(gen.MONOMIALS, *gauss, lo, hi, wedge_nodes or gen.WEDGE_NODES)
                        for lo, hi in ((-psi, psi), (psi, top), (-top, -psi)))
     slide = tuple(u + d for u, d in zip(up, down))
     signed = tuple(u - d for u, d in zip(up, down))

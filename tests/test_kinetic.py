@@ -1,0 +1,227 @@
+"""The kinetic model (Enskog, anisotropic Gaussian) against independent routes: exact limits
+of dense-gas kinetic theory, a Monte Carlo of raw collisions, its own energy balance."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+from scipy.optimize import brentq
+
+import roughdisks
+from roughdisks import kinetic
+
+# units D = m = gamma = 1; n = 4C/pi; a temperature T (per unit mass) this large makes the
+# mean flow's difference across a pair (order 1) negligible: the unsheared gas
+HOT = 1e12
+
+
+def _isotropic(T, W=None, Omega=0.0, **law):
+    law = {"epsilon": 0.8, "mu": math.inf, "K": 0.5, "B": 0.0, **law}
+    return kinetic.integrals(T, 0.0, T, T if W is None else W, Omega, law["epsilon"], law["mu"], law["K"], law["B"])
+
+
+@pytest.mark.parametrize("law", [dict(epsilon=0.8, B=1.0), dict(epsilon=0.3, B=0.0), dict(epsilon=0.95, B=-0.5),
+                                 dict(epsilon=0.6, mu=0.2, B=0.2, K=0.3)])
+def test_collisional_pressure_of_an_isotropic_maxwellian(law):
+    """p_c = n T (1 + eps) C chi for any contact law: P_c / (n m) = -n chi I_Pxx, so
+    -I_Pxx = (pi/4) T (1 + eps) (KINETIC facts; T = m <V_x^2>)."""
+    I = _isotropic(HOT, **law)
+    expected = math.pi / 4 * HOT * (1 + law["epsilon"])
+    assert -I["Pxx"] == pytest.approx(expected, rel=1e-11)
+    assert -I["Pyy"] == pytest.approx(expected, rel=1e-11)
+
+
+@pytest.mark.parametrize("epsilon", [0.2, 0.8, 1.0])
+def test_collisional_viscosity_of_a_smooth_maxwellian(epsilon):
+    """The mean flow's difference across a pair carries momentum: at first order in gamma the
+    Maxwellian's collisional shear stress is eta_c gamma, eta_c / eta_0 = gamma*/2 =
+    (4/pi) C^2 chi (1 + eps) (Garzo-Dufty, c = 0), eta_0 = sqrt(m T / pi) / (2 D), so
+    I_Pxy = (1 + eps) sqrt(pi T) / 8."""
+    I = _isotropic(HOT, epsilon=epsilon, B=1.0)
+    assert I["Pxy"] == pytest.approx((1 + epsilon) * math.sqrt(math.pi * HOT) / 8, rel=1e-9)
+
+
+@pytest.mark.parametrize("epsilon", [0.0, 0.5, 0.9, 0.99])
+def test_dissipation_of_smooth_disks(epsilon):
+    """Gamma = sqrt(pi) n^2 chi D (1 - eps^2) T^(3/2) / m^(1/2) per unit area, and the rate
+    per unit area n^2 chi I_loss: I_loss = sqrt(pi) (1 - eps^2) T^(3/2) (B = 1 and mu = 0)."""
+    expected = math.sqrt(math.pi) * (1 - epsilon**2) * HOT**1.5
+    for law in (dict(B=1.0), dict(mu=0.0, B=0.0)):
+        I = _isotropic(HOT, epsilon=epsilon, **law)
+        assert I["loss"] == pytest.approx(expected, rel=1e-10)
+
+
+@pytest.mark.parametrize("B,K", [(0.0, 0.5), (-0.6, 0.5), (0.5, 0.25), (-1.0, 0.9)])
+def test_rough_maxwellian_spin_balance(B, K):
+    """The steady spin energy of an isotropic Maxwellian: T_r/T = (1 + beta) kappa / (1 + 2 kappa - beta),
+    beta = -B, kappa = K; T_r = I <xi^2> = K W / 4 (m = D = 1): 1/8 of the translational energy
+    at B = 0, K = 1/2."""
+    W = brentq(lambda W: _isotropic(HOT, W * HOT, B=B, K=K)["spin"], 1e-6, 20.0, xtol=1e-15, rtol=1e-14)
+    assert K * W / 4 == pytest.approx((1 - B) * K / (1 + 2 * K + B), rel=1e-10)
+
+
+def _raw_collisions(M, W, Omega, epsilon, mu, K, B, n, seed):
+    """pi E[(g.k)_+ q] over contact angles phi in [0, pi) and pairs drawn from the Gaussians,
+    each collision resolved from the impulse (Walton's law, written from the mechanics), and
+    the standard errors."""
+    rng = np.random.default_rng(seed)
+    phi = rng.uniform(0, np.pi, n)
+    k = np.stack([np.cos(phi), np.sin(phi)])
+    t = np.stack([-k[1], k[0]])
+    L = np.linalg.cholesky(np.asarray(M))
+    C1, C2 = L @ rng.standard_normal((2, n)), L @ rng.standard_normal((2, n))
+    w1, w2 = Omega + math.sqrt(W) * rng.standard_normal(n), Omega + math.sqrt(W) * rng.standard_normal(n)
+    c1, c2 = C1, C2 + np.stack([k[1], 0 * phi])  # disk 1 at the origin, disk 2 at k: u = (y, 0)
+    g = c1 - c2
+    gn, gt = (g * k).sum(0), (g * t).sum(0)
+    ut = gt + (w1 + w2) / 2  # contact slip, D = 1
+    Pn = -(1 + epsilon) / 2 * gn  # impulse on disk 1 per unit mass: normal restitution
+    stick = -K * (1 - B) / (2 * (1 + K)) * ut  # slip after = B slip before
+    slide = -min(mu, 1e300) * (1 + epsilon) / 2 * gn * np.sign(ut)
+    Pt = np.where(np.abs(stick) <= min(mu, 1e300) * np.abs(Pn), stick, slide)
+    P = Pn * k + Pt * t
+    dw = 2 * Pt / K  # (D/2) P_t / I, I = K/4
+    C1s, C2s, c1s, c2s, w1s, w2s = C1 + P, C2 - P, c1 + P, c2 - P, w1 + dw, w2 + dw
+    energy = lambda a, b, x, y: ((a * a).sum(0) + (b * b).sum(0)) / 2 + K / 8 * (x * x + y * y)  # noqa: E731
+    q = {"rate": np.ones(n), "torque": w1s + w2s - w1 - w2,
+         "spin": (w1s - Omega) ** 2 + (w2s - Omega) ** 2 - (w1 - Omega) ** 2 - (w2 - Omega) ** 2,
+         "loss": energy(c1, c2, w1, w2) - energy(c1s, c2s, w1s, w2s)}
+    for name, (i, j) in (("xx", (0, 0)), ("xy", (0, 1)), ("yy", (1, 1))):
+        q["Q" + name] = C1s[i] * C1s[j] + C2s[i] * C2s[j] - C1[i] * C1[j] - C2[i] * C2[j]
+    for name, (i, j) in (("xx", (0, 0)), ("xy", (0, 1)), ("yx", (1, 0)), ("yy", (1, 1))):
+        q["P" + name] = k[i] * P[j]
+    weight = np.maximum(gn, 0)
+    return ({name: np.pi * np.mean(weight * v) for name, v in q.items()},
+            {name: np.pi * np.std(weight * v) / math.sqrt(n) for name, v in q.items()})
+
+
+@pytest.mark.parametrize("law", [dict(epsilon=0.7, mu=math.inf, K=0.5, B=0.0),
+                                 dict(epsilon=0.85, mu=0.25, K=0.4, B=0.3),
+                                 dict(epsilon=0.5, mu=0.05, K=0.9, B=-0.7)])
+def test_collision_integrals_match_a_monte_carlo_of_raw_collisions(law):
+    """Every integral of generated/kinetic.py against 4e6 collisions drawn from the anisotropic
+    Gaussian and Gaussian spins, a sheared state (T of order gamma D: the mean flow matters),
+    within 5 standard errors; each standard error below 1 % of the quantity's scale."""
+    M = [[1.3, -0.35], [-0.35, 0.8]]
+    W, Omega = 0.9, -0.45
+    I = kinetic.integrals(M[0][0], M[0][1], M[1][1], W, Omega, law["epsilon"], law["mu"], law["K"], law["B"])
+    mc, se = _raw_collisions(M, W, Omega, **law, n=4_000_000, seed=7)
+    for name in mc:
+        assert se[name] < 1e-2 * max(abs(mc[name]), abs(mc["rate"])), name
+        assert abs(I[name] - mc[name]) < 5 * se[name], (name, I[name], mc[name], se[name])
+
+
+@pytest.mark.parametrize("law", [dict(mu=math.inf, B=0.0, K=0.5), dict(mu=0.3, B=0.2, K=0.35),
+                                 dict(mu=0.0, B=0.0, K=0.5), dict(mu=math.inf, B=1.0, K=0.5)])
+def test_the_solution_balances_stress_work_and_dissipation(law):
+    """At the steady state the total shear stress's work (T21_total gamma) equals the collisional
+    loss n chi I_loss, and the collisional stress is symmetric (zero net torque), to rounding."""
+    eps, C = np.array([0.3, 0.8, 0.95]), np.array([0.1, 0.45, 0.75])
+    (Mxx, Mxy, Myy, W, Omega), I, nchi, norm = kinetic.solve(eps, C, law["mu"], law["B"], law["K"])
+    assert np.all(norm < 1e-12)
+    work = nchi * I["Pxy"] - Mxy
+    np.testing.assert_allclose(work, nchi * I["loss"], rtol=1e-11)
+    np.testing.assert_allclose(I["Pxy"], I["Pyx"], rtol=1e-11)
+
+
+def test_infinite_friction_is_the_limit_of_large_friction():
+    """mu -> inf: Walton's law is the B law (the sliding wedges shrink as 1/mu)."""
+    big = roughdisks.evaluate(0.8, [0.2, 0.6], model="kinetic", mu=1e9, B=-0.2).as_dict()
+    inf = roughdisks.evaluate(0.8, [0.2, 0.6], model="kinetic", mu=math.inf, B=-0.2).as_dict()
+    for name in big:
+        np.testing.assert_allclose(big[name], inf[name], rtol=1e-7, err_msg=name)
+
+
+def test_frictionless_and_perfectly_smooth_disks_agree():
+    """mu = 0 and B = 1 are both smooth disks: same stresses and v', no spin outputs."""
+    a = roughdisks.evaluate(0.7, [0.1, 0.5], model="kinetic", mu=0.0, B=0.3, K=0.2).as_dict()
+    b = roughdisks.evaluate(0.7, [0.1, 0.5], model="kinetic", B=1.0).as_dict()
+    for name in a:
+        if name in ("w_prime", "Tr_over_Tt", "mean_spin"):
+            assert np.isnan(a[name]).all() and np.isnan(b[name]).all()
+        else:
+            np.testing.assert_allclose(a[name], b[name], rtol=1e-12, err_msg=name)
+
+
+def _garzo_dufty_viscosity(epsilon, C, chi):
+    """Garzo & Dufty's d = 2 Enskog shear viscosity at Navier-Stokes order, Sonine c = 0, the
+    steady reference (no -zeta*/2), reduced by eta_0 = sqrt(m T / pi) / (2 D)."""
+    nu = chi * (7 - 3 * epsilon) * (1 + epsilon) / 8
+    eta_k = (1 - (1 + epsilon) * (1 - 3 * epsilon) * C * chi / 4) / nu
+    gamma = 8 / math.pi * C * C * chi * (1 + epsilon)
+    return eta_k * (1 + C * chi * (1 + epsilon) / 2) + gamma / 2
+
+
+@pytest.mark.parametrize("C", [0.05, 0.3, 0.6])
+def test_nearly_elastic_smooth_disks_have_the_navier_stokes_viscosity(C):
+    """As eps -> 1 the steady shear becomes slow against the collisions (gamma D / sqrt(T) -> 0)
+    and the solution's viscosity tends to the Navier-Stokes one: Gass's elastic hard-disk value
+    1/chi + 2C + (1 + 8/pi) C^2 chi at eps = 1, Garzo-Dufty's at eps < 1.  The solution is not
+    linearised in gamma: its departure is O(1 - eps) (measured 8.6e-5 at eps = 0.9999, C = 0.05),
+    so the ratio to Garzo-Dufty is extrapolated to eps = 1 from eps = 0.999 and 0.9999
+    (Richardson): 1 to 1e-6 (measured 2.6e-8 at most)."""
+    chi = float(kinetic.g0(C))
+    gass = 1 / chi + 2 * C + (1 + 8 / math.pi) * C * C * chi
+    assert _garzo_dufty_viscosity(1.0, C, chi) == pytest.approx(gass, rel=1e-14)
+    ratios = []
+    for eps in (0.999, 0.9999):
+        r = roughdisks.evaluate(eps, C, model="kinetic", B=1.0)
+        T = r.v_prime**2 / 2
+        eta = r.T21_star_total * (4 * C / math.pi) * 2 * math.sqrt(math.pi / T)  # eta / eta_0
+        ratios.append(eta / _garzo_dufty_viscosity(eps, C, chi))
+    assert abs(ratios[1] - 1) < 1e-3
+    assert (10 * ratios[1] - ratios[0]) / 9 == pytest.approx(1.0, abs=1e-6)
+
+
+def test_spin_and_normal_stress_structure_in_shear():
+    """In shear the Gaussian is anisotropic (T11 != T22) and the spins lag the vorticity: the
+    mean spin is near -gamma/2, the collisional stress positive."""
+    r = roughdisks.evaluate(0.8, 0.4, model="kinetic")
+    assert r.T11_star_total != pytest.approx(r.T22_star_total, rel=1e-3)
+    assert -0.6 < r.mean_spin < -0.4
+    assert r.T21_star > 0 and r.T22_star > 0 and r.collision_rate > 0
+
+
+def test_contact_values_of_the_pair_distribution():
+    """Henderson's and SHY's chi: 1 at C -> 0, the SHY form Z = 1 + 2 C chi without cancellation,
+    SHY's pole at close packing."""
+    C = np.array([1e-12, 0.3, 0.7])
+    h = (1 - 7 * C / 16) / (1 - C) ** 2
+    np.testing.assert_allclose(kinetic.g0(C, "henderson"), h, rtol=1e-15)
+    C0 = math.pi / (2 * math.sqrt(3))
+    Z = 1 / (1 - 2 * C[1:] + (2 * C0 - 1) * C[1:] ** 2 / C0**2)
+    np.testing.assert_allclose(kinetic.g0(C[1:], "shy"), (Z - 1) / (2 * C[1:]), rtol=1e-13)
+    assert kinetic.g0(1e-12, "shy") == pytest.approx(1.0, rel=1e-11)
+    assert kinetic.g0(C0 * (1 - 1e-9), "shy") > 1e8
+
+
+@pytest.mark.parametrize("angle_nodes,wedge_nodes", [(96, 32), (48, 64)])
+def test_quadrature_rules_converged(angle_nodes, wedge_nodes):
+    """The trapezoidal contact-angle rule (48 nodes) and the wedge rule (32) against rules twice
+    as fine, at dense sheared states (measured: 1e-13 of the collision rate or better)."""
+    C, eps = np.array([0.05, 0.7, 0.85]), np.array([0.3, 0.95, 0.6])
+    for mu, B, K in ((math.inf, 0.0, 0.5), (0.2, 0.3, 0.4), (0.01, -0.9, 0.9)):
+        (Mxx, Mxy, Myy, W, Om), ref, _, _ = kinetic.solve(eps, C, mu, B, K)
+        fine = kinetic.integrals(Mxx, Mxy, Myy, W, Om, eps, mu, K, B, angle_nodes, wedge_nodes)
+        for q in ref:
+            np.testing.assert_allclose(ref[q], fine[q], rtol=0, atol=1e-11 * np.abs(ref["rate"]).max(), err_msg=q)
+
+
+def test_kinetic_api_inputs():
+    """Broadcasting, scalars, and one-line errors naming the parameter."""
+    r = roughdisks.evaluate([0.6, 0.8], [[0.2], [0.4]], model="kinetic")
+    assert r.v_prime.shape == (2, 2) and isinstance(roughdisks.evaluate(0.8, 0.3, model="kinetic").v_prime, np.float64)
+    with pytest.raises(ValueError, match=r"concentration must be in \(0, 0.9068996821171089\)"):
+        roughdisks.evaluate(0.8, 0.95, model="kinetic")
+    with pytest.raises(ValueError, match="g0 must be 'henderson' or 'shy'"):
+        roughdisks.evaluate(0.8, 0.3, model="kinetic", g0="carnahan")
+    with pytest.raises(ValueError, match="closure must be"):
+        roughdisks.evaluate(0.8, 0.3, model="kinetic", closure="sonine7")
+    with pytest.raises(ValueError, match="no steady state"):
+        roughdisks.evaluate(1.0, 0.3, model="kinetic", B=1.0)
+    with pytest.raises(ValueError, match="weighting='flux' is a closure choice of the report's framework"):
+        roughdisks.evaluate(0.8, 0.3, model="kinetic", weighting="flux")
+    with pytest.raises(ValueError, match="mu must be in"):
+        roughdisks.evaluate(0.8, 0.3, model="kinetic", mu=-1)
