@@ -108,7 +108,7 @@ def cmd_evaluate(args) -> int:
 
     res = evaluate(args.epsilon, args.concentration, model=args.model, Co=args.Co,
                    mu=args.mu, B=args.B, K=args.K, weighting=args.weighting, spins=args.spins,
-                   distribution=args.distribution, rate=args.rate).as_dict()
+                   distribution=args.distribution, rate=args.rate, closure=args.closure, g0=args.g0).as_dict()
     values = {k: float(v) for k, v in res.items()}
     contact = {"mu": args.mu, "B": args.B, "K": args.K}
     if args.json:
@@ -119,7 +119,7 @@ def cmd_evaluate(args) -> int:
         print(f"model {args.model}, epsilon {args.epsilon}, concentration {args.concentration}, Co {args.Co}, "
               f"mu {args.mu:g}, B {args.B:g}, K {args.K:g}")
         for k, v in values.items():
-            print(f"  {k:<11} {v:.10g}")
+            print(f"  {k:<14} {v:.10g}")
     return 0
 
 
@@ -231,7 +231,7 @@ def build_parser() -> argparse.ArgumentParser:
     d.set_defaults(func=cmd_derive)
 
     e = sub.add_parser("evaluate", help="evaluate a model at one (epsilon, concentration)")
-    e.add_argument("--model", default="paper", help=f"one of {models}, exact_kinetic (default paper)")
+    e.add_argument("--model", default="paper", help=f"one of {models}, exact_kinetic, kinetic (default paper)")
     e.add_argument("--epsilon", type=_finite, default=0.8, help="restitution, in [0, 1] (default 0.8)")
     e.add_argument("--concentration", type=_finite, default=0.5, help="area concentration, in (0, Co) (default 0.5)")
     e.add_argument("--Co", type=_finite, default=0.906, help="densest concentration (default 0.906)")
@@ -243,6 +243,9 @@ def build_parser() -> argparse.ArgumentParser:
     e.add_argument("--spins", default="mean", help="mean (default) or fluctuating")
     e.add_argument("--distribution", default="constant", help="constant (default) or maxwellian")
     e.add_argument("--rate", default="free_path", help="free_path (default) or enskog (with --weighting flux)")
+    e.add_argument("--closure", default="gaussian", help="the kinetic model's closure: gaussian (default)")
+    e.add_argument("--g0", default="henderson",
+                   help="the kinetic model's pair distribution at contact: henderson (default) or shy")
     e.add_argument("--json", action="store_true")
     e.set_defaults(func=cmd_evaluate)
 

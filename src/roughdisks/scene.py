@@ -54,6 +54,7 @@ import numpy as np
 
 from .api import CHOICES, CO_DEFAULT, CO_MAX, format_bound
 from .files import OutputFolder, check_folder, write_file
+from .kinetic import OUTPUTS as KINETIC_OUTPUTS
 
 DIMENSIONLESS = ("v_prime", "w_prime", "R", "T21_star", "T22_star", "Tr_over_Tt")
 DIMENSIONAL = {"T21": "T21_star", "T22": "T22_star"}
@@ -192,8 +193,14 @@ def parse_scene(data: dict, where: str = "scene", base: Path | None = None) -> S
         from .api import PRESETS
 
         for m in names:
-            if m not in available_models() and m not in PRESETS:
-                raise _fail(where, key, f"model names from {', '.join((*available_models(), *PRESETS))}", m)
+            if m not in available_models() and m not in PRESETS and m != "kinetic":
+                raise _fail(where, key, f"model names from {', '.join((*available_models(), *PRESETS, 'kinetic'))}",
+                            m)
+        if "kinetic" in names:
+            missing = [o for o in outputs if DIMENSIONAL.get(o, o) not in KINETIC_OUTPUTS]
+            if missing:
+                raise _fail(where, "scene.outputs", f"outputs the kinetic model has ({', '.join(KINETIC_OUTPUTS)})",
+                            missing[0])
         models = tuple(dict.fromkeys(names))  # a model named twice is run once
 
     if "epsilon" not in mat:
@@ -250,7 +257,7 @@ def _contact(where, mat, models, chunks, choices) -> tuple:
     """Every (mu, B, K) combination of material.mu, .B, .K; () when the scene asks for the
     report's law and choices only (the generated model then runs).  Otherwise the
     run-time path (roughdisks.friction): model "exact" or "exact_kinetic", unchunked."""
-    runtime = bool(choices) or models == ("exact_kinetic",)
+    runtime = bool(choices) or models in (("exact_kinetic",), ("kinetic",))
     if not {"mu", "B", "K"} & set(mat) and not runtime:
         return ()
     values = [_values(where, f"material.{k}", mat.get(k, d), lo, hi, lo_open, False)
@@ -260,10 +267,10 @@ def _contact(where, mat, models, chunks, choices) -> tuple:
                                  for k in values[2]))
     if combos == ((math.inf, 0.0, 0.5),) and not runtime:
         return ()
-    if models not in (("exact",), ("exact_kinetic",)):
-        raise _fail(where, "scene.model", 'model = "exact" or "exact_kinetic" (material.mu, B, K and closure '
-                    "choices other than the report's are evaluated at run time for the exact model only)",
-                    list(models) or "accuracy")
+    if models not in (("exact",), ("exact_kinetic",), ("kinetic",)) or (models == ("kinetic",) and choices):
+        raise _fail(where, "scene.model", 'model = "exact", "exact_kinetic" or "kinetic" (material.mu, B, K and '
+                    "closure choices other than the report's are evaluated at run time for these only; the kinetic "
+                    "model takes no closure choices of the report's framework)", list(models) or "accuracy")
     if chunks is not None:
         raise _fail(where, "output.chunks", "no chunks with material.mu, B, K or closure choices (evaluated in "
                     "memory)", chunks)
@@ -429,14 +436,25 @@ def _plot(path: Path, scene: Scene, models_results):
         for o in stresses:
             for i in shown:
                 ax.plot(scene.concentration, res["values"][o][i], ls, label=f"{o} ε={scene.epsilon[i]:g} ({model})")
-                if compare and model != reference:
+                if compare and model != reference and model != "kinetic":
                     ref = by_model[reference]["values"][o][i]
                     axes[1].plot(scene.concentration, 100 * (res["values"][o][i] / ref - 1), ls,
                                  label=f"{o} ε={scene.epsilon[i]:g}: {model} / {reference} − 1")
     from .models import available_models
 
     # LAMMPS over theory only against a generated model (the dataset's points here are mu = inf)
-    _simulation_points(scene, stresses, axes, reference if compare and reference in available_models() else None)
+    twin = _simulation_points(scene, stresses, axes, reference if compare and reference in available_models() else None)
+    if compare and "kinetic" in by_model and reference != "kinetic":
+        if twin is None:
+            twin = axes[1].twinx()
+            twin.set_yscale("log")
+        for o in stresses:
+            for i in shown:
+                twin.plot(scene.concentration, by_model["kinetic"]["values"][o][i] / by_model[reference]["values"][o][i],
+                          color="tab:red", lw=1, ls="-" if o == "T21_star" else "--",
+                          label=f"{o} ε={scene.epsilon[i]:g}: kinetic / {reference}")
+        twin.set_ylabel(f"LAMMPS, kinetic / {reference} (log scale)")
+        twin.legend(fontsize=7, loc="lower right")
     unit = UNITS.get(stresses[0], "units of ρs d C D² γ²" if stresses[0].endswith("_star") else "dimensionless")
     ax.set_ylabel(f"{', '.join(stresses)} [{unit}]")
     ax.set_yscale("log")
@@ -458,13 +476,14 @@ def _plot(path: Path, scene: Scene, models_results):
 
 def _simulation_points(scene: Scene, stresses, axes, reference):
     """The committed LAMMPS points (collisional stresses, mu = inf) at the scene's epsilon values,
-    and, in the difference panel, their difference from the reference model."""
+    and, in the difference panel, their ratio to the reference model (on a log axis twinned
+    with the panel, returned; None when not drawn)."""
     from .validation import infinite_friction, load
 
     try:
         rows = infinite_friction(load())
     except FileNotFoundError:
-        return
+        return None
     twin = None
     for o in stresses:
         if o not in ("T21_star", "T22_star"):
@@ -490,6 +509,7 @@ def _simulation_points(scene: Scene, stresses, axes, reference):
                               color="k", label=f"{o} ε={e:g}: LAMMPS / {reference}")
     if twin is not None:
         twin.legend(fontsize=7, loc="lower right")
+    return twin
 
 
 def summary(scene: Scene, models_results) -> str:
@@ -520,6 +540,9 @@ def run(scene: Scene, progress_bar: bool = True, echo=print) -> dict:
     results, derived = [], {}
     try:
         for model, _why in choices:
+            if model == "kinetic":  # solved at run time (roughdisks.kinetic): nothing to derive
+                continue
+
             def step(name, model=model):
                 bar.set_postfix_str(f"{model}: {name}")
                 bar.update()
@@ -527,6 +550,14 @@ def run(scene: Scene, progress_bar: bool = True, echo=print) -> dict:
     finally:
         bar.close()
     for model, why in choices:
+        if model == "kinetic":
+            E, C = np.meshgrid(scene.epsilon, scene.concentration, indexing="ij")
+            values = _kinetic_values(scene, E, C)
+            results.append((model, {"why": f"{why}, solved at run time (roughdisks.kinetic)",
+                                    "outputs": list(scene.outputs), "values": values,
+                                    "blocks": lambda E=E, C=C, values=values: iter([(E, C, values)]),
+                                    "executed": [], "cached": []}))
+            continue
         module = derived[model].module
         lazy = None
         if scene.chunks:
@@ -554,6 +585,15 @@ def run(scene: Scene, progress_bar: bool = True, echo=print) -> dict:
     return _write(scene, results, progress_bar, echo)
 
 
+def _kinetic_values(scene: Scene, E, C, mu=math.inf, B=0.0, K=0.5) -> dict:
+    """The scene's outputs of the kinetic model on the grid (E, C)."""
+    from .api import evaluate
+
+    if scene.chunks:
+        raise SceneError("output.chunks: the kinetic model is evaluated in memory (no chunks)")
+    return scene_outputs(scene, evaluate(E, C, model="kinetic", mu=mu, B=B, K=K).as_dict(), E, C)
+
+
 def _run_contact(scene: Scene, echo) -> dict:
     """A scene with Walton's law: every (mu, B, K) combination through roughdisks.evaluate."""
     from .api import evaluate
@@ -562,8 +602,11 @@ def _run_contact(scene: Scene, echo) -> dict:
     E, C = np.meshgrid(scene.epsilon, scene.concentration, indexing="ij")
     results = []
     for mu, B, K in scene.contact:
-        raw = evaluate(E, C, model=scene.models[0], Co=scene.Co, mu=mu, B=B, K=K, **scene.choices).as_dict()
-        values = scene_outputs(scene, raw, E, C)
+        if scene.models[0] == "kinetic":
+            values = _kinetic_values(scene, E, C, mu, B, K)
+        else:
+            raw = evaluate(E, C, model=scene.models[0], Co=scene.Co, mu=mu, B=B, K=K, **scene.choices).as_dict()
+            values = scene_outputs(scene, raw, E, C)
 
         def blocks(values=values):
             yield E, C, values
