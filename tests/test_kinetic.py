@@ -225,3 +225,34 @@ def test_kinetic_api_inputs():
         roughdisks.evaluate(0.8, 0.3, model="kinetic", weighting="flux")
     with pytest.raises(ValueError, match="mu must be in"):
         roughdisks.evaluate(0.8, 0.3, model="kinetic", mu=-1)
+
+
+def test_kinetic_model_in_a_scene_and_at_the_cli(tmp_path, capsys):
+    """A scene naming the kinetic model (with a friction coefficient) writes what the API gives;
+    the CLI prints every output, and refuses a bad g0 in one line with exit 2."""
+    import json
+
+    from roughdisks.cli import main
+    from roughdisks.scene import SceneError, parse_scene, run
+
+    data = {"scene": {"outputs": ["T21_star", "v_prime"], "model": "kinetic"},
+            "material": {"epsilon": [0.7, 0.9], "mu": 0.3},
+            "flow": {"concentration": {"start": 0.2, "stop": 0.6, "count": 3}},
+            "output": {"dir": str(tmp_path / "out"), "formats": ["json"]}}
+    run(parse_scene(data, "test.toml"), progress_bar=False, echo=lambda *a: None)
+    doc = json.loads((tmp_path / "out" / "results.json").read_text())
+    (values,) = doc["models"].values()
+    ref = roughdisks.evaluate(np.array([[0.7], [0.9]]), np.array([0.2, 0.4, 0.6]), model="kinetic", mu=0.3)
+    np.testing.assert_array_equal(values["values"]["T21_star"], ref.T21_star)
+    data["scene"]["outputs"] = ["R"]
+    with pytest.raises(SceneError, match="outputs the kinetic model has"):
+        parse_scene(data, "test.toml")
+
+    assert main(["evaluate", "--model", "kinetic", "--concentration", "0.4", "--json"]) == 0
+    out = json.loads(capsys.readouterr().out)
+    assert out["T21_star_total"] == float(roughdisks.evaluate(0.8, 0.4, model="kinetic").T21_star_total)
+    with pytest.raises(SystemExit) as exc:
+        main(["evaluate", "--model", "kinetic", "--g0", "carnahan"])
+    assert exc.value.code == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and "g0 must be 'henderson' or 'shy'" in err
