@@ -256,3 +256,17 @@ def test_kinetic_model_in_a_scene_and_at_the_cli(tmp_path, capsys):
     assert exc.value.code == 2
     err = capsys.readouterr().err
     assert err.count("\n") == 1 and "g0 must be 'henderson' or 'shy'" in err
+
+
+def test_validation_document_quotes_the_kinetic_model_on_the_current_dataset():
+    """The kinetic table of docs/validation.md is what the committed dataset and the model give."""
+    from pathlib import Path
+
+    from roughdisks import validation
+
+    repo = Path(__file__).resolve().parents[1]
+    doc = (repo / "docs" / "validation.md").read_text(encoding="utf-8")
+    rows = validation.load(repo / "docs" / "validation" / "dem.csv")
+    table = doc.split("kinetic model table: written", 1)[1].split("-->\n", 1)[1].split(
+        "<!-- end of kinetic model table -->", 1)[0]
+    assert table == validation.kinetic_table(rows)

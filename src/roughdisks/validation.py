@@ -418,3 +418,49 @@ def assumptions_figure(rows: list[dict], out: Path) -> Path:
     path = out / "assumptions.png"
     write_file(path, render=lambda p: fig.savefig(p, dpi=120, format="png"))
     return path
+
+
+#: the outputs the kinetic model is held against, and the target metric's subset
+KINETIC_COLUMNS = ("T21_star", "T22_star", "T21_star_total", "T22_star_total", "v_prime", "Tr_over_Tt",
+                   "collision_rate")
+KINETIC_TARGET = ("T21_star", "T22_star", "T21_star_total", "T22_star_total", "v_prime", "Tr_over_Tt")
+
+
+def kinetic_ratios(rows: list[dict], g0: str = "henderson") -> dict:
+    """{output: simulation / kinetic model} at every row, the theory at the row's mu (inf for
+    the dataset's 1e6) and its measured B (the calibrated contact law: an input, not a fit)."""
+    from .kinetic import evaluate
+
+    f = lambda k: np.array([r[k] for r in rows], dtype=float)  # noqa: E731
+    mu = np.where(f("mu") >= dem.INFINITE_MU, math.inf, f("mu"))
+    t = evaluate(f("epsilon"), f("concentration"), mu=mu, B=f("B"), g0=g0).as_dict()
+    return {k: f(k) / t[k] for k in KINETIC_COLUMNS}
+
+
+def _factor(r: np.ndarray) -> float:
+    return float(np.exp(np.mean(np.abs(np.log(r)))))
+
+
+def kinetic_table(rows: list[dict]) -> str:
+    """Markdown: simulation over the kinetic model (closure="gaussian", Henderson's chi) at every
+    row, then the mean factors exp(mean |ln(sim/theory)|) over 0.1 <= C <= 0.7 and C >= 0.6 for
+    each g0."""
+    ratios = kinetic_ratios(rows)
+    names = {"T21_star": "T21*", "T22_star": "T22*", "T21_star_total": "T21* total", "T22_star_total": "T22* total",
+             "v_prime": "v′", "Tr_over_Tt": "Tr/Tt", "collision_rate": "collision rate"}
+    lines = ["| ε | C | μ | " + " | ".join(f"{names[k]} sim / kinetic" for k in KINETIC_COLUMNS) + " |",
+             "|---|---|---|" + "---|" * len(KINETIC_COLUMNS)]
+    for i, r in enumerate(rows):
+        mu = "∞" if r["mu"] >= dem.INFINITE_MU else f"{r['mu']:g}"
+        lines.append(f"| {r['epsilon']:g} | {r['concentration']:g} | {mu} | "
+                     + " | ".join(f"{ratios[k][i]:.3g}" for k in KINETIC_COLUMNS) + " |")
+    C = np.array([r["concentration"] for r in rows])
+    lines += ["", "| g0 | points | " + " | ".join(names[k] for k in KINETIC_COLUMNS) + " | over T21*, T22* "
+              "(collisional and total), v′, Tr/Tt |", "|---|---|" + "---|" * (len(KINETIC_COLUMNS) + 1)]
+    for g0 in ("henderson", "shy"):
+        by = kinetic_ratios(rows, g0)
+        for label, sel in (("0.1 ≤ C ≤ 0.7", (C >= 0.1) & (C <= 0.7)), ("0.6 ≤ C ≤ 0.7", (C >= 0.6) & (C <= 0.7))):
+            cells = [f"{_factor(by[k][sel]):.3f}" for k in KINETIC_COLUMNS]
+            overall = _factor(np.concatenate([by[k][sel] for k in KINETIC_TARGET]))
+            lines.append(f"| {g0} | {label} ({int(sel.sum())}) | " + " | ".join(cells) + f" | {overall:.3f} |")
+    return "\n".join(lines) + "\n"
