@@ -165,10 +165,14 @@ def integrals(Mxx, Mxy, Myy, W, Omega, epsilon, mu, K, B, angle_nodes: int | Non
     psi = np.broadcast_to(psi, shape)
     gauss = (par["m_n"], par["m_u"], par["S_nn"], par["S_nu"], par["S_uu"])
     top = np.full(psi.shape, np.pi / 2)
-    stick, up, down = (wedge_moments(gen.MONOMIALS, *gauss, lo, hi, wedge_nodes or gen.WEDGE_NODES)
-                       for lo, hi in ((-psi, psi), (psi, top), (-top, -psi)))
-    slide = tuple(u + d for u, d in zip(up, down))
-    signed = tuple(u - d for u, d in zip(up, down))
+    nodes = wedge_nodes or gen.WEDGE_NODES
+    stick = wedge_moments(gen.MONOMIALS, *gauss, -psi, psi, nodes)
+    if np.all(psi >= np.pi / 2):  # no contact slides (mu = inf, or B = 1): the sliding wedges are empty
+        slide = signed = tuple(np.zeros(psi.shape) for _ in gen.MONOMIALS)
+    else:
+        up, down = (wedge_moments(gen.MONOMIALS, *gauss, lo, hi, nodes) for lo, hi in ((psi, top), (-top, -psi)))
+        slide = tuple(u + d for u, d in zip(up, down))
+        signed = tuple(u - d for u, d in zip(up, down))
     q = gen.averages(stick, slide, signed, cp, sp_, par["m_n"], par["m_u"], par["beta_n"], par["beta_u"],
                      par["tau2"], W, Omega, eps, np.minimum(mu, 1e100), K, B)
     return {k: weight * np.sum(np.broadcast_to(v, psi.shape), axis=-1) for k, v in q.items()}

@@ -51,11 +51,14 @@ class Settings:
     #: distinct (eps, mu) shared by the friction batch (at least TABLE_MIN_DISTINCT = 64
     #: builds the run-time tables, about 100 s in an empty cache)
     friction_combos: int = 100
+    #: distinct random (eps, C) of the kinetic model's batch, and its scalar calls (each a solve)
+    kinetic_points: int = 400
+    kinetic_calls: int = 20
 
 
 QUICK = Settings(points=10**4, repeats=3, scalar_calls=200, grid=11, mc_sizes=(10**3, 10**4),
                  quadrature_eps=(), derive_repeats=0, friction_points=60, friction_combos=10,
-                 finite_mu_closures=False)
+                 finite_mu_closures=False, kinetic_points=10, kinetic_calls=2)
 
 
 @dataclass
@@ -359,12 +362,29 @@ def closure_measures(s: Settings, rng) -> dict:
     return out
 
 
+def kinetic_measures(s: Settings, rng) -> dict:
+    """The kinetic model (every call solves its balances): a batch of kinetic_points distinct
+    random (eps, C) at mu = inf and at one finite law (mu = 0.3, B = 0.2), per point and x
+    exact on the same points; a scalar call (Python numbers), in seconds."""
+    n = s.kinetic_points
+    eps, C = rng.uniform(0.05, 0.99, n), rng.uniform(0.05, 0.85, n)
+    t_exact = median_time(lambda: evaluate(eps, C, model="exact"), 1, s.repeats)
+    out = {"n": n, "t_exact": t_exact / n}
+    for key, law in (("inf", {}), ("finite", {"mu": 0.3, "B": 0.2})):
+        t = median_time(lambda law=law: evaluate(eps, C, model="kinetic", **law), 1, 3)
+        out[key] = t / n
+        out[f"ratio_{key}"] = t / t_exact
+    cells = itertools.cycle(rng.uniform(0.05, 0.85, 7).tolist())
+    out["scalar"] = median_time(lambda: evaluate(0.8, next(cells), model="kinetic"), s.kinetic_calls, 3)
+    return out
+
+
 def _blank(value, fmt: str) -> str:
     """A table cell: ``value`` formatted, or empty for None."""
     return "" if value is None else format(value, fmt)
 
 
-def render_markdown(rows, tg, dt, s: Settings, others=(), friction=None, closures=None) -> str:
+def render_markdown(rows, tg, dt, s: Settings, others=(), friction=None, closures=None, kinetic=None) -> str:
     lines = [
         "# Speed against error", "",
         f"Machine: {machine()}.",
@@ -423,6 +443,15 @@ def render_markdown(rows, tg, dt, s: Settings, others=(), friction=None, closure
                   f"| {fr['t_kept'] * 1e9:.3g} | {fr['ratio_kept']:.3g} |", "",
                   f"Infinite-friction limit: μ = 1e300 against `exact`, worst relative error over the outputs "
                   f"and {s.grid} values of ε: {fr['err_limit']:.2g}."]
+    if kinetic:
+        k = kinetic
+        lines += ["", "## The kinetic model", "",
+                  f"`model=\"kinetic\"` (Enskog, anisotropic Gaussian) solves its five balances at every call: "
+                  f"{k['n']} distinct random (ε, C), medians of 3, against `exact` on the same points.", "",
+                  "| law | ms/point | × `exact` |", "|---|---|---|",
+                  f"| μ = ∞, B = 0 | {k['inf'] * 1e3:.3g} | {k['ratio_inf']:.3g} |",
+                  f"| μ = 0.3, B = 0.2 | {k['finite'] * 1e3:.3g} | {k['ratio_finite']:.3g} |", "",
+                  f"A scalar call (Python numbers, μ = ∞): {k['scalar'] * 1e3:.3g} ms."]
     if closures:
         lines += ["", "## Closure choices", "",
                   f"μ = ∞, {s.friction_points:.0e} points sharing 100 values of ε, after a first call (which "
@@ -520,9 +549,13 @@ def run(out_dir: Path, s: Settings = Settings(), progress=print) -> list[Path]:
             max(r["scalar_new"] for r in run_time), 3)
     tg["exact_flux (generated), 100 distinct ε: × exact"] = (next(r["ratio"] for k, r in cl.items()
                                                                   if "generated" in k), 3)
+    progress("the kinetic model ...")
+    kin = kinetic_measures(s, rng)
+    tg["kinetic model, distinct (ε, C) at μ = ∞: × exact"] = (kin["ratio_inf"], 20)
+    tg["kinetic model, scalar call: µs"] = (kin["scalar"] * 1e6, 50)
     progress("derivation cost ...")
     dt = derive_times(s)
     with OutputFolder(out_dir) as stage:
         plot(rows, stage / "speed_vs_error.png")
-        write_file(stage / "report.md", render_markdown(rows, tg, dt, s, others, fr, cl))
+        write_file(stage / "report.md", render_markdown(rows, tg, dt, s, others, fr, cl, kin))
     return [out_dir / "report.md", out_dir / "speed_vs_error.png"]
