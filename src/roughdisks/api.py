@@ -88,6 +88,21 @@ def _check_range(name: str, arr: np.ndarray, lo: float, hi: float, lo_open: bool
 
 _SCALARS = (float, int)
 
+#: the contact law's computable ranges (:func:`_contact`): mu = 0 or mu >= MU_MIN,
+#: B <= B_MAX or B = 1, K >= K_MIN (K^2 stays a normal number in the sliding terms)
+MU_MIN, B_MAX, K_MIN = 1e-6, 0.999, 1e-100
+
+
+def _refuse_between(name: str, value, lo: float, hi: float, valid: str) -> None:
+    """ValueError naming ``name``, its valid range and the first entry strictly between lo and hi."""
+    arr = np.asarray(value)
+    bad = (arr > lo) & (arr < hi)
+    if bad.any():
+        if arr.ndim == 0:
+            raise ValueError(f"{name} must be {valid}; got {arr.item()!r}")
+        idx = tuple(int(i) for i in np.argwhere(bad)[0])
+        raise ValueError(f"{name} must be {valid}; got {arr[idx].item()!r} at index {idx}")
+
 
 def _real(name: str, value, lo: float, hi: float, lo_open: bool, hi_open: bool, allow_inf: bool = False):
     """``value`` checked as by :func:`_check_range`: a float where it is a Python number in
@@ -207,7 +222,11 @@ def _contact(model: str, mu, B, K, spins: str = "mean", distribution: str = "con
         raise ValueError("rate='enskog' counts collisions by their approach speed, which is weighting='flux'; "
                          f"got weighting={weighting!r}")
     values = {"mu": _real("mu", mu, 0.0, math.inf, False, False, allow_inf=True),
-              "B": _real("B", B, -1.0, 1.0, False, False), "K": _real("K", K, 0.0, 1.0, True, False)}
+              "B": _real("B", B, -1.0, 1.0, False, False), "K": _real("K", K, K_MIN, 1.0, False, False)}
+    # eq 9 (w') loses digits as the torque vanishes, like 1e-17/(1 - B)^2 and faster as
+    # mu -> 0, until it returns 0: the ranges below keep w' within 5e-11 (measured)
+    _refuse_between("mu", values["mu"], 0.0, MU_MIN, f"0 or in [{format_bound(MU_MIN)}, inf]")
+    _refuse_between("B", values["B"], B_MAX, 1.0, f"in [-1, {format_bound(B_MAX)}] or 1")
     differs = [k for k in ("spins", "distribution", "rate") if chosen[k] != _REPORT_CHOICES[k]]
     if not differs and all(np.all(values[k] == v) for k, v in REPORT_CONTACT.items()):
         return None

@@ -59,6 +59,12 @@ _LOG = logging.getLogger("roughdisks")
 #: the largest R searched for the constant distribution (every solution of the free-path
 #: closures is below 0.85)
 R_MAX = 0.9
+#: the lower end of eq 14's bracket where it has no root above 1e-3 (R^2 ~ 0.375 mu at
+#: eps = 1 as mu -> 0: R = 6e-4 at the smallest mu, 1e-6); below it :func:`solve`
+#: refuses the point: R's error grows like 1/R (eq 14's relative residual against
+#: mpmath 5e-14 at R = 1.7e-3, 3.5e-13 at 1.7e-4, 3.6e-12 at 1.7e-5), and at eps = 1
+#: with mu = 0 the balance is rounding (a root would be found near 1e-16)
+R_LOW = 1e-4
 #: relative step at which the root iterations stop: R (Chandrupatla's bracket) and
 #: W = w^2 (secant, superlinear: its last iterate is far closer; see the mu -> inf tests)
 R_STEP_TOL = 1e-13
@@ -72,6 +78,13 @@ R_SMOOTH = 0.9
 THIN = 0.05
 #: mu above which mu is taken as this (the sliding contribution is O(1/mu))
 MU_CAP = 1e100
+#: cos phi (:func:`cone`) below which a contact is taken to stick everywhere.  The
+#: sliding pieces are then O(cos phi) wide and change every average by at most
+#: 0.5 cos phi relative (measured at K = 0.5, 1e-3, 1e-9), below rounding, while the
+#: rounding of their widths, amplified by the (mu/K)^2 of the sliding terms, grows
+#: as cos phi falls: 1e-15 relative at cos phi = 1e-18, 1e-13 at 1e-20, garbage or
+#: NaN beyond (mu = 1e50 at K = 1/2; K = 1e-35 at mu = 0.3).  Above it: < 3e-16.
+STICK_ALL = 1e-17
 
 
 @lru_cache(maxsize=None)
@@ -93,7 +106,9 @@ def cone(gen, eps, mu, K, B):
     with np.errstate(invalid="ignore", divide="ignore"):
         hyp = np.hypot(a, kb)
         c, s = a / hyp, kb / hyp
-    vertical = np.isinf(kb) | (hyp == 0)  # mu = inf; or B = 1 with mu = 0 (no torque either way)
+    # mu = inf (or so large, or K so small, that no sliding piece shows: STICK_ALL); or
+    # B = 1 with mu = 0 (no torque either way)
+    vertical = np.isinf(kb) | (hyp == 0) | (a < STICK_ALL * kb)
     return np.where(vertical, 0.0, c), np.where(vertical, 1.0, s)
 
 
@@ -317,7 +332,7 @@ def fluct_averages(gen, R, w, eps, mu, K, B) -> dict:
     return total
 
 
-def _chandrupatla(f, lo, hi, tol=R_STEP_TOL, iters=100):
+def _chandrupatla(f, lo, hi, tol=R_STEP_TOL, iters=100, low_lo=None):
     """Root of f(x, i) (f at the points i) in [lo, hi] with f(lo) < 0 < f(hi), for every
     point, by Chandrupatla's bracketing method (inverse quadratic interpolation, with
     bisection where it would not be safe); NaN where f does not change sign.
@@ -325,6 +340,11 @@ def _chandrupatla(f, lo, hi, tol=R_STEP_TOL, iters=100):
     everywhere = np.arange(lo.size)
     a, b = lo.copy(), hi.copy()
     fa, fb = f(a, everywhere), f(b, everywhere)
+    # a root below lo (eq 14 as eps -> 1 with mu -> 0): lo moved down to low_lo
+    low = everywhere[(fa >= 0) & (fb > 0)]
+    if low.size and low_lo is not None:
+        a[low] = low_lo
+        fa[low] = f(a[low], low)
     c, fc = a.copy(), fa.copy()
     ok = (fa < 0) & (fb > 0)
     with np.errstate(invalid="ignore", divide="ignore"):
@@ -601,7 +621,7 @@ def solve(gen, eps, mu, K, B, spins: str = "mean", distribution: str = "constant
         # feed translation from rotation and leave eq 14 without a root
         torque = exerts_torque(at.mu, at.B)
         if start is None:
-            R0 = _chandrupatla(balance, lo, hi)
+            R0 = _chandrupatla(balance, lo, hi, low_lo=R_LOW)
             W_at = np.where(torque, _spin_fixed_point(at, np.where(np.isnan(R0), 0.5, R0)), 0.0)
         else:
             R0, W_at = (np.array(a, dtype=float) for a in start)
@@ -624,17 +644,32 @@ def solve(gen, eps, mu, K, B, spins: str = "mean", distribution: str = "constant
             return 2 * R * a[transfer] - a["dE"]
 
         if rest.size:
-            R[rest] = _chandrupatla(coupled, lo[rest], hi[rest])
+            R[rest] = _chandrupatla(coupled, lo[rest], hi[rest], low_lo=R_LOW)
             j = rest[torque[rest]]
             Rs = np.where(np.isnan(R[j]), 0.5, R[j])
             W_at[j] = _spin_fixed_point(at, Rs, start=W_at[j], points=j)
         avg = at.fluct(np.where(np.isnan(R), 0.5, R), np.sqrt(W_at), everywhere)
         w = {"w": np.sqrt(np.where(torque & ~np.isnan(R), W_at, np.nan))}
     else:
-        R = _chandrupatla(balance, lo, hi)
+        R = _chandrupatla(balance, lo, hi, low_lo=R_LOW)
         avg = at.mean(np.where(np.isnan(R), 0.5, R), everywhere)
         w = {"w": steady_spins(at, R)} if spin else {}
+    _refuse_unresolved(at, R, balance)
     return {"R": R, **w, **{k: np.where(np.isnan(R), np.nan, v) for k, v in avg.items()}}
+
+
+def _refuse_unresolved(at: Averages, R, balance) -> None:
+    """ValueError where collisions dissipate (not eps = 1 with mu = 0 or B = 1) but too
+    little for float64: eq 14's root below R_LOW, as eps -> 1 with K -> 0 (R^2 ~ 0.29 K)
+    or with mu = 0 (R^2 ~ 0.29 (1 - eps))."""
+    i = np.nonzero(np.isnan(R) & ~((at.eps == 1) & ((at.mu == 0) | (at.B == 1))))[0]
+    if i.size:
+        i = i[balance(np.full(i.shape, R_LOW), i) >= 0]
+    if i.size:
+        e, m, b, k = (float(a[i[0]]) for a in (at.eps, at.mu, at.B, at.K))
+        raise ValueError(f"epsilon={e!r} with mu={m!r}, B={b!r}, K={k!r}: collisions dissipate too little energy "
+                         f"for float64 (R = D gamma/(2 sqrt(2) v') below {R_LOW:g}); lower epsilon or raise mu, K "
+                         "or 1 - B")
 
 
 def _coupled_newton(at: Averages, transfer: str, R, W, points, tol=1e-13, iters=10):
