@@ -29,6 +29,10 @@ def test_evaluate_json_matches_api(tmp_path):
     (["evaluate", "--epsilon", "abc"], "invalid float value: 'abc'"),
     (["coefficients", "--model", "nope"], "model must be one of paper"),
     (["frobnicate"], "invalid choice"),
+    # issue 28: each of these was a traceback
+    (["evaluate", "--model", "exact_kinetic", "--spins", "mean"], "model 'exact_kinetic' fixes spins='fluctuating'"),
+    (["evaluate", "--model", "exact", "--mu", "1e-7"], "mu must be 0 or in [1e-06, inf]; got 1e-07"),
+    (["simulate", "--epsilon", "1"], "epsilon must be in (0, 1) (at 1 the contact has no damping"),
 ])
 def test_errors_are_one_line_exit_2(args, needle, tmp_path):
     out = run(*args, cwd=tmp_path)
@@ -56,3 +60,36 @@ def test_ci_runs_the_readme_commands(repo):
     readme = (repo / "README.md").read_text().split("```sh\n", 1)[1].split("```", 1)[0].splitlines()
     assert len(readme) == 2 and readme[0].startswith("pip install . && roughdisks ")
     assert readme[1] in (repo / ".ci" / "run").read_text()
+
+
+def test_closed_stdout_is_one_line_exit_2(tmp_path):
+    """`roughdisks evaluate >&-`: sys.stdout is None (an AttributeError before)."""
+    out = subprocess.run([sys.executable, "-m", "roughdisks.cli", "evaluate"], stdout=subprocess.DEVNULL,
+                         stderr=subprocess.PIPE, text=True, cwd=tmp_path,
+                         preexec_fn=lambda: __import__("os").close(1))
+    assert out.returncode == 2
+    assert out.stderr == "roughdisks: error: standard output is closed\n"
+
+
+def test_json_is_strict(tmp_path):
+    """NaN (w' at mu = 0: no torque) is null, never a bare NaN (json.loads would accept
+    that; a strict parser does not); --model exact_kinetic --rate enskog runs (a KeyError
+    before)."""
+    out = run("evaluate", "--model", "exact", "--mu", "0", "--json", cwd=tmp_path)
+    assert out.returncode == 0, out.stderr
+    assert "NaN" not in out.stdout
+    assert json.loads(out.stdout)["w_prime"] is None
+    out = run("evaluate", "--model", "exact_kinetic", "--rate", "enskog", "--json", cwd=tmp_path)
+    assert out.returncode == 0, out.stderr
+    assert json.loads(out.stdout)["T21_star"] > 0
+
+
+def test_json_text_writes_null_for_nan_and_infinities():
+    import math
+
+    import numpy as np
+
+    from roughdisks.files import json_text
+
+    doc = {"a": [1.5, math.nan, (np.float64(math.inf), -math.inf)], "b": {"c": np.float64("nan")}, "d": "NaN"}
+    assert json.loads(json_text(doc)) == {"a": [1.5, None, [None, None]], "b": {"c": None}, "d": "NaN"}

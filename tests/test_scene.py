@@ -188,3 +188,15 @@ def test_dask_grid_too_large_for_memory_is_written_band_by_band(tmp_path, monkey
     assert banded["results"][0][1]["values"] is None
     assert (tmp_path / "np" / "results.csv").read_text() == (tmp_path / "dask" / "results.csv").read_text()
     assert sorted(p.name for p in (tmp_path / "dask").iterdir()) == ["results.csv", "results.json"]
+
+
+def test_results_json_is_strict(tmp_path):
+    """w' at mu = 0 (no torque) is NaN: results.json holds null, not a bare NaN."""
+    sc = parse_scene({"scene": {"name": "nan", "outputs": ["w_prime", "T21_star"], "model": "exact"},
+                      "material": {"epsilon": [0.8], "mu": [0.0]}, "flow": {"concentration": [0.5]},
+                      "output": {"formats": ["json"]}}, base=tmp_path)
+    run(sc, progress_bar=False, echo=lambda *a: None)
+    text = (sc.out_dir / "results.json").read_text()
+    assert "NaN" not in text
+    (values,) = [m["values"] for m in json.loads(text)["models"].values()]
+    assert values["w_prime"] == [[None]] and values["T21_star"][0][0] > 0

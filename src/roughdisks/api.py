@@ -28,19 +28,19 @@ CO_MAX = math.pi / (2 * math.sqrt(3))
 def _as_float_array(name: str, value) -> np.ndarray:
     """float64 view of a real number or array; ValueError naming ``name`` otherwise.
 
-    Refused: strings, bytes, booleans (also inside a list), complex numbers,
-    None, masked arrays (their mask would be lost: fill them first), and
-    integers too large for a float.
+    Refused: strings, bytes, booleans (also inside a list, also as numpy arrays),
+    complex numbers, None, masked arrays (also inside a list: their mask would be
+    lost; fill them first), and integers too large for a float.
     """
-    if isinstance(value, np.ma.MaskedArray):
-        raise ValueError(f"{name} is a masked array; pass numpy.ma.filled({name}, numpy.nan) so that "
+    if isinstance(value, np.ma.MaskedArray) or (isinstance(value, (list, tuple)) and _holds(value, _is_masked)):
+        raise ValueError(f"{name} is or holds a masked array; pass numpy.ma.filled({name}, numpy.nan) so that "
                          "masked points give NaN")
     try:
         raw = np.asarray(value)
         if raw.dtype.kind not in "iufO":  # rejects strings, bytes, booleans, complex
             raise TypeError
         if raw.dtype.kind == "O" or (raw.dtype.kind in "iuf" and not isinstance(value, np.ndarray)
-                                     and raw.ndim > 0 and _holds_bool(value)):
+                                     and raw.ndim > 0 and _holds(value, _is_bool)):
             if not all(isinstance(x, numbers.Real) and not isinstance(x, (bool, np.bool_))
                        for x in np.asarray(value, dtype=object).ravel()):
                 raise TypeError
@@ -51,11 +51,21 @@ def _as_float_array(name: str, value) -> np.ndarray:
         raise ValueError(f"{name} must be a real number or an array of real numbers; got {value!r}") from None
 
 
-def _holds_bool(value) -> bool:
-    """Whether a (nested) list or tuple holds a boolean, which numpy would turn into 0 or 1."""
-    if isinstance(value, (bool, np.bool_)):
+def _is_bool(value) -> bool:
+    """A boolean (numpy would turn it into 0 or 1), also as a numpy array of booleans."""
+    return isinstance(value, (bool, np.bool_)) or (isinstance(value, np.ndarray) and value.dtype.kind == "b")
+
+
+def _is_masked(value) -> bool:
+    """A masked array (numpy would drop its mask when it sits in a list)."""
+    return isinstance(value, np.ma.MaskedArray)
+
+
+def _holds(value, test) -> bool:
+    """Whether ``value`` or, nested, a list or tuple in it holds an entry passing ``test``."""
+    if test(value):
         return True
-    return isinstance(value, (list, tuple)) and any(_holds_bool(v) for v in value)
+    return isinstance(value, (list, tuple)) and any(_holds(v, test) for v in value)
 
 
 def format_bound(x: float) -> str:
@@ -107,6 +117,11 @@ def _refuse_between(name: str, value, lo: float, hi: float, valid: str) -> None:
 def _real(name: str, value, lo: float, hi: float, lo_open: bool, hi_open: bool, allow_inf: bool = False):
     """``value`` checked as by :func:`_check_range`: a float where it is a Python number in
     the range (the scalar fast path), else a float64 array (NaN allowed)."""
+    if type(value) is int and abs(value) > 2**1023:  # float() may overflow
+        try:
+            float(value)
+        except OverflowError:
+            raise ValueError(f"{name} must be a finite real number; got an integer too large for a float") from None
     if type(value) in _SCALARS and (lo < value if lo_open else lo <= value) and (
             value < hi if hi_open else value <= hi) and (allow_inf or math.isfinite(value)):
         return float(value)
@@ -118,7 +133,10 @@ def _real(name: str, value, lo: float, hi: float, lo_open: bool, hi_open: bool, 
 def _check_Co(Co) -> float:
     if isinstance(Co, bool) or not isinstance(Co, (int, float, np.floating, np.integer)):
         raise ValueError(f"Co must be a real number in (0, {format_bound(CO_MAX)}]; got {Co!r}")
-    Co = float(Co)
+    try:
+        Co = float(Co)
+    except OverflowError:
+        raise ValueError(f"Co must be in (0, {format_bound(CO_MAX)}]; got an integer too large for a float") from None
     if not (0 < Co <= CO_MAX):
         raise ValueError(f"Co must be in (0, {format_bound(CO_MAX)}] (hexagonal packing, pi/(2 sqrt 3)); got {Co!r}")
     return Co
@@ -193,16 +211,17 @@ PRESETS = {"exact_kinetic": ("exact", {"weighting": "flux", "distribution": "max
 _REPORT_CHOICES = {k: values[0] for k, values in CHOICES.items()}
 
 
-def _preset(model: str, choices: dict) -> tuple[str, dict]:
-    """(model, choices) with a named combination expanded; ValueError if a choice given
-    explicitly contradicts it."""
+def _preset(model: str, given: dict) -> tuple[str, dict]:
+    """(model, every closure choice): the report's, then a named combination's, then those
+    ``given``; ValueError if one given contradicts the combination (a choice it does
+    not fix, such as exact_kinetic's rate, is free)."""
     if model not in PRESETS:
-        return model, choices
+        return model, {**_REPORT_CHOICES, **given}
     base, fixed = PRESETS[model]
-    for k, v in choices.items():
-        if v != _REPORT_CHOICES[k] and v != fixed.get(k, _REPORT_CHOICES[k]):
+    for k, v in given.items():
+        if k in fixed and v != fixed[k]:
             raise ValueError(f"model {model!r} fixes {k}={fixed[k]!r}; got {k}={v!r}")
-    return base, {**choices, **fixed}
+    return base, {**_REPORT_CHOICES, **given, **fixed}
 
 
 def _check_choice(name: str, value) -> None:
@@ -269,9 +288,9 @@ def _walton(epsilon, concentration, Co: float, contact, weighting: str, outputs,
 
 
 def evaluate(epsilon, concentration, *, model: str = "paper", Co: float = CO_DEFAULT,
-             outputs=None, backend: str = "numpy", weighting: str = "uniform",
-             mu=math.inf, B=0.0, K=0.5, spins: str = "mean", distribution: str = "constant",
-             rate: str = "free_path") -> Result:
+             outputs=None, backend: str = "numpy", weighting: str | None = None,
+             mu=math.inf, B=0.0, K=0.5, spins: str | None = None, distribution: str | None = None,
+             rate: str | None = None) -> Result:
     """Evaluate the outputs of ``model`` at restitution ``epsilon`` and area concentration.
 
     epsilon: coefficient of restitution, in [0, 1].
@@ -304,18 +323,24 @@ def evaluate(epsilon, concentration, *, model: str = "paper", Co: float = CO_DEF
     the approach speed, Henderson's g0 = (1 - 7C/16)/(1 - C)^2, momentum carried
     across a line by the contact vector's component normal to it; the energy
     balance with the same rate; needs weighting="flux"; model="exact").
+    weighting, spins, distribution, rate: None (the default) is the report's
+    choice, or the one model="exact_kinetic" fixes.
     model="exact_kinetic" names the combination closest to the simulations:
-    exact with weighting="flux", distribution="maxwellian", spins="fluctuating".
+    exact with weighting="flux", distribution="maxwellian", spins="fluctuating"
+    (any of these given otherwise is a ValueError; rate is free).
     Array arguments broadcast against each other like a numpy ufunc.
     """
     # fast path: the report's contact law and closure choices, as plain numbers and names
     report = (type(mu) is float and mu == math.inf and type(B) in _SCALARS and B == 0 and type(K) in _SCALARS
-              and K == 0.5 and spins == "mean" and distribution == "constant" and rate == "free_path"
-              and model not in PRESETS)
+              and K == 0.5 and spins in (None, "mean") and distribution in (None, "constant")
+              and rate in (None, "free_path") and model not in PRESETS)
     contact = None
-    if not report:
-        model, choices = _preset(model, {"weighting": weighting, "spins": spins, "distribution": distribution,
-                                         "rate": rate})
+    if report:
+        weighting = "uniform" if weighting is None else weighting
+    else:
+        given = {k: v for k, v in (("weighting", weighting), ("spins", spins), ("distribution", distribution),
+                                   ("rate", rate)) if v is not None}
+        model, choices = _preset(model, given)
         weighting, spins, distribution, rate = (choices[k] for k in ("weighting", "spins", "distribution", "rate"))
         contact = _contact(model, mu, B, K, spins, distribution, rate, weighting)
     if contact is not None:

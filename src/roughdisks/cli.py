@@ -112,9 +112,9 @@ def cmd_evaluate(args) -> int:
     values = {k: float(v) for k, v in res.items()}
     contact = {"mu": args.mu, "B": args.B, "K": args.K}
     if args.json:
-        print(json.dumps({"model": args.model, "epsilon": args.epsilon, "concentration": args.concentration,
-                          "Co": args.Co, **{k: (v if math.isfinite(v) else str(v)) for k, v in contact.items()},
-                          **{k: (v if math.isfinite(v) else None) for k, v in values.items()}}, indent=2))
+        print(files.json_text({"model": args.model, "epsilon": args.epsilon, "concentration": args.concentration,
+                               "Co": args.Co, **{k: (v if math.isfinite(v) else str(v)) for k, v in contact.items()},
+                               **values}, indent=2))
     else:
         print(f"model {args.model}, epsilon {args.epsilon}, concentration {args.concentration}, Co {args.Co}, "
               f"mu {args.mu:g}, B {args.B:g}, K {args.K:g}")
@@ -184,7 +184,7 @@ def cmd_simulate(args) -> int:
     res = dem.simulate(settings, seeds=args.seeds, progress_bar=not args.no_progress)
     row = {k: res[k] for k in dem.COLUMNS}
     if args.json:
-        print(json.dumps(row, indent=2))
+        print(files.json_text(row, indent=2))
     else:
         for k, v in row.items():
             print(f"  {k:<15} {v:.6g}" if isinstance(v, float) else f"  {k:<15} {v}")
@@ -239,17 +239,18 @@ def build_parser() -> argparse.ArgumentParser:
                    help="friction coefficient, in [0, inf] (default inf; other values need --model exact)")
     e.add_argument("--B", type=_finite, default=0.0, help="slip after / before a sticking contact, in [-1, 1] (default 0)")
     e.add_argument("--K", type=_finite, default=0.5, help="(radius of gyration / radius)^2, in (0, 1] (default 0.5)")
-    e.add_argument("--weighting", default="uniform", help="uniform (default) or flux")
-    e.add_argument("--spins", default="mean", help="mean (default) or fluctuating")
-    e.add_argument("--distribution", default="constant", help="constant (default) or maxwellian")
-    e.add_argument("--rate", default="free_path", help="free_path (default) or enskog (with --weighting flux)")
-    e.add_argument("--json", action="store_true")
+    # the closure choices: None is the model's own (the report's, or what exact_kinetic fixes)
+    e.add_argument("--weighting", help="uniform (default) or flux")
+    e.add_argument("--spins", help="mean (default) or fluctuating")
+    e.add_argument("--distribution", help="constant (default) or maxwellian")
+    e.add_argument("--rate", help="free_path (default) or enskog (with --weighting flux)")
+    e.add_argument("--json", action="store_true", help="print the inputs and outputs as one JSON object")
     e.set_defaults(func=cmd_evaluate)
 
     c = sub.add_parser("coefficients", help="derived coefficients beside the report's printed ones")
     c.add_argument("--model", default="paper", help=f"one of {models} (default paper)")
     fmt = c.add_mutually_exclusive_group()
-    fmt.add_argument("--json", action="store_true")
+    fmt.add_argument("--json", action="store_true", help="print the table as a JSON list")
     fmt.add_argument("--markdown", action="store_true")
     c.set_defaults(func=cmd_coefficients)
 
@@ -258,14 +259,14 @@ def build_parser() -> argparse.ArgumentParser:
     er.set_defaults(func=cmd_errata)
 
     si = sub.add_parser("simulate", help="LAMMPS simulation of one sheared state point (needs the dem extra)")
-    si.add_argument("--epsilon", type=_finite, default=0.8, help="restitution, in (0, 1] (default 0.8)")
+    si.add_argument("--epsilon", type=_finite, default=0.8, help="restitution, in (0, 1) (default 0.8)")
     si.add_argument("--concentration", type=_finite, default=0.5, help="area concentration, in (0, 0.85)")
     si.add_argument("--mu", type=float, default=math.inf, help="friction coefficient, > 0 (default inf)")
     si.add_argument("--B", type=_finite, default=0.0, help="slip ratio of a sticking contact (only 0)")
     si.add_argument("--disks", type=int, default=480, help="number of disks (default 480)")
     si.add_argument("--strain", type=_finite, default=60.0, help="total shear strain (default 60)")
     si.add_argument("--seeds", type=int, default=2, help="independent runs (default 2)")
-    si.add_argument("--json", action="store_true")
+    si.add_argument("--json", action="store_true", help="print the result as one JSON object")
     si.add_argument("--no-progress", action="store_true", help="no progress bar")
     si.set_defaults(func=cmd_simulate)
 
@@ -315,6 +316,8 @@ def _interrupted():
 
 def main(argv: list[str] | None = None) -> int:
     warnings.formatwarning = _one_line_warning
+    if sys.stdout is None:  # started with its standard output closed (>&-)
+        _fail("standard output is closed")
     with files.interrupts_remembered():
         try:
             args = build_parser().parse_args(argv)

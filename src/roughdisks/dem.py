@@ -204,7 +204,10 @@ class Settings:
     frames_strain: float = 1.0  # strain at the end saved as frames (distributions, impacts)
 
     def __post_init__(self):
-        checks = [("epsilon", self.epsilon, 0 < self.epsilon <= 1, "(0, 1]"),
+        # epsilon = 1: no normal damping, and the tangential damping that destroys slip
+        # is LAMMPS' multiple of it (Contact.xt), so the report's contact cannot be built
+        checks = [("epsilon", self.epsilon, 0 < self.epsilon < 1, "(0, 1) (at 1 the contact has no damping, "
+                   "and its tangential damping, which destroys slip, is a multiple of that)"),
                   ("concentration", self.concentration, 0 < self.concentration < 0.85, "(0, 0.85)"),
                   ("mu", self.mu, self.mu > 0, "(0, inf]"),
                   ("disks", self.disks, 16 <= self.disks <= 20000, "[16, 20000]"),

@@ -16,6 +16,8 @@ Files get the permissions the umask gives (``mkstemp`` alone would give 0600).
 Faults are raised as :class:`OutputError` (an OSError) whose message names
 the path and the reason in one line.
 
+:func:`json_text` writes strict JSON (NaN and infinities as null).
+
 An interrupt publishes nothing: within :func:`interrupts_remembered` (the
 command line's) a Ctrl-C is remembered as well as raised, and every
 rename into place first checks for it (:func:`check_interrupt`).  Python
@@ -28,6 +30,8 @@ lands there let ``report --quick`` finish and write its output in 17 of at most
 from __future__ import annotations
 
 import contextlib
+import json
+import math
 import os
 import shutil
 import signal
@@ -37,6 +41,22 @@ import threading
 from pathlib import Path
 
 _INTERRUPTED = threading.Event()
+
+
+def json_text(doc, **kwargs) -> str:
+    """``doc`` as strict JSON (RFC 8259): a NaN or infinite float, which json.dumps would
+    write as a bare NaN or Infinity, becomes null."""
+    return json.dumps(_finite_or_null(doc), allow_nan=False, **kwargs)
+
+
+def _finite_or_null(x):
+    if isinstance(x, float):
+        return x if math.isfinite(x) else None
+    if isinstance(x, dict):
+        return {k: _finite_or_null(v) for k, v in x.items()}
+    if isinstance(x, (list, tuple)):
+        return [_finite_or_null(v) for v in x]
+    return x
 
 
 def _on_interrupt(signum, frame):

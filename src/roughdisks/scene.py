@@ -42,7 +42,6 @@ the same ufunc protocol; not tested here, no GPU) dispatch to themselves.
 from __future__ import annotations
 
 import csv
-import json
 import math
 import tomllib
 import types
@@ -53,7 +52,7 @@ from pathlib import Path
 import numpy as np
 
 from .api import CHOICES, CO_DEFAULT, CO_MAX, format_bound
-from .files import OutputFolder, check_folder, write_file
+from .files import OutputFolder, check_folder, json_text, write_file
 
 DIMENSIONLESS = ("v_prime", "w_prime", "R", "T21_star", "T22_star", "Tr_over_Tt")
 DIMENSIONAL = {"T21": "T21_star", "T22": "T22_star"}
@@ -592,7 +591,7 @@ def _write(scene: Scene, results, progress_bar: bool, echo) -> dict:
                                   "values": None if r["values"] is None else
                                   {o: np.asarray(v).tolist() for o, v in r["values"].items()}}
                               for m, r in results}}
-            write_file(tmp / "results.json", json.dumps(doc, indent=1) + "\n")
+            write_file(tmp / "results.json", json_text(doc, indent=1) + "\n")
             written.append("results.json")
         if "png" in scene.formats and all(r["values"] is not None for _, r in results):
             write_file(tmp / "stresses.png", render=lambda path: _plot(path, scene, results))
