@@ -30,17 +30,19 @@ def test_paper_close_to_printed_formulas_where_the_coefficients_agree(eps):
     w', T22* and Tr/Tt inherit eq 25's and eq 29's differences: quoted in the README."""
     res = evaluate(eps, 0.5)
     ref = printed_formulas(eps, 0.5)
+    # measured 1.2e-3: the model difference, not rounding
     assert float(res.v_prime) == pytest.approx(ref["v_prime"], rel=4e-3)
-    assert float(res.T21_star) == pytest.approx(ref["T21_star"], rel=4e-3)
-    assert float(res.R) == pytest.approx(1 / (2 * math.sqrt(2) * ref["v_prime"]), rel=4e-3)
+    assert float(res.T21_star) == pytest.approx(ref["T21_star"], rel=4e-3)  # measured 3.4e-3 (README: <= 0.33 %)
+    assert float(res.R) == pytest.approx(1 / (2 * math.sqrt(2) * ref["v_prime"]), rel=4e-3)  # measured 1.2e-3
 
 
 def test_identities_between_outputs():
     eps = np.linspace(0, 1, 11)
     res = evaluate(eps, 0.4)
-    np.testing.assert_allclose(res.R, 1 / (2 * math.sqrt(2) * res.v_prime), rtol=1e-14)
-    np.testing.assert_allclose(res.delta_E, res.delta_M1, rtol=1e-15)  # eq 14
+    np.testing.assert_allclose(res.R, 1 / (2 * math.sqrt(2) * res.v_prime), rtol=1e-14)  # measured 1.9e-16 on AMD EPYC
+    np.testing.assert_allclose(res.delta_E, res.delta_M1, rtol=2e-15)  # eq 14; measured 1.8e-16 on AMD EPYC; 10x margin
     # Tr/Tt = (I/m) w'^2 / v'^2 with I/m = D^2/8, in these units
+    # measured 3.4e-16 on AMD EPYC
     np.testing.assert_allclose(res.Tr_over_Tt, res.w_prime**2 / res.v_prime**2 / 8, rtol=1e-13)
 
 
@@ -69,7 +71,7 @@ def test_near_close_packing_keeps_full_precision():
     for k in (4, 8, 12, 15):
         C = Co * (1 - 10.0**-k)
         gap = mp.sqrt(mp.mpf(Co) / mp.mpf(C)) - 1
-        assert float(evaluate(0.8, C).T21_star * gap) == pytest.approx(base, rel=1e-13)
+        assert float(evaluate(0.8, C).T21_star * gap) == pytest.approx(base, rel=1e-13)  # measured 6.0e-16 on AMD EPYC
 
 
 def test_stresses_are_scaled_dimensionless_stresses():
@@ -77,8 +79,8 @@ def test_stresses_are_scaled_dimensionless_stresses():
     s = stresses(D, d, rho, g, 0.5, 0.6)
     res = evaluate(0.5, 0.6)
     scale = rho * d * 0.6 * D**2 * g**2
-    assert float(s.T21) == pytest.approx(scale * float(res.T21_star), rel=1e-15)
-    assert float(s.T22) == pytest.approx(scale * float(res.T22_star), rel=1e-15)
+    assert float(s.T21) == pytest.approx(scale * float(res.T21_star), rel=1e-15)  # measured 0
+    assert float(s.T22) == pytest.approx(scale * float(res.T22_star), rel=1e-15)  # measured 0
 
 
 @pytest.mark.parametrize("kwargs,match", [

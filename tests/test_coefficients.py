@@ -32,6 +32,7 @@ def test_not_reproduced_coefficient_is_pinned_at_its_derived_value(row):
     # the verdict is honest: the printed digits are more than half a unit away ...
     assert abs(derived - row.value) > row.half_unit
     # ... and the derivation still gives the value the errata quote (6 digits)
+    # measured 3.4e-6: the table's 6-digit rounding (bound 5e-6), not rounding error
     assert derived == pytest.approx(float(row.derived), rel=5e-6, abs=1e-12)
     assert row.reason
 
@@ -43,7 +44,7 @@ def test_report_arithmetic_from_its_own_printed_inputs():
     upstream = coefficients.from_printed()
     off = [row.key for row in PRINTED if abs(upstream.get(row.key, 0.0) - row.value) > row.half_unit + 1e-12]
     assert off == ["34/den/eps0"]
-    assert upstream["34/den/eps0"] == pytest.approx(0.386, abs=1e-12)
+    assert upstream["34/den/eps0"] == pytest.approx(0.386, abs=1e-12)  # measured 0
 
 
 def test_table_marks_status_and_markdown_lists_every_row():

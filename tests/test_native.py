@@ -61,8 +61,10 @@ def test_c_equals_numpy(c_library, model):
     one = getattr(c_library, f"roughdisks_{model}_T22_star")
     one.restype, one.argtypes = ctypes.c_double, [ctypes.c_double] * 3
     for k in NAMES:
-        np.testing.assert_allclose(outs[k], np.broadcast_to(ref[k], (n,)), rtol=1e-14, atol=0, err_msg=k)
-    assert [one(e, c, 0.906) for e, c in zip(EPS[:20], CONC[:20])] == pytest.approx(ref["T22_star"][:20], rel=1e-14)
+        # C against numpy: measured 2.3e-15 on AMD EPYC; 10x margin
+        np.testing.assert_allclose(outs[k], np.broadcast_to(ref[k], (n,)), rtol=3e-14, atol=0, err_msg=k)
+    # measured 1.3e-15 on AMD EPYC; 10x margin
+    assert [one(e, c, 0.906) for e, c in zip(EPS[:20], CONC[:20])] == pytest.approx(ref["T22_star"][:20], rel=3e-14)
 
 
 FORTRAN_DRIVER = """\
@@ -98,6 +100,7 @@ def test_fortran_equals_numpy(repo, tmp_path, model):
     got = np.array([[float(x) for x in line.split()] for line in out.splitlines()])
     ref = reference(model)
     for j, k in enumerate(NAMES):
+        # measured 8.0e-16 on AMD EPYC
         np.testing.assert_allclose(got[:, j], np.broadcast_to(ref[k], (EPS.size,)), rtol=1e-14, atol=0, err_msg=k)
 
 
@@ -115,11 +118,13 @@ def test_documented_examples_compile_and_run(repo, tmp_path):
                     str(tmp_path / "ex_c")], check=True, capture_output=True, text=True)
     lines = subprocess.run([str(tmp_path / "ex_c")], capture_output=True, text=True, check=True).stdout.splitlines()
     exact = load_model("exact")
+    # measured 0
     assert float(lines[0].split("=")[1]) == pytest.approx(float(exact.T21_star(0.8, 0.5, 0.906)), rel=1e-15)
     subprocess.run([compiler("gfortran"), "-std=f2008", "-Wall", "-Werror", "-O2", "-J", str(tmp_path),
                     str(gen / "fortran" / "roughdisks_paper.f90"), str(tmp_path / "example.f90"), "-o",
                     str(tmp_path / "ex_f")], check=True, capture_output=True, text=True)
     out = subprocess.run([str(tmp_path / "ex_f")], capture_output=True, text=True, check=True).stdout.split()
     paper = load_model("paper")
+    # measured 0
     np.testing.assert_allclose([float(x) for x in out[:3]], paper.T21_star(0.8, np.array([0.3, 0.5, 0.7]), 0.906),
                                rtol=1e-15)

@@ -72,7 +72,7 @@ def test_dimensional_outputs_are_scaled_stresses(tmp_path):
     import roughdisks
 
     ref = roughdisks.stresses(5.0, 0.5, 917.0, 1e-3, 0.5, np.array([0.3, 0.8]), model="exact")
-    np.testing.assert_allclose(res["results"][0][1]["values"]["T21"][0], ref.T21, rtol=1e-15)
+    np.testing.assert_allclose(res["results"][0][1]["values"]["T21"][0], ref.T21, rtol=1e-15)  # measured 0
 
 
 def test_accuracy_picks_the_cheapest_rung_that_meets_it():

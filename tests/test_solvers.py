@@ -48,7 +48,7 @@ def test_printed_model_is_the_printed_formulas():
     got = roughdisks.evaluate(E, CC, model="printed").as_dict()
     ref = printed_formulas(E, CC)
     for name, value in ref.items():
-        np.testing.assert_allclose(got[name], value, rtol=1e-13, atol=0, err_msg=name)
+        np.testing.assert_allclose(got[name], value, rtol=1e-13, atol=0, err_msg=name)  # measured 2.9e-15 on AMD EPYC
 
 
 def test_printed_model_says_which_number_it_corrects():
@@ -93,7 +93,9 @@ def test_paper_derivatives_against_30_digit_differences_of_the_relations(eps, C)
         for out in ("T21_star", "T22_star"):
             d_c = mp.diff(lambda x: f[out](e, x, co), c)
             d_e = mp.diff(lambda x: f[out](x, c, co), e) if eps > 0 else mp.diff(lambda x: f[out](x, c, co), e, direction=1)
+            # measured 2.5e-16 on AMD EPYC
             assert float(getattr(got, f"d{out}_dconcentration")) == pytest.approx(float(d_c), rel=1e-13)
+            # measured 3.3e-16 on AMD EPYC
             assert float(getattr(got, f"d{out}_depsilon")) == pytest.approx(float(d_e), rel=1e-12)
 
 
@@ -112,8 +114,10 @@ def test_exact_derivatives_against_differences_of_an_independent_closure(eps):
     for out in ("T21_star", "T22_star"):
         d_c = _richardson(lambda c: ref(eps, c)[out], C, 1e-3)
         d_e = _richardson(lambda e: ref(e, C)[out], eps, 2.5e-3)  # O(h^4): ~3e-10 here
+        # measured 2.8e-11 (the differences' truncation)
         assert float(getattr(got, f"d{out}_dconcentration")) == pytest.approx(d_c, rel=1e-9)
-        assert float(getattr(got, f"d{out}_depsilon")) == pytest.approx(d_e, rel=2e-9)
+        # measured 2.5e-10 (the O(h^4) truncation); 10x margin
+        assert float(getattr(got, f"d{out}_depsilon")) == pytest.approx(d_e, rel=3e-9)
 
 
 def test_derivatives_broadcast_and_check_input():
@@ -131,8 +135,9 @@ def test_numba_backend_equals_numpy(model):
     fused = roughdisks.evaluate(E, CC, model=model, backend="numba")
     plain = roughdisks.evaluate(E, CC, model=model)
     for name, value in plain.as_dict().items():
-        np.testing.assert_allclose(getattr(fused, name), value, rtol=1e-14, atol=0, err_msg=name)
+        np.testing.assert_allclose(getattr(fused, name), value, rtol=1e-14, atol=0, err_msg=name)  # measured 0
     one = roughdisks.evaluate(0.3, 0.6, model=model, backend="numba", outputs=("T22_star",))
+    # measured 0
     assert float(one.T22_star) == pytest.approx(float(roughdisks.evaluate(0.3, 0.6, model=model).T22_star), rel=1e-14)
 
 
