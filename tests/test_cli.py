@@ -93,3 +93,13 @@ def test_json_text_writes_null_for_nan_and_infinities():
 
     doc = {"a": [1.5, math.nan, (np.float64(math.inf), -math.inf)], "b": {"c": np.float64("nan")}, "d": "NaN"}
     assert json.loads(json_text(doc)) == {"a": [1.5, None, [None, None]], "b": {"c": None}, "d": "NaN"}
+
+
+def test_version(tmp_path, repo):
+    import tomllib
+
+    from roughdisks import __version__
+
+    out = run("--version", cwd=tmp_path)
+    assert (out.returncode, out.stdout) == (0, f"roughdisks {__version__}\n")
+    assert tomllib.loads((repo / "pyproject.toml").read_text())["project"]["version"] == __version__

@@ -162,4 +162,5 @@ def test_without_numba_the_error_names_the_extra():
     code = ("import sys; sys.modules['numba'] = None\nimport roughdisks\n"
             "try:\n    roughdisks.evaluate(0.5, 0.5, backend='numba')\nexcept ValueError as e:\n    print(e)")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout
-    assert out.strip() == 'backend="numba" needs numba: pip install "roughdisks[numba]" (the numba extra)'
+    # from a checkout (roughdisks is not on an index): pip install ".[numba]"
+    assert out.strip() == 'backend="numba" needs numba: pip install ".[numba]" in a checkout of roughdisks (the numba extra)'

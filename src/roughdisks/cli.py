@@ -213,6 +213,9 @@ def build_parser() -> argparse.ArgumentParser:
     models = ", ".join(available_models())
     p = _Parser(prog="roughdisks", description="Derive, audit and evaluate the Shen & Hopkins constitutive "
                                                 "relations of rapid granular flow of rough disks.")
+    from . import __version__
+
+    p.add_argument("--version", action="version", version=f"roughdisks {__version__}")
     sub = p.add_subparsers(dest="command", required=True, parser_class=_Parser)
 
     ru = sub.add_parser("run", help="run a scene (TOML); without one, the built-in report comparison")

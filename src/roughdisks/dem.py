@@ -2,7 +2,7 @@
 
 ``roughdisks simulate`` runs one state point; ``roughdisks validate`` the
 whole committed dataset (``docs/validation/``).  LAMMPS comes from the
-optional extra ``dem`` (``pip install "roughdisks[dem]"``, the PyPI wheel of
+optional extra ``dem`` (``pip install ".[dem]"`` in a checkout, the PyPI wheel of
 LAMMPS with MPICH); its ``lmp`` executable is run as a subprocess on input
 scripts written from the templates ``data/shear.in`` and ``data/collision.in``.
 
@@ -69,12 +69,13 @@ def lmp_executable() -> str:
     if own:
         if not (Path(own).is_file() and os.access(own, os.X_OK)):
             raise SimulationError(f"ROUGHDISKS_LMP={own} is not an executable; unset it to use the dem extra's "
-                                  'LAMMPS (pip install "roughdisks[dem]")')
+                                  'LAMMPS (pip install ".[dem]" in a checkout of roughdisks)')
         return own
     here = Path(sys.executable).parent / "lmp"
     found = str(here) if here.exists() else shutil.which("lmp")
     if not found:
-        raise SimulationError('LAMMPS is not installed: pip install "roughdisks[dem]" (the dem extra)')
+        raise SimulationError('LAMMPS is not installed: pip install ".[dem]" in a checkout of roughdisks '
+                              "(the dem extra)")
     return found
 
 

@@ -117,7 +117,8 @@ def numba_kernel(model: str, outputs: tuple[str, ...]):
     try:
         import numba  # noqa: F401
     except ImportError:
-        raise ValueError('backend="numba" needs numba: pip install "roughdisks[numba]" (the numba extra)') from None
+        raise ValueError('backend="numba" needs numba: pip install ".[numba]" in a checkout of roughdisks '
+                         "(the numba extra)") from None
     source = numba_source(model, outputs)
     digest = hashlib.sha256(source.encode()).hexdigest()[:16]
     folder = _kernel_folder()
