@@ -210,6 +210,12 @@ def parse_scene(data: dict, where: str = "scene", base: Path | None = None) -> S
                 raise _fail(where, f"scene.{key}", f"one of {', '.join(map(repr, allowed))}", sc[key])
             if sc[key] != allowed[0]:
                 choices[key] = sc[key]
+    from .api import PRESETS
+
+    for m in models:  # a named combination's choices given otherwise (the report's too)
+        for key, value in PRESETS.get(m, ("", {}))[1].items():
+            if key in sc and sc[key] != value:
+                raise _fail(where, f"scene.{key}", f"{value!r} with model {m!r}, which fixes it", sc[key])
     contact = _contact(where, mat, models, out.get("chunks"), choices)
 
     dims = {}
