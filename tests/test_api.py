@@ -30,17 +30,19 @@ def test_paper_close_to_printed_formulas_where_the_coefficients_agree(eps):
     w', T22* and Tr/Tt inherit eq 25's and eq 29's differences: quoted in the README."""
     res = evaluate(eps, 0.5)
     ref = printed_formulas(eps, 0.5)
+    # measured 1.2e-3: the model difference, not rounding
     assert float(res.v_prime) == pytest.approx(ref["v_prime"], rel=4e-3)
-    assert float(res.T21_star) == pytest.approx(ref["T21_star"], rel=4e-3)
-    assert float(res.R) == pytest.approx(1 / (2 * math.sqrt(2) * ref["v_prime"]), rel=4e-3)
+    assert float(res.T21_star) == pytest.approx(ref["T21_star"], rel=4e-3)  # measured 3.4e-3 (README: <= 0.33 %)
+    assert float(res.R) == pytest.approx(1 / (2 * math.sqrt(2) * ref["v_prime"]), rel=4e-3)  # measured 1.2e-3
 
 
 def test_identities_between_outputs():
     eps = np.linspace(0, 1, 11)
     res = evaluate(eps, 0.4)
-    np.testing.assert_allclose(res.R, 1 / (2 * math.sqrt(2) * res.v_prime), rtol=1e-14)
-    np.testing.assert_allclose(res.delta_E, res.delta_M1, rtol=1e-15)  # eq 14
+    np.testing.assert_allclose(res.R, 1 / (2 * math.sqrt(2) * res.v_prime), rtol=1e-14)  # measured 1.9e-16 on AMD EPYC
+    np.testing.assert_allclose(res.delta_E, res.delta_M1, rtol=2e-15)  # eq 14; measured 1.8e-16 on AMD EPYC; 10x margin
     # Tr/Tt = (I/m) w'^2 / v'^2 with I/m = D^2/8, in these units
+    # measured 3.4e-16 on AMD EPYC
     np.testing.assert_allclose(res.Tr_over_Tt, res.w_prime**2 / res.v_prime**2 / 8, rtol=1e-13)
 
 
@@ -69,7 +71,7 @@ def test_near_close_packing_keeps_full_precision():
     for k in (4, 8, 12, 15):
         C = Co * (1 - 10.0**-k)
         gap = mp.sqrt(mp.mpf(Co) / mp.mpf(C)) - 1
-        assert float(evaluate(0.8, C).T21_star * gap) == pytest.approx(base, rel=1e-13)
+        assert float(evaluate(0.8, C).T21_star * gap) == pytest.approx(base, rel=1e-13)  # measured 6.0e-16 on AMD EPYC
 
 
 def test_stresses_are_scaled_dimensionless_stresses():
@@ -77,8 +79,8 @@ def test_stresses_are_scaled_dimensionless_stresses():
     s = stresses(D, d, rho, g, 0.5, 0.6)
     res = evaluate(0.5, 0.6)
     scale = rho * d * 0.6 * D**2 * g**2
-    assert float(s.T21) == pytest.approx(scale * float(res.T21_star), rel=1e-15)
-    assert float(s.T22) == pytest.approx(scale * float(res.T22_star), rel=1e-15)
+    assert float(s.T21) == pytest.approx(scale * float(res.T21_star), rel=1e-15)  # measured 0
+    assert float(s.T22) == pytest.approx(scale * float(res.T22_star), rel=1e-15)  # measured 0
 
 
 @pytest.mark.parametrize("kwargs,match", [
@@ -90,6 +92,25 @@ def test_stresses_are_scaled_dimensionless_stresses():
     (dict(epsilon=0.5, concentration=0.5, model="nope"), r"model must be one of paper, maclaurin5, .*, exact, printed, exact_flux; got 'nope'"),
     (dict(epsilon="abc", concentration=0.5), r"epsilon must be a real number"),
     (dict(epsilon=[0.5, 0.7, 2.0], concentration=0.5), r"got 2.0 at index \(2,\)"),
+    # issue 28: an integer beyond float range was an OverflowError
+    (dict(epsilon=0.8, concentration=0.5, model="exact", mu=10**400),
+     r"^mu must be a finite real number; got an integer too large for a float$"),
+    (dict(epsilon=0.8, concentration=0.5, Co=10**400),
+     r"^Co must be in \(0, 0.9068996821171089\]; got an integer too large for a float$"),
+    (dict(epsilon=10**400, concentration=0.5), r"^epsilon must be a finite real number; got an integer too large"),
+    # issue 28: a masked array in a list lost its mask, a numpy boolean in a list was taken as 1.0
+    (dict(epsilon=[np.ma.array([0.3, 0.5], mask=[0, 1])], concentration=0.5),
+     r"^epsilon is or holds a masked array; pass numpy.ma.filled"),
+    (dict(epsilon=0.5, concentration=[0.3, (np.ma.array(0.5, mask=True),)]), r"^concentration is or holds a masked"),
+    (dict(epsilon=[np.array(True), 0.5], concentration=0.5), r"^epsilon must be a real number or an array of real"),
+    (dict(epsilon=[[np.array([True, False])], [[0.2, 0.3]]], concentration=0.5), r"^epsilon must be a real number"),
+    # issue 28: exact_kinetic ignored contradicting choices given explicitly
+    (dict(epsilon=0.8, concentration=0.5, model="exact_kinetic", spins="mean"),
+     r"^model 'exact_kinetic' fixes spins='fluctuating'; got spins='mean'$"),
+    (dict(epsilon=0.8, concentration=0.5, model="exact_kinetic", weighting="uniform"),
+     r"^model 'exact_kinetic' fixes weighting='flux'; got weighting='uniform'$"),
+    (dict(epsilon=0.8, concentration=0.5, model="exact_kinetic", distribution="constant"),
+     r"^model 'exact_kinetic' fixes distribution='maxwellian'; got distribution='constant'$"),
 ])
 def test_bad_input_names_parameter_and_range(kwargs, match):
     with pytest.raises(ValueError, match=match):
@@ -115,3 +136,13 @@ def test_public_names():
     assert {"exact", "printed", "exact_flux"} <= set(roughdisks.available_models())
     for name in ("v_prime", "w_prime", "R", "T21_star", "T22_star", "Tr_over_Tt"):
         assert hasattr(evaluate(0.5, 0.5), name)
+
+
+def test_exact_kinetic_leaves_the_rate_free():
+    """exact_kinetic fixes weighting, distribution and spins, not the rate: rate="enskog"
+    (a KeyError before) is the spelled-out combination with Enskog's rate."""
+    spelled = evaluate(0.8, 0.5, model="exact", weighting="flux", distribution="maxwellian", spins="fluctuating",
+                       rate="enskog")
+    named = evaluate(0.8, 0.5, model="exact_kinetic", rate="enskog", spins="fluctuating")
+    assert named == spelled
+    assert named.T21_star != evaluate(0.8, 0.5, model="exact_kinetic").T21_star

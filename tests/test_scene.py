@@ -72,7 +72,7 @@ def test_dimensional_outputs_are_scaled_stresses(tmp_path):
     import roughdisks
 
     ref = roughdisks.stresses(5.0, 0.5, 917.0, 1e-3, 0.5, np.array([0.3, 0.8]), model="exact")
-    np.testing.assert_allclose(res["results"][0][1]["values"]["T21"][0], ref.T21, rtol=1e-15)
+    np.testing.assert_allclose(res["results"][0][1]["values"]["T21"][0], ref.T21, rtol=1e-15)  # measured 0
 
 
 def test_accuracy_picks_the_cheapest_rung_that_meets_it():
@@ -188,3 +188,27 @@ def test_dask_grid_too_large_for_memory_is_written_band_by_band(tmp_path, monkey
     assert banded["results"][0][1]["values"] is None
     assert (tmp_path / "np" / "results.csv").read_text() == (tmp_path / "dask" / "results.csv").read_text()
     assert sorted(p.name for p in (tmp_path / "dask").iterdir()) == ["results.csv", "results.json"]
+
+
+def test_results_json_is_strict(tmp_path):
+    """w' at mu = 0 (no torque) is NaN: results.json holds null, not a bare NaN."""
+    sc = parse_scene({"scene": {"name": "nan", "outputs": ["w_prime", "T21_star"], "model": "exact"},
+                      "material": {"epsilon": [0.8], "mu": [0.0]}, "flow": {"concentration": [0.5]},
+                      "output": {"formats": ["json"]}}, base=tmp_path)
+    run(sc, progress_bar=False, echo=lambda *a: None)
+    text = (sc.out_dir / "results.json").read_text()
+    assert "NaN" not in text
+    (values,) = [m["values"] for m in json.loads(text)["models"].values()]
+    assert values["w_prime"] == [[None]] and values["T21_star"][0][0] > 0
+
+
+def test_exact_kinetic_refuses_a_contradicting_choice_and_takes_the_rate():
+    """exact_kinetic fixes spins='fluctuating': spins = "mean" (the report's value) was
+    silently dropped; the rate it leaves free (rate = "enskog": a KeyError before)."""
+    data = {"scene": {"outputs": ["T21_star"], "model": "exact_kinetic", "spins": "mean"},
+            "material": {"epsilon": 0.8}, "flow": {"concentration": [0.5]}}
+    with pytest.raises(SceneError, match=r"scene.spins: expected 'fluctuating' with model 'exact_kinetic', which "
+                                         r"fixes it; got 'mean'"):
+        parse_scene(data, "test.toml")
+    data["scene"] = {"outputs": ["T21_star"], "model": "exact_kinetic", "rate": "enskog"}
+    assert parse_scene(data, "test.toml").choices == {"rate": "enskog"}

@@ -2,7 +2,7 @@
 
 ``roughdisks simulate`` runs one state point; ``roughdisks validate`` the
 whole committed dataset (``docs/validation/``).  LAMMPS comes from the
-optional extra ``dem`` (``pip install "roughdisks[dem]"``, the PyPI wheel of
+optional extra ``dem`` (``pip install ".[dem]"`` in a checkout, the PyPI wheel of
 LAMMPS with MPICH); its ``lmp`` executable is run as a subprocess on input
 scripts written from the templates ``data/shear.in`` and ``data/collision.in``.
 
@@ -69,12 +69,13 @@ def lmp_executable() -> str:
     if own:
         if not (Path(own).is_file() and os.access(own, os.X_OK)):
             raise SimulationError(f"ROUGHDISKS_LMP={own} is not an executable; unset it to use the dem extra's "
-                                  'LAMMPS (pip install "roughdisks[dem]")')
+                                  'LAMMPS (pip install ".[dem]" in a checkout of roughdisks)')
         return own
     here = Path(sys.executable).parent / "lmp"
     found = str(here) if here.exists() else shutil.which("lmp")
     if not found:
-        raise SimulationError('LAMMPS is not installed: pip install "roughdisks[dem]" (the dem extra)')
+        raise SimulationError('LAMMPS is not installed: pip install ".[dem]" in a checkout of roughdisks '
+                              "(the dem extra)")
     return found
 
 
@@ -204,7 +205,10 @@ class Settings:
     frames_strain: float = 1.0  # strain at the end saved as frames (distributions, impacts)
 
     def __post_init__(self):
-        checks = [("epsilon", self.epsilon, 0 < self.epsilon <= 1, "(0, 1]"),
+        # epsilon = 1: no normal damping, and the tangential damping that destroys slip
+        # is LAMMPS' multiple of it (Contact.xt), so the report's contact cannot be built
+        checks = [("epsilon", self.epsilon, 0 < self.epsilon < 1, "(0, 1) (at 1 the contact has no damping, "
+                   "and its tangential damping, which destroys slip, is a multiple of that)"),
                   ("concentration", self.concentration, 0 < self.concentration < 0.85, "(0, 0.85)"),
                   ("mu", self.mu, self.mu > 0, "(0, inf]"),
                   ("disks", self.disks, 16 <= self.disks <= 20000, "[16, 20000]"),
