@@ -89,7 +89,7 @@ def test_stresses_are_scaled_dimensionless_stresses():
     (dict(epsilon=0.5, concentration=0.0), r"concentration must be in \(0, 0.906\)"),
     (dict(epsilon=0.5, concentration=0.95), r"concentration must be in \(0, 0.906\)"),
     (dict(epsilon=0.5, concentration=0.5, Co=1.0), r"Co must be in \(0, 0.9068996821171089\]"),
-    (dict(epsilon=0.5, concentration=0.5, model="nope"), r"model must be one of paper, maclaurin5, .*, exact, printed, exact_flux; got 'nope'"),
+    (dict(epsilon=0.5, concentration=0.5, model="nope"), r"model must be one of paper, maclaurin5, .*, exact, printed, exact_flux, exact_flux_maxwellian, kinetic; got 'nope'"),
     (dict(epsilon="abc", concentration=0.5), r"epsilon must be a real number"),
     (dict(epsilon=[0.5, 0.7, 2.0], concentration=0.5), r"got 2.0 at index \(2,\)"),
     # issue 28: an integer beyond float range was an OverflowError
@@ -104,13 +104,13 @@ def test_stresses_are_scaled_dimensionless_stresses():
     (dict(epsilon=0.5, concentration=[0.3, (np.ma.array(0.5, mask=True),)]), r"^concentration is or holds a masked"),
     (dict(epsilon=[np.array(True), 0.5], concentration=0.5), r"^epsilon must be a real number or an array of real"),
     (dict(epsilon=[[np.array([True, False])], [[0.2, 0.3]]], concentration=0.5), r"^epsilon must be a real number"),
-    # issue 28: exact_kinetic ignored contradicting choices given explicitly
-    (dict(epsilon=0.8, concentration=0.5, model="exact_kinetic", spins="mean"),
-     r"^model 'exact_kinetic' fixes spins='fluctuating'; got spins='mean'$"),
-    (dict(epsilon=0.8, concentration=0.5, model="exact_kinetic", weighting="uniform"),
-     r"^model 'exact_kinetic' fixes weighting='flux'; got weighting='uniform'$"),
-    (dict(epsilon=0.8, concentration=0.5, model="exact_kinetic", distribution="constant"),
-     r"^model 'exact_kinetic' fixes distribution='maxwellian'; got distribution='constant'$"),
+    # issue 28: exact_flux_maxwellian ignored contradicting choices given explicitly
+    (dict(epsilon=0.8, concentration=0.5, model="exact_flux_maxwellian", spins="mean"),
+     r"^model 'exact_flux_maxwellian' fixes spins='fluctuating'; got spins='mean'$"),
+    (dict(epsilon=0.8, concentration=0.5, model="exact_flux_maxwellian", weighting="uniform"),
+     r"^model 'exact_flux_maxwellian' fixes weighting='flux'; got weighting='uniform'$"),
+    (dict(epsilon=0.8, concentration=0.5, model="exact_flux_maxwellian", distribution="constant"),
+     r"^model 'exact_flux_maxwellian' fixes distribution='maxwellian'; got distribution='constant'$"),
 ])
 def test_bad_input_names_parameter_and_range(kwargs, match):
     with pytest.raises(ValueError, match=match):
@@ -138,11 +138,11 @@ def test_public_names():
         assert hasattr(evaluate(0.5, 0.5), name)
 
 
-def test_exact_kinetic_leaves_the_rate_free():
-    """exact_kinetic fixes weighting, distribution and spins, not the rate: rate="enskog"
+def test_exact_flux_maxwellian_leaves_the_rate_free():
+    """exact_flux_maxwellian fixes weighting, distribution and spins, not the rate: rate="enskog"
     (a KeyError before) is the spelled-out combination with Enskog's rate."""
     spelled = evaluate(0.8, 0.5, model="exact", weighting="flux", distribution="maxwellian", spins="fluctuating",
                        rate="enskog")
-    named = evaluate(0.8, 0.5, model="exact_kinetic", rate="enskog", spins="fluctuating")
+    named = evaluate(0.8, 0.5, model="exact_flux_maxwellian", rate="enskog", spins="fluctuating")
     assert named == spelled
-    assert named.T21_star != evaluate(0.8, 0.5, model="exact_kinetic").T21_star
+    assert named.T21_star != evaluate(0.8, 0.5, model="exact_flux_maxwellian").T21_star

@@ -30,7 +30,7 @@ def test_evaluate_json_matches_api(tmp_path):
     (["coefficients", "--model", "nope"], "model must be one of paper"),
     (["frobnicate"], "invalid choice"),
     # issue 28: each of these was a traceback
-    (["evaluate", "--model", "exact_kinetic", "--spins", "mean"], "model 'exact_kinetic' fixes spins='fluctuating'"),
+    (["evaluate", "--model", "exact_flux_maxwellian", "--spins", "mean"], "model 'exact_flux_maxwellian' fixes spins='fluctuating'"),
     (["evaluate", "--model", "exact", "--mu", "1e-7"], "mu must be 0 or in [1e-06, inf]; got 1e-07"),
     (["simulate", "--epsilon", "1"], "epsilon must be in (0, 1) (at 1 the contact has no damping"),
 ])
@@ -73,13 +73,13 @@ def test_closed_stdout_is_one_line_exit_2(tmp_path):
 
 def test_json_is_strict(tmp_path):
     """NaN (w' at mu = 0: no torque) is null, never a bare NaN (json.loads would accept
-    that; a strict parser does not); --model exact_kinetic --rate enskog runs (a KeyError
+    that; a strict parser does not); --model exact_flux_maxwellian --rate enskog runs (a KeyError
     before)."""
     out = run("evaluate", "--model", "exact", "--mu", "0", "--json", cwd=tmp_path)
     assert out.returncode == 0, out.stderr
     assert "NaN" not in out.stdout
     assert json.loads(out.stdout)["w_prime"] is None
-    out = run("evaluate", "--model", "exact_kinetic", "--rate", "enskog", "--json", cwd=tmp_path)
+    out = run("evaluate", "--model", "exact_flux_maxwellian", "--rate", "enskog", "--json", cwd=tmp_path)
     assert out.returncode == 0, out.stderr
     assert json.loads(out.stdout)["T21_star"] > 0
 

@@ -119,4 +119,4 @@ def test_validation_document_quotes_the_current_dataset(repo):
     assert walton == validation.ratio_table([r for r in rows if r["mu"] < 1e6], "exact", at_mu=True)
     kinetic = doc.split("kinetic friction ratio table: written", 1)[1].split("-->\n", 1)[1].split(
         "<!-- end of kinetic friction ratio table -->")[0]
-    assert kinetic == validation.ratio_table([r for r in rows if r["mu"] < 1e6], "exact_kinetic", at_mu=True)
+    assert kinetic == validation.ratio_table([r for r in rows if r["mu"] < 1e6], "exact_flux_maxwellian", at_mu=True)

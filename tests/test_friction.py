@@ -474,15 +474,15 @@ def test_bad_distribution_names_the_choice(kw, message):
     assert message in str(err.value)
 
 
-def test_exact_kinetic_is_the_named_closest_combination():
-    named = roughdisks.evaluate(EPS, 0.5, model="exact_kinetic")
+def test_exact_flux_maxwellian_is_the_named_closest_combination():
+    named = roughdisks.evaluate(EPS, 0.5, model="exact_flux_maxwellian")
     spelled = roughdisks.evaluate(EPS, 0.5, model="exact", weighting="flux", distribution="maxwellian",
                                   spins="fluctuating")
     for k in OUTPUTS:
         np.testing.assert_array_equal(getattr(named, k), getattr(spelled, k))
     # the report's value is the default, so it cannot contradict; any other value does
-    with pytest.raises(ValueError, match="model 'exact_kinetic' fixes distribution='maxwellian'; got distribution='x'"):
-        roughdisks.evaluate(0.8, 0.5, model="exact_kinetic", distribution="x")
+    with pytest.raises(ValueError, match="model 'exact_flux_maxwellian' fixes distribution='maxwellian'; got distribution='x'"):
+        roughdisks.evaluate(0.8, 0.5, model="exact_flux_maxwellian", distribution="x")
 
 
 def test_scene_closure_choices(tmp_path):
@@ -498,17 +498,17 @@ def test_scene_closure_choices(tmp_path):
     ref = roughdisks.evaluate(float(row["epsilon"]), float(row["concentration"]), model="exact", weighting="flux",
                               distribution="maxwellian")
     assert float(row["T21_star"]) == pytest.approx(float(ref.T21_star), rel=1e-12)
-    assert parse_scene(_scene({}, model="exact_kinetic")).contact == ((math.inf, 0.0, 0.5),)
-    kinetic = parse_scene(_scene({"mu": [0.1]}, model="exact_kinetic", name="kinetic"), base=tmp_path)
+    assert parse_scene(_scene({}, model="exact_flux_maxwellian")).contact == ((math.inf, 0.0, 0.5),)
+    kinetic = parse_scene(_scene({"mu": [0.1]}, model="exact_flux_maxwellian", name="kinetic"), base=tmp_path)
     run(kinetic, progress_bar=False, echo=lambda *a: None)  # the Maxwellian at finite mu, through a scene
     with open(kinetic.out_dir / "results.csv", encoding="utf-8") as fh:
         row = next(csv.DictReader(fh))
-    assert row["model"] == "exact_kinetic(mu=0.1,B=0,K=0.5)"
-    ref = roughdisks.evaluate(float(row["epsilon"]), float(row["concentration"]), model="exact_kinetic", mu=0.1)
+    assert row["model"] == "exact_flux_maxwellian(mu=0.1,B=0,K=0.5)"
+    ref = roughdisks.evaluate(float(row["epsilon"]), float(row["concentration"]), model="exact_flux_maxwellian", mu=0.1)
     assert float(row["T21_star"]) == pytest.approx(float(ref.T21_star), rel=1e-12)
     with pytest.raises(SceneError, match="scene.spins: expected one of 'mean', 'fluctuating'"):
         parse_scene(_scene({}, spins="random"))
-    with pytest.raises(SceneError, match='scene.model: expected model = "exact" or "exact_kinetic"'):
+    with pytest.raises(SceneError, match='scene.model: expected model = "exact", "exact_flux_maxwellian" or "kinetic"'):
         parse_scene(_scene({}, model="paper", weighting="flux"))
 
 
@@ -520,7 +520,7 @@ def test_cli_closure_choices(capsys):
     assert main(["evaluate", "--model", "exact", "--weighting", "flux", "--distribution", "maxwellian",
                  "--spins", "fluctuating", "--json"]) == 0
     got = json.loads(capsys.readouterr().out)
-    assert got["T21_star"] == pytest.approx(float(roughdisks.evaluate(0.8, 0.5, model="exact_kinetic").T21_star),
+    assert got["T21_star"] == pytest.approx(float(roughdisks.evaluate(0.8, 0.5, model="exact_flux_maxwellian").T21_star),
                                             rel=1e-15)
 
 
@@ -588,7 +588,7 @@ def test_enskog_needs_the_flux_weighting_and_scales_with_g0():
 @pytest.mark.parametrize("kw", [{"spins": "fluctuating"}, {"distribution": "maxwellian"},
                                 {"weighting": "flux", "rate": "enskog", "distribution": "maxwellian"},
                                 {"weighting": "flux", "rate": "enskog"},
-                                {"B": -0.4, "K": 0.3}, {"model": "exact_kinetic"}])
+                                {"B": -0.4, "K": 0.3}, {"model": "exact_flux_maxwellian"}])
 def test_large_batches_use_a_chebyshev_table_that_agrees_with_the_direct_solve(kw, monkeypatch):
     """A large batch builds the table; afterwards single points (Python numbers, the
     one-point path; one on each side of R = 1 for the constant distribution with Enskog's
@@ -626,7 +626,7 @@ def test_a_table_build_is_logged_once(cold_cache, caplog):
 
 
 @pytest.mark.parametrize("kw", [{"distribution": "maxwellian"}, {"spins": "fluctuating"},
-                                {"weighting": "flux", "rate": "enskog"}, {"model": "exact_kinetic", "mu": 0.4},
+                                {"weighting": "flux", "rate": "enskog"}, {"model": "exact_flux_maxwellian", "mu": 0.4},
                                 {"mu": 2.0, "B": -0.4, "K": 0.3}])
 def test_one_point_calls_agree_with_a_batch_and_keep_their_per_law_values(kw, monkeypatch):
     """Python numbers take the one-point path (float arithmetic, the per-law values kept
@@ -805,10 +805,10 @@ FLUX_TABLES = pytest.mark.xdist_group("flux_tables")
 @pytest.mark.parametrize("kw", [pytest.param({}, marks=REPORT_LAW_TABLES), {"B": -0.4, "K": 0.3},
                                 pytest.param({"weighting": "flux"}, marks=FLUX_TABLES),
                                 {"distribution": "maxwellian", "weighting": "flux", "rate": "enskog"},
-                                {"model": "exact_kinetic"}])
+                                {"model": "exact_flux_maxwellian"}])
 def test_finite_mu_batches_use_a_plane_table_that_agrees_with_the_direct_solve(kw, monkeypatch):
     """A batch of at least 64 distinct (eps, mu) with the mean spins (or the Maxwellian's
-    fluctuating ones: exact_kinetic) builds the (epsilon, phi) table of R and the
+    fluctuating ones: exact_flux_maxwellian) builds the (epsilon, phi) table of R and the
     averages; the stresses then need no solve at all,
     w' only eq 9 at the tabled R; everything agrees with the direct solve to 1e-12,
     mu = 0 and mu = inf and the corner eps -> 1, mu -> 0 (where R -> 0) included."""

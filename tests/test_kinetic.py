@@ -270,3 +270,17 @@ def test_validation_document_quotes_the_kinetic_model_on_the_current_dataset():
     table = doc.split("kinetic model table: written", 1)[1].split("-->\n", 1)[1].split(
         "<!-- end of kinetic model table -->", 1)[0]
     assert table == validation.kinetic_table(rows)
+
+
+def test_the_old_name_of_exact_flux_maxwellian_still_works_with_a_warning():
+    """exact_kinetic was the report's framework with flux weighting, Maxwellian fluctuations and
+    fluctuating spins: renamed exact_flux_maxwellian, the old name gives the same numbers and a
+    DeprecationWarning; every listing of models names both run-time models."""
+    from roughdisks.models import all_models
+
+    with pytest.warns(DeprecationWarning, match="now 'exact_flux_maxwellian'"):
+        old = roughdisks.evaluate(0.8, 0.5, model="exact_kinetic")
+    assert old == roughdisks.evaluate(0.8, 0.5, model="exact_flux_maxwellian")
+    assert all_models()[-2:] == ("exact_flux_maxwellian", "kinetic")
+    with pytest.raises(ValueError, match="exact_flux_maxwellian, kinetic; got 'nope'"):
+        roughdisks.evaluate(0.8, 0.5, model="nope")

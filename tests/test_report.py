@@ -23,7 +23,7 @@ def test_quick_report_writes_table_and_plot(tmp_path):
         assert f"| `{name}` | T22_star |" in md
     assert "## Other closure choices" in md and "| `exact_flux` |" in md
     assert "## Friction: Walton's law at run time" in md and "10 distinct (ε, μ)" in md
-    assert "## Closure choices" in md and "| `model=\"exact_kinetic\"` |" in md
+    assert "## Closure choices" in md and "| `model=\"exact_flux_maxwellian\"` |" in md
     assert "| `monte_carlo_1e3` |" in md and "Pareto" in md and "Machine:" in md
     assert (out / "speed_vs_error.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     umask = os.umask(0)

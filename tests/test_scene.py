@@ -202,13 +202,13 @@ def test_results_json_is_strict(tmp_path):
     assert values["w_prime"] == [[None]] and values["T21_star"][0][0] > 0
 
 
-def test_exact_kinetic_refuses_a_contradicting_choice_and_takes_the_rate():
-    """exact_kinetic fixes spins='fluctuating': spins = "mean" (the report's value) was
+def test_exact_flux_maxwellian_refuses_a_contradicting_choice_and_takes_the_rate():
+    """exact_flux_maxwellian fixes spins='fluctuating': spins = "mean" (the report's value) was
     silently dropped; the rate it leaves free (rate = "enskog": a KeyError before)."""
-    data = {"scene": {"outputs": ["T21_star"], "model": "exact_kinetic", "spins": "mean"},
+    data = {"scene": {"outputs": ["T21_star"], "model": "exact_flux_maxwellian", "spins": "mean"},
             "material": {"epsilon": 0.8}, "flow": {"concentration": [0.5]}}
-    with pytest.raises(SceneError, match=r"scene.spins: expected 'fluctuating' with model 'exact_kinetic', which "
+    with pytest.raises(SceneError, match=r"scene.spins: expected 'fluctuating' with model 'exact_flux_maxwellian', which "
                                          r"fixes it; got 'mean'"):
         parse_scene(data, "test.toml")
-    data["scene"] = {"outputs": ["T21_star"], "model": "exact_kinetic", "rate": "enskog"}
+    data["scene"] = {"outputs": ["T21_star"], "model": "exact_flux_maxwellian", "rate": "enskog"}
     assert parse_scene(data, "test.toml").choices == {"rate": "enskog"}

@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import math
 import numbers
+import warnings
 from dataclasses import dataclass
 
 import numpy as np
@@ -204,17 +205,31 @@ CHOICES = {"weighting": ("uniform", "flux"), "distribution": ("constant", "maxwe
 
 
 #: named combinations of closure choices: model name -> (the model, its choices).
-#: exact_kinetic: the combination closest to the LAMMPS dataset of those derived
-#: (docs/assumptions.md): collisions counted by approach speed, Maxwellian
-#: fluctuations, spins averaged with their fluctuations.
-PRESETS = {"exact_kinetic": ("exact", {"weighting": "flux", "distribution": "maxwellian", "spins": "fluctuating"})}
+#: exact_flux_maxwellian: the combination of the report's framework closest to the LAMMPS
+#: dataset (docs/assumptions.md): collisions counted by approach speed, Maxwellian
+#: fluctuations, spins averaged with their fluctuations (still the free-path rate and
+#: collisional stress only: not a kinetic theory, which is model="kinetic").
+PRESETS = {"exact_flux_maxwellian": ("exact", {"weighting": "flux", "distribution": "maxwellian",
+                                               "spins": "fluctuating"})}
+#: old model names still taken, with a DeprecationWarning: old -> new
+RENAMED = {"exact_kinetic": "exact_flux_maxwellian"}
+
+
+def current_name(model):
+    """``model``, or the name it was renamed to (with a DeprecationWarning)."""
+    if isinstance(model, str) and model in RENAMED:
+        warnings.warn(f"model {model!r} is now {RENAMED[model]!r} (the report's framework with flux weighting, "
+                      "Maxwellian fluctuations and fluctuating spins; the kinetic theory is model='kinetic')",
+                      DeprecationWarning, stacklevel=3)
+        return RENAMED[model]
+    return model
 _REPORT_CHOICES = {k: values[0] for k, values in CHOICES.items()}
 
 
 def _preset(model: str, given: dict) -> tuple[str, dict]:
     """(model, every closure choice): the report's, then a named combination's, then those
     ``given``; ValueError if one given contradicts the combination (a choice it does
-    not fix, such as exact_kinetic's rate, is free)."""
+    not fix, such as exact_flux_maxwellian's rate, is free)."""
     if model not in PRESETS:
         return model, {**_REPORT_CHOICES, **given}
     base, fixed = PRESETS[model]
@@ -324,8 +339,8 @@ def evaluate(epsilon, concentration, *, model: str = "paper", Co: float = CO_DEF
     across a line by the contact vector's component normal to it; the energy
     balance with the same rate; needs weighting="flux"; model="exact").
     weighting, spins, distribution, rate: None (the default) is the report's
-    choice, or the one model="exact_kinetic" fixes.
-    model="exact_kinetic" names the combination closest to the simulations:
+    choice, or the one model="exact_flux_maxwellian" fixes.
+    model="exact_flux_maxwellian" names the combination closest to the simulations:
     exact with weighting="flux", distribution="maxwellian", spins="fluctuating"
     (any of these given otherwise is a ValueError; rate is free).
     model="kinetic": Enskog's dense-gas kinetic theory, kinetic and collisional
@@ -335,6 +350,7 @@ def evaluate(epsilon, concentration, *, model: str = "paper", Co: float = CO_DEF
     not Co, outputs, backend or the closure choices of the report's framework.
     Array arguments broadcast against each other like a numpy ufunc.
     """
+    model = current_name(model)
     if model == "kinetic":
         return _kinetic(epsilon, concentration, Co=Co, outputs=outputs, backend=backend, weighting=weighting,
                         spins=spins, distribution=distribution, rate=rate, closure=closure, g0=g0, mu=mu, B=B, K=K)

@@ -208,7 +208,7 @@ def cmd_validate(args) -> int:
 
 
 def build_parser() -> argparse.ArgumentParser:
-    from .models import available_models
+    from .models import all_models, available_models
 
     models = ", ".join(available_models())
     p = _Parser(prog="roughdisks", description="Derive, audit and evaluate the Shen & Hopkins constitutive "
@@ -234,7 +234,7 @@ def build_parser() -> argparse.ArgumentParser:
     d.set_defaults(func=cmd_derive)
 
     e = sub.add_parser("evaluate", help="evaluate a model at one (epsilon, concentration)")
-    e.add_argument("--model", default="paper", help=f"one of {models}, exact_kinetic, kinetic (default paper)")
+    e.add_argument("--model", default="paper", help=f"one of {', '.join(all_models())} (default paper)")
     e.add_argument("--epsilon", type=_finite, default=0.8, help="restitution, in [0, 1] (default 0.8)")
     e.add_argument("--concentration", type=_finite, default=0.5, help="area concentration, in (0, Co) (default 0.5)")
     e.add_argument("--Co", type=_finite, default=0.906, help="densest concentration (default 0.906)")
@@ -242,7 +242,7 @@ def build_parser() -> argparse.ArgumentParser:
                    help="friction coefficient, in [0, inf] (default inf; other values need --model exact)")
     e.add_argument("--B", type=_finite, default=0.0, help="slip after / before a sticking contact, in [-1, 1] (default 0)")
     e.add_argument("--K", type=_finite, default=0.5, help="(radius of gyration / radius)^2, in (0, 1] (default 0.5)")
-    # the closure choices: None is the model's own (the report's, or what exact_kinetic fixes)
+    # the closure choices: None is the model's own (the report's, or what exact_flux_maxwellian fixes)
     e.add_argument("--weighting", help="uniform (default) or flux")
     e.add_argument("--spins", help="mean (default) or fluctuating")
     e.add_argument("--distribution", help="constant (default) or maxwellian")

@@ -862,7 +862,7 @@ def _plane(gen, B: float, K: float, choices: dict, build: bool = True) -> list |
     """A Chebyshev table in (epsilon, phi) (:func:`cone_angle`) over [0, 1] x [0, pi/2] of
     R^2, the averages even in R and those odd in R (:data:`ODD`) divided by R, with the
     mean spins (or the Maxwellian's fluctuating spins, whose coupled solution is
-    analytic too: exact_kinetic), at one (B, K): the closure at any mu (kept as
+    analytic too: exact_flux_maxwellian), at one (B, K): the closure at any mu (kept as
     :func:`_stored`; None where it does not converge).
 
     With the mean spins eq 14 does not involve w, and these are analytic in

@@ -13,6 +13,16 @@ def available_models() -> tuple[str, ...]:
     return importlib.import_module("roughdisks.generated").MODELS
 
 
+#: the models evaluated at run time: a named combination of closure choices
+#: (roughdisks.api.PRESETS) and the kinetic theory (roughdisks.kinetic)
+RUN_TIME_MODELS = ("exact_flux_maxwellian", "kinetic")
+
+
+def all_models() -> tuple[str, ...]:
+    """Every name ``roughdisks.evaluate(model=...)`` takes: the generated models, then the run-time ones."""
+    return (*available_models(), *RUN_TIME_MODELS)
+
+
 _LOADED: dict[str, ModuleType] = {}
 
 
@@ -24,7 +34,7 @@ def load_model(model: str) -> ModuleType:
         pass
     names = available_models()
     if not isinstance(model, str) or model not in names:
-        raise ValueError(f"model must be one of {', '.join(names)}; got {model!r}")
+        raise ValueError(f"model must be one of {', '.join(all_models())}; got {model!r}")
     _LOADED[model] = importlib.import_module(f"roughdisks.generated.{model}")
     return _LOADED[model]
 

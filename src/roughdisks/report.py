@@ -322,7 +322,7 @@ CLOSURES = {
     "`weighting=\"flux\", rate=\"enskog\"`": {"model": "exact", "weighting": "flux", "rate": "enskog"},
     "`weighting=\"flux\", rate=\"enskog\", distribution=\"maxwellian\"`":
         {"model": "exact", "weighting": "flux", "rate": "enskog", "distribution": "maxwellian"},
-    "`model=\"exact_kinetic\"`": {"model": "exact_kinetic"},
+    "`model=\"exact_flux_maxwellian\"`": {"model": "exact_flux_maxwellian"},
 }
 
 
@@ -348,7 +348,7 @@ def closure_measures(s: Settings, rng) -> dict:
         evaluate(eps, C, **kw)
         t = median_time(unkept(lambda kw=kw: evaluate(eps, C, **kw)), 1, s.repeats)
         row = {"t": t / n, "ratio": t / t_exact, "finite": None, "finite_kept": None}
-        if s.finite_mu_closures and kw["model"] in ("exact", "exact_kinetic"):
+        if s.finite_mu_closures and kw["model"] in ("exact", "exact_flux_maxwellian"):
             evaluate(eps, C, mu=mu, **kw)
             row["finite"] = median_time(unkept(lambda kw=kw: evaluate(eps, C, mu=mu, **kw)), 1, s.repeats) / t_exact
             row["finite_kept"] = median_time(lambda kw=kw: evaluate(eps, C, mu=mu, **kw), 1, s.repeats) / t_exact

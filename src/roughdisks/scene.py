@@ -154,7 +154,7 @@ def _values(where, key, value, lo, hi, lo_open, hi_open) -> np.ndarray:
 
 def parse_scene(data: dict, where: str = "scene", base: Path | None = None) -> Scene:
     """Validate a scene's TOML data; every error names the key and what was expected."""
-    from .models import available_models
+    from .models import all_models
 
     for table, value in data.items():
         if table not in KEYS:
@@ -189,12 +189,13 @@ def parse_scene(data: dict, where: str = "scene", base: Path | None = None) -> S
         key = "scene.model" if "model" in sc else "scene.models"
         if not isinstance(names, list) or not names:
             raise _fail(where, key, "a model name or a non-empty list of them", names)
-        from .api import PRESETS
+        from .api import current_name
+
+        names = [current_name(m) for m in names]
 
         for m in names:
-            if m not in available_models() and m not in PRESETS and m != "kinetic":
-                raise _fail(where, key, f"model names from {', '.join((*available_models(), *PRESETS, 'kinetic'))}",
-                            m)
+            if m not in all_models():
+                raise _fail(where, key, f"model names from {', '.join(all_models())}", m)
         if "kinetic" in names:
             missing = [o for o in outputs if DIMENSIONAL.get(o, o) not in KINETIC_OUTPUTS]
             if missing:
@@ -261,8 +262,8 @@ def parse_scene(data: dict, where: str = "scene", base: Path | None = None) -> S
 def _contact(where, mat, models, chunks, choices) -> tuple:
     """Every (mu, B, K) combination of material.mu, .B, .K; () when the scene asks for the
     report's law and choices only (the generated model then runs).  Otherwise the
-    run-time path (roughdisks.friction): model "exact" or "exact_kinetic", unchunked."""
-    runtime = bool(choices) or models in (("exact_kinetic",), ("kinetic",))
+    run-time path (roughdisks.friction): model "exact" or "exact_flux_maxwellian", unchunked."""
+    runtime = bool(choices) or models in (("exact_flux_maxwellian",), ("kinetic",))
     if not {"mu", "B", "K"} & set(mat) and not runtime:
         return ()
     values = [_values(where, f"material.{k}", mat.get(k, d), lo, hi, lo_open, False)
@@ -272,8 +273,8 @@ def _contact(where, mat, models, chunks, choices) -> tuple:
                                  for k in values[2]))
     if combos == ((math.inf, 0.0, 0.5),) and not runtime:
         return ()
-    if models not in (("exact",), ("exact_kinetic",), ("kinetic",)) or (models == ("kinetic",) and choices):
-        raise _fail(where, "scene.model", 'model = "exact", "exact_kinetic" or "kinetic" (material.mu, B, K and '
+    if models not in (("exact",), ("exact_flux_maxwellian",), ("kinetic",)) or (models == ("kinetic",) and choices):
+        raise _fail(where, "scene.model", 'model = "exact", "exact_flux_maxwellian" or "kinetic" (material.mu, B, K and '
                     "closure choices other than the report's are evaluated at run time for these only; the kinetic "
                     "model takes no closure choices of the report's framework)", list(models) or "accuracy")
     if chunks is not None:
