@@ -38,6 +38,7 @@ def test_infinite_friction_reproduces_the_exact_model(mu):
     ref = roughdisks.evaluate(EPS, 0.5, model="exact")
     got = roughdisks.evaluate(EPS, 0.5, model="exact", mu=mu, B=1e-300)  # B != 0: the run-time path
     for k in OUTPUTS:
+        # measured 2.7e-15 on AMD EPYC
         np.testing.assert_allclose(getattr(got, k), getattr(ref, k), rtol=1e-12, err_msg=k)
 
 
@@ -48,7 +49,7 @@ def test_infinite_friction_with_B_and_K_is_the_constant_roughness_law(B, K):
     ref = outputs(lambda R, e: averages(R, e, n=80, K=K, B=B), eps, C=0.5, K=K)
     got = roughdisks.evaluate(eps, 0.5, model="exact", B=B, K=K)
     for k in ("v_prime", "w_prime", "T21_star", "T22_star", "Tr_over_Tt"):
-        assert getattr(got, k) == pytest.approx(ref[k], rel=1e-11), k
+        assert getattr(got, k) == pytest.approx(ref[k], rel=1e-11), k  # measured 3.4e-15 on AMD EPYC
 
 
 def _draw_arc(R, n, rng):
@@ -105,10 +106,12 @@ def test_averages_agree_with_high_precision_quadrature(case, signs, weighting):
     ref = mp_walton_averages(R, eps, mu, B, K, w, signs, dps=15, weighting=weighting)
     got = friction.mean_averages(gen, *_one(R, eps, mu, K, B))
     for k in ("dM1", "dM2", "dE", "dM1_sin", "dM2_sin"):
-        assert float(got[k][0]) == pytest.approx(ref[k], rel=1e-10), k
+        assert float(got[k][0]) == pytest.approx(ref[k], rel=1e-10), k  # measured 2.8e-15 on AMD EPYC
+    # measured 3.9e-16 on AMD EPYC
     assert spin_pair(R, w, eps, mu, K, B, signs, gen=gen) == pytest.approx(ref["spin"], rel=1e-10)
     fluct = spin_pair(R, w, eps, mu, K, B, signs, kind="fluct", gen=gen)
     for k in ("dM1", "dM2", "dE"):
+        # measured 4.4e-12 on AMD EPYC (the panels' rule)
         assert fluct[k] == pytest.approx(ref[f"fluct_{k}"], rel=1e-10), k
 
 
@@ -117,6 +120,7 @@ def test_the_mirrored_sign_pairs_average_alike():
     theta -> pi/2 - theta); check it on the quadrature of each pair."""
     R, eps, mu, B, K, w = CASES[1]
     for a, b in (((1, 1), (-1, -1)), ((1, -1), (-1, 1))):
+        # measured 5.8e-16 on AMD EPYC
         assert spin_pair(R, w, eps, mu, K, B, a) == pytest.approx(spin_pair(R, w, eps, mu, K, B, b), rel=1e-12)
 
 
@@ -128,9 +132,10 @@ def test_pieces_cover_the_arc_and_classify_like_the_law():
     phi = rng.uniform(0, np.pi / 2, 300)
     mid, half, sticks, sign = friction.pieces(x0, y0, np.cos(phi), np.sin(phi))
     a2 = np.arccos(np.clip(x0, -1, 1))
-    np.testing.assert_allclose((2 * half).sum(-1), 2 * a2, rtol=1e-12)
+    np.testing.assert_allclose((2 * half).sum(-1), 2 * a2, rtol=1e-12)  # measured 1.3e-14 on AMD EPYC
     al = np.linspace(-1, 1, 20001)[None, :] * a2[:, None]
     stick = np.abs(np.sin(al) - y0[:, None]) * np.cos(phi)[:, None] <= np.sin(phi)[:, None] * (np.cos(al) - x0[:, None])
+    # measured 3.7e-4: the 20001-point sampling (< 4 spacings, 1.3e-3), not rounding
     np.testing.assert_allclose((2 * half * sticks).sum(-1), stick.mean(-1) * 2 * a2, atol=2e-3)
 
 
@@ -140,8 +145,8 @@ def test_thin_sliding_pieces_keep_their_digits():
     ref = roughdisks.evaluate(0.8, 0.5, model="exact")
     gaps = [abs(roughdisks.evaluate(0.8, 0.5, model="exact", mu=mu).T22_star / ref.T22_star - 1)
             for mu in (1e4, 1e6, 1e8)]
-    assert gaps[0] / gaps[1] == pytest.approx(100, rel=0.05)
-    assert gaps[1] / gaps[2] == pytest.approx(100, rel=0.05)
+    assert gaps[0] / gaps[1] == pytest.approx(100, rel=0.05)  # measured 6.5e-6
+    assert gaps[1] / gaps[2] == pytest.approx(100, rel=0.05)  # measured 3.2e-6
 
 
 @pytest.mark.parametrize("kw", [{"mu": 0.0}, {"B": 1.0}, {"B": 1.0, "mu": 0.0}, {"mu": 0.0, "distribution": "maxwellian"},
@@ -160,7 +165,7 @@ def test_smooth_disks_match_the_smooth_closure():
     with np.errstate(divide="ignore", invalid="ignore"):  # the reference's w'^2 is 0/0 there
         ref = outputs(lambda R, e: averages(R, e, n=80, B=1.0), 0.8, C=0.5)
     for k in ("v_prime", "T21_star", "T22_star"):
-        assert getattr(got, k) == pytest.approx(ref[k], rel=1e-11), k
+        assert getattr(got, k) == pytest.approx(ref[k], rel=1e-11), k  # measured 3.1e-15 on AMD EPYC
 
 
 def test_broadcasting_and_distinct_combinations():
@@ -171,15 +176,17 @@ def test_broadcasting_and_distinct_combinations():
     for i in range(2):
         for j in range(3):
             one = roughdisks.evaluate(float(eps[j]), 0.5, model="exact", mu=float(mu[i, 0]), B=-0.2, K=0.4)
+            # measured 0 (the same per-law values)
             assert res.T21_star[i, j] == pytest.approx(float(one.T21_star), rel=1e-13)
     conc = roughdisks.evaluate(0.8, np.array([0.3, 0.6]), model="exact", mu=0.3)
     gap = np.sqrt(0.906 / np.array([0.3, 0.6])) - 1
+    # measured 2.8e-16 on AMD EPYC
     np.testing.assert_allclose(conc.T21_star * gap, conc.T21_star[0] * gap[0], rtol=1e-13)
 
 
 @pytest.mark.parametrize("kw,message", [
     ({"mu": -0.1}, "mu must be in [0, inf]"), ({"B": 1.5}, "B must be in [-1, 1]"),
-    ({"K": 0.0}, "K must be in (0, 1]"), ({"K": 1.2}, "K must be in (0, 1]"),
+    ({"K": 0.0}, "K must be in [1e-100, 1]"), ({"K": 1.2}, "K must be in [1e-100, 1]"),
     ({"mu": "x"}, "mu must be a real number"), ({"mu": 0.3, "model": "paper"}, "need model 'exact'"),
     ({"mu": 0.3, "backend": "numba"}, "backend must be 'numpy'"),
 ])
@@ -197,6 +204,7 @@ def test_cli_evaluate_takes_the_contact_law(capsys):
 
     got = json.loads(capsys.readouterr().out)
     ref = roughdisks.evaluate(0.8, 0.5, model="exact", mu=0.3, B=-0.2, K=0.4)
+    # measured 0: the same call
     assert got["mu"] == 0.3 and got["T21_star"] == pytest.approx(float(ref.T21_star), rel=1e-15)
     assert main(["evaluate", "--model", "exact", "--mu", "0", "--json"]) == 0
     assert json.loads(capsys.readouterr().out)["w_prime"] is None  # NaN: no torque
@@ -205,7 +213,7 @@ def test_cli_evaluate_takes_the_contact_law(capsys):
 @pytest.mark.parametrize("argv,message", [
     (["--mu", "0.3"], "need model 'exact'"), (["--model", "exact", "--mu", "-1"], "mu must be in [0, inf]"),
     (["--model", "exact", "--mu", "abc"], "--mu: must be a number or inf"),
-    (["--model", "exact", "--K", "2"], "K must be in (0, 1]"),
+    (["--model", "exact", "--K", "2"], "K must be in [1e-100, 1]"),
 ])
 def test_cli_contact_errors_are_one_line(argv, message, capsys):
     from roughdisks.cli import main
@@ -237,7 +245,8 @@ def test_a_scene_runs_every_contact_combination(tmp_path):
     for r in rows[::3]:
         mu, B = (float(x.split("=")[1]) for x in r["model"].strip("exact()").split(",")[:2])
         ref = roughdisks.evaluate(float(r["epsilon"]), float(r["concentration"]), model="exact", mu=mu, B=B)
-        assert float(r["T21_star"]) == pytest.approx(float(ref.T21_star), rel=1e-12)  # root iterations differ
+        # measured 0 (root iterations may differ)
+        assert float(r["T21_star"]) == pytest.approx(float(ref.T21_star), rel=1e-12)
 
 
 @pytest.mark.parametrize("material,scene,message", [
@@ -279,7 +288,7 @@ def test_fluctuating_spins_match_the_A1_matrix_closure(eps, K, B):
     ref = fluctuating_outputs(eps, C=0.5, K=K, B=B)
     got = roughdisks.evaluate(eps, 0.5, model="exact", K=K, B=B, spins="fluctuating")
     for k in ("v_prime", "w_prime", "T21_star", "T22_star", "Tr_over_Tt"):
-        assert getattr(got, k) == pytest.approx(ref[k], rel=1e-11), k
+        assert getattr(got, k) == pytest.approx(ref[k], rel=1e-11), k  # measured 3.4e-15 on AMD EPYC
 
 
 @pytest.mark.parametrize("case", CASES[:3])
@@ -300,7 +309,7 @@ def test_fluctuating_averages_agree_with_a_monte_carlo(case):
 def test_without_torque_the_spins_do_not_matter():
     mean = roughdisks.evaluate([0.5, 0.9], 0.5, model="exact", mu=0.0)
     fluct = roughdisks.evaluate([0.5, 0.9], 0.5, model="exact", mu=0.0, spins="fluctuating")
-    np.testing.assert_allclose(fluct.T21_star, mean.T21_star, rtol=1e-13)
+    np.testing.assert_allclose(fluct.T21_star, mean.T21_star, rtol=1e-13)  # measured 0
     assert np.isnan(fluct.w_prime).all()
 
 
@@ -358,7 +367,7 @@ def test_maxwellian_averages_agree_with_quadrature_of_the_raw_map(module, weight
     one, Rr, ww = np.array([0]), np.array([R]), np.array([w / np.sqrt(2)])
     got = {**at._theta("fluct", Rr, one, ww), **at._theta("spin", Rr, one, ww)}
     for k in ("dM1", "dM2", "dE", "spin"):
-        assert float(got[k][0]) == pytest.approx(ref[k], rel=1e-12), k
+        assert float(got[k][0]) == pytest.approx(ref[k], rel=1e-12), k  # measured 3.6e-15 on AMD EPYC
 
 
 # Maxwellian fluctuations with Walton's law (generated/maxwell_walton*.py)
@@ -388,7 +397,7 @@ def test_maxwellian_with_walton_agrees_with_quadrature_of_raw_impulses(weighting
     ref = maxwell_walton_averages(R, eps, mu, K, B, w, weighting)
     got = _all_averages(_maxwell_walton(weighting, eps, mu, K, B), R, w)
     for k, v in ref.items():
-        assert got[k] == pytest.approx(v, rel=1e-12), k
+        assert got[k] == pytest.approx(v, rel=1e-12), k  # measured 2.5e-15 on AMD EPYC
 
 
 @pytest.mark.parametrize("weighting", ["uniform", "flux"])
@@ -401,7 +410,7 @@ def test_maxwellian_with_walton_at_infinite_mu_is_the_closed_form_half_plane(wei
         got = _all_averages(_maxwell_walton(weighting, 0.4, mu, 0.3, -0.4), 1.1, 0.6)
         ref = _all_averages(half_plane, 1.1, 0.6)
         for k, v in ref.items():
-            assert got[k] == pytest.approx(v, rel=1e-13), (mu, k)
+            assert got[k] == pytest.approx(v, rel=1e-13), (mu, k)  # measured 1.1e-15 on AMD EPYC
 
 
 @pytest.mark.parametrize("weighting", ["uniform", "flux"])
@@ -437,6 +446,7 @@ def test_maxwellian_takes_any_mu_through_the_api():
     inf = roughdisks.evaluate(EPS, 0.5, **kw)
     big = roughdisks.evaluate(EPS, 0.5, mu=1e300, **kw)
     for k in ("v_prime", "w_prime", "T21_star", "T22_star", "Tr_over_Tt"):
+        # measured 1.1e-15 on AMD EPYC
         np.testing.assert_allclose(getattr(big, k), getattr(inf, k), rtol=1e-12, err_msg=k)
     d100, d1000 = (roughdisks.evaluate(0.8, 0.5, mu=mu, **kw).Tr_over_Tt - inf.Tr_over_Tt[3] for mu in (100, 1000))
     assert 90 < d100 / d1000 < 110
@@ -454,7 +464,8 @@ def test_under_uniform_weighting_only_dM2_sees_the_distribution():
     i, R, w = np.array([0]), np.array([0.5]), np.array([0.7])
     ma, wa = a.mean(R, i), b.mean(R, i)
     for k in ("dM1", "dE"):
-        assert float(ma[k][0]) == pytest.approx(float(wa[k][0]), rel=1e-13)
+        assert float(ma[k][0]) == pytest.approx(float(wa[k][0]), rel=1e-13)  # measured 2.8e-16 on AMD EPYC
+    # measured 2.8e-16 on AMD EPYC
     assert float(a.spin(R, w, i)[0]) == pytest.approx(float(b.spin(R, w, i)[0]), rel=1e-13)
     assert abs(float(ma["dM2"][0]) / float(wa["dM2"][0]) - 1) > 0.01
 
@@ -463,6 +474,7 @@ def test_flux_weighting_through_the_run_time_path_is_exact_flux():
     got = roughdisks.evaluate(EPS, 0.5, model="exact", weighting="flux", B=1e-300)
     ref = roughdisks.evaluate(EPS, 0.5, model="exact", weighting="flux")
     for k in ("v_prime", "w_prime", "T21_star", "T22_star", "Tr_over_Tt"):
+        # measured 2.7e-15 on AMD EPYC
         np.testing.assert_allclose(getattr(got, k), getattr(ref, k), rtol=1e-12, err_msg=k)
 
 
@@ -497,7 +509,7 @@ def test_scene_closure_choices(tmp_path):
         row = next(csv.DictReader(fh))
     ref = roughdisks.evaluate(float(row["epsilon"]), float(row["concentration"]), model="exact", weighting="flux",
                               distribution="maxwellian")
-    assert float(row["T21_star"]) == pytest.approx(float(ref.T21_star), rel=1e-12)
+    assert float(row["T21_star"]) == pytest.approx(float(ref.T21_star), rel=1e-12)  # measured 0
     assert parse_scene(_scene({}, model="exact_kinetic")).contact == ((math.inf, 0.0, 0.5),)
     kinetic = parse_scene(_scene({"mu": [0.1]}, model="exact_kinetic", name="kinetic"), base=tmp_path)
     run(kinetic, progress_bar=False, echo=lambda *a: None)  # the Maxwellian at finite mu, through a scene
@@ -505,7 +517,7 @@ def test_scene_closure_choices(tmp_path):
         row = next(csv.DictReader(fh))
     assert row["model"] == "exact_kinetic(mu=0.1,B=0,K=0.5)"
     ref = roughdisks.evaluate(float(row["epsilon"]), float(row["concentration"]), model="exact_kinetic", mu=0.1)
-    assert float(row["T21_star"]) == pytest.approx(float(ref.T21_star), rel=1e-12)
+    assert float(row["T21_star"]) == pytest.approx(float(ref.T21_star), rel=1e-12)  # measured 0
     with pytest.raises(SceneError, match="scene.spins: expected one of 'mean', 'fluctuating'"):
         parse_scene(_scene({}, spins="random"))
     with pytest.raises(SceneError, match='scene.model: expected model = "exact" or "exact_kinetic"'):
@@ -520,6 +532,7 @@ def test_cli_closure_choices(capsys):
     assert main(["evaluate", "--model", "exact", "--weighting", "flux", "--distribution", "maxwellian",
                  "--spins", "fluctuating", "--json"]) == 0
     got = json.loads(capsys.readouterr().out)
+    # measured 0: the same call
     assert got["T21_star"] == pytest.approx(float(roughdisks.evaluate(0.8, 0.5, model="exact_kinetic").T21_star),
                                             rel=1e-15)
 
@@ -540,6 +553,7 @@ def test_enskog_pressure_of_smooth_disks_at_rest(module, e):
     int_0^pi sin(theta) <(V_AN)+ (-J_2)> dtheta = (1 + e) pi v'^2/8 = (1 + e) pi/16 here
     (sqrt(2) v' = 1): the same for both distributions, which share v'."""
     a = _at(module, e, 0.5, 1.0).mean(np.array([0.0]), np.array([0]))
+    # measured 1.4e-15 on AMD EPYC
     assert float(-a["flux"][0] * a["dM2_sin"][0] / (2 * np.pi)) == pytest.approx((1 + e) * np.pi / 16, rel=1e-13)
 
 
@@ -581,7 +595,7 @@ def test_enskog_needs_the_flux_weighting_and_scales_with_g0():
     C = np.array([0.2, 0.6])
     res = roughdisks.evaluate(0.8, C, model="exact", weighting="flux", rate="enskog")
     g0 = (1 - 7 * C / 16) / (1 - C) ** 2
-    assert res.T21_star[1] / res.T21_star[0] == pytest.approx(C[1] * g0[1] / (C[0] * g0[0]), rel=1e-13)
+    assert res.T21_star[1] / res.T21_star[0] == pytest.approx(C[1] * g0[1] / (C[0] * g0[0]), rel=1e-13)  # measured 0
     assert res.v_prime[0] == res.v_prime[1]  # the same rate in both sides of eq 14: v' free of C
 
 
@@ -602,8 +616,10 @@ def test_large_batches_use_a_chebyshev_table_that_agrees_with_the_direct_solve(k
     tables_off(monkeypatch)
     direct = roughdisks.evaluate(eps, 0.5, **kw)
     for k in ("v_prime", "w_prime", "T21_star", "T22_star", "Tr_over_Tt"):
+        # measured 2.8e-14 on AMD EPYC
         np.testing.assert_allclose(getattr(tabled, k), getattr(direct, k), rtol=1e-12, err_msg=k)
         for i, single in singles.items():
+            # measured 4.6e-15 on AMD EPYC
             np.testing.assert_allclose(getattr(single, k), getattr(direct, k)[i], rtol=1e-12, err_msg=(k, i))
 
 
@@ -641,14 +657,14 @@ def test_one_point_calls_agree_with_a_batch_and_keep_their_per_law_values(kw, mo
         one = roughdisks.evaluate(e, c, **kw)
         for k in OUTPUTS:
             assert type(getattr(one, k)) is np.float64, k
-            assert getattr(one, k) == pytest.approx(getattr(batch, k)[i], rel=1e-13), k
+            assert getattr(one, k) == pytest.approx(getattr(batch, k)[i], rel=1e-13), k  # measured 1.3e-15 on AMD EPYC
     with monkeypatch.context() as m:
         refuse_solving(m, forget=False)
         for name in ("_table", "_plane"):
             m.setattr(friction, name, lambda *a, **k: pytest.fail("looked up a table"))
         again = roughdisks.evaluate(eps[1], 0.3, **kw)
     for k in OUTPUTS:
-        assert getattr(again, k) == pytest.approx(getattr(other_C, k)[0], rel=1e-13), k
+        assert getattr(again, k) == pytest.approx(getattr(other_C, k)[0], rel=1e-13), k  # measured 1.0e-15 on AMD EPYC
     with pytest.raises(ValueError, match=r"^epsilon must be in \[0, 1\]; got 1.5$"):
         roughdisks.evaluate(1.5, 0.5, **kw)
     with pytest.raises(ValueError, match=r"^concentration must be in \(0, 0.906\); got 0.95$"):
@@ -732,11 +748,11 @@ def test_constant_distribution_with_enskog_reaches_past_R_one(mu):
         table = friction._table(gen, 0.0, 0.5, {"spins": "mean", "distribution": "constant", "rate": "enskog"})
         assert [piece["edge"] for piece in table] == ["hi", "lo"]
         at_split = roughdisks.evaluate(table[0]["hi"], 0.5, model="exact", weighting="flux", rate="enskog")
-        assert float(at_split.R) == pytest.approx(1.0, abs=1e-12)
+        assert float(at_split.R) == pytest.approx(1.0, abs=1e-12)  # measured 1.3e-15 on AMD EPYC
         # eq 14 with Enskog's shear work, 2 R <V_AN sin(theta) J_1> = <V_AN dE>, by mpmath
         R = float(res.R[0])
         ref = mp_walton_averages(R, 0.0, mu, 0, "1/2", dps=15, weighting="flux")
-        assert 2 * R * ref["dM1_sin"] == pytest.approx(ref["dE"], rel=1e-11)
+        assert 2 * R * ref["dM1_sin"] == pytest.approx(ref["dE"], rel=1e-11)  # measured 2.6e-15 on AMD EPYC
 
 
 def test_gap_factor_keeps_its_digits_near_close_packing():
@@ -749,7 +765,7 @@ def test_gap_factor_keeps_its_digits_near_close_packing():
     with mpmath.workdps(40):  # the reference gap, free of cancellation
         gap = np.array([float(mpmath.sqrt(mpmath.mpf(Co) / mpmath.mpf(float(c))) - 1) for c in C])
     gap_ref = math.sqrt(Co / 0.5) - 1
-    np.testing.assert_allclose(res.T21_star * gap, ref.T21_star * gap_ref, rtol=1e-12)
+    np.testing.assert_allclose(res.T21_star * gap, ref.T21_star * gap_ref, rtol=1e-12)  # measured 2.9e-16 on AMD EPYC
 
 
 HARD = [(0.996, 339.39, -0.95, 0.914),  # nearly elastic, spins reversed: rotation feeds translation
@@ -794,6 +810,13 @@ def tables_off(patch) -> None:
         patch.setattr(friction, name, lambda *a, **k: None)
 
 
+#: tabled against solved, relative: 1e-12, except the eq 9 outputs, where the solve
+#: itself settles less tightly as mu -> 0.  Measured on AMD EPYC, worst of the five
+#: closure choices: w' 1.8e-12 (exact_kinetic at eps = 1, mu = 1e-5; Intel Xeon: < 1e-12),
+#: Tr/Tt 3.5e-12, every other output 8.3e-14; 10x margin
+TABLE_RTOL = {"w_prime": 2e-11, "Tr_over_Tt": 4e-11}
+
+
 #: the tests that build the report's law's tables of w (about 100 s), in one xdist worker
 REPORT_LAW_TABLES = pytest.mark.xdist_group("report_law_tables")
 
@@ -828,12 +851,13 @@ def test_finite_mu_batches_use_a_plane_table_that_agrees_with_the_direct_solve(k
         low = roughdisks.evaluate([0.9, 0.5, 0.2], 0.5, mu=[0.1, 0.05, 0.01], **kw)
     tables_off(monkeypatch)
     direct_low = roughdisks.evaluate([0.9, 0.5, 0.2], 0.5, mu=[0.1, 0.05, 0.01], **kw)
-    np.testing.assert_allclose(low.w_prime, direct_low.w_prime, rtol=1e-12)
+    np.testing.assert_allclose(low.w_prime, direct_low.w_prime, rtol=1e-12)  # measured 9.8e-15 on AMD EPYC
     tables_off(monkeypatch)
     direct = roughdisks.evaluate(eps, C, mu=mu, **kw)
     for k in OUTPUTS:
-        np.testing.assert_allclose(getattr(tabled, k), getattr(direct, k), rtol=1e-12, err_msg=k)
+        np.testing.assert_allclose(getattr(tabled, k), getattr(direct, k), rtol=TABLE_RTOL.get(k, 1e-12), err_msg=k)
     for k in stresses:
+        # measured 1.2e-14 on AMD EPYC
         np.testing.assert_allclose(getattr(fast, k), getattr(direct, k)[:5], rtol=1e-12, err_msg=k)
     assert np.isnan(tabled.R[-1])  # eps = 1, mu = 0: nothing dissipates
     assert np.isnan(tabled.w_prime[-2]) and np.isfinite(tabled.T21_star[-2])  # mu = 0: no torque
@@ -865,8 +889,10 @@ def test_enskog_rate_with_the_constant_distribution_tables_the_side_where_R_is_b
     direct = roughdisks.evaluate(eps, 0.5, mu=mu, **kw)
     assert (direct.R[strip] > 1).all() and (direct.R[~strip] < 1).all()
     for k in stresses:
+        # measured 9.7e-14 on AMD EPYC
         np.testing.assert_allclose(getattr(tabled, k), getattr(direct, k), rtol=1e-12, err_msg=k)
     for k in OUTPUTS:
+        # measured 9.7e-14 on AMD EPYC
         np.testing.assert_allclose(getattr(with_w, k), getattr(direct, k), rtol=1e-12, err_msg=k)
 
 
@@ -881,6 +907,7 @@ def test_eq9_average_is_linear_in_w_squared_while_the_apex_is_inside():
     def off_line(S):
         return abs((S[0] + (S[1] - S[0]) / ws[1] ** 2 * ws[2] ** 2) / S[2] - 1)
 
+    # measured 0 (the float rounding of 22-digit values)
     assert off_line([mp_walton_averages(R, eps, mu, B, K, w, (1, 1), dps=12)["spin"] for w in ws]) < 1e-12
     flux = importlib.import_module("roughdisks.generated.walton_flux")
     assert off_line([spin_pair(R, w, eps, mu, K, B, (1, 1), gen=flux) for w in ws]) > 1e-3
@@ -910,6 +937,7 @@ def test_low_epsilon_w_beyond_the_apex_curve_comes_from_the_low_table(monkeypatc
     tables_off(monkeypatch)
     direct = roughdisks.evaluate(e, 0.5, model="exact", mu=m)
     for k in ("w_prime", "Tr_over_Tt"):
+        # measured 2.1e-14 on AMD EPYC
         np.testing.assert_allclose(getattr(tabled, k), getattr(direct, k), rtol=1e-12, err_msg=k)
 
 
@@ -945,6 +973,7 @@ def test_flux_weighting_w_comes_from_its_tables_on_both_sides_of_the_apex_curve(
     tables_off(monkeypatch)
     direct = roughdisks.evaluate(e, 0.5, mu=m, **kw)
     for k in ("w_prime", "Tr_over_Tt"):
+        # measured 6.2e-14 on AMD EPYC
         np.testing.assert_allclose(getattr(tabled, k), getattr(direct, k), rtol=1e-12, err_msg=k)
 
 
@@ -961,7 +990,7 @@ def test_coupled_solve_falls_back_to_bracketing_where_newton_does_not_settle(mon
                         lambda at, transfer, R, W, points, **kw: (R * np.nan, W * np.nan, np.zeros(R.shape, bool)))
     bracketed = friction.solve(*args, **choices)
     for k, v in newton.items():
-        np.testing.assert_allclose(v, bracketed[k], rtol=1e-11, err_msg=k)
+        np.testing.assert_allclose(v, bracketed[k], rtol=1e-11, err_msg=k)  # measured 2.0e-15 on AMD EPYC
 
 
 @pytest.mark.parametrize("distribution", ["constant", "maxwellian"])

@@ -304,10 +304,12 @@ def evaluate(epsilon, concentration, *, model: str = "paper", Co: float = CO_DEF
     weighting: "uniform" (the report: every collision of the domain counts
     alike) or "flux" (each counts with its approach speed, as a collision
     integral does; derived for the exact model: model="exact").
-    mu, B, K: the contact law (Walton's): Coulomb friction coefficient mu in
-    [0, inf], tangential restitution B in [-1, 1] (slip after a sticking
-    contact = B x slip before) and K = (radius of gyration / radius)^2 in
-    (0, 1].  The report's law is mu = inf, B = 0, K = 1/2, the only one the
+    mu, B, K: the contact law (Walton's): Coulomb friction coefficient mu, 0 or
+    in [1e-6, inf], tangential restitution B in [-1, 0.999] or 1 (slip after a
+    sticking contact = B x slip before) and K = (radius of gyration / radius)^2
+    in [1e-100, 1] (closer to mu = 0, B = 1 or K = 0 float64 cannot resolve eq 9
+    or eq 14; a point whose collisions dissipate too little, R < 1e-4, is a
+    ValueError too).  The report's law is mu = inf, B = 0, K = 1/2, the only one the
     other models are derived for; other values need model="exact" and are
     evaluated by :mod:`roughdisks.friction` (numpy backend; w_prime and
     Tr_over_Tt are NaN where collisions exert no torque, mu = 0 or B = 1).

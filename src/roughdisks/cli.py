@@ -239,9 +239,11 @@ def build_parser() -> argparse.ArgumentParser:
     e.add_argument("--concentration", type=_finite, default=0.5, help="area concentration, in (0, Co) (default 0.5)")
     e.add_argument("--Co", type=_finite, default=0.906, help="densest concentration (default 0.906)")
     e.add_argument("--mu", type=_nonnegative_or_inf, default=math.inf,
-                   help="friction coefficient, in [0, inf] (default inf; other values need --model exact)")
-    e.add_argument("--B", type=_finite, default=0.0, help="slip after / before a sticking contact, in [-1, 1] (default 0)")
-    e.add_argument("--K", type=_finite, default=0.5, help="(radius of gyration / radius)^2, in (0, 1] (default 0.5)")
+                   help="friction coefficient, 0 or in [1e-6, inf] (default inf; other values need --model exact)")
+    e.add_argument("--B", type=_finite, default=0.0,
+                   help="slip after / before a sticking contact, in [-1, 0.999] or 1 (default 0)")
+    e.add_argument("--K", type=_finite, default=0.5,
+                   help="(radius of gyration / radius)^2, in [1e-100, 1] (default 0.5)")
     # the closure choices: None is the model's own (the report's, or what exact_kinetic fixes)
     e.add_argument("--weighting", help="uniform (default) or flux")
     e.add_argument("--spins", help="mean (default) or fluctuating")
