@@ -103,3 +103,16 @@ def test_version(tmp_path, repo):
     out = run("--version", cwd=tmp_path)
     assert (out.returncode, out.stdout) == (0, f"roughdisks {__version__}\n")
     assert tomllib.loads((repo / "pyproject.toml").read_text())["project"]["version"] == __version__
+
+
+def test_simulate_json_is_strict(monkeypatch, capsys):
+    """A NaN from LAMMPS (here a stand-in result) is null in `simulate --json`."""
+    import math
+
+    from roughdisks import dem
+    from roughdisks.cli import main
+
+    monkeypatch.setattr(dem, "simulate", lambda settings, seeds, progress_bar: {k: math.nan for k in dem.COLUMNS})
+    assert main(["simulate", "--json", "--no-progress"]) == 0
+    text = capsys.readouterr().out
+    assert "NaN" not in text and set(json.loads(text).values()) == {None}
