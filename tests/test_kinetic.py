@@ -284,3 +284,15 @@ def test_the_old_name_of_exact_flux_maxwellian_still_works_with_a_warning():
     assert all_models()[-2:] == ("exact_flux_maxwellian", "kinetic")
     with pytest.raises(ValueError, match="exact_flux_maxwellian, kinetic; got 'nope'"):
         roughdisks.evaluate(0.8, 0.5, model="nope")
+
+
+def test_the_balances_converge_at_the_corners_of_the_input_ranges():
+    """Dilute and nearly close-packed, perfectly plastic and nearly elastic, frictionless to
+    perfectly rough, tiny and unit inertia: every combination converges (evaluate raises
+    RuntimeError otherwise) to a positive, finite state."""
+    E, C, M, B, K = (a.ravel() for a in np.meshgrid([0.0, 0.999], [1e-6, 0.9], [1e-8, 0.1, math.inf],
+                                                    [-1.0, 0.9999], [1e-8, 1.0], indexing="ij"))
+    r = roughdisks.evaluate(E, C, model="kinetic", mu=M, B=B, K=K)
+    for name in ("v_prime", "w_prime", "T21_star", "T22_star", "T21_star_total", "T22_star_total", "collision_rate"):
+        v = getattr(r, name)
+        assert np.all(np.isfinite(v) & (v > 0)), name

@@ -38,6 +38,8 @@ CLOSURES = ("gaussian",)
 #: the outputs of the kinetic model
 OUTPUTS = ("T11_star", "T21_star", "T22_star", "T11_star_total", "T21_star_total", "T22_star_total",
            "v_prime", "w_prime", "Tr_over_Tt", "mean_spin", "collision_rate")
+#: the scaled residual below which a solve is taken as converged (solve() iterates to 1e-13)
+CONVERGED = 1e-9
 #: hexagonal close packing of disks, pi / (2 sqrt 3)
 C_CLOSE = math.pi / (2 * math.sqrt(3))
 
@@ -191,7 +193,7 @@ def _state(z):
 
 
 def _residuals(z, nchi, law, torque):
-    """The five balances, each scaled by its collisional size (n chi T^(3/2), T^(1/2) W,
+    """The five balances, each scaled by its collisional size (n chi T^(3/2), T W^(1/2),
     T^(1/2) W^(1/2)); where collisions exert no torque the spins are pinned (W = T,
     Omega = -1/2), their outputs NaN."""
     Mxx, Mxy, Myy, W, Omega = _state(z)
@@ -199,21 +201,22 @@ def _residuals(z, nchi, law, torque):
     T = np.exp(z[0])
     s = nchi * T**1.5
     r = [(-2 * Mxy + nchi * I["Qxx"]) / s, nchi * I["Qyy"] / s, (-Myy + nchi * I["Qxy"]) / s,
-         np.where(torque, I["spin"] / (np.sqrt(T) * W), z[3]),
+         np.where(torque, I["spin"] / (T * np.sqrt(W)), z[3]),  # not W^(3/2): no false root at W = inf
          np.where(torque, I["torque"] / np.sqrt(T * W), z[4] + 0.5)]
     return np.stack(r), I
 
 
 def _start(nchi, C, chi, epsilon, B, K):
     """A first guess: an isotropic state whose shear work balances the loss, with Gass's
-    Enskog viscosity and the smooth-disk dissipation (B's tangential loss added)."""
+    Enskog viscosity and the smooth-disk dissipation (B's tangential loss added), and the
+    spin energy of a rough Maxwellian, W/T = 4 (1 - B) / (1 + 2K + B)."""
     f = 1 / chi + 2 * C + (1 + 8 / np.pi) * C * C * chi
     loss = (1 - epsilon**2) + (1 - B**2) * K / (1 + K)
     T = f / (2 * np.pi * nchi**2 * np.maximum(loss, 1e-6)) * np.pi / 4
     z = np.zeros((5,) + np.shape(T))
     z[0] = np.log(T)
     z[2] = -0.3
-    z[3] = np.log(0.25)
+    z[3] = np.log(np.clip(4 * (1 - B) / (1 + 2 * K + B), 1e-3, 1e12))  # a rough Maxwellian's spins
     z[4] = -0.5
     return z
 
@@ -244,8 +247,11 @@ def solve(epsilon, C, mu, B, K, g0_kind: str = "henderson", tol: float = 1e-13, 
             zp = zs.copy()
             zp[j] += h
             J[:, :, j] = ((_residuals(zp, *at)[0] - rs) / h).T
+        finite = np.isfinite(J).all(axis=(1, 2))
+        J[~finite] = np.eye(5)  # such a point stops below (its step is not finite)
         with np.errstate(invalid="ignore"):
-            step = np.linalg.solve(J, -rs.T[..., None])[..., 0].T
+            step = (np.linalg.pinv(J) @ -rs.T[..., None])[..., 0].T  # a singular J: the least-squares step
+        step[:, ~finite] = np.nan
         lam = np.ones(len(idx))
         for _ in range(30):  # halve the step until the residual falls
             zt = zs + lam * step
@@ -266,7 +272,13 @@ def solve(epsilon, C, mu, B, K, g0_kind: str = "henderson", tol: float = 1e-13, 
 def kinetic_outputs(epsilon, C, mu=math.inf, B=0.0, K=0.5, g0_kind: str = "henderson") -> dict:
     """Every output of :class:`KineticResult` as float64 arrays of the broadcast shape."""
     shape = np.broadcast_shapes(*(np.shape(v) for v in (epsilon, C, mu, B, K)))
-    (Mxx, Mxy, Myy, W, Omega), I, nchi, _ = solve(epsilon, C, mu, B, K, g0_kind)
+    (Mxx, Mxy, Myy, W, Omega), I, nchi, norm = solve(epsilon, C, mu, B, K, g0_kind)
+    given = np.stack([np.broadcast_to(v, shape).ravel() for v in (epsilon, C, mu, B, K)])
+    failed = ~(norm < CONVERGED) & ~np.isnan(given).any(axis=0)  # NaN inputs give NaN, silently
+    if failed.any():
+        i = int(np.argmax(failed))
+        raise RuntimeError("the kinetic model's balances did not converge at epsilon={}, C={}, mu={}, B={}, K={} "
+                           "(scaled residual {:.2g})".format(*given[:, i], norm[i]))
     K = np.broadcast_to(K, shape).ravel()
     torque = exerts_torque(np.broadcast_to(mu, shape).ravel(), np.broadcast_to(B, shape).ravel())
     v2 = Mxx + Myy
