@@ -9,8 +9,12 @@ An entry is a JSON file: the step's name and full key, a sha256 of the stored
 value, and the value itself, each SymPy expression as its ``srepr`` text.
 Loading never runs code: the text is parsed with :mod:`ast` and only a fixed
 set of SymPy constructors is applied, to literal numbers and to what they
-built (strings only as a Symbol's name or a Float's digits).  An entry whose
-key or checksum does not match, or that does not parse, is a miss.
+built (strings only as a Symbol's name or a Float's digits), a Symbol only
+of the engine's own (:mod:`.symbols`), and nothing larger than the bounds of
+:func:`parse_srepr` (so a name can never reach generated code as Python, and
+a planted ``10**10**10`` is refused, not computed).  Only a small regular
+file of this user's is read (never a symlink, FIFO or device).  An entry
+whose key or checksum does not match, or that does not parse, is a miss.
 
 The folder is created 0700; one not owned by the user or writable by group
 or others is refused, and so is one that cannot be created or written (a file
@@ -26,6 +30,7 @@ import ast
 import functools
 import hashlib
 import json
+import keyword
 import os
 import stat
 import tempfile
@@ -134,16 +139,57 @@ def _constructors() -> dict:
     return {**{n: getattr(sp, n) for n in names}, "J_asin": J_asin, "J_sqrt": J_sqrt}
 
 
+@functools.lru_cache(maxsize=1)
+def engine_symbols() -> dict[str, sp.Symbol]:
+    """Name -> symbol, for every symbol a cached expression may hold: those of
+    :mod:`.symbols` (``r`` among them), the only ones the cached steps produce."""
+    from . import symbols
+
+    return {s.name: s for s in vars(symbols).values()
+            if isinstance(s, sp.Symbol) and s.name.isidentifier() and not keyword.iskeyword(s.name)}
+
+
 _CONSTANTS = {"pi": sp.pi, "E": sp.E, "I": sp.I, "oo": sp.oo, "zoo": sp.zoo, "nan": sp.nan}
 _TAKES_TEXT = {"Symbol", "Float"}  # constructors whose first argument may be a string
+# bounds on what an entry can make the reader build, far above what the derivation writes
+# (measured over every model: expressions up to 8 kB of text, integers up to 55 bits,
+# exponents up to 14, Floats of 53 bits), so a planted entry cannot hang it or exhaust memory
+MAX_TEXT = 1 << 20  # characters of one expression
+MAX_BITS = 256  # of a rational's numerator and denominator
+MAX_EXPONENT = 64  # of a power's numerator and denominator
+MAX_PRECISION = 1000  # bits of a Float
+MAX_FLOAT_EXPONENT = 1100  # |binary exponent| of a nonzero Float (a double's: at most 1074)
+
+
+def _bounded(name: str, args: list, kwargs: dict) -> None:
+    """ValueError if calling constructor ``name`` on these would build more than the bounds allow."""
+    for a in (*args, *kwargs.values()):
+        if type(a) is int and a.bit_length() > MAX_BITS:
+            raise ValueError(f"an integer of {a.bit_length()} bits")
+    if name == "Symbol":
+        if args[0] not in engine_symbols():
+            raise ValueError(f"{args[0]!r}: not a symbol of the engine")
+    elif name == "Float":
+        if set(kwargs) - {"precision"} or not 0 < kwargs.get("precision", 53) <= MAX_PRECISION:
+            raise ValueError("a Float's precision out of bounds")
+    elif kwargs:
+        raise ValueError(f"keyword argument to {name}")
+    if name == "Pow" and len(args) == 2:
+        exponent = args[1]
+        if isinstance(exponent, sp.Rational) and max(abs(exponent.p), exponent.q) > MAX_EXPONENT:
+            raise ValueError(f"a power of exponent {exponent}")
 
 
 def parse_srepr(text: str) -> sp.Basic:
     """Rebuild a SymPy object from its ``srepr`` text without evaluating code.
 
-    Only the constructors of :func:`_constructors` are called; any other node
-    (names, attributes, strings elsewhere, operators) raises ValueError.
+    Only the constructors of :func:`_constructors` are called, a Symbol only of
+    the engine's own (:func:`engine_symbols`, with its own assumptions), and within
+    the bounds above; anything else (names, attributes, strings elsewhere,
+    operators, a foreign symbol, a huge number) raises ValueError.
     """
+    if len(text) > MAX_TEXT:
+        raise ValueError(f"an expression of {len(text)} characters")
     ctors = _constructors()
 
     def build(node):
@@ -164,14 +210,23 @@ def parse_srepr(text: str) -> sp.Basic:
                     args.append(a.value)
                 else:
                     args.append(build(a))
+            if name in _TAKES_TEXT and not (args and isinstance(args[0], str)):
+                raise ValueError(f"{name} without its text")
             kwargs = {}
             for kw in node.keywords:
                 if kw.arg is None or not (isinstance(kw.value, ast.Constant) and type(kw.value.value) in (int, bool)):
                     raise ValueError(f"keyword argument to {name}")
                 kwargs[kw.arg] = kw.value.value
+            _bounded(name, args, kwargs)
             result = ctors[name](*args, **kwargs)
             if not isinstance(result, sp.Basic):
                 raise ValueError(f"{name} did not build a SymPy object")
+            if name == "Symbol" and result != engine_symbols()[result.name]:
+                raise ValueError(f"{result.name!r}: not the engine's symbol of that name (assumptions)")
+            if isinstance(result, sp.Rational) and max(abs(result.p), result.q).bit_length() > MAX_BITS:
+                raise ValueError("a rational number out of bounds")
+            if isinstance(result, sp.Float) and result._mpf_[1] and abs(result._mpf_[2] + result._mpf_[3]) > MAX_FLOAT_EXPONENT:
+                raise ValueError("a Float out of bounds")
             return result
         raise ValueError(f"unexpected {type(node).__name__} in a cache entry")
 
@@ -204,6 +259,31 @@ def _path(root: Path, step: str, key: str) -> Path:
     return root / f"step-{source_hash()[:12]}-{step}-{key[:32]}.json"
 
 
+MAX_ENTRY_BYTES = 4 << 20  # the largest entry written: a run-time table, about 170 kB
+
+
+def read_own_file(path: Path, limit: int = MAX_ENTRY_BYTES) -> bytes | None:
+    """The bytes of ``path`` if it is a regular file of this user's of at most ``limit``
+    bytes, else None: a symlink, FIFO, device or folder is never followed, opened for
+    long or read (no O_NONBLOCK wait on a FIFO, no endless /dev/zero)."""
+    flags = os.O_RDONLY | getattr(os, "O_NOFOLLOW", 0) | getattr(os, "O_NONBLOCK", 0) | getattr(os, "O_CLOEXEC", 0)
+    try:
+        fd = os.open(path, flags)
+    except OSError:
+        return None
+    try:
+        st = os.fstat(fd)
+        if not stat.S_ISREG(st.st_mode) or st.st_size > limit or (hasattr(os, "getuid") and st.st_uid != os.getuid()):
+            return None
+        with os.fdopen(os.dup(fd), "rb") as fh:
+            data = fh.read(limit + 1)
+        return data if len(data) <= limit else None
+    except OSError:
+        return None
+    finally:
+        os.close(fd)
+
+
 def load(step: str, key: str):
     """The cached value of ``step`` under ``key``, or None (a miss)."""
     root = usable_dir()
@@ -211,7 +291,10 @@ def load(step: str, key: str):
         return None
     path = _path(root, step, key)
     try:
-        entry = json.loads(path.read_text(encoding="utf-8"))
+        data = read_own_file(path)
+        if data is None:
+            return None
+        entry = json.loads(data.decode("utf-8"))
         if not (isinstance(entry, dict) and entry.get("format") == FORMAT and entry.get("step") == step
                 and entry.get("key") == key and entry.get("sha256") == _digest(entry.get("value"))):
             return None

@@ -26,9 +26,7 @@ from .cache import source_hash
 from .collision import solve_collision
 from .config import ModelConfig
 from .kinematics import mean_spin
-from .symbols import R, D, v
-
-r = sp.Symbol("r", positive=True)  # D gamma / v' (= 2 sqrt(2) R)
+from .symbols import R, D, r, v
 
 
 @dataclass(frozen=True)

@@ -21,6 +21,7 @@ v = sp.Symbol("v_prime", positive=True)  # translational fluctuation v'
 w = sp.Symbol("w_prime", positive=True)  # rotational fluctuation w'
 Omega = sp.Symbol("Omega", real=True)  # mean spin
 R = sp.Symbol("R", positive=True)  # D gamma / (2 sqrt(2) v'), eq 16
+r = sp.Symbol("r", positive=True)  # D gamma / v' (= 2 sqrt(2) R), the averages' variable
 
 # collision geometry
 theta = sp.Symbol("theta", real=True)  # contact angle, eq 18

@@ -101,7 +101,7 @@ def test_entry_of_the_wrong_type_is_a_miss(cold_cache):
 def test_srepr_parser_builds_only_sympy_objects():
     import sympy as sp
 
-    x = sp.Symbol("x", positive=True)
+    x = sp.Symbol("R", positive=True)  # one of the engine's symbols: the reader refuses others
     expr = sp.sin(x) ** 2 / 3 + sp.Float("0.25") * sp.pi - sp.Rational(7, 18) * sp.asin(2 * x)
     assert cache.parse_srepr(sp.srepr(expr)) == expr
     for hostile in ["__import__('os').system('true')", "sin('__import__(\"os\")')", "Symbol.__class__",

@@ -1,0 +1,125 @@
+"""Security and data safety (issue 27): what a user who can write the cache folder, or
+who names an existing path as an output, can and cannot make the engine do.
+
+Every test plants real files (checksum recomputed as the cache computes it), FIFOs,
+symlinks and folders; no mocks.
+"""
+
+import json
+import os
+import subprocess
+import sys
+
+import pytest
+
+import roughdisks
+from roughdisks.derivation import cache
+from roughdisks.scene import derive_for
+
+PAPER_T21 = float(roughdisks.evaluate(0.8, 0.5, model="paper").T21_star)
+
+
+def cli(*args, cwd=None, env=None, **kw):
+    return subprocess.run([sys.executable, "-m", "roughdisks.cli", *args], capture_output=True, text=True,
+                          cwd=cwd, env={**os.environ, **(env or {})}, timeout=600, **kw)
+
+
+def one_line_error(done, needle=""):
+    assert done.returncode == 2, (done.returncode, done.stdout, done.stderr)
+    assert "Traceback" not in done.stderr
+    assert len(done.stderr.strip().splitlines()) == 1 and len(done.stderr) < 1000, done.stderr
+    assert needle in done.stderr, done.stderr
+
+
+def entry_of(root, step):
+    return next(p for p in sorted(root.iterdir()) if f"-{step}-" in p.name)
+
+
+def replant(path, value_json):
+    """Rewrite ``path`` with ``value_json`` as its value, the checksum recomputed."""
+    entry = json.loads(path.read_text())
+    entry["value"] = value_json
+    entry["sha256"] = cache._digest(value_json)
+    path.write_text(json.dumps(entry))
+
+
+def t21(module):
+    return float(module.T21_star(0.8, 0.5, 0.906))
+
+
+# --------------------------------------------------------------------------- item 1, 8: what the reader builds
+
+def test_a_planted_symbol_name_does_not_run_code(cold_cache, tmp_path):
+    derive_for("paper", ["T21_star"])
+    marker = tmp_path / "pwned"
+    dM1 = entry_of(cold_cache, "dM1")
+    expr = json.loads(dM1.read_text())["value"]["expr"]
+    evil = f"__import__('pathlib').Path({str(marker)!r}).touch()"
+    replant(dM1, {"expr": f"Add({expr}, Symbol({evil!r}))"})
+    again = derive_for("paper", ["T21_star"])
+    try:
+        value = t21(again.module)
+    finally:
+        assert not marker.exists(), "the planted code ran"
+    assert value == PAPER_T21 and "dM1" in again.executed
+
+
+@pytest.mark.parametrize("text", [
+    "Symbol('os')",  # a valid identifier, but not one of the engine's symbols
+    "Symbol('epsilon', negative=True)",  # the engine's name with other assumptions
+    "Symbol('x y')",
+    "Pow(Integer(10), Integer(10000000000))",
+    "Pow(Pow(Integer(2), Integer(200)), Integer(200))",
+    "Pow(Symbol('epsilon', nonnegative=True), Integer(10000000000))",
+    "Integer(" + "9" * 4000 + ")",
+    "Float('1.0', precision=100000000)",
+    "Rational(1, " + "7" * 200 + ")",
+    "Add(" + "Integer(1), " * 200000 + "Integer(1))",
+])
+def test_the_reader_refuses_what_the_engine_never_writes(text):
+    with pytest.raises(ValueError):
+        cache.parse_srepr(text)
+
+
+def test_the_reader_still_reads_every_engine_symbol():
+    import sympy as sp
+
+    from roughdisks.derivation import symbols
+    from roughdisks.derivation.steps import r
+
+    engine = [s for s in vars(symbols).values() if isinstance(s, sp.Symbol)] + [r]
+    expr = sp.Add(*engine) ** 3 / 7
+    assert cache.parse_srepr(sp.srepr(expr)) == expr
+
+
+def _fifo(path):
+    os.mkfifo(path)
+
+
+def _dev_zero(path):
+    path.symlink_to("/dev/zero")
+
+
+def _huge(path):
+    with open(path, "wb") as fh:
+        fh.truncate(64 << 20)  # sparse: 64 MiB of NULs
+
+
+def _folder(path):
+    path.mkdir()
+
+
+@pytest.mark.parametrize("plant", [_fifo, _dev_zero, _huge, _folder])
+def test_an_entry_that_is_not_a_small_regular_file_is_a_miss(cold_cache, plant):
+    derive_for("paper", ["T21_star"])
+    path = entry_of(cold_cache, "dE")
+    path.unlink()
+    plant(path)
+    code = ("from roughdisks.scene import derive_for\n"
+            "d = derive_for('paper', ['T21_star'])\n"
+            "print(d.module.T21_star(0.8, 0.5, 0.906), 'dE' in d.executed)")
+    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120,
+                          env={**os.environ, "ROUGHDISKS_CACHE_DIR": str(cold_cache)})
+    assert done.returncode == 0, done.stderr
+    value, executed = done.stdout.split()
+    assert float(value) == PAPER_T21 and executed == "True"
