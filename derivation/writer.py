@@ -3,12 +3,10 @@
 from __future__ import annotations
 
 import difflib
-import hashlib
 from pathlib import Path
 
 from ..files import OutputFolder, write_file
-from . import cache, friction, ladder, maxwell, maxwell_walton
-from .cache import inputs_hash
+from . import friction, ladder, maxwell, maxwell_walton
 from .codegen import derive, render_model, render_package_init
 from .config import CONTACT, MODELS, ModelConfig
 
@@ -35,17 +33,13 @@ def render_all(configs: list[ModelConfig] | None = None, lang: str = "python") -
 
 
 def runtime_module(config: ModelConfig) -> str:
-    """The text of a run-time module (Walton's law or Maxwellian averages), through the
-    derivation cache: keyed by the derivation's inputs, a rerun renders nothing."""
-    key = hashlib.sha256(f"{inputs_hash(config)}\nruntime module".encode()).hexdigest()
-    text = cache.load("runtime_module", key)
-    if text is None:
-        if config.distribution == "maxwellian":
-            text = (maxwell_walton if config.contact == "walton" else maxwell).render(config)
-        else:
-            text = friction.render(config)
-        cache.store("runtime_module", key, text)
-    return text
+    """The text of a run-time module (Walton's law or Maxwellian averages), rendered
+    afresh every time: generated Python text is never taken from the derivation cache,
+    where a user who can write the folder could plant code (about 10 s of a warm
+    ``roughdisks derive``)."""
+    if config.distribution == "maxwellian":
+        return (maxwell_walton if config.contact == "walton" else maxwell).render(config)
+    return friction.render(config)
 
 
 def write_files(files: dict[str, str], out: Path) -> tuple[list[Path], list[str]]:

@@ -123,3 +123,23 @@ def test_an_entry_that_is_not_a_small_regular_file_is_a_miss(cold_cache, plant):
     assert done.returncode == 0, done.stderr
     value, executed = done.stdout.split()
     assert float(value) == PAPER_T21 and executed == "True"
+
+
+# --------------------------------------------------------------------------- item 3: generated text
+
+def test_a_forged_runtime_module_entry_does_not_reach_generated(tmp_path, monkeypatch):
+    """The run-time modules' text is not taken from the cache: a forged entry (a valid
+    entry, checksum and all) under each key the derivation used to look up is ignored."""
+    import hashlib
+
+    from roughdisks.derivation.config import CONTACT
+
+    root, out = tmp_path / "cache", tmp_path / "gen"
+    monkeypatch.setenv("ROUGHDISKS_CACHE_DIR", str(root))
+    assert cli("derive", "--out", str(out)).returncode == 0
+    clean = {p.name: p.read_text() for p in out.glob("*.py")}
+    for config in CONTACT.values():
+        key = hashlib.sha256(f"{cache.inputs_hash(config)}\nruntime module".encode()).hexdigest()
+        cache.store("runtime_module", key, clean[f"{config.name}.py"] + "\nimport os; os.system('touch PWNED')\n")
+    assert cli("derive", "--out", str(out)).returncode == 0
+    assert {p.name: p.read_text() for p in out.glob("*.py")} == clean
