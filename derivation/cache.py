@@ -40,6 +40,7 @@ from pathlib import Path
 
 import sympy as sp
 
+from ..files import read_small_file
 from .config import ModelConfig
 
 _SOURCE_DIR = Path(__file__).resolve().parent
@@ -262,28 +263,6 @@ def _path(root: Path, step: str, key: str) -> Path:
 MAX_ENTRY_BYTES = 4 << 20  # the largest entry written: a run-time table, about 170 kB
 
 
-def read_own_file(path: Path, limit: int = MAX_ENTRY_BYTES) -> bytes | None:
-    """The bytes of ``path`` if it is a regular file of this user's of at most ``limit``
-    bytes, else None: a symlink, FIFO, device or folder is never followed, opened for
-    long or read (no O_NONBLOCK wait on a FIFO, no endless /dev/zero)."""
-    flags = os.O_RDONLY | getattr(os, "O_NOFOLLOW", 0) | getattr(os, "O_NONBLOCK", 0) | getattr(os, "O_CLOEXEC", 0)
-    try:
-        fd = os.open(path, flags)
-    except OSError:
-        return None
-    try:
-        st = os.fstat(fd)
-        if not stat.S_ISREG(st.st_mode) or st.st_size > limit or (hasattr(os, "getuid") and st.st_uid != os.getuid()):
-            return None
-        with os.fdopen(os.dup(fd), "rb") as fh:
-            data = fh.read(limit + 1)
-        return data if len(data) <= limit else None
-    except OSError:
-        return None
-    finally:
-        os.close(fd)
-
-
 def load(step: str, key: str):
     """The cached value of ``step`` under ``key``, or None (a miss)."""
     root = usable_dir()
@@ -291,7 +270,7 @@ def load(step: str, key: str):
         return None
     path = _path(root, step, key)
     try:
-        data = read_own_file(path)
+        data = read_small_file(path, MAX_ENTRY_BYTES)  # (not a FIFO, a symlink, a huge file)
         if data is None:
             return None
         entry = json.loads(data.decode("utf-8"))

@@ -237,13 +237,14 @@ def test_scene_output_is_all_or_nothing_and_says_what_was_kept(tmp_path):
 def test_derive_on_a_full_disk_leaves_the_old_folder_whole(tmp_path, rendered):
     out = tmp_path / "gen"  # (rendered: the session's derivation cache is warm, so nothing is written to it)
     assert cli("derive", "--out", str(out)).returncode == 0
-    for p in out.iterdir():
+    written = [p for p in out.iterdir() if p.name != ".roughdisks-output"]  # (the marker: an output folder)
+    for p in written:
         p.write_text(p.read_text() + "# old\n")
-    limit = sorted(p.stat().st_size for p in out.iterdir())[1] + 100  # the second-smallest file fits
+    limit = sorted(p.stat().st_size for p in written)[1] + 100  # the second-smallest file fits
     done = subprocess.run([sys.executable, "-m", "roughdisks.cli", "derive", "--out", str(out)],
                           capture_output=True, text=True, preexec_fn=_limit_file_size(limit))
     one_line_error(done, str(out))
-    assert all(p.read_text().endswith("# old\n") for p in out.iterdir())
+    assert all(p.read_text().endswith("# old\n") for p in written)
     assert [p.name for p in tmp_path.iterdir()] == ["gen"]
 
 

@@ -15,7 +15,7 @@ def test_quick_report_writes_table_and_plot(tmp_path):
     done = subprocess.run([sys.executable, "-m", "roughdisks.cli", "report", "--quick", "--out", str(out)],
                           capture_output=True, text=True)
     assert done.returncode == 0, done.stderr
-    assert sorted(p.name for p in out.iterdir()) == ["report.md", "speed_vs_error.png"]
+    assert sorted(p.name for p in out.iterdir()) == [".roughdisks-output", "report.md", "speed_vs_error.png"]
     md = (out / "report.md").read_text()
     import roughdisks.generated
 

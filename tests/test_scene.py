@@ -57,7 +57,7 @@ def test_scene_values_match_the_public_api(tmp_path, cold_cache):
     ref = evaluate(0.8, sc.concentration, model="paper")
     np.testing.assert_array_equal(values["T21_star"][0], ref.T21_star)
     np.testing.assert_array_equal(values["w_prime"][0], np.full(5, ref.w_prime[0]))
-    assert sorted(p.name for p in (tmp_path / "out").iterdir()) == ["results.csv", "results.json", "stresses.png"]
+    assert sorted(p.name for p in (tmp_path / "out").iterdir()) == [".roughdisks-output", "results.csv", "results.json", "stresses.png"]
     doc = json.loads((tmp_path / "out" / "results.json").read_text())
     assert doc["models"]["paper"]["values"]["T21_star"][0] == list(ref.T21_star)
     rows = (tmp_path / "out" / "results.csv").read_text().splitlines()
@@ -155,7 +155,7 @@ def test_default_scene_runs_from_an_empty_folder(tmp_path):
                           capture_output=True, text=True, cwd=tmp_path)
     assert done.returncode == 0, done.stderr
     out = tmp_path / "roughdisks-scene"
-    assert sorted(p.name for p in out.iterdir()) == ["results.csv", "results.json", "stresses.png"]
+    assert sorted(p.name for p in out.iterdir()) == [".roughdisks-output", "results.csv", "results.json", "stresses.png"]
     assert "paper" in done.stdout and "exact" in done.stdout
     assert [p.name for p in tmp_path.iterdir()] == ["roughdisks-scene"]  # no temporary left
 
@@ -187,4 +187,4 @@ def test_dask_grid_too_large_for_memory_is_written_band_by_band(tmp_path, monkey
     banded = run(replace(plain, chunks=64, out_dir=tmp_path / "dask"), progress_bar=False, echo=lambda *x: None)
     assert banded["results"][0][1]["values"] is None
     assert (tmp_path / "np" / "results.csv").read_text() == (tmp_path / "dask" / "results.csv").read_text()
-    assert sorted(p.name for p in (tmp_path / "dask").iterdir()) == ["results.csv", "results.json"]
+    assert sorted(p.name for p in (tmp_path / "dask").iterdir()) == [".roughdisks-output", "results.csv", "results.json"]

@@ -143,3 +143,93 @@ def test_a_forged_runtime_module_entry_does_not_reach_generated(tmp_path, monkey
         cache.store("runtime_module", key, clean[f"{config.name}.py"] + "\nimport os; os.system('touch PWNED')\n")
     assert cli("derive", "--out", str(out)).returncode == 0
     assert {p.name: p.read_text() for p in out.glob("*.py")} == clean
+
+
+# --------------------------------------------------------------------------- items 4, 5: --out
+
+def user_folder(tmp_path):
+    """A folder of the user's: a file hard-linked from elsewhere and a subfolder."""
+    mine = tmp_path / "mine"
+    (mine / "sub").mkdir(parents=True)
+    (tmp_path / "original.txt").write_text("keep me")
+    os.link(tmp_path / "original.txt", mine / "notes.txt")
+    (mine / "sub" / "data.txt").write_text("mine too")
+    return mine
+
+
+def snapshot(folder):
+    return {str(p.relative_to(folder)): (p.lstat().st_ino, p.lstat().st_nlink) for p in [folder, *folder.rglob("*")]}
+
+
+@pytest.mark.parametrize("args", [["run", "--no-progress"], ["report", "--quick"], ["derive"],
+                                  ["derive", "--lang", "c"], ["validate", "--quick"]])
+def test_out_refuses_a_folder_of_the_users(tmp_path, args):
+    mine = user_folder(tmp_path)
+    before = snapshot(mine)
+    one_line_error(cli(*args, "--out", str(mine), cwd=tmp_path), "not a roughdisks output folder")
+    assert snapshot(mine) == before
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["mine", "original.txt"]
+
+
+@pytest.mark.parametrize("out", [".", "..", "/"])
+def test_out_refuses_dot_dotdot_and_root(tmp_path, out):
+    inside = tmp_path / "here"
+    inside.mkdir()
+    (inside / "file.txt").write_text("x")
+    before = snapshot(tmp_path)
+    for args in (["run", "--no-progress"], ["derive"], ["report", "--quick"]):
+        one_line_error(cli(*args, "--out", out, cwd=inside), "not . .. or /")
+    assert snapshot(tmp_path) == before
+
+
+def test_an_output_folder_of_the_projects_is_replaced_and_keeps_added_files_as_they_are(tmp_path):
+    out = tmp_path / "out"
+    assert cli("run", "--no-progress", "--out", str(out), cwd=tmp_path).returncode == 0
+    assert json.loads((out / ".roughdisks-output").read_text())["written_by"] == "roughdisks"
+    (tmp_path / "original.txt").write_text("keep me")
+    os.link(tmp_path / "original.txt", out / "notes.txt")
+    inode = (out / "notes.txt").stat().st_ino
+    done = cli("run", "--no-progress", "--out", str(out), cwd=tmp_path)
+    assert done.returncode == 0 and "notes.txt" in done.stdout + done.stderr
+    assert (out / "notes.txt").stat().st_ino == inode and (out / "notes.txt").stat().st_nlink == 2
+
+
+def test_an_empty_folder_is_used(tmp_path):
+    out = tmp_path / "empty"
+    out.mkdir()
+    assert cli("run", "--no-progress", "--out", str(out), cwd=tmp_path).returncode == 0
+    assert (out / "results.csv").is_file()
+
+
+def test_errata_writes_through_a_symlink_to_a_regular_file(tmp_path):
+    (tmp_path / "real.md").write_text("old")
+    (tmp_path / "link.md").symlink_to(tmp_path / "real.md")
+    assert cli("errata", "--out", str(tmp_path / "link.md"), cwd=tmp_path).returncode == 0
+    assert (tmp_path / "link.md").is_symlink() and "Errata" in (tmp_path / "real.md").read_text()
+
+
+def test_errata_never_replaces_a_fifo_a_device_or_a_symlink_to_one(tmp_path):
+    fifo = tmp_path / "fifo"
+    os.mkfifo(fifo)
+    (tmp_path / "to-null").symlink_to("/dev/null")
+    for target in (fifo, tmp_path / "to-null", "/dev/full"):  # (the FIFO first: code that replaces it
+        # fails here, before it could replace /dev/full, when run as root)
+        one_line_error(cli("errata", "--out", str(target), cwd=tmp_path), "not replaced")
+    assert stat_kind(fifo) == "fifo" and (tmp_path / "to-null").is_symlink()
+    assert stat_kind("/dev/full") == "char"
+
+
+def stat_kind(path):
+    import stat as st
+
+    mode = os.lstat(path).st_mode
+    return "fifo" if st.S_ISFIFO(mode) else "char" if st.S_ISCHR(mode) else "other"
+
+
+def test_a_symlinked_out_folder_is_refused_not_replaced(tmp_path):
+    real = tmp_path / "real"
+    real.mkdir()
+    (tmp_path / "link").symlink_to(real)
+    for args in (["derive", "--lang", "c"], ["run", "--no-progress"]):
+        one_line_error(cli(*args, "--out", str(tmp_path / "link"), cwd=tmp_path), "a symlink")
+    assert (tmp_path / "link").is_symlink() and list(real.iterdir()) == []

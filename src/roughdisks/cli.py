@@ -34,7 +34,12 @@ class _Parser(argparse.ArgumentParser):
         _fail(f"{message} (see {self.prog} --help)")
 
 
+MAX_ERROR = 500  # characters of an error line (a path can be long)
+
+
 def _fail(message: str):
+    if len(message) > MAX_ERROR:
+        message = message[:MAX_ERROR - 5] + " ..."
     print(f"roughdisks: error: {message}", file=sys.stderr)
     raise SystemExit(2)
 

@@ -9,8 +9,16 @@ the errata) goes through here:
   and swapped in (a file standing there, a read-only or foreign file system);
 * :class:`OutputFolder` -- a whole folder built in a staging folder beside the
   target, then swapped in: files of the old folder that the new one does not
-  write are copied across first (and listed in ``kept``), so a failure at any
-  point leaves the old folder exactly as it was.
+  write are carried across first as hard links (the very files: same inode,
+  owner and links; listed in ``kept``), so a failure at any point leaves the
+  old folder exactly as it was.
+
+Only the project's own folders are ever replaced: each output folder holds a
+marker file, :data:`MARKER` (a JSON envelope, ``{"written_by": "roughdisks",
+...}``), and an existing folder without one (unless empty) is refused, as are
+``.``, ``..``, ``/`` and a symlink in the folder's place.  A single file is
+written through a symlink to a regular file; a FIFO, device node, socket or a
+symlink to anything else is refused, never replaced.
 
 Files get the permissions the umask gives (``mkstemp`` alone would give 0600).
 Faults are raised as :class:`OutputError` (an OSError) whose message names
@@ -28,9 +36,11 @@ lands there let ``report --quick`` finish and write its output in 17 of at most
 from __future__ import annotations
 
 import contextlib
+import json
 import os
 import shutil
 import signal
+import stat
 import sys
 import tempfile
 import threading
@@ -101,11 +111,48 @@ def _fault(path: Path, exc: OSError, doing: str = "cannot write") -> OutputError
     return OutputError(f"{path}: {doing} ({exc.strerror or exc})")
 
 
-def write_file(path: Path, data: str | bytes | None = None, *, render=None) -> Path:
-    """Write ``data`` (or call ``render(tmp_path)``) to ``path`` atomically, umask honoured."""
-    path = Path(path)
+def read_small_file(path: Path, limit: int, own: bool = True) -> bytes | None:
+    """The bytes of ``path`` if it is a regular file (of this user's, with ``own``) of at
+    most ``limit`` bytes, else None: a symlink, FIFO, device or folder is never followed,
+    waited on or read (O_NOFOLLOW | O_NONBLOCK, fstat before reading)."""
+    flags = os.O_RDONLY | getattr(os, "O_NOFOLLOW", 0) | getattr(os, "O_NONBLOCK", 0) | getattr(os, "O_CLOEXEC", 0)
+    try:
+        fd = os.open(path, flags)
+    except OSError:
+        return None
+    try:
+        st = os.fstat(fd)
+        if not stat.S_ISREG(st.st_mode) or st.st_size > limit or (
+                own and hasattr(os, "getuid") and st.st_uid != os.getuid()):
+            return None
+        with os.fdopen(os.dup(fd), "rb") as fh:
+            data = fh.read(limit + 1)
+        return data if len(data) <= limit else None
+    except OSError:
+        return None
+    finally:
+        os.close(fd)
+
+
+def _file_target(path: Path) -> Path:
+    """Where writing ``path`` goes: itself, or through a symlink to a regular file;
+    OutputError for a folder, a FIFO, a device, a socket or a symlink to any of them."""
+    if path.is_symlink():
+        target = Path(os.path.realpath(path))
+        if not target.is_file():
+            raise OutputError(f"{path}: a symlink to {target}, which is not a regular file; not replaced")
+        return target
     if path.is_dir():
         raise OutputError(f"{path}: is a folder, expected a file name")
+    if path.exists() and not path.is_file():
+        raise OutputError(f"{path}: not a regular file (a device, FIFO or socket); not replaced")
+    return path
+
+
+def write_file(path: Path, data: str | bytes | None = None, *, render=None) -> Path:
+    """Write ``data`` (or call ``render(tmp_path)``) to ``path`` atomically, umask honoured
+    (through a symlink to a regular file; never replacing anything but a regular file)."""
+    path = _file_target(Path(path))
     try:
         path.parent.mkdir(parents=True, exist_ok=True)
         fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=path.suffix or ".tmp")
@@ -129,11 +176,38 @@ def write_file(path: Path, data: str | bytes | None = None, *, render=None) -> P
     return path
 
 
+MARKER = ".roughdisks-output"
+_ENVELOPE = {"written_by": "roughdisks", "format": 1,
+             "about": "an output folder of roughdisks: a later run into it replaces the whole folder"}
+
+
+def mark(folder: Path) -> Path:
+    """Write :data:`MARKER` into ``folder``: one of the project's output folders from now on."""
+    return write_file(Path(folder) / MARKER, json.dumps(_ENVELOPE) + "\n")
+
+
+def is_output_folder(folder: Path) -> bool:
+    """Whether ``folder`` holds :data:`MARKER`, a small regular file with the project's envelope."""
+    data = read_small_file(Path(folder) / MARKER, 4096, own=False)
+    try:
+        return data is not None and json.loads(data).get("written_by") == "roughdisks"
+    except (ValueError, AttributeError):
+        return False
+
+
 def check_folder(out: Path) -> None:
-    """Raise OutputError now if ``out`` could not be built and swapped in later."""
+    """Raise OutputError now if ``out`` could not be built and swapped in later, or is not
+    a folder roughdisks may replace (a new or empty one, or one of its own output folders)."""
     out = Path(out)
+    if out.name in ("", ".", ".."):
+        raise OutputError(f"{out}: name a new folder or one of roughdisks' own output folders, not . .. or /")
+    if out.is_symlink():
+        raise OutputError(f"{out}: a symlink; name the folder itself (the link is not replaced)")
     if out.exists() and not out.is_dir():
         raise OutputError(f"{out}: a file stands there, expected a folder")
+    if out.is_dir() and not is_output_folder(out) and any(out.iterdir()):
+        raise OutputError(f"{out}: an existing folder that is not a roughdisks output folder (those hold "
+                          f"{MARKER}); name a new or empty folder")
     parent = out.parent
     try:
         parent.mkdir(parents=True, exist_ok=True)
@@ -143,6 +217,15 @@ def check_folder(out: Path) -> None:
         raise OutputError(f"{out}: cannot create the output folder in {parent} ({exc.strerror or exc})") from None
     if out.is_dir() and os.stat(out).st_dev != os.stat(parent).st_dev:
         raise OutputError(f"{out}: a mount point; write into a folder inside it")
+
+
+def _carry(old, new) -> None:
+    """Carry a file of the old folder into the new one: a hard link (the very file), or,
+    where the file system has none, a copy."""
+    try:
+        os.link(old, new, follow_symlinks=False)
+    except OSError:
+        shutil.copy2(old, new, follow_symlinks=False)
 
 
 class OutputFolder:
@@ -181,6 +264,8 @@ class OutputFolder:
     def _swap(self) -> None:
         check_interrupt()
         out, stage = self.out, self.stage
+        check_folder(out)  # (still: nothing else took its place while computing)
+        mark(stage)
         for new in sorted(stage.iterdir()):
             if (out / new.name).is_dir() and not new.is_dir():
                 raise OutputError(f"{out / new.name}: a folder stands where this file would go; "
@@ -190,9 +275,9 @@ class OutputFolder:
                 for old in sorted(out.iterdir()):
                     if not (stage / old.name).exists():
                         if old.is_dir() and not old.is_symlink():
-                            shutil.copytree(old, stage / old.name, symlinks=True)
+                            shutil.copytree(old, stage / old.name, symlinks=True, copy_function=_carry)
                         else:
-                            shutil.copy2(old, stage / old.name, follow_symlinks=False)
+                            _carry(old, stage / old.name)
                         self.kept.append(old.name)
                 os.chmod(stage, os.stat(out).st_mode & 0o7777)
                 backup = Path(tempfile.mkdtemp(prefix=f".{out.name}.old-", dir=out.parent))
