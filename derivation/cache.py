@@ -32,6 +32,7 @@ import hashlib
 import json
 import keyword
 import os
+import re
 import stat
 import tempfile
 import time
@@ -310,8 +311,30 @@ def store(step: str, key: str, value) -> None:
             Path(tmp).unlink(missing_ok=True)
 
 
+_ENTRY = re.compile(r"step-[0-9a-f]{12}-([A-Za-z0-9_]+)-([0-9a-f]{32})\.json")
+_OLD_PICKLE = re.compile(r"step-[A-Za-z0-9_]+-[0-9a-f]{32}\.pkl")  # the format before JSON, never read again
+_TEMPORARY = re.compile(r"\.entry-[a-z0-9_]{8}\.tmp")  # mkstemp's names in store()
+
+
+def _ours(path: Path, name: str) -> bool:
+    """Whether ``path`` is a file this cache wrote: its name one of the patterns above and,
+    for an entry, its envelope the cache's (format, and the step and key its name says)."""
+    match = _ENTRY.fullmatch(name)
+    if match is None:
+        return bool(_OLD_PICKLE.fullmatch(name) or _TEMPORARY.fullmatch(name))
+    data = read_small_file(path, MAX_ENTRY_BYTES)
+    try:
+        entry = json.loads(data) if data is not None else None
+    except ValueError:
+        return False
+    return (isinstance(entry, dict) and entry.get("format") == FORMAT and entry.get("step") == match[1]
+            and isinstance(entry.get("key"), str) and entry["key"][:32] == match[2])
+
+
 def _prune(root: Path) -> None:
-    """Remove unused entries, other derivations' old entries, old pickles and stray temp files."""
+    """Remove unused entries, other derivations' old entries, old pickles and stray temp
+    files: only regular files of this user's that :func:`_ours` recognises, never
+    anything else in the folder."""
     if str(root) in _pruned:
         return
     _pruned.add(str(root))
@@ -319,18 +342,17 @@ def _prune(root: Path) -> None:
     mine = f"step-{source_hash()[:12]}-"
     for path in root.iterdir():
         try:
-            age = now - path.stat().st_mtime
-            name = path.name
-            if name.endswith(".pkl") and name.startswith("step-"):
-                stale = True  # the old pickle format, never read again
-            elif name.startswith(".entry-") and name.endswith(".tmp"):
+            st = path.lstat()
+            if not stat.S_ISREG(st.st_mode) or (hasattr(os, "getuid") and st.st_uid != os.getuid()):
+                continue
+            age, name = now - st.st_mtime, path.name
+            if name.endswith(".pkl"):
+                stale = True
+            elif name.endswith(".tmp"):
                 stale = age > 3600
-            elif name.startswith("step-") and name.endswith(".json"):
-                stale = age > PRUNE_UNUSED_DAYS * day or (
-                    not name.startswith(mine) and age > PRUNE_OTHER_SOURCE_DAYS * day)
             else:
-                stale = False
-            if stale:
+                stale = age > PRUNE_UNUSED_DAYS * day or (not name.startswith(mine) and age > PRUNE_OTHER_SOURCE_DAYS * day)
+            if stale and _ours(path, name):
                 path.unlink()
         except OSError:
             pass

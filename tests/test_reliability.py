@@ -176,16 +176,17 @@ def test_no_cache_flag_on_run_and_report(tmp_path):
 def test_old_and_unused_entries_are_pruned(cold_cache):
     derive_for("paper", ["v_prime"])
     old_time = time.time() - 40 * 86400
-    stale = cold_cache / "step-collision-0123456789abcdef.pkl"
+    stale = cold_cache / f"step-collision-{'0123456789abcdef' * 2}.pkl"
     stale.write_bytes(b"old format")
+    envelope = json.dumps({"format": cache.FORMAT, "step": "dM1", "key": "0" * 64})  # (only ours are pruned)
     unused = cold_cache / f"step-{cache.source_hash()[:12]}-dM1-{'0' * 32}.json"
-    unused.write_text("{}")
+    unused.write_text(envelope)
     other = cold_cache / f"step-{'f' * 12}-dM1-{'0' * 32}.json"
-    other.write_text("{}")
+    other.write_text(envelope)
     for p in (unused, other):
         os.utime(p, (old_time, old_time))
     recent_other = cold_cache / f"step-{'e' * 12}-dM1-{'0' * 32}.json"
-    recent_other.write_text("{}")
+    recent_other.write_text(envelope)
     cache._pruned.discard(str(cold_cache))
     derive_for("maclaurin5", ["v_prime"])  # a new entry is written: the folder is pruned first
     names = {p.name for p in cold_cache.iterdir()}

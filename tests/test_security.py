@@ -233,3 +233,26 @@ def test_a_symlinked_out_folder_is_refused_not_replaced(tmp_path):
     for args in (["derive", "--lang", "c"], ["run", "--no-progress"]):
         one_line_error(cli(*args, "--out", str(tmp_path / "link"), cwd=tmp_path), "a symlink")
     assert (tmp_path / "link").is_symlink() and list(real.iterdir()) == []
+
+
+# --------------------------------------------------------------------------- item 7: pruning
+
+def test_pruning_deletes_only_the_caches_own_entries(cold_cache):
+    import time
+
+    derive_for("paper", ["v_prime"])
+    old = time.time() - 40 * 86400
+    entry = f"step-{'f' * 12}-dM1-{'0' * 32}.json"
+    users = {"step-2-model.pkl": b"a pickle of the user's", "step-count-results.json": b'{"count": 3}',
+             "notes.txt": b"mine", ".entry-notes.tmp": b"mine too",
+             entry: b'{"mine": true}'}  # a name of the cache's, an envelope of the user's
+    for name, data in users.items():
+        (cold_cache / name).write_bytes(data)
+        os.utime(cold_cache / name, (old, old))
+    ours = cold_cache / f"step-{'e' * 12}-dM1-{'1' * 32}.json"
+    ours.write_text(json.dumps({"format": cache.FORMAT, "step": "dM1", "key": "1" * 64}))
+    os.utime(ours, (old, old))
+    cache._pruned.discard(str(cold_cache))
+    derive_for("maclaurin5", ["v_prime"])  # writes an entry: the folder is pruned first
+    assert {name: (cold_cache / name).read_bytes() for name in users if (cold_cache / name).exists()} == users
+    assert not ours.exists()
