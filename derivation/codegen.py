@@ -165,7 +165,10 @@ def _chebyshev_tables(config, named, blocks, relations, used, closed: bool) -> d
     key = hashlib.sha256(f"{inputs_hash(config)}\nchebyshev\n{','.join(map(str, opaque))}".encode()).hexdigest()
     stored = cache.load("chebyshev", key)
     if stored is not None:
-        return {s: tuple(float(c) for c in stored[str(s)]) for s in opaque}
+        try:
+            return {s: tuple(float(c) for c in stored[str(s)]) for s in opaque}
+        except (TypeError, KeyError, ValueError):  # a forged entry, not these tables: computed again
+            pass
     if closed:
         tables = {s: opaque_block_series(blocks[s], blocks, relations) for s in opaque}
     else:  # eq 14 solved numerically at every Chebyshev node; v_hat a series of its own

@@ -256,3 +256,33 @@ def test_pruning_deletes_only_the_caches_own_entries(cold_cache):
     derive_for("maclaurin5", ["v_prime"])  # writes an entry: the folder is pruned first
     assert {name: (cold_cache / name).read_bytes() for name in users if (cold_cache / name).exists()} == users
     assert not ours.exists()
+
+
+@pytest.mark.parametrize("body", ["not JSON {", '[{"lo": 0.0}]', '[{"coef": {"R": ["1.0"]}}]', '{"coef": 1}', "[]"])
+def test_a_forged_run_time_table_is_rebuilt(cold_cache, body):
+    """A table entry with a valid checksum but a body that is not a table is a miss:
+    built again (here by a stand-in builder), not a JSONDecodeError or KeyError on every call."""
+    import importlib
+
+    from roughdisks import friction
+
+    gen = importlib.import_module("roughdisks.generated.walton")
+    choices = {"spins": "mean", "distribution": "constant", "rate": "free_path"}
+    key = friction._table_key("epsilon", gen.INPUTS_SHA256, 0.25, 0.5, tuple(choices.items()))
+    cache.store("run_time_table", key, body)
+    assert cache.load("run_time_table", key) == body  # (the planted entry is a valid one)
+    friction._TABLES.pop(key, None)
+    assert friction._stored("epsilon", gen, 0.25, 0.5, choices, False, None) is None
+    table = friction._stored("epsilon", gen, 0.25, 0.5, choices, True, lambda: [{"coef": {"R": [1.0, 0.5]}}])
+    assert table[0]["coef"]["R"].tolist() == [1.0, 0.5]
+    friction._TABLES.pop(key, None)
+
+
+@pytest.mark.parametrize("value", [{}, {"a": "b"}, "text"])
+def test_a_forged_chebyshev_entry_is_recomputed(cold_cache, value):
+    """A valid entry (checksum recomputed) that is not the tables asked for: recomputed."""
+    derive_for("exact", ["T22_star"])  # (a table of one block, dM2_R)
+    path = entry_of(cold_cache, "chebyshev")
+    replant(path, cache._encode(value))
+    assert float(derive_for("exact", ["T22_star"]).module.T22_star(0.8, 0.5, 0.906)) == \
+        float(roughdisks.evaluate(0.8, 0.5, model="exact").T22_star)

@@ -750,7 +750,7 @@ def _stored(kind: str, gen, B: float, K: float, choices: dict, build: bool, make
 
     from .derivation import cache
 
-    stored = cache.load("run_time_table", key)
+    stored = _well_formed(cache.load("run_time_table", key))
     if stored is None and not build:
         return None
     if stored is None:
@@ -762,10 +762,33 @@ def _stored(kind: str, gen, B: float, K: float, choices: dict, build: bool, make
                   "" if table is not None else " (not converged: those values are solved)")
         cache.store("run_time_table", key, json.dumps(table))
     else:
-        table = json.loads(stored)
+        table = stored[0]
     _TABLES[key] = None if table is None else [{**p, "coef": {k: np.array(v) for k, v in p["coef"].items()}}
                                                for p in table]
     return _TABLES[key]
+
+
+def _well_formed(text) -> tuple | None:
+    """(table,) from a stored table's text, or None (a miss) unless it is JSON of the shape
+    :func:`_stored` writes: null, or a list of objects, each with a "coef" object of
+    (nested) lists of finite numbers, its other values numbers or strings."""
+    import json
+
+    def numbers(v):
+        return all(numbers(x) for x in v) if isinstance(v, list) else (
+            type(v) in (int, float) and math.isfinite(v))
+
+    try:
+        table = json.loads(text) if isinstance(text, str) else None
+    except (ValueError, RecursionError):
+        return None
+    if table is None:
+        return (None,) if text == "null" else None
+    ok = isinstance(table, list) and table and all(
+        isinstance(p, dict) and isinstance(p.get("coef"), dict)
+        and all(isinstance(k, str) and isinstance(v, list) and numbers(v) for k, v in p["coef"].items())
+        and all(type(v) in (int, float, str) for k, v in p.items() if k != "coef") for p in table)
+    return (table,) if ok else None
 
 
 @lru_cache(maxsize=256)
