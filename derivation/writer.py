@@ -69,8 +69,12 @@ def diff_files(files: dict[str, str], out: Path) -> str:
     names = sorted(set(files) | {p.name for p in out.glob("*") if p.is_file() and p.suffix in suffixes})
     for name in names:
         path = out / name
-        old = path.read_text(encoding="utf-8") if path.exists() else ""
         new = files.get(name, "")
+        try:
+            old = path.read_text(encoding="utf-8") if path.exists() else ""
+        except UnicodeDecodeError:  # not text the derivation wrote: stale, and named
+            chunks.append(f"--- {path}: not UTF-8 text\n+++ derived/{name}\n")
+            continue
         if old != new:
             chunks.extend(difflib.unified_diff(
                 old.splitlines(keepends=True), new.splitlines(keepends=True),

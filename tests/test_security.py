@@ -286,3 +286,27 @@ def test_a_forged_chebyshev_entry_is_recomputed(cold_cache, value):
     replant(path, cache._encode(value))
     assert float(derive_for("exact", ["T22_star"]).module.T22_star(0.8, 0.5, 0.906)) == \
         float(roughdisks.evaluate(0.8, 0.5, model="exact").T22_star)
+
+
+# --------------------------------------------------------------------------- items 6, 9, 10
+
+def test_check_names_a_generated_file_that_is_not_utf8(tmp_path, cold_cache):
+    out = tmp_path / "gen"
+    assert cli("derive", "--out", str(out)).returncode == 0
+    (out / "paper.py").write_bytes(b"# caf\xe9\n")
+    done = cli("derive", "--check", "--out", str(out))
+    assert done.returncode == 1, done.stderr
+    assert f"{out / 'paper.py'}: not UTF-8 text" in done.stdout and "is stale" in done.stderr
+
+
+def test_numba_with_the_cache_off_leaves_no_temporary_folder(tmp_path):
+    pytest.importorskip("numba")
+    tmp = tmp_path / "tmp"
+    tmp.mkdir()
+    code = ("import roughdisks\n"
+            "print(float(roughdisks.evaluate([0.8, 0.9], 0.5, backend='numba', outputs=['v_prime']).v_prime[0]))")
+    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=300,
+                          env={**os.environ, "ROUGHDISKS_CACHE_DIR": "off", "TMPDIR": str(tmp)})
+    assert done.returncode == 0, done.stderr
+    assert float(done.stdout) == float(roughdisks.evaluate(0.8, 0.5).v_prime)
+    assert list(tmp.iterdir()) == []

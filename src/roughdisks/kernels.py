@@ -13,17 +13,19 @@ statements the requested outputs need, transitively; from them
   loop is vectorised; each point's arithmetic is the numpy backend's, so the
   results do not depend on the thread count; the machine code is cached on
   disk beside the module, in the derivation cache folder or, with the cache
-  off, a temporary folder for this process only).
+  off, a temporary folder for this process only, removed at its exit).
 
 No SymPy is involved and nothing is hand-written: the code is the generated code.
 """
 
 from __future__ import annotations
 
+import atexit
 import functools
 import hashlib
 import importlib.util
 import re
+import shutil
 import sys
 import tempfile
 from pathlib import Path
@@ -151,6 +153,10 @@ def _kernel_folder() -> Path:
     from .derivation.cache import usable_dir
 
     root = usable_dir()
-    folder = root / "numba" if root else Path(tempfile.mkdtemp(prefix="roughdisks-numba-"))
+    if root is None:  # caching off: a folder for this process only, removed at exit
+        folder = Path(tempfile.mkdtemp(prefix="roughdisks-numba-"))
+        atexit.register(shutil.rmtree, folder, ignore_errors=True)
+        return folder
+    folder = root / "numba"
     folder.mkdir(mode=0o700, exist_ok=True)
     return folder
