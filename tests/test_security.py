@@ -310,3 +310,43 @@ def test_numba_with_the_cache_off_leaves_no_temporary_folder(tmp_path):
     assert done.returncode == 0, done.stderr
     assert float(done.stdout) == float(roughdisks.evaluate(0.8, 0.5).v_prime)
     assert list(tmp.iterdir()) == []
+
+
+def test_sigterm_while_writing_leaves_no_staging_files(tmp_path):
+    """SIGTERM is handled as Ctrl-C: one line, exit 2, the staging folder and its partial
+    files removed (today they stay, 9-25 MB each), nothing published."""
+    import signal
+    import time
+
+    scene = tmp_path / "big.toml"
+    scene.write_text('[scene]\noutputs = ["T21_star"]\nmodel = "paper"\n'
+                     '[material]\nepsilon = { start = 0.0, stop = 1.0, count = 3000 }\n'
+                     '[flow]\nconcentration = { start = 0.1, stop = 0.8, count = 1000 }\n'
+                     '[output]\nformats = ["csv"]\n')
+    out = tmp_path / "o"
+    proc = subprocess.Popen([sys.executable, "-m", "roughdisks.cli", "run", str(scene), "--no-progress",
+                             "--out", str(out)], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                            cwd=tmp_path)
+    deadline = time.time() + 120
+    while not any(p.name.startswith(".o.new-") and any(p.iterdir()) for p in tmp_path.iterdir()):
+        assert proc.poll() is None and time.time() < deadline, proc.communicate()
+        time.sleep(0.05)
+    proc.send_signal(signal.SIGTERM)
+    _, err = proc.communicate(timeout=120)
+    assert proc.returncode == 2 and "Traceback" not in err, err
+    assert err.strip().splitlines()[-1] == "roughdisks: error: interrupted"
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["big.toml"]
+
+
+def test_a_killed_runs_staging_folder_is_pruned_at_the_next_run(tmp_path):
+    import time
+
+    old = time.time() - 7200
+    stale, backup, recent = (tmp_path / ".o.new-abcd1234"), (tmp_path / ".o.old-abcd1234"), (tmp_path / ".o.new-efgh5678")
+    for folder in (stale, backup, recent):
+        folder.mkdir()
+        (folder / "results.csv").write_text("partial")
+    for folder in (stale, backup):
+        os.utime(folder, (old, old))
+    assert cli("run", "--no-progress", "--out", str(tmp_path / "o"), cwd=tmp_path).returncode == 0
+    assert sorted(p.name for p in tmp_path.iterdir()) == [".o.new-efgh5678", ".o.old-abcd1234", "o"]

@@ -25,7 +25,7 @@ Faults are raised as :class:`OutputError` (an OSError) whose message names
 the path and the reason in one line.
 
 An interrupt publishes nothing: within :func:`interrupts_remembered` (the
-command line's) a Ctrl-C is remembered as well as raised, and every
+command line's) a Ctrl-C or SIGTERM is remembered as well as raised, and every
 rename into place first checks for it (:func:`check_interrupt`).  Python
 swallows an exception raised inside a ctypes callback (it prints "Exception
 ignored"), and numba's compiler runs Python in LLVM's callbacks: a Ctrl-C that
@@ -38,20 +38,27 @@ from __future__ import annotations
 import contextlib
 import json
 import os
+import re
 import shutil
 import signal
 import stat
 import sys
 import tempfile
 import threading
+import time
 from pathlib import Path
 
 _INTERRUPTED = threading.Event()
 
 
+#: handled alike: Ctrl-C, and the polite kill (``kill``, a job scheduler, a closing terminal)
+_SIGNALS = (signal.SIGINT, signal.SIGTERM)
+
+
 def _on_interrupt(signum, frame):
-    """The SIGINT handler: KeyboardInterrupt, as Python's own, and remembered for
-    :func:`check_interrupt` in case the place it is raised in swallows it."""
+    """The SIGINT and SIGTERM handler: KeyboardInterrupt, as Python's own for SIGINT, and
+    remembered for :func:`check_interrupt` in case the place it is raised in swallows it
+    (so a SIGTERM too removes the staging files and publishes nothing)."""
     _INTERRUPTED.set()
     raise KeyboardInterrupt
 
@@ -74,12 +81,13 @@ def interrupts_remembered():
     if threading.current_thread() is not threading.main_thread():
         yield
         return
-    handler, hook = signal.signal(signal.SIGINT, _on_interrupt), sys.unraisablehook
-    sys.unraisablehook = _unraisable
+    handlers = {sig: signal.signal(sig, _on_interrupt) for sig in _SIGNALS}
+    hook, sys.unraisablehook = sys.unraisablehook, _unraisable
     try:
         yield
     finally:
-        signal.signal(signal.SIGINT, handler)
+        for sig, handler in handlers.items():
+            signal.signal(sig, handler)
         sys.unraisablehook = hook
 
 
@@ -243,11 +251,30 @@ class OutputFolder:
 
     def __enter__(self) -> Path:
         check_folder(self.out)
+        self._prune_stale_stages()
         try:
             self.stage = Path(tempfile.mkdtemp(prefix=f".{self.out.name}.new-", dir=self.out.parent))
         except OSError as exc:
             raise _fault(self.out.parent, exc) from None
         return self.stage
+
+    def _prune_stale_stages(self, age: float = 3600.0) -> None:
+        """Remove staging folders of this target that a killed run (SIGKILL, power loss) left
+        beside it: only ``.<name>.new-XXXXXXXX`` folders of this user's untouched for
+        ``age`` seconds (never ``.old-`` ones, which may hold the previous folder)."""
+        pattern = re.compile(rf"\.{re.escape(self.out.name)}\.new-[a-z0-9_]{{8}}")
+        try:
+            siblings = list(self.out.parent.iterdir())
+        except OSError:
+            return
+        for path in siblings:
+            try:
+                st = path.lstat()
+                if pattern.fullmatch(path.name) and stat.S_ISDIR(st.st_mode) and st.st_uid == os.getuid() \
+                        and time.time() - st.st_mtime > age:
+                    shutil.rmtree(path, ignore_errors=True)
+            except OSError:
+                pass
 
     def __exit__(self, exc_type, exc, tb):
         try:
