@@ -350,3 +350,60 @@ def test_a_killed_runs_staging_folder_is_pruned_at_the_next_run(tmp_path):
         os.utime(folder, (old, old))
     assert cli("run", "--no-progress", "--out", str(tmp_path / "o"), cwd=tmp_path).returncode == 0
     assert sorted(p.name for p in tmp_path.iterdir()) == [".o.new-efgh5678", ".o.old-abcd1234", "o"]
+
+
+# --------------------------------------------------------------------------- item 2: numba's cache
+
+NUMBA_CALL = ("import roughdisks\n"
+              "print(float(roughdisks.evaluate([0.8, 0.9], 0.5, backend='numba', outputs=['v_prime']).v_prime[0]))")
+
+
+def numba_run(root):
+    done = subprocess.run([sys.executable, "-c", NUMBA_CALL], capture_output=True, text=True, timeout=300,
+                          env={**os.environ, "ROUGHDISKS_CACHE_DIR": str(root)})
+    assert done.returncode == 0, done.stderr
+    assert float(done.stdout) == float(roughdisks.evaluate(0.8, 0.5).v_prime)
+    return done
+
+
+class Planted:
+    """A pickle that, when loaded, creates a marker file."""
+
+    def __init__(self, marker):
+        self.marker = str(marker)
+
+    def __reduce__(self):
+        return (open, (self.marker, "w"))
+
+
+def test_numba_never_loads_a_pickle_from_a_folder_others_can_write(tmp_path):
+    import pickle
+
+    pytest.importorskip("numba")
+    root = tmp_path / "cache"
+    numba_run(root)
+    pycache = root / "numba" / "__pycache__"
+    marker = tmp_path / "pwned"
+    for index in pycache.glob("*.nbi"):
+        index.write_bytes(pickle.dumps(Planted(marker)))
+    os.chmod(pycache, 0o777)
+    done = numba_run(root)
+    assert not marker.exists(), "numba loaded the planted pickle"
+    assert "not a private folder" in done.stderr
+
+
+@pytest.mark.parametrize("fault", ["truncated", "garbage", "folder"])
+def test_a_corrupt_numba_cache_is_compiled_again(tmp_path, fault):
+    pytest.importorskip("numba")
+    root = tmp_path / "cache"
+    numba_run(root)
+    pycache = root / "numba" / "__pycache__"
+    for path in [*pycache.glob("*.nbi"), *pycache.glob("*.nbc")]:
+        data = path.read_bytes()
+        path.unlink()
+        if fault == "folder":
+            path.mkdir()
+        else:
+            path.write_bytes(data[:20] if fault == "truncated" else b"\x00garbage" * 10)
+    numba_run(root)
+    numba_run(root)  # (and the cache written afresh serves the next run)

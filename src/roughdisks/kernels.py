@@ -24,10 +24,13 @@ import atexit
 import functools
 import hashlib
 import importlib.util
+import os
 import re
 import shutil
+import stat
 import sys
 import tempfile
+import warnings
 from pathlib import Path
 
 import numpy as np
@@ -129,18 +132,23 @@ def numba_kernel(model: str, outputs: tuple[str, ...]):
 
         write_file(path, source)
     name = f"roughdisks_numba_{model}_{digest}"
-    spec = importlib.util.spec_from_file_location(name, path)
-    module = importlib.util.module_from_spec(spec)
-    sys.modules[name] = module
-    spec.loader.exec_module(module)
-    loop = module.kernel
+    loop, first = _load_loop(path, name), True
 
     def evaluate(epsilon, concentration, Co):
+        nonlocal loop, first
         e, c = np.broadcast_arrays(np.asarray(epsilon, dtype=np.float64), np.asarray(concentration, dtype=np.float64))
         shape = e.shape
         e, c = np.ascontiguousarray(e).reshape(-1), np.ascontiguousarray(c).reshape(-1)
         out = np.empty((len(outputs), e.size))
-        loop(e, c, float(Co), out)
+        try:
+            loop(e, c, float(Co), out)
+        except Exception:  # the first call loads numba's cache: a corrupt, truncated or
+            if not first:  # misplaced .nbi/.nbc (EOFError, UnpicklingError, ...) is removed
+                raise      # and the kernel compiled afresh; any other failure comes back
+            _forget_compiled(path)
+            loop = _load_loop(path, name)
+            loop(e, c, float(Co), out)
+        first = False
         return {o: out[k].reshape(shape) for k, o in enumerate(outputs)}
 
     evaluate.source = source
@@ -148,15 +156,53 @@ def numba_kernel(model: str, outputs: tuple[str, ...]):
     return evaluate
 
 
+def _load_loop(path: Path, name: str):
+    spec = importlib.util.spec_from_file_location(name, path)
+    module = importlib.util.module_from_spec(spec)
+    sys.modules[name] = module
+    spec.loader.exec_module(module)
+    return module.kernel
+
+
+def _forget_compiled(path: Path) -> None:
+    """Remove numba's cached machine code of the kernel module ``path`` (its index .nbi
+    and data .nbc in ``__pycache__``, or whatever stands in their place)."""
+    for p in (path.parent / "__pycache__").glob(f"{path.stem}.*"):
+        if p.is_dir() and not p.is_symlink():
+            shutil.rmtree(p, ignore_errors=True)
+        else:
+            p.unlink(missing_ok=True)
+
+
+def _private(folder: Path) -> bool:
+    """A folder (not a symlink) of this user's that no one else can write."""
+    try:
+        st = folder.lstat()
+    except OSError:
+        return False
+    return stat.S_ISDIR(st.st_mode) and st.st_uid == os.getuid() and not st.st_mode & (stat.S_IWGRP | stat.S_IWOTH)
+
+
 @functools.lru_cache(maxsize=1)
 def _kernel_folder() -> Path:
-    from .derivation.cache import usable_dir
+    """The folder of the kernel modules, numba's cache (a pickle) in its ``__pycache__``:
+    ``numba/`` in the derivation cache if it and its ``__pycache__`` are private
+    (:func:`_private`; numba loads what it finds there), else, and with the cache off,
+    a private temporary folder for this process only, removed at exit."""
+    from .derivation.cache import CacheWarning, usable_dir
 
     root = usable_dir()
-    if root is None:  # caching off: a folder for this process only, removed at exit
-        folder = Path(tempfile.mkdtemp(prefix="roughdisks-numba-"))
-        atexit.register(shutil.rmtree, folder, ignore_errors=True)
-        return folder
-    folder = root / "numba"
-    folder.mkdir(mode=0o700, exist_ok=True)
+    if root is not None:
+        folder = root / "numba"
+        try:
+            folder.mkdir(mode=0o700, exist_ok=True)
+            (folder / "__pycache__").mkdir(mode=0o700, exist_ok=True)
+        except OSError:
+            pass
+        if _private(folder) and _private(folder / "__pycache__"):
+            return folder
+        warnings.warn(f"numba cache {folder / '__pycache__'}: not a private folder of this user's; "
+                      "compiling into a temporary folder", CacheWarning, stacklevel=3)
+    folder = Path(tempfile.mkdtemp(prefix="roughdisks-numba-"))
+    atexit.register(shutil.rmtree, folder, ignore_errors=True)
     return folder
