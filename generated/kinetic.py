@@ -1,7 +1,7 @@
 # ---------------------------------------------------------------------------
 # GENERATED FILE -- DO NOT EDIT.  Regenerate with:  roughdisks derive
 # Model: kinetic (angle_nodes=48;name=kinetic;wedge_nodes=32)
-# SymPy 1.14.0; derivation inputs sha256: 53b1e8f5ad5ef9ef8907a04bd9727b35b058d3c08fe8ffb8f94972bffcb61b23
+# SymPy 1.14.0; derivation inputs sha256: 601ed8d8f3070f8ceef2e862a97f583a2a7a23c08f9e3fc3a8345bed2a040af2
 # ---------------------------------------------------------------------------
 """Enskog's collision integrals of rough disks for an anisotropic Gaussian in simple shear.
 
@@ -17,7 +17,7 @@ import numpy
 MODEL = 'kinetic'
 CONFIG = {'name': 'kinetic', 'angle_nodes': '48', 'wedge_nodes': '32'}
 SYMPY_VERSION = '1.14.0'
-INPUTS_SHA256 = '53b1e8f5ad5ef9ef8907a04bd9727b35b058d3c08fe8ffb8f94972bffcb61b23'
+INPUTS_SHA256 = '601ed8d8f3070f8ceef2e862a97f583a2a7a23c08f9e3fc3a8345bed2a040af2'
 MONOMIALS = ((1, 0), (1, 1), (1, 2), (2, 0), (2, 1), (3, 0))
 QUANTITIES = ('rate', 'Qxx', 'Qxy', 'Qyy', 'Pxx', 'Pxy', 'Pyx', 'Pyy', 'spin', 'torque', 'loss')
 #: trapezoidal nodes on the contact angle in [0, pi) (KineticConfig.angle_nodes)

@@ -101,7 +101,7 @@ def test_entry_of_the_wrong_type_is_a_miss(cold_cache):
 def test_srepr_parser_builds_only_sympy_objects():
     import sympy as sp
 
-    x = sp.Symbol("x", positive=True)
+    x = sp.Symbol("R", positive=True)  # one of the engine's symbols: the reader refuses others
     expr = sp.sin(x) ** 2 / 3 + sp.Float("0.25") * sp.pi - sp.Rational(7, 18) * sp.asin(2 * x)
     assert cache.parse_srepr(sp.srepr(expr)) == expr
     for hostile in ["__import__('os').system('true')", "sin('__import__(\"os\")')", "Symbol.__class__",
@@ -176,16 +176,17 @@ def test_no_cache_flag_on_run_and_report(tmp_path):
 def test_old_and_unused_entries_are_pruned(cold_cache):
     derive_for("paper", ["v_prime"])
     old_time = time.time() - 40 * 86400
-    stale = cold_cache / "step-collision-0123456789abcdef.pkl"
+    stale = cold_cache / f"step-collision-{'0123456789abcdef' * 2}.pkl"
     stale.write_bytes(b"old format")
+    envelope = json.dumps({"format": cache.FORMAT, "step": "dM1", "key": "0" * 64})  # (only ours are pruned)
     unused = cold_cache / f"step-{cache.source_hash()[:12]}-dM1-{'0' * 32}.json"
-    unused.write_text("{}")
+    unused.write_text(envelope)
     other = cold_cache / f"step-{'f' * 12}-dM1-{'0' * 32}.json"
-    other.write_text("{}")
+    other.write_text(envelope)
     for p in (unused, other):
         os.utime(p, (old_time, old_time))
     recent_other = cold_cache / f"step-{'e' * 12}-dM1-{'0' * 32}.json"
-    recent_other.write_text("{}")
+    recent_other.write_text(envelope)
     cache._pruned.discard(str(cold_cache))
     derive_for("maclaurin5", ["v_prime"])  # a new entry is written: the folder is pruned first
     names = {p.name for p in cold_cache.iterdir()}
@@ -237,13 +238,14 @@ def test_scene_output_is_all_or_nothing_and_says_what_was_kept(tmp_path):
 def test_derive_on_a_full_disk_leaves_the_old_folder_whole(tmp_path, rendered):
     out = tmp_path / "gen"  # (rendered: the session's derivation cache is warm, so nothing is written to it)
     assert cli("derive", "--out", str(out)).returncode == 0
-    for p in out.iterdir():
+    written = [p for p in out.iterdir() if p.name != ".roughdisks-output"]  # (the marker: an output folder)
+    for p in written:
         p.write_text(p.read_text() + "# old\n")
-    limit = sorted(p.stat().st_size for p in out.iterdir())[1] + 100  # the second-smallest file fits
+    limit = sorted(p.stat().st_size for p in written)[1] + 100  # the second-smallest file fits
     done = subprocess.run([sys.executable, "-m", "roughdisks.cli", "derive", "--out", str(out)],
                           capture_output=True, text=True, preexec_fn=_limit_file_size(limit))
     one_line_error(done, str(out))
-    assert all(p.read_text().endswith("# old\n") for p in out.iterdir())
+    assert all(p.read_text().endswith("# old\n") for p in written)
     assert [p.name for p in tmp_path.iterdir()] == ["gen"]
 
 
