@@ -100,8 +100,8 @@ def test_stresses_are_scaled_dimensionless_stresses():
     (dict(epsilon=10**400, concentration=0.5), r"^epsilon must be a finite real number; got an integer too large"),
     # issue 28: a masked array in a list lost its mask, a numpy boolean in a list was taken as 1.0
     (dict(epsilon=[np.ma.array([0.3, 0.5], mask=[0, 1])], concentration=0.5),
-     r"^epsilon is or holds a masked array; pass numpy.ma.filled"),
-    (dict(epsilon=0.5, concentration=[0.3, (np.ma.array(0.5, mask=True),)]), r"^concentration is or holds a masked"),
+     r"^epsilon holds a masked array; pass numpy.ma.filled"),
+    (dict(epsilon=0.5, concentration=[0.3, (np.ma.array(0.5, mask=True),)]), r"^concentration holds a masked"),
     (dict(epsilon=[np.array(True), 0.5], concentration=0.5), r"^epsilon must be a real number or an array of real"),
     (dict(epsilon=[[np.array([True, False])], [[0.2, 0.3]]], concentration=0.5), r"^epsilon must be a real number"),
     # issue 28: exact_kinetic ignored contradicting choices given explicitly

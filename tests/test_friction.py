@@ -252,8 +252,16 @@ def test_a_scene_runs_every_contact_combination(tmp_path):
 @pytest.mark.parametrize("material,scene,message", [
     ({"mu": 0.3}, {"model": "paper"}, 'scene.model: expected model = "exact"'),
     ({"mu": -0.3}, {}, "material.mu: expected a number in [0, inf]"),
-    ({"K": [0.5, 1.5]}, {}, "material.K[1]: expected a number in (0, 1]"),
+    ({"K": [0.5, 1.5]}, {}, "material.K[1]: expected a number in [1e-100, 1]"),
     ({"B": "rough"}, {}, "material.B: expected a number, a list"),
+    # issue 28: refused before computing, as evaluate() refuses them
+    ({"mu": [0.3, 1e-7]}, {}, "material.mu: expected 0 or a number in [1e-06, inf]; got 1e-07"),
+    ({"B": [1.0, 0.9995]}, {}, "material.B: expected a number in [-1, 0.999] or 1; got 0.9995"),
+    # 10^10 combinations were built before any check; a grid too large for memory was told to add
+    # output.chunks, which contact scenes refuse
+    ({"mu": {"start": 0, "stop": 1, "count": 100000}, "B": {"start": -1, "stop": 0.999, "count": 100000}}, {},
+     "material.mu, B, K: expected at most 1 GiB in memory (contact scenes are evaluated unchunked): 10000000000 "
+     "(mu, B, K) x 4 (epsilon, C) points need about 1.19e+04 GiB; got 'too many'"),
 ])
 def test_scene_contact_errors_name_the_key(material, scene, message):
     from roughdisks.scene import SceneError, parse_scene
@@ -261,6 +269,18 @@ def test_scene_contact_errors_name_the_key(material, scene, message):
     with pytest.raises(SceneError) as err:
         parse_scene(_scene(material, **scene))
     assert message in str(err.value)
+
+
+def test_a_contact_scene_too_large_for_memory_is_not_told_to_add_chunks():
+    """2000 x 2000 points at one mu: 1.2 GiB; a contact scene cannot be chunked, so the
+    error names the grid and the limit, not output.chunks."""
+    from roughdisks.scene import SceneError, parse_scene
+
+    data = _scene({"mu": 0.3, "epsilon": {"start": 0, "stop": 1, "count": 2000}})
+    data["flow"]["concentration"] = {"start": 0.1, "stop": 0.8, "count": 2000}
+    with pytest.raises(SceneError, match=r"1 \(mu, B, K\) x 4000000 \(epsilon, C\) points need about 1.19 GiB") as err:
+        parse_scene(data)
+    assert "chunks" not in str(err.value)
 
 
 def test_a_scene_with_the_report_law_spelled_out_runs_the_generated_model():

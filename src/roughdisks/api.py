@@ -32,8 +32,10 @@ def _as_float_array(name: str, value) -> np.ndarray:
     complex numbers, None, masked arrays (also inside a list: their mask would be
     lost; fill them first), and integers too large for a float.
     """
-    if isinstance(value, np.ma.MaskedArray) or (isinstance(value, (list, tuple)) and _holds(value, _is_masked)):
-        raise ValueError(f"{name} is or holds a masked array; pass numpy.ma.filled({name}, numpy.nan) so that "
+    masked = "is" if isinstance(value, np.ma.MaskedArray) else "holds" if (
+        isinstance(value, (list, tuple)) and _holds(value, _is_masked)) else None
+    if masked:
+        raise ValueError(f"{name} {masked} a masked array; pass numpy.ma.filled({name}, numpy.nan) so that "
                          "masked points give NaN")
     try:
         raw = np.asarray(value)

@@ -216,7 +216,7 @@ def parse_scene(data: dict, where: str = "scene", base: Path | None = None) -> S
         for key, value in PRESETS.get(m, ("", {}))[1].items():
             if key in sc and sc[key] != value:
                 raise _fail(where, f"scene.{key}", f"{value!r} with model {m!r}, which fixes it", sc[key])
-    contact = _contact(where, mat, models, out.get("chunks"), choices)
+    contact = _contact(where, mat, models, out.get("chunks"), choices, epsilon.size * concentration.size)
 
     dims = {}
     needs_dims = any(o in DIMENSIONAL for o in outputs)
@@ -251,16 +251,29 @@ def parse_scene(data: dict, where: str = "scene", base: Path | None = None) -> S
                  formats=tuple(dict.fromkeys(formats)), chunks=chunks, contact=contact, choices=choices, **dims)
 
 
-def _contact(where, mat, models, chunks, choices) -> tuple:
+def _contact(where, mat, models, chunks, choices, points: int) -> tuple:
     """Every (mu, B, K) combination of material.mu, .B, .K; () when the scene asks for the
     report's law and choices only (the generated model then runs).  Otherwise the
-    run-time path (roughdisks.friction): model "exact" or "exact_kinetic", unchunked."""
+    run-time path (roughdisks.friction): model "exact" or "exact_kinetic", unchunked,
+    within MEMORY_BUDGET for all combinations together (refused before any is built)."""
+    from .api import B_MAX, K_MIN, MU_MIN
+
     runtime = bool(choices) or models == ("exact_kinetic",)
     if not {"mu", "B", "K"} & set(mat) and not runtime:
         return ()
-    values = [_values(where, f"material.{k}", mat.get(k, d), lo, hi, lo_open, False)
-              for k, d, lo, hi, lo_open in (("mu", math.inf, 0.0, math.inf, False), ("B", 0.0, -1.0, 1.0, False),
-                                            ("K", 0.5, 0.0, 1.0, True))]
+    values = [_values(where, f"material.{k}", mat.get(k, d), lo, hi, False, False)
+              for k, d, lo, hi in (("mu", math.inf, 0.0, math.inf), ("B", 0.0, -1.0, 1.0), ("K", 0.5, K_MIN, 1.0))]
+    # the ranges evaluate() refuses inside (see api._contact)
+    for key, v, lo, hi, valid in (("mu", values[0], 0.0, MU_MIN, f"0 or a number in [{MU_MIN:g}, inf]"),
+                                  ("B", values[1], B_MAX, 1.0, f"a number in [-1, {B_MAX:g}] or 1")):
+        bad = v[(v > lo) & (v < hi)]
+        if bad.size:
+            raise _fail(where, f"material.{key}", valid, float(bad[0]))
+    n = math.prod(v.size for v in values)
+    if n * points * BYTES_PER_POINT > MEMORY_BUDGET:
+        raise _fail(where, "material.mu, B, K", f"at most {MEMORY_BUDGET / 2**30:g} GiB in memory (contact scenes "
+                    f"are evaluated unchunked): {n} (mu, B, K) x {points} (epsilon, C) points need about "
+                    f"{n * points * BYTES_PER_POINT / 2**30:.3g} GiB", "too many")
     combos = tuple(dict.fromkeys((float(m), float(b), float(k)) for m in values[0] for b in values[1]
                                  for k in values[2]))
     if combos == ((math.inf, 0.0, 0.5),) and not runtime:
