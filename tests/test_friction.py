@@ -261,7 +261,7 @@ def test_a_scene_runs_every_contact_combination(tmp_path):
     # output.chunks, which contact scenes refuse
     ({"mu": {"start": 0, "stop": 1, "count": 100000}, "B": {"start": -1, "stop": 0.999, "count": 100000}}, {},
      "material.mu, B, K: expected at most 1 GiB in memory (contact scenes are evaluated unchunked): 10000000000 "
-     "(mu, B, K) x 4 (epsilon, C) points need about 1.19e+04 GiB; got 'too many'"),
+     "(mu, B, K) x 4 (epsilon, C) points need about 2.68e+04 GiB; got 'too many'"),
 ])
 def test_scene_contact_errors_name_the_key(material, scene, message):
     from roughdisks.scene import SceneError, parse_scene
@@ -272,13 +272,13 @@ def test_scene_contact_errors_name_the_key(material, scene, message):
 
 
 def test_a_contact_scene_too_large_for_memory_is_not_told_to_add_chunks():
-    """2000 x 2000 points at one mu: 1.2 GiB; a contact scene cannot be chunked, so the
+    """2000 x 2000 points at one mu: 2.7 GiB with results.json; a contact scene cannot be chunked, so the
     error names the grid and the limit, not output.chunks."""
     from roughdisks.scene import SceneError, parse_scene
 
     data = _scene({"mu": 0.3, "epsilon": {"start": 0, "stop": 1, "count": 2000}})
     data["flow"]["concentration"] = {"start": 0.1, "stop": 0.8, "count": 2000}
-    with pytest.raises(SceneError, match=r"1 \(mu, B, K\) x 4000000 \(epsilon, C\) points need about 1.19 GiB") as err:
+    with pytest.raises(SceneError, match=r"1 \(mu, B, K\) x 4000000 \(epsilon, C\) points need about 2.68 GiB") as err:
         parse_scene(data)
     assert "chunks" not in str(err.value)
 

@@ -212,3 +212,17 @@ def test_exact_kinetic_refuses_a_contradicting_choice_and_takes_the_rate():
         parse_scene(data, "test.toml")
     data["scene"] = {"outputs": ["T21_star"], "model": "exact_kinetic", "rate": "enskog"}
     assert parse_scene(data, "test.toml").choices == {"rate": "enskog"}
+
+
+def test_the_memory_estimate_counts_results_json():
+    """results.json holds every value as a Python float and an encoded piece (measured
+    160 B a value): 1200 x 1200 points with six outputs peaked at 1.52 GB, 3.5x what the
+    arrays alone were estimated at (0.43 GiB, accepted).  With CSV only they fit."""
+    six = ["v_prime", "w_prime", "T21_star", "T22_star", "Tr_over_Tt", "R"]
+    data = {"scene": {"outputs": six, "model": "exact"},
+            "material": {"epsilon": {"start": 0, "stop": 1, "count": 1200}},
+            "flow": {"concentration": {"start": 0.1, "stop": 0.8, "count": 1200}}, "output": {"formats": ["json"]}}
+    with pytest.raises(SceneError, match=r"1440000 points need about 2.0 GiB in memory"):
+        parse_scene(data, "test.toml")
+    data["output"]["formats"] = ["csv", "png"]
+    assert parse_scene(data, "test.toml").epsilon.size == 1200

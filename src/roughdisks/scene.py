@@ -73,8 +73,14 @@ MAX_COUNT = 10**7
 #: memory an unchunked grid may take; larger ones need output.chunks
 MEMORY_BUDGET = 2**30
 #: bytes per grid point and model when evaluated in memory (inputs, the nine
-#: outputs and their temporaries, the scene's outputs): an upper estimate
+#: outputs and their temporaries, the scene's outputs): an upper estimate (measured
+#: peak: 205 MiB at 1.44e6 points, model exact, CSV or PNG)
 BYTES_PER_POINT = 8 * 40
+#: and per value of results.json (the Python floats of tolist() and the encoder's
+#: pieces): measured 160 B (1.52 GB peak at 1.44e6 points x 6 outputs with JSON,
+#: where BYTES_PER_POINT alone estimated 0.43 GiB; 6.4e5 points: estimated 0.91 GiB,
+#: peak 0.71 GiB)
+JSON_BYTES_PER_VALUE = 200
 #: the smallest accuracy a scene may ask for: the exact model is certified to
 #: 1e-13 relative against 30-digit references by the test suite
 MIN_ACCURACY = 1e-13
@@ -216,7 +222,12 @@ def parse_scene(data: dict, where: str = "scene", base: Path | None = None) -> S
         for key, value in PRESETS.get(m, ("", {}))[1].items():
             if key in sc and sc[key] != value:
                 raise _fail(where, f"scene.{key}", f"{value!r} with model {m!r}, which fixes it", sc[key])
-    contact = _contact(where, mat, models, out.get("chunks"), choices, epsilon.size * concentration.size)
+    formats = out.get("formats", list(FORMATS))
+    if not isinstance(formats, list) or not formats or any(f not in FORMATS for f in formats):
+        raise _fail(where, "output.formats", f"a non-empty list from {', '.join(FORMATS)}", formats)
+    # bytes per grid point and model unchunked: the arrays, and results.json's values
+    per_point = BYTES_PER_POINT + JSON_BYTES_PER_VALUE * len(set(outputs)) * ("json" in formats)
+    contact = _contact(where, mat, models, out.get("chunks"), choices, epsilon.size * concentration.size, per_point)
 
     dims = {}
     needs_dims = any(o in DIMENSIONAL for o in outputs)
@@ -227,9 +238,6 @@ def parse_scene(data: dict, where: str = "scene", base: Path | None = None) -> S
         elif needs_dims:
             raise _fail(where, f"{table}.{key}", "a positive number (the outputs T21, T22 need it)", "missing")
 
-    formats = out.get("formats", list(FORMATS))
-    if not isinstance(formats, list) or not formats or any(f not in FORMATS for f in formats):
-        raise _fail(where, "output.formats", f"a non-empty list from {', '.join(FORMATS)}", formats)
     out_dir = out.get("dir", "roughdisks-scene")
     if not isinstance(out_dir, str) or not out_dir:
         raise _fail(where, "output.dir", "a folder name", out_dir)
@@ -240,7 +248,7 @@ def parse_scene(data: dict, where: str = "scene", base: Path | None = None) -> S
     if not isinstance(name, str):
         raise _fail(where, "scene.name", "a string", name)
     points = epsilon.size * concentration.size
-    need = points * BYTES_PER_POINT * max(1, len(models), len(contact))
+    need = points * per_point * max(1, len(models), len(contact))
     if chunks is None and need > MEMORY_BUDGET:
         raise _fail(where, "output.chunks", f"a chunk size: {epsilon.size} x {concentration.size} = {points} points "
                     f"need about {need / 2**30:.1f} GiB in memory (limit {MEMORY_BUDGET / 2**30:g} GiB unchunked)",
@@ -251,7 +259,7 @@ def parse_scene(data: dict, where: str = "scene", base: Path | None = None) -> S
                  formats=tuple(dict.fromkeys(formats)), chunks=chunks, contact=contact, choices=choices, **dims)
 
 
-def _contact(where, mat, models, chunks, choices, points: int) -> tuple:
+def _contact(where, mat, models, chunks, choices, points: int, per_point: int) -> tuple:
     """Every (mu, B, K) combination of material.mu, .B, .K; () when the scene asks for the
     report's law and choices only (the generated model then runs).  Otherwise the
     run-time path (roughdisks.friction): model "exact" or "exact_kinetic", unchunked,
@@ -270,10 +278,10 @@ def _contact(where, mat, models, chunks, choices, points: int) -> tuple:
         if bad.size:
             raise _fail(where, f"material.{key}", valid, float(bad[0]))
     n = math.prod(v.size for v in values)
-    if n * points * BYTES_PER_POINT > MEMORY_BUDGET:
+    if n * points * per_point > MEMORY_BUDGET:
         raise _fail(where, "material.mu, B, K", f"at most {MEMORY_BUDGET / 2**30:g} GiB in memory (contact scenes "
                     f"are evaluated unchunked): {n} (mu, B, K) x {points} (epsilon, C) points need about "
-                    f"{n * points * BYTES_PER_POINT / 2**30:.3g} GiB", "too many")
+                    f"{n * points * per_point / 2**30:.3g} GiB", "too many")
     combos = tuple(dict.fromkeys((float(m), float(b), float(k)) for m in values[0] for b in values[1]
                                  for k in values[2]))
     if combos == ((math.inf, 0.0, 0.5),) and not runtime:
