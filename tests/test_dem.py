@@ -120,3 +120,45 @@ def test_validation_document_quotes_the_current_dataset(repo):
     kinetic = doc.split("kinetic friction ratio table: written", 1)[1].split("-->\n", 1)[1].split(
         "<!-- end of kinetic friction ratio table -->")[0]
     assert kinetic == validation.ratio_table([r for r in rows if r["mu"] < 1e6], "exact_kinetic", at_mu=True)
+
+
+def _fake_lmp(tmp_path, monkeypatch, body: str) -> None:
+    lmp = tmp_path / "lmp"
+    lmp.write_text("#!/bin/sh\n" + body)
+    lmp.chmod(0o755)
+    monkeypatch.setenv("ROUGHDISKS_LMP", str(lmp))
+
+
+def test_a_failed_run_says_why_without_an_error_line(tmp_path, monkeypatch):
+    """No ERROR line (a crash): the message keeps the last lines and the exit status, not
+    the path of a temporary folder already removed."""
+    _fake_lmp(tmp_path, monkeypatch, "echo 'Step T21 temp'\necho 'Segmentation fault'\nexit 139\n")
+    with pytest.raises(dem.SimulationError, match=r"^LAMMPS failed \(exit status 139\): Step T21 temp \| Segmentation"):
+        dem._run_lmp("", tmp_path)
+
+
+def test_an_interrupted_run_takes_its_child_along(tmp_path, monkeypatch):
+    """Ctrl-C (here raised by the progress callback) kills LAMMPS; it survived before until
+    its next write to the closed pipe (the fake ignores SIGPIPE, as a LAMMPS deep in a
+    long run between outputs would not see one)."""
+    import os
+    import time
+
+    pid_file = tmp_path / "pid"
+    _fake_lmp(tmp_path, monkeypatch, f"trap '' PIPE\necho $$ > {pid_file}\nwhile true; do echo '1 0.5 0.5'; sleep 0.05; done\n")
+
+    def interrupt(step):
+        raise KeyboardInterrupt
+
+    with pytest.raises(KeyboardInterrupt):
+        dem._run_lmp("", tmp_path, progress=interrupt, total_steps=10)
+    pid = int(pid_file.read_text())
+    for _ in range(100):  # reaped by Popen's exit
+        try:
+            os.kill(pid, 0)
+        except ProcessLookupError:
+            break
+        time.sleep(0.05)
+    else:
+        os.kill(pid, 9)
+        pytest.fail("LAMMPS outlived the interrupt")

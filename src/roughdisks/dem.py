@@ -156,14 +156,21 @@ def _run_lmp(script: str, folder: Path, progress=None, total_steps: int | None =
     cmd = [lmp_executable(), "-in", "in.lmp", "-log", "log.lammps", "-echo", "none", "-nocite"]
     tail = []
     with subprocess.Popen(cmd, cwd=folder, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True) as proc:
-        for line in proc.stdout:
-            tail = (tail + [line])[-20:]
-            words = line.split()
-            if progress and total_steps and len(words) == 3 and words[0].isdigit():  # thermo: step T21 temp
-                progress(int(words[0]))
+        try:
+            for line in proc.stdout:
+                tail = (tail + [line])[-20:]
+                words = line.split()
+                if progress and total_steps and len(words) == 3 and words[0].isdigit():  # thermo: step T21 temp
+                    progress(int(words[0]))
+        except BaseException:  # Ctrl-C or a failing progress callback: the child goes too
+            proc.kill()
+            raise
     if proc.returncode != 0:
-        error = next((ln.strip() for ln in tail if ln.startswith("ERROR")), tail[-1].strip() if tail else "")
-        raise SimulationError(f"LAMMPS failed in {folder}: {error}")
+        # the folder is temporary and gone by the time the message is read: the reason is in it
+        lines = [ln.strip() for ln in tail if ln.strip()]
+        error = next((ln for ln in lines if ln.startswith("ERROR")), " | ".join(lines[-3:]) or "no output")
+        how = f"killed by signal {-proc.returncode}" if proc.returncode < 0 else f"exit status {proc.returncode}"
+        raise SimulationError(f"LAMMPS failed ({how}): {error}")
 
 
 # --------------------------------------------------------------------------- two-disk collision
