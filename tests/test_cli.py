@@ -116,3 +116,13 @@ def test_simulate_json_is_strict(monkeypatch, capsys):
     assert main(["simulate", "--json", "--no-progress"]) == 0
     text = capsys.readouterr().out
     assert "NaN" not in text and set(json.loads(text).values()) == {None}
+
+
+def test_evaluate_echoes_the_closure_choices_it_used(tmp_path):
+    out = run("evaluate", "--model", "exact_kinetic", "--rate", "enskog", "--json", cwd=tmp_path)
+    assert out.returncode == 0, out.stderr
+    got = json.loads(out.stdout)
+    assert {k: got[k] for k in ("weighting", "distribution", "spins", "rate")} == {
+        "weighting": "flux", "distribution": "maxwellian", "spins": "fluctuating", "rate": "enskog"}
+    text = run("evaluate", cwd=tmp_path).stdout.splitlines()[0]
+    assert text.endswith("weighting uniform, distribution constant, spins mean, rate free_path"), text

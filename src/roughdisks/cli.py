@@ -104,20 +104,21 @@ def cmd_derive(args) -> int:
 
 
 def cmd_evaluate(args) -> int:
-    from .api import evaluate
+    from .api import _preset, evaluate
 
+    given = {k: getattr(args, k) for k in ("weighting", "spins", "distribution", "rate") if getattr(args, k)}
     res = evaluate(args.epsilon, args.concentration, model=args.model, Co=args.Co,
-                   mu=args.mu, B=args.B, K=args.K, weighting=args.weighting, spins=args.spins,
-                   distribution=args.distribution, rate=args.rate).as_dict()
+                   mu=args.mu, B=args.B, K=args.K, **given).as_dict()
+    choices = _preset(args.model, given)[1]  # the closure choices used (checked by evaluate)
     values = {k: float(v) for k, v in res.items()}
     contact = {"mu": args.mu, "B": args.B, "K": args.K}
     if args.json:
         print(files.json_text({"model": args.model, "epsilon": args.epsilon, "concentration": args.concentration,
                                "Co": args.Co, **{k: (v if math.isfinite(v) else str(v)) for k, v in contact.items()},
-                               **values}, indent=2))
+                               **choices, **values}, indent=2))
     else:
         print(f"model {args.model}, epsilon {args.epsilon}, concentration {args.concentration}, Co {args.Co}, "
-              f"mu {args.mu:g}, B {args.B:g}, K {args.K:g}")
+              f"mu {args.mu:g}, B {args.B:g}, K {args.K:g}, " + ", ".join(f"{k} {v}" for k, v in choices.items()))
         for k, v in values.items():
             print(f"  {k:<11} {v:.10g}")
     return 0
