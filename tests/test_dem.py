@@ -162,3 +162,32 @@ def test_an_interrupted_run_takes_its_child_along(tmp_path, monkeypatch):
     else:
         os.kill(pid, 9)
         pytest.fail("LAMMPS outlived the interrupt")
+
+
+@pytest.mark.skipif(sys.platform != "linux", reason="PR_SET_PDEATHSIG is Linux's")
+def test_lammps_does_not_outlive_a_terminated_roughdisks(tmp_path, monkeypatch):
+    """SIGTERM (or SIGKILL) of roughdisks skips every clean-up; the child is told by the
+    kernel instead.  The stand-in writes nothing, so no SIGPIPE would stop it."""
+    import os
+    import signal
+    import time
+
+    pid_file = tmp_path / "pid"
+    _fake_lmp(tmp_path, monkeypatch, f"echo $$ > {pid_file}\nexec sleep 60\n")
+    parent = subprocess.Popen([sys.executable, "-c", f"from pathlib import Path\nfrom roughdisks import dem\n"
+                               f"dem._run_lmp('', Path({str(tmp_path)!r}))"])
+    for _ in range(200):
+        if pid_file.exists() and pid_file.read_text().strip():
+            break
+        time.sleep(0.05)
+    child = int(pid_file.read_text())
+    parent.send_signal(signal.SIGTERM)
+    parent.wait(timeout=10)
+    for _ in range(100):
+        try:
+            os.kill(child, 0)
+        except ProcessLookupError:
+            return
+        time.sleep(0.05)
+    os.kill(child, signal.SIGKILL)
+    pytest.fail("LAMMPS outlived a SIGTERM of roughdisks")

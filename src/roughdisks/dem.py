@@ -30,9 +30,11 @@ and approach angles theta, alpha at impact, in the report's frame.
 
 from __future__ import annotations
 
+import ctypes
 import math
 import os
 import shutil
+import signal
 import subprocess
 import sys
 import tempfile
@@ -151,11 +153,21 @@ def calibrated(epsilon: float, mu: float = INFINITE_MU, kn: float = 2e5) -> Cont
     return _CALIBRATED[key]
 
 
+def _die_with_parent() -> None:
+    """In the child, before exec (Linux): SIGTERM when roughdisks dies, whatever kills it
+    (a SIGTERM or SIGKILL of roughdisks left LAMMPS running); elsewhere nothing."""
+    try:
+        ctypes.CDLL(None, use_errno=True).prctl(1, signal.SIGTERM)  # PR_SET_PDEATHSIG
+    except (OSError, AttributeError):
+        pass
+
+
 def _run_lmp(script: str, folder: Path, progress=None, total_steps: int | None = None) -> None:
     (folder / "in.lmp").write_text(script)
     cmd = [lmp_executable(), "-in", "in.lmp", "-log", "log.lammps", "-echo", "none", "-nocite"]
     tail = []
-    with subprocess.Popen(cmd, cwd=folder, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True) as proc:
+    with subprocess.Popen(cmd, cwd=folder, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
+                          preexec_fn=_die_with_parent if sys.platform == "linux" else None) as proc:
         try:
             for line in proc.stdout:
                 tail = (tail + [line])[-20:]
