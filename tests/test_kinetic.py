@@ -296,3 +296,66 @@ def test_the_balances_converge_at_the_corners_of_the_input_ranges():
     for name in ("v_prime", "w_prime", "T21_star", "T22_star", "T21_star_total", "T22_star_total", "collision_rate"):
         v = getattr(r, name)
         assert np.all(np.isfinite(v) & (v > 0)), name
+
+
+@pytest.fixture(scope="module")
+def kinetic_table_law(tmp_path_factory):
+    """One law's run-time table, built by a batch call in an empty cache folder (once per module)."""
+    import os
+
+    from roughdisks import kinetic_table
+
+    folder = tmp_path_factory.mktemp("kinetic-cache")
+    old = os.environ.get("ROUGHDISKS_CACHE_DIR")
+    os.environ["ROUGHDISKS_CACHE_DIR"] = str(folder)
+    kinetic_table._TABLES.clear()
+    law = {"mu": 0.5, "B": 0.1, "K": 0.4}
+    rng = np.random.default_rng(3)
+    eps = np.concatenate([[0.0, 1.0, 0.5, 0.5, 0.3, 0.7], rng.uniform(0, 1, 194)])
+    C = np.concatenate([[0.3, 0.3, 1e-6, kinetic.C_TABLE, 0.88, 0.9], rng.uniform(0, kinetic.C_TABLE, 194)])
+    r = roughdisks.evaluate(eps, C, model="kinetic", **law)
+    yield law, eps, C, r, folder
+    kinetic_table._TABLES.clear()
+    os.environ.pop("ROUGHDISKS_CACHE_DIR") if old is None else os.environ.update(ROUGHDISKS_CACHE_DIR=old)
+
+
+# the table against the direct solve, measured at the fixture's 200 points (AMD EPYC):
+# relative 5.2e-11 at most for the stresses (at epsilon = 1), 2.6e-11 for v', w' and the
+# rate, 2e-14 for Tr/Tt, 1.2e-11 absolute for the mean spin; tolerances 10x above
+TABLE_TOLERANCE = {"Tr_over_Tt": 2e-13, "mean_spin": 1.2e-10}
+
+
+def test_a_batch_builds_the_laws_table_and_it_agrees_with_the_direct_solve(kinetic_table_law):
+    """A batch of 200 points (>= 64) at one law builds its table: its values, at random points,
+    the corners epsilon = 0 and 1, C = 1e-6 and C = 0.85, equal the balances solved point by
+    point; above C = 0.85 the points are solved (so equal to rounding)."""
+    from roughdisks import kinetic_table
+
+    law, eps, C, r, folder = kinetic_table_law
+    assert len(kinetic_table._TABLES) == 1 and list(folder.rglob("*.json"))  # built, and stored on disk
+    direct = kinetic.kinetic_outputs(eps, C, law["mu"], law["B"], law["K"])
+    for name in kinetic.OUTPUTS:
+        tol = TABLE_TOLERANCE.get(name, 6e-10)
+        if name == "mean_spin":
+            np.testing.assert_allclose(getattr(r, name), direct[name], rtol=0, atol=tol, err_msg=name)
+        else:
+            np.testing.assert_allclose(getattr(r, name), direct[name], rtol=tol, err_msg=name)
+    solved = C > kinetic.C_TABLE
+    np.testing.assert_allclose(r.v_prime[solved], direct["v_prime"][solved], rtol=1e-14)
+
+
+def test_a_scalar_call_reads_the_table_and_a_malformed_stored_table_is_a_miss(kinetic_table_law):
+    """A scalar call at a law with a table takes it (the same value as the batch's to rounding);
+    a table entry on disk that is not a table of the right shape is not read (built again)."""
+    from roughdisks import kinetic_table
+    from roughdisks.derivation import cache
+
+    law, eps, C, r, _ = kinetic_table_law
+    one = roughdisks.evaluate(float(eps[10]), float(C[10]), model="kinetic", **law)
+    assert one.T21_star_total == pytest.approx(r.T21_star_total[10], rel=1e-13)
+    key = kinetic_table._key(law["mu"], law["B"], law["K"], "henderson")
+    for junk in ('{"v_prime": [[1, 2], [3, 4]]}', '{"nope": 1}', "[1, 2]", '{"v_prime": [[NaN]]}'):
+        assert kinetic_table._well_formed(junk) is None
+    cache.store("run_time_table", key, '{"v_prime": [[1, 2], [3, 4]]}')
+    kinetic_table._TABLES.clear()
+    assert kinetic_table.table(law["mu"], law["B"], law["K"], "henderson", make=False) is None

@@ -40,6 +40,8 @@ OUTPUTS = ("T11_star", "T21_star", "T22_star", "T11_star_total", "T21_star_total
            "v_prime", "w_prime", "Tr_over_Tt", "mean_spin", "collision_rate")
 #: the scaled residual below which a solve is taken as converged (solve() iterates to 1e-13)
 CONVERGED = 1e-9
+#: the largest concentration of the run-time tables (roughdisks.kinetic_table)
+C_TABLE = 0.85
 #: hexagonal close packing of disks, pi / (2 sqrt 3)
 C_CLOSE = math.pi / (2 * math.sqrt(3))
 
@@ -291,6 +293,31 @@ def kinetic_outputs(epsilon, C, mu=math.inf, B=0.0, K=0.5, g0_kind: str = "hende
     return {k: v.reshape(shape) for k, v in out.items()}
 
 
+def _tabled_or_solved(e, C, m, b, k, g0_kind: str) -> dict:
+    """The outputs at the points: from the law's table (:mod:`roughdisks.kinetic_table`) where
+    one law holds for every point, its table exists or the batch is large enough to build it,
+    and C <= C_TABLE; solved elsewhere."""
+    from . import kinetic_table as kt
+
+    law = [np.unique(a[~np.isnan(a)]) if a.size else a for a in (m, b, k)]
+    tab = None
+    if all(len(v) == 1 for v in law) and not kt.lossless_at_one(law[0][0], law[1][0]):
+        mu, B, K = (float(v[0]) for v in law)
+        tab = kt.table(mu, B, K, g0_kind, make=e.size >= kt.TABLE_MIN)
+    if tab is None:
+        return kinetic_outputs(e, C, m, b, k, g0_kind)
+    shape = e.shape
+    e, C, m, b, k = (np.ravel(v) for v in (e, C, m, b, k))
+    inside = (C <= kt.C_TABLE) & ~np.isnan(e) & ~np.isnan(C) & ~np.isnan(m) & ~np.isnan(b) & ~np.isnan(k)
+    out = {name: np.full(e.shape, np.nan) for name in OUTPUTS}
+    for name, v in tab.values(e[inside], C[inside]).items():
+        out[name][inside] = v
+    if not inside.all():
+        for name, v in kinetic_outputs(e[~inside], C[~inside], m[~inside], b[~inside], k[~inside], g0_kind).items():
+            out[name][~inside] = v
+    return {name: v.reshape(shape) for name, v in out.items()}
+
+
 def evaluate(epsilon, concentration, *, closure: str = "gaussian", g0: str = "henderson", mu=math.inf, B=0.0,
              K=0.5) -> KineticResult:
     """The kinetic model at restitution ``epsilon`` and area concentration (roughdisks.evaluate
@@ -304,6 +331,15 @@ def evaluate(epsilon, concentration, *, closure: str = "gaussian", g0: str = "he
     """
     from .api import _real
 
+    if (type(epsilon) is float and type(concentration) is float and type(mu) is float and type(B) is float
+            and type(K) is float and closure == "gaussian" and 0 <= epsilon <= 1 and 0 < concentration <= C_TABLE
+            and 0 <= mu and -1 <= B <= 1 and 0 < K <= 1):  # one point, in range: a table if the law has one
+        from . import kinetic_table as kt
+
+        tab = None if kt.lossless_at_one(mu, B) else kt.table(mu, B, K, g0, make=False)
+        if tab is not None:
+            out = tab.values(epsilon, concentration)
+            return KineticResult(**{name: np.float64(out.get(name, math.nan)) for name in OUTPUTS})
     if not isinstance(closure, str) or closure not in CLOSURES:
         raise ValueError(f"closure must be {' or '.join(map(repr, CLOSURES))}; got {closure!r}")
     if not isinstance(g0, str) or g0 not in G0:
@@ -324,7 +360,7 @@ def evaluate(epsilon, concentration, *, closure: str = "gaussian", g0: str = "he
         raise ValueError("epsilon = 1 with mu = 0, B = 1 or B = -1 at mu = inf loses no energy: simple shear has "
                          f"no steady state (epsilon must be < 1 there){f'; at index {idx}' if idx else ''}")
     with np.errstate(invalid="ignore", divide="ignore", over="ignore"):
-        out = kinetic_outputs(e, C, m, b, k, g0)
+        out = _tabled_or_solved(e, C, m, b, k, g0)
     shape = e.shape
     return KineticResult(**{name: (np.float64(v) if shape == () else np.asarray(v, dtype=float).reshape(shape))
                             for name, v in out.items()})

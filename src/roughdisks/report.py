@@ -11,6 +11,7 @@ timeit runs in this process; the machine is stated in the report.
 from __future__ import annotations
 
 import itertools
+import math
 import os
 import platform
 import statistics
@@ -52,7 +53,7 @@ class Settings:
     #: builds the run-time tables, about 100 s in an empty cache)
     friction_combos: int = 100
     #: distinct random (eps, C) of the kinetic model's batch, and its scalar calls (each a solve)
-    kinetic_points: int = 400
+    kinetic_points: int = 100
     kinetic_calls: int = 20
 
 
@@ -363,19 +364,35 @@ def closure_measures(s: Settings, rng) -> dict:
 
 
 def kinetic_measures(s: Settings, rng) -> dict:
-    """The kinetic model (every call solves its balances): a batch of kinetic_points distinct
-    random (eps, C) at mu = inf and at one finite law (mu = 0.3, B = 0.2), per point and x
-    exact on the same points; a scalar call (Python numbers), in seconds."""
-    n = s.kinetic_points
-    eps, C = rng.uniform(0.05, 0.99, n), rng.uniform(0.05, 0.85, n)
+    """The kinetic model: the first call of a batch of kinetic_points distinct random (eps, C)
+    at mu = inf, B = 0.1 (a law not met before: it builds the law's table, in an empty cache),
+    then friction_points distinct random (eps, C) from the table, x exact on the same points;
+    a scalar call from the table; and the direct solve per point (a law's first small call,
+    or C > 0.85), in seconds.  With fewer than TABLE_MIN kinetic_points (--quick) no table
+    is built and only the direct solve is timed."""
+    from . import kinetic, kinetic_table
+
+    n, m, k = s.friction_points, s.kinetic_points, s.kinetic_calls
+    eps, C = rng.uniform(0, 1, max(n, m)), rng.uniform(0.01, kinetic.C_TABLE, max(n, m))
+    law = {"mu": math.inf, "B": 0.1}
+    out = {"n": n, "nodes": " × ".join(map(str, kinetic_table.NODES)),
+           "solve": median_time(lambda: kinetic.kinetic_outputs(eps[:k], C[:k], math.inf, 0.1, 0.5), 1, 3) / k}
+    if m < kinetic_table.TABLE_MIN:
+        return out
+    old = os.environ.get("ROUGHDISKS_CACHE_DIR")
+    with tempfile.TemporaryDirectory() as empty:
+        os.environ["ROUGHDISKS_CACHE_DIR"] = empty
+        kinetic_table._TABLES.clear()
+        t0 = time.perf_counter()
+        evaluate(eps[:m], C[:m], model="kinetic", **law)
+        out["t_build"] = time.perf_counter() - t0
+    os.environ.pop("ROUGHDISKS_CACHE_DIR") if old is None else os.environ.update(ROUGHDISKS_CACHE_DIR=old)
+    eps, C = eps[:n], C[:n]
     t_exact = median_time(lambda: evaluate(eps, C, model="exact"), 1, s.repeats)
-    out = {"n": n, "t_exact": t_exact / n}
-    for key, law in (("inf", {}), ("finite", {"mu": 0.3, "B": 0.2})):
-        t = median_time(lambda law=law: evaluate(eps, C, model="kinetic", **law), 1, 3)
-        out[key] = t / n
-        out[f"ratio_{key}"] = t / t_exact
-    cells = itertools.cycle(rng.uniform(0.05, 0.85, 7).tolist())
-    out["scalar"] = median_time(lambda: evaluate(0.8, next(cells), model="kinetic"), s.kinetic_calls, 3)
+    t_table = median_time(lambda: evaluate(eps, C, model="kinetic", **law), 1, s.repeats)
+    cells = itertools.cycle(rng.uniform(0.05, 0.85, 97).tolist())
+    out["scalar"] = median_time(lambda: evaluate(0.8, next(cells), model="kinetic", **law), s.scalar_calls, s.repeats)
+    out.update(t_exact=t_exact / n, t_table=t_table / n, ratio=t_table / t_exact)
     return out
 
 
@@ -446,12 +463,16 @@ def render_markdown(rows, tg, dt, s: Settings, others=(), friction=None, closure
     if kinetic:
         k = kinetic
         lines += ["", "## The kinetic model", "",
-                  f"`model=\"kinetic\"` (Enskog, anisotropic Gaussian) solves its five balances at every call: "
-                  f"{k['n']} distinct random (ε, C), medians of 3, against `exact` on the same points.", "",
-                  "| law | ms/point | × `exact` |", "|---|---|---|",
-                  f"| μ = ∞, B = 0 | {k['inf'] * 1e3:.3g} | {k['ratio_inf']:.3g} |",
-                  f"| μ = 0.3, B = 0.2 | {k['finite'] * 1e3:.3g} | {k['ratio_finite']:.3g} |", "",
-                  f"A scalar call (Python numbers, μ = ∞): {k['scalar'] * 1e3:.3g} ms."]
+                  f"`model=\"kinetic\"` (Enskog, anisotropic Gaussian) at μ = ∞, B = 0.1. The balances solved "
+                  f"directly (a law's first small call, or C > 0.85): {k['solve'] * 1e3:.3g} ms/point."]
+        if "t_build" in k:
+            lines[-1] += (f" The first batch call at a law builds its table (the balances solved on {k['nodes']} "
+                          f"Chebyshev points in (ε, C), kept on disk): {k['t_build']:.3g} s here; then {k['n']:.0e} "
+                          f"distinct random (ε, C) from the table cost {k['t_table'] * 1e9:.3g} ns/point, "
+                          f"{k['ratio']:.3g} × `exact` on the same points; a scalar call from the table "
+                          f"{k['scalar'] * 1e6:.3g} µs.")
+        else:
+            lines[-1] += " (--quick: no table built.)"
     if closures:
         lines += ["", "## Closure choices", "",
                   f"μ = ∞, {s.friction_points:.0e} points sharing 100 values of ε, after a first call (which "
@@ -551,8 +572,10 @@ def run(out_dir: Path, s: Settings = Settings(), progress=print) -> list[Path]:
                                                                   if "generated" in k), 3)
     progress("the kinetic model ...")
     kin = kinetic_measures(s, rng)
-    tg["kinetic model, distinct (ε, C) at μ = ∞: × exact"] = (kin["ratio_inf"], 20)
-    tg["kinetic model, scalar call: µs"] = (kin["scalar"] * 1e6, 50)
+    if "t_build" in kin:
+        tg["kinetic model, distinct (ε, C) after the table's build: × exact"] = (kin["ratio"], 20)
+        tg["kinetic model, the table's build: s"] = (kin["t_build"], 60)
+        tg["kinetic model, scalar call from the table: µs"] = (kin["scalar"] * 1e6, 50)
     progress("derivation cost ...")
     dt = derive_times(s)
     with OutputFolder(out_dir) as stage:
