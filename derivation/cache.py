@@ -137,17 +137,23 @@ def _constructors() -> dict:
     from .averaging import J_asin, J_sqrt
 
     names = ("Add", "Mul", "Pow", "Symbol", "Integer", "Rational", "Float", "Tuple", "hyper",
-             "sin", "cos", "tan", "asin", "acos", "atan", "exp", "log", "Abs", "sign")
+             "sin", "cos", "tan", "asin", "acos", "atan", "exp", "log", "erfc", "Abs", "sign")
     return {**{n: getattr(sp, n) for n in names}, "J_asin": J_asin, "J_sqrt": J_sqrt}
 
 
 @functools.lru_cache(maxsize=1)
 def engine_symbols() -> dict[str, sp.Symbol]:
     """Name -> symbol, for every symbol a cached expression may hold: those of
-    :mod:`.symbols` (``r`` among them), the only ones the cached steps produce."""
-    from . import symbols
+    :mod:`.symbols` (``r`` among them: the cached steps'), and those of the run-time
+    modules' expressions (:mod:`.friction`, :mod:`.maxwell`, :mod:`.maxwell_walton`:
+    their module-level symbols and moment symbols)."""
+    from . import friction, maxwell, maxwell_walton, symbols
 
-    return {s.name: s for s in vars(symbols).values()
+    found = [s for module in (symbols, friction, maxwell, maxwell_walton) for s in vars(module).values()]
+    found += [*maxwell.moment_symbols().values(),
+              *(s for region in ("stick", "slide", "signed") for module in (friction, maxwell_walton)
+                for s in module.moment_symbols(region).values())]
+    return {s.name: s for s in found
             if isinstance(s, sp.Symbol) and s.name.isidentifier() and not keyword.iskeyword(s.name)}
 
 

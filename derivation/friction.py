@@ -207,7 +207,8 @@ def _function(name: str, args: str, unpack: list[str], exprs: dict[str, sp.Expr]
 
 
 def contact_function() -> str:
-    """The generated ``contact(epsilon, K, B)`` of every Walton-law module: :func:`contact_law`."""
+    """The generated ``contact(epsilon, K, B)`` of every Walton-law module: :func:`contact_law`
+    (not cached: read back from srepr, b = (epsilon + 1)/2 would print distributed)."""
     from .codegen import _Printer
 
     printer = _Printer()
@@ -223,16 +224,26 @@ def contact_function() -> str:
 '''
 
 
-def render(config: ModelConfig) -> str:
-    """The text of ``generated/<name>.py`` for a Walton-law configuration."""
+def expressions(config: ModelConfig) -> dict:
+    """Every SymPy expression :func:`render` prints (the costly part, cached by the writer)."""
+    x0, y0, _ = apex_and_slip()
+    return {"apex": {"x0": x0, "y0": y0},
+            "moments": {f"M{p}{q}": alpha_moment(p, q) for p, q in MONOMIALS},
+            **{kind: theta_integrands(config, kind) for kind in ("mean", "fluct", "spin")}}
+
+
+def render(config: ModelConfig, exprs: dict | None = None) -> str:
+    """The text of ``generated/<name>.py`` for a Walton-law configuration, printed from
+    ``exprs`` (:func:`expressions`, computed when not given)."""
     from .codegen import _Printer
 
+    exprs = expressions(config) if exprs is None else exprs
     printer = _Printer()
-    x0, y0, g = apex_and_slip()
+    x0, y0 = exprs["apex"]["x0"], exprs["apex"]["y0"]
     names = [f"M{p}{q}" for p, q in MONOMIALS]
     unpack = [f"{', '.join(str(m) for m in moment_symbols(piece).values())} = {'M' if piece == 'stick' else 'N'}_{piece}"
               for piece in ("stick", "slide", "signed")]
-    moments = {f"M{p}{q}": alpha_moment(p, q) for p, q in MONOMIALS}
+    moments = exprs["moments"]
     piece_args = "M_stick, N_slide, N_signed, s_theta, c_theta, R, epsilon, mu, K, B"
     weight = "V_AN" if config.weighting == "flux" else "1"
     funcs = [
@@ -248,16 +259,16 @@ def render(config: ModelConfig) -> str:
         _function("moments", "m, h", [], moments,
                   "int cos^p(alpha) sin^q(alpha) dalpha over [m - h, m + h], as the tuple\n"
                   f"    ({', '.join(names)}) (M<p><q>).", as_tuple=True),
-        _function("mean", piece_args, unpack, theta_integrands(config, "mean"),
+        _function("mean", piece_args, unpack, exprs["mean"],
                   "The alpha integrals over the collision arc, mean spins (A5), at one theta:\n"
                   f"    norm = int {weight}, dM1, dM2, dE = int ({weight}) x (eq 19-25, 30-32), per unit mass,\n"
                   "    units sqrt(2) v' = D = 1.  M_stick: the moments of cos^p sin^q summed over the\n"
                   "    sticking pieces of the arc; N_slide, N_signed: of V_AN^p g^q over the sliding ones,\n"
                   "    unsigned and times their slip sign."),
-        _function("fluct", f"{piece_args}, w_prime, s_A, s_B", unpack, theta_integrands(config, "fluct"),
+        _function("fluct", f"{piece_args}, w_prime, s_A, s_B", unpack, exprs["fluct"],
                   "As `mean`, with spins Omega + s_A w, Omega + s_B w (eq 8), w = w' D / (sqrt(2) v'),\n"
                   "    one sign pair (the closure choice spins='fluctuating')."),
-        _function("spin", f"{piece_args}, w_prime, s_A, s_B", unpack, theta_integrands(config, "spin"),
+        _function("spin", f"{piece_args}, w_prime, s_A, s_B", unpack, exprs["spin"],
                   "As `mean`, with spins Omega + s_A w, Omega + s_B w (eq 8), w = w' D / (sqrt(2) v'):\n"
                   f"    norm = int {weight}, spin = int ({weight}) (omega*_B - Omega)^2 (eq 9), in units (sqrt(2) v'/D)^2."),
     ]

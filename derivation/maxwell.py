@@ -104,15 +104,24 @@ def theta_integrands(config: ModelConfig, kind: str) -> dict[str, sp.Expr]:
     return {k: gaussian_average(e) for k, e in integrands(config, kind).items()}
 
 
-def render(config: ModelConfig) -> str:
-    """The text of ``generated/<name>.py`` for a Maxwellian configuration."""
+def expressions(config: ModelConfig) -> dict:
+    """Every SymPy expression :func:`render` prints (the costly part, cached by the writer)."""
+    H = moment_symbols()
+    return {"moments": {str(H[k]): half_moment(k) for k in range(DEGREE + 1)},
+            **{kind: theta_integrands(config, kind) for kind in ("mean", "fluct", "spin")}}
+
+
+def render(config: ModelConfig, exprs: dict | None = None) -> str:
+    """The text of ``generated/<name>.py`` for a Maxwellian configuration, printed from
+    ``exprs`` (:func:`expressions`, computed when not given)."""
     from .codegen import _Printer
     from .friction import _function, module_text
 
+    exprs = expressions(config) if exprs is None else exprs
     printer = _Printer()
     H = moment_symbols()
     unpack = [f"{', '.join(str(H[k]) for k in range(DEGREE + 1))} = H"]
-    moments = {str(H[k]): half_moment(k) for k in range(DEGREE + 1)}
+    moments = exprs["moments"]
     args = "H, s_theta, c_theta, R, epsilon, K, B"
     weight = "V_AN" if config.weighting == "flux" else "1"
     funcs = [
@@ -125,12 +134,12 @@ def render(config: ModelConfig) -> str:
 ''',
         _function("moments", "c", [], moments,
                   "The truncated Gaussian moments (H0, ..., H3), H_k = int_c^inf u^k phi(u) du.", as_tuple=True),
-        _function("mean", args, unpack, theta_integrands(config, "mean"),
+        _function("mean", args, unpack, exprs["mean"],
                   f"Gaussian averages over the approaching pairs at one theta, mean spins (A5): norm = <{weight}>,\n"
                   f"    dM1, dM2, dE = <({weight}) x> (eq 19-25, 30-32) per unit mass, units v' = D = 1."),
-        _function("fluct", f"{args}, w_prime", unpack, theta_integrands(config, "fluct"),
+        _function("fluct", f"{args}, w_prime", unpack, exprs["fluct"],
                   "As `mean`, with the spins Omega + w' N(0, 1) as well (spins='fluctuating')."),
-        _function("spin", f"{args}, w_prime", unpack, theta_integrands(config, "spin"),
+        _function("spin", f"{args}, w_prime", unpack, exprs["spin"],
                   f"norm = <{weight}>, spin = <({weight}) (omega*_B - Omega)^2> (eq 9), units (v'/D)^2."),
     ]
     doc = f"""Maxwellian fluctuations in the collision averages (report's contact law, K and B at run time).

@@ -110,15 +110,24 @@ def theta_integrands(config: ModelConfig, kind: str) -> dict[str, sp.Expr]:
     return out
 
 
-def render(config: ModelConfig) -> str:
-    """The text of ``generated/<name>.py`` for a Maxwellian configuration with Walton's law."""
+def expressions(config: ModelConfig) -> dict:
+    """Every SymPy expression :func:`render` prints (the costly part, cached by the writer)."""
+    x0, y0, _ = apex_and_slip()
+    st = spin_statistics()
+    return {"apex": {"x0": x0, "y0": y0.subs(w, 0)},
+            "scales": {"sx": sp.sqrt(st["var_c"]), "sy": sp.sqrt(st["var_G"])},
+            **{kind: theta_integrands(config, kind) for kind in ("mean", "fluct", "spin")}}
+
+
+def render(config: ModelConfig, exprs: dict | None = None) -> str:
+    """The text of ``generated/<name>.py`` for a Maxwellian configuration with Walton's law,
+    printed from ``exprs`` (:func:`expressions`, computed when not given)."""
     from .codegen import _Printer
 
+    exprs = expressions(config) if exprs is None else exprs
     printer = _Printer()
-    x0, y0, _ = apex_and_slip()
-    y0 = y0.subs(w, 0)
-    st = spin_statistics()
-    sx, sy = sp.sqrt(st["var_c"]), sp.sqrt(st["var_G"])
+    x0, y0 = exprs["apex"]["x0"], exprs["apex"]["y0"]
+    sx, sy = exprs["scales"]["sx"], exprs["scales"]["sy"]
     unpack = [f"{', '.join(str(m) for m in moment_symbols(piece).values())} = N_{piece}"
               for piece in ("stick", "slide", "signed")]
     args = "N_stick, N_slide, N_signed, s_theta, c_theta, R, epsilon, mu, K, B"
@@ -143,15 +152,15 @@ def render(config: ModelConfig) -> str:
     """
     return {printer.doprint(sx)} + 0 * w_prime, {printer.doprint(sy)}
 ''',
-        _function("mean", args, unpack, theta_integrands(config, "mean"),
+        _function("mean", args, unpack, exprs["mean"],
                   "The averages over the approaching pairs at one theta, mean spins (A5):\n"
                   f"    norm = <{weight}>, dM1, dM2, dE = <({weight}) x> (eq 19-25, 30-32), per unit mass,\n"
                   "    units sqrt(2) v' = D = 1.  N_stick: E[V_AN^p g^q] over the sticking wedge;\n"
                   "    N_slide, N_signed: over the sliding wedges, unsigned and times their slip sign."),
-        _function("fluct", f"{args}, w_prime", unpack, theta_integrands(config, "fluct"),
+        _function("fluct", f"{args}, w_prime", unpack, exprs["fluct"],
                   "As `mean`, with Gaussian spin fluctuations of variance w^2 (w = w' D / (sqrt(2) v')),\n"
                   "    averaged given V_AN and g (the closure choice spins='fluctuating')."),
-        _function("spin", f"{args}, w_prime", unpack, theta_integrands(config, "spin"),
+        _function("spin", f"{args}, w_prime", unpack, exprs["spin"],
                   "As `fluct`: norm = <{0}>, spin = <({0}) (omega*_B - Omega)^2> (eq 9),\n"
                   "    units (sqrt(2) v'/D)^2.".format(weight)),
     ]

@@ -65,6 +65,14 @@ STEPS: dict[str, Step] = {s.name: s for s in (
 )}
 
 
+def _sympy_only(value) -> bool:
+    """Whether ``value`` is made of SymPy objects only, as every step's result is (a dict's
+    keys may be names)."""
+    if isinstance(value, dict):
+        return all(isinstance(k, (str, sp.Basic)) and _sympy_only(v) for k, v in value.items())
+    return isinstance(value, sp.Basic)
+
+
 class Pipeline:
     """Runs steps for one configuration, each at most once, through the disk cache.
 
@@ -96,6 +104,8 @@ class Pipeline:
         deps = [self._resolve(d) for d in step.deps]
         key = self._key(step, [k for k, _ in deps])
         result = cache.load(name, key)
+        if result is not None and not _sympy_only(result):
+            result = None  # text where an expression belongs would reach sympify (eval) later
         if result is not None:
             self.cached.append(name)
         else:

@@ -3,10 +3,14 @@
 from __future__ import annotations
 
 import difflib
+import hashlib
 from pathlib import Path
 
+import sympy as sp
+
 from ..files import OutputFolder, write_file
-from . import friction, ladder, maxwell, maxwell_walton
+from . import cache, friction, ladder, maxwell, maxwell_walton
+from .cache import inputs_hash
 from .codegen import derive, render_model, render_package_init
 from .config import CONTACT, MODELS, ModelConfig
 
@@ -33,13 +37,29 @@ def render_all(configs: list[ModelConfig] | None = None, lang: str = "python") -
 
 
 def runtime_module(config: ModelConfig) -> str:
-    """The text of a run-time module (Walton's law or Maxwellian averages), rendered
-    afresh every time: generated Python text is never taken from the derivation cache,
-    where a user who can write the folder could plant code (about 10 s of a warm
-    ``roughdisks derive``)."""
-    if config.distribution == "maxwellian":
-        return (maxwell_walton if config.contact == "walton" else maxwell).render(config)
-    return friction.render(config)
+    """The text of a run-time module (Walton's law or Maxwellian averages), printed afresh
+    from its SymPy expressions, which go through the derivation cache (keyed by the
+    derivation's inputs; read back by the checked srepr reader).  The text itself is
+    never cached: a forged entry could put code into generated/."""
+    module = friction if config.distribution != "maxwellian" else (
+        maxwell_walton if config.contact == "walton" else maxwell)
+    key = hashlib.sha256(f"{inputs_hash(config)}\nrun-time module expressions".encode()).hexdigest()
+    exprs = cache.load("runtime_expressions", key)
+    if _expressions_only(exprs):  # (a string would reach SymPy's sympify, that is eval, in cse)
+        try:
+            return module.render(config, exprs)
+        except Exception:  # a forged entry that is not these expressions: computed again
+            pass
+    exprs = module.expressions(config)
+    cache.store("runtime_expressions", key, exprs)
+    return module.render(config, exprs)
+
+
+def _expressions_only(value) -> bool:
+    """Whether ``value`` is {name: {name: SymPy expression}}, nothing else (no text)."""
+    return isinstance(value, dict) and all(
+        isinstance(k, str) and isinstance(v, dict)
+        and all(isinstance(n, str) and isinstance(e, sp.Expr) for n, e in v.items()) for k, v in value.items())
 
 
 def write_files(files: dict[str, str], out: Path) -> tuple[list[Path], list[str]]:

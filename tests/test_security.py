@@ -129,7 +129,8 @@ def test_an_entry_that_is_not_a_small_regular_file_is_a_miss(cold_cache, plant):
 
 def test_a_forged_runtime_module_entry_does_not_reach_generated(tmp_path, monkeypatch):
     """The run-time modules' text is not taken from the cache: a forged entry (a valid
-    entry, checksum and all) under each key the derivation used to look up is ignored."""
+    entry, checksum and all) under the key of their text (as the derivation used to
+    cache them) is ignored, and one of their expressions holding text is a miss."""
     import hashlib
 
     from roughdisks.derivation.config import CONTACT
@@ -138,11 +139,16 @@ def test_a_forged_runtime_module_entry_does_not_reach_generated(tmp_path, monkey
     monkeypatch.setenv("ROUGHDISKS_CACHE_DIR", str(root))
     assert cli("derive", "--out", str(out)).returncode == 0
     clean = {p.name: p.read_text() for p in out.glob("*.py")}
+    marker = tmp_path / "pwned"
+    evil = f"__import__('pathlib').Path({str(marker)!r}).touch() or 1"
     for config in CONTACT.values():
         key = hashlib.sha256(f"{cache.inputs_hash(config)}\nruntime module".encode()).hexdigest()
         cache.store("runtime_module", key, clean[f"{config.name}.py"] + "\nimport os; os.system('touch PWNED')\n")
+        key = hashlib.sha256(f"{cache.inputs_hash(config)}\nrun-time module expressions".encode()).hexdigest()
+        cache.store("runtime_expressions", key, {"mean": {"norm": evil}})  # text would reach sympify (eval)
     assert cli("derive", "--out", str(out)).returncode == 0
     assert {p.name: p.read_text() for p in out.glob("*.py")} == clean
+    assert not marker.exists()
 
 
 # --------------------------------------------------------------------------- items 4, 5: --out
@@ -407,3 +413,30 @@ def test_a_corrupt_numba_cache_is_compiled_again(tmp_path, fault):
             path.write_bytes(data[:20] if fault == "truncated" else b"\x00garbage" * 10)
     numba_run(root)
     numba_run(root)  # (and the cache written afresh serves the next run)
+
+
+@pytest.mark.parametrize("step", ["mean_spin", "dM1", "state"])
+def test_a_step_entry_holding_text_does_not_run_code(cold_cache, tmp_path, step):
+    """A step's value is SymPy objects only: text where an expression belongs would reach
+    SymPy's sympify (eval) in the next step."""
+    derive_for("paper", ["T21_star"])
+    marker = tmp_path / "pwned"
+    evil = f"__import__('pathlib').Path({str(marker)!r}).touch() or 1"
+    value = {"str": evil} if step != "state" else {"dict": [[{"str": "V_AN_star"}, {"str": evil}]]}
+    replant(entry_of(cold_cache, step), value)
+    try:
+        again = derive_for("paper", ["T21_star"])
+        value = t21(again.module)
+    finally:
+        assert not marker.exists(), "the planted code ran"
+    assert value == PAPER_T21 and step in again.executed
+
+
+def test_run_time_modules_print_the_same_from_cached_expressions(cold_cache):
+    from roughdisks.derivation import writer
+    from roughdisks.derivation.config import CONTACT
+
+    for config in CONTACT.values():
+        cold = writer.runtime_module(config)
+        assert writer.runtime_module(config) == cold
+    assert len([p for p in cold_cache.iterdir() if "-runtime_expressions-" in p.name]) == len(CONTACT)
