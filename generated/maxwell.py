@@ -1,7 +1,7 @@
 # ---------------------------------------------------------------------------
 # GENERATED FILE -- DO NOT EDIT.  Regenerate with:  roughdisks derive
 # Model: maxwell (B=0;K=1/2;asin=exact;averages=derived;contact=rough;distribution=maxwellian;maclaurin_terms=4;name=maxwell;panel_nodes=40;r_order=None;theta_nodes=64;trig=exact;wedge_nodes=32;weighting=uniform)
-# SymPy 1.14.0; derivation inputs sha256: 34a156f20cbf701082fb370a7109e2a8100a4ea5684becd1f042dc77cb1fd3e7
+# SymPy 1.14.0; derivation inputs sha256: 8759ed0d4ce11d036165ca89855a81a46fd17bab3bf1c8c5b685d618fe87251b
 # ---------------------------------------------------------------------------
 """Maxwellian fluctuations in the collision averages (report's contact law, K and B at run time).
 
@@ -16,7 +16,7 @@ import scipy.special
 MODEL = 'maxwell'
 CONFIG = {'name': 'maxwell', 'asin': 'exact', 'trig': 'exact', 'maclaurin_terms': '4', 'r_order': 'None', 'K': '1/2', 'B': '0', 'averages': 'derived', 'weighting': 'uniform', 'contact': 'rough', 'distribution': 'maxwellian', 'theta_nodes': '64', 'panel_nodes': '40', 'wedge_nodes': '32'}
 SYMPY_VERSION = '1.14.0'
-INPUTS_SHA256 = '34a156f20cbf701082fb370a7109e2a8100a4ea5684becd1f042dc77cb1fd3e7'
+INPUTS_SHA256 = '8759ed0d4ce11d036165ca89855a81a46fd17bab3bf1c8c5b685d618fe87251b'
 #: the theta rules of roughdisks.friction (ModelConfig.theta_nodes, .panel_nodes)
 THETA_NODES = 64
 PANEL_NODES = 40

@@ -1,7 +1,7 @@
 ! ---------------------------------------------------------------------------
 ! GENERATED FILE -- DO NOT EDIT.  Regenerate with:  roughdisks derive --lang fortran
 ! Model: series_r4 (B=0;K=1/2;asin=exact;averages=derived;contact=rough;distribution=constant;maclaurin_terms=4;name=series_r4;panel_nodes=40;r_order=4;theta_nodes=64;trig=exact;wedge_nodes=32;weighting=uniform)
-! SymPy 1.14.0; derivation inputs sha256: 591d7b98afdb195719b19ec14409d4277930ff19ff66e08ba98b7e7f2dc8e432
+! SymPy 1.14.0; derivation inputs sha256: 7a2a239f6ac885d16659c3a084f8013441617cf4ae57a76720a908d554d5b7c6
 ! Operation count (after CSE): R: 16, v_prime: 12, w_prime: 17, delta_M1: 2, delta_M2: 24, delta_E: 15, T21_star: 22, T22_star: 33, Tr_over_Tt: 17, dT21_star_dconcentration: 29, dT22_star_dconcentration: 38, dT21_star_depsilon: 34, dT22_star_depsilon: 60, evaluate: 128
 ! ---------------------------------------------------------------------------
 ! Constitutive relations of the 'series_r4' model (Shen & Hopkins, rough disks).
