@@ -440,3 +440,27 @@ def test_run_time_modules_print_the_same_from_cached_expressions(cold_cache):
         cold = writer.runtime_module(config)
         assert writer.runtime_module(config) == cold
     assert len([p for p in cold_cache.iterdir() if "-runtime_expressions-" in p.name]) == len(CONTACT)
+
+
+def test_validate_figures_is_all_or_nothing(tmp_path, repo):
+    """Redrawing the figures is one swap: a write that fails half way (here: a file size
+    limit that the largest figure exceeds, EFBIG) leaves every file as it was."""
+    import resource
+    import shutil
+    import signal
+
+    folder = tmp_path / "validation"
+    shutil.copytree(repo / "docs" / "validation", folder)
+    before = {p.name: (p.stat().st_ino, p.read_bytes()) for p in folder.iterdir()}
+    sizes = sorted(p.stat().st_size for p in folder.glob("*.png"))
+    limit = (sizes[-2] + sizes[-1]) // 2  # every figure but the largest fits
+
+    def small_files():
+        signal.signal(signal.SIGXFSZ, signal.SIG_IGN)
+        resource.setrlimit(resource.RLIMIT_FSIZE, (limit, limit))
+
+    done = subprocess.run([sys.executable, "-m", "roughdisks.cli", "validate", "--figures", "--out", str(folder)],
+                          capture_output=True, text=True, preexec_fn=small_files, timeout=900)
+    one_line_error(done, str(folder))
+    assert {p.name: (p.stat().st_ino, p.read_bytes()) for p in folder.iterdir()} == before
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["validation"]

@@ -317,11 +317,17 @@ def friction_figure(rows: list[dict], out: Path) -> Path:
 
 
 def redraw(folder: Path) -> list[Path]:
-    """Redraw the figures from a folder's committed ``dem.csv`` and ``dem.json``."""
+    """Redraw the figures from a folder's committed ``dem.csv`` and ``dem.json``, all or
+    nothing: drawn into a staging folder swapped in whole (:class:`OutputFolder`; the
+    dataset and any other file carried over), so an interrupt or a fault leaves the
+    folder as it was."""
+    check_folder(folder)
     points = json.loads((folder / "dem.json").read_text())["points"]
     rows = load(folder / "dem.csv")
-    return [*figures(rows, folder), friction_figure(rows, folder), assumptions_figure(rows, folder),
-            distributions(points, folder)]
+    with OutputFolder(folder) as stage:
+        drawn = [*figures(rows, stage), friction_figure(rows, stage), assumptions_figure(rows, stage),
+                 distributions(points, stage)]
+    return [folder / path.name for path in drawn]
 
 
 # --------------------------------------------------------------------------- closure assumptions
