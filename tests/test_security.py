@@ -464,3 +464,28 @@ def test_validate_figures_is_all_or_nothing(tmp_path, repo):
     one_line_error(done, str(folder))
     assert {p.name: (p.stat().st_ino, p.read_bytes()) for p in folder.iterdir()} == before
     assert sorted(p.name for p in tmp_path.iterdir()) == ["validation"]
+
+
+def test_a_run_time_table_missing_a_series_is_built_again(cold_cache):
+    """A table entry of the right shape (checksum recomputed) with a series taken out:
+    distrusted on its first use, built afresh, the numbers right (was: KeyError on
+    every call)."""
+    import numpy as np
+
+    from roughdisks import friction
+
+    eps = np.linspace(0.0, 1.0, 70)
+    def call():
+        return roughdisks.evaluate(eps, 0.5, model="exact", B=0.3, K=0.4, outputs=("v_prime",)).v_prime
+
+    right = call()
+    path = entry_of(cold_cache, "run_time_table")
+    table = json.loads(json.loads(path.read_text())["value"]["str"])
+    for piece in table:
+        piece["coef"].pop("R")
+    replant(path, {"str": json.dumps(table)})
+    friction.forget()
+    np.testing.assert_array_equal(call(), right)
+    friction.forget()
+    np.testing.assert_array_equal(call(), right)  # (and the entry on disk is a good one again)
+    friction.forget()

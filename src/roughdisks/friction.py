@@ -750,7 +750,9 @@ def _stored(kind: str, gen, B: float, K: float, choices: dict, build: bool, make
 
     from .derivation import cache
 
-    stored = _well_formed(cache.load("run_time_table", key))
+    stored = None if key in _DISTRUSTED else _well_formed(cache.load("run_time_table", key))
+    if stored is not None:
+        _READ.add(key)
     if stored is None and not build:
         return None
     if stored is None:
@@ -774,9 +776,12 @@ def _well_formed(text) -> tuple | None:
     (nested) lists of finite numbers, its other values numbers or strings."""
     import json
 
-    def numbers(v):
-        return all(numbers(x) for x in v) if isinstance(v, list) else (
-            type(v) in (int, float) and math.isfinite(v))
+    def numbers(v):  # a (nested, not ragged) list of finite numbers
+        try:
+            a = np.array(v)
+        except ValueError:
+            return False
+        return isinstance(v, list) and a.dtype.kind in "if" and bool(np.isfinite(a).all())
 
     try:
         table = json.loads(text) if isinstance(text, str) else None
@@ -786,7 +791,7 @@ def _well_formed(text) -> tuple | None:
         return (None,) if text == "null" else None
     ok = isinstance(table, list) and table and all(
         isinstance(p, dict) and isinstance(p.get("coef"), dict)
-        and all(isinstance(k, str) and isinstance(v, list) and numbers(v) for k, v in p["coef"].items())
+        and all(isinstance(k, str) and numbers(v) for k, v in p["coef"].items())
         and all(type(v) in (int, float, str) for k, v in p.items() if k != "coef") for p in table)
     return (table,) if ok else None
 
@@ -1335,13 +1340,18 @@ def _table_point(table: list, e: float, keys: tuple) -> list:
 
 
 _TABLES: dict = {}
+_READ: set = set()  # keys of the tables in _TABLES read from disk (not built here)
+_DISTRUSTED: set = set()  # keys whose entry on disk failed in use: never read again
 
 
 def forget(tables: bool = True) -> None:
     """Drop what this process keeps in memory: the kept per-law values (:data:`_KEPT`)
-    and, with ``tables``, the loaded tables; the tables on disk stay."""
+    and, with ``tables``, the loaded tables (and which were distrusted); the tables on
+    disk stay."""
     if tables:
         _TABLES.clear()
+        _READ.clear()
+        _DISTRUSTED.clear()
     with _KEPT_LOCK:
         _KEPT.clear()
 
@@ -1399,7 +1409,23 @@ def _averages(enskog: bool) -> tuple:
 
 def _per_law(gen, e, m, k, b, choices: dict, enskog: bool, spin: bool) -> dict:
     """R, w (if ``spin``) and the averages at distinct (e, m, k, b): from a table where one
-    applies (see :func:`outputs`), else by :func:`solve`."""
+    applies (see :func:`outputs`), else by :func:`solve`.  A table read from disk that
+    fails in use (a forged entry of the right shape, a series missing: KeyError,
+    IndexError) is distrusted: built afresh, its entry replaced."""
+    try:
+        return _per_law_from(gen, e, m, k, b, choices, enskog, spin)
+    except (KeyError, IndexError, TypeError):
+        read = [key for key in _READ if key in _TABLES]
+        if not read:
+            raise
+        for key in read:
+            del _TABLES[key]
+            _READ.discard(key)
+            _DISTRUSTED.add(key)
+        return _per_law_from(gen, e, m, k, b, choices, enskog, spin)
+
+
+def _per_law_from(gen, e, m, k, b, choices: dict, enskog: bool, spin: bool) -> dict:
     needed = ("R",) + _averages(enskog)
     one_law = (e.size > 0 and b[0] < 1 and (e.size == 1 or (k.min() == k.max() and b.min() == b.max()))
                and not np.isnan(e).any())
