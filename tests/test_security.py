@@ -129,7 +129,8 @@ def test_an_entry_that_is_not_a_small_regular_file_is_a_miss(cold_cache, plant):
 
 def test_a_forged_runtime_module_entry_does_not_reach_generated(tmp_path, monkeypatch):
     """The run-time modules' text is not taken from the cache: a forged entry (a valid
-    entry, checksum and all) under each key the derivation used to look up is ignored."""
+    entry, checksum and all) under the key of their text (as the derivation used to
+    cache them) is ignored, and one of their expressions holding text is a miss."""
     import hashlib
 
     from roughdisks.derivation.config import CONTACT
@@ -138,11 +139,16 @@ def test_a_forged_runtime_module_entry_does_not_reach_generated(tmp_path, monkey
     monkeypatch.setenv("ROUGHDISKS_CACHE_DIR", str(root))
     assert cli("derive", "--out", str(out)).returncode == 0
     clean = {p.name: p.read_text() for p in out.glob("*.py")}
+    marker = tmp_path / "pwned"
+    evil = f"__import__('pathlib').Path({str(marker)!r}).touch() or 1"
     for config in CONTACT.values():
         key = hashlib.sha256(f"{cache.inputs_hash(config)}\nruntime module".encode()).hexdigest()
         cache.store("runtime_module", key, clean[f"{config.name}.py"] + "\nimport os; os.system('touch PWNED')\n")
+        key = hashlib.sha256(f"{cache.inputs_hash(config)}\nrun-time module expressions".encode()).hexdigest()
+        cache.store("runtime_expressions", key, {"mean": {"norm": evil}})  # text would reach sympify (eval)
     assert cli("derive", "--out", str(out)).returncode == 0
     assert {p.name: p.read_text() for p in out.glob("*.py")} == clean
+    assert not marker.exists()
 
 
 # --------------------------------------------------------------------------- items 4, 5: --out
@@ -407,3 +413,79 @@ def test_a_corrupt_numba_cache_is_compiled_again(tmp_path, fault):
             path.write_bytes(data[:20] if fault == "truncated" else b"\x00garbage" * 10)
     numba_run(root)
     numba_run(root)  # (and the cache written afresh serves the next run)
+
+
+@pytest.mark.parametrize("step", ["mean_spin", "dM1", "state"])
+def test_a_step_entry_holding_text_does_not_run_code(cold_cache, tmp_path, step):
+    """A step's value is SymPy objects only: text where an expression belongs would reach
+    SymPy's sympify (eval) in the next step."""
+    derive_for("paper", ["T21_star"])
+    marker = tmp_path / "pwned"
+    evil = f"__import__('pathlib').Path({str(marker)!r}).touch() or 1"
+    value = {"str": evil} if step != "state" else {"dict": [[{"str": "V_AN_star"}, {"str": evil}]]}
+    replant(entry_of(cold_cache, step), value)
+    try:
+        again = derive_for("paper", ["T21_star"])
+        value = t21(again.module)
+    finally:
+        assert not marker.exists(), "the planted code ran"
+    assert value == PAPER_T21 and step in again.executed
+
+
+def test_run_time_modules_print_the_same_from_cached_expressions(cold_cache):
+    from roughdisks.derivation import writer
+    from roughdisks.derivation.config import CONTACT
+
+    for config in CONTACT.values():
+        cold = writer.runtime_module(config)
+        assert writer.runtime_module(config) == cold
+    assert len([p for p in cold_cache.iterdir() if "-runtime_expressions-" in p.name]) == len(CONTACT)
+
+
+def test_validate_figures_is_all_or_nothing(tmp_path, repo):
+    """Redrawing the figures is one swap: a write that fails half way (here: a file size
+    limit that the largest figure exceeds, EFBIG) leaves every file as it was."""
+    import resource
+    import shutil
+    import signal
+
+    folder = tmp_path / "validation"
+    shutil.copytree(repo / "docs" / "validation", folder)
+    before = {p.name: (p.stat().st_ino, p.read_bytes()) for p in folder.iterdir()}
+    sizes = sorted(p.stat().st_size for p in folder.glob("*.png"))
+    limit = (sizes[-2] + sizes[-1]) // 2  # every figure but the largest fits
+
+    def small_files():
+        signal.signal(signal.SIGXFSZ, signal.SIG_IGN)
+        resource.setrlimit(resource.RLIMIT_FSIZE, (limit, limit))
+
+    done = subprocess.run([sys.executable, "-m", "roughdisks.cli", "validate", "--figures", "--out", str(folder)],
+                          capture_output=True, text=True, preexec_fn=small_files, timeout=900)
+    one_line_error(done, str(folder))
+    assert {p.name: (p.stat().st_ino, p.read_bytes()) for p in folder.iterdir()} == before
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["validation"]
+
+
+def test_a_run_time_table_missing_a_series_is_built_again(cold_cache):
+    """A table entry of the right shape (checksum recomputed) with a series taken out:
+    distrusted on its first use, built afresh, the numbers right (was: KeyError on
+    every call)."""
+    import numpy as np
+
+    from roughdisks import friction
+
+    eps = np.linspace(0.0, 1.0, 70)
+    def call():
+        return roughdisks.evaluate(eps, 0.5, model="exact", B=0.3, K=0.4, outputs=("v_prime",)).v_prime
+
+    right = call()
+    path = entry_of(cold_cache, "run_time_table")
+    table = json.loads(json.loads(path.read_text())["value"]["str"])
+    for piece in table:
+        piece["coef"].pop("R")
+    replant(path, {"str": json.dumps(table)})
+    friction.forget()
+    np.testing.assert_array_equal(call(), right)
+    friction.forget()
+    np.testing.assert_array_equal(call(), right)  # (and the entry on disk is a good one again)
+    friction.forget()
