@@ -359,3 +359,34 @@ def test_a_scalar_call_reads_the_table_and_a_malformed_stored_table_is_a_miss(ki
     cache.store("run_time_table", key, '{"v_prime": [[1, 2], [3, 4]]}')
     kinetic_table._TABLES.clear()
     assert kinetic_table.table(law["mu"], law["B"], law["K"], "henderson", make=False) is None
+
+
+def test_derivatives_of_the_kinetic_stresses_and_dimensional_totals(kinetic_table_law):
+    """dT*/dC and dT*/deps from the table's series against Richardson-extrapolated central
+    differences of the solved balances (relative steps 2e-4 and 1e-4: their own error about
+    1e-9); above C = 0.85 the derivatives are central differences of step 1e-5 themselves.
+    Measured difference 1.1e-8 at most (at C = 0.88: the rounding of the step-1e-5
+    differences), 5e-10 elsewhere; tolerance 1.2e-7.  stresses() gives the kinetic
+    model's totals in N/m, rho_s d C D^2 gamma^2 T*_total."""
+    law = kinetic_table_law[0]
+    eps, C = np.array([0.3, 0.8, 0.95, 0.6]), np.array([0.2, 0.6, 0.05, 0.88])
+    d = roughdisks.derivatives(eps, C, model="kinetic", **law)
+
+    def central(x, h):
+        lo, hi = {"epsilon": eps, "concentration": C}, {"epsilon": eps, "concentration": C}
+        lo[x], hi[x] = lo[x] * (1 - h), hi[x] * (1 + h)
+        a = kinetic.kinetic_outputs(lo["epsilon"], lo["concentration"], law["mu"], law["B"], law["K"])
+        b = kinetic.kinetic_outputs(hi["epsilon"], hi["concentration"], law["mu"], law["B"], law["K"])
+        return {n: (b[n] - a[n]) / (hi[x] - lo[x]) for n in ("T21_star", "T22_star")}
+
+    for x in ("concentration", "epsilon"):
+        coarse, fine = central(x, 2e-4), central(x, 1e-4)
+        for n in ("T21_star", "T22_star"):
+            ref = (4 * fine[n] - coarse[n]) / 3
+            np.testing.assert_allclose(getattr(d, f"d{n}_d{x}"), ref, rtol=1.2e-7, err_msg=f"{n} {x}")
+    s = roughdisks.stresses(0.5, 0.2, 917.0, 1e-3, 0.8, 0.4, model="kinetic", **law)
+    r = roughdisks.evaluate(0.8, 0.4, model="kinetic", **law)
+    scale = 917.0 * 0.2 * 0.4 * 0.5**2 * 1e-6
+    assert s.T21_total == pytest.approx(scale * r.T21_star_total, rel=1e-15)
+    assert s.T11_total == pytest.approx(scale * r.T11_star_total, rel=1e-15)
+    assert roughdisks.stresses(0.5, 0.2, 917.0, 1e-3, 0.8, 0.4).T21_total is None

@@ -424,10 +424,19 @@ class Derivatives:
 
 
 def derivatives(epsilon, concentration, *, model: str = "paper", Co: float = CO_DEFAULT,
-                weighting: str = "uniform") -> Derivatives:
+                weighting: str = "uniform", **law) -> Derivatives:
     """dT21*/dC, dT22*/dC, dT21*/deps, dT22*/deps of ``model``, differentiated
     symbolically when the code was generated (for ``exact``, through its
-    Chebyshev block).  Inputs, ranges, weighting and broadcasting as :func:`evaluate`."""
+    Chebyshev block).  Inputs, ranges, weighting and broadcasting as :func:`evaluate`.
+    model="kinetic" (with ``law``: mu, B, K, g0) differentiates its run-time table's
+    series (:mod:`roughdisks.kinetic_table`; the first call at a law builds the table);
+    there dT*/dC and dT*/deps are those of the collisional stresses, T21_star and T22_star."""
+    if current_name(model) == "kinetic":
+        from .kinetic import derivatives as kinetic_derivatives
+
+        return Derivatives(**kinetic_derivatives(epsilon, concentration, **law))
+    if law:
+        raise ValueError(f"derivatives of model {model!r} take no {', '.join(law)} (the report's law only)")
     mod = load_model(_model_name(model, weighting))
     return Derivatives(**_call(mod.derivatives, epsilon, concentration, _check_Co(Co)))
 
@@ -459,16 +468,22 @@ def _call(fn, epsilon, concentration, Co: float) -> dict:
 
 @dataclass(frozen=True)
 class Stresses:
-    """Dimensional collisional stresses, force per unit length (N/m in SI)."""
+    """Dimensional stresses, force per unit length (N/m in SI): the collisional T21, T22
+    of every model; with model="kinetic" also the totals (kinetic + collisional) and
+    the normal stress along the flow (None for the report's models, collisional only)."""
 
     T21: np.ndarray  # shear stress
     T22: np.ndarray  # normal stress
+    T21_total: np.ndarray | None = None
+    T22_total: np.ndarray | None = None
+    T11_total: np.ndarray | None = None
 
 
 def stresses(D, d, rho_s, shear_rate, epsilon, concentration, *, model: str = "paper",
-             Co: float = CO_DEFAULT) -> Stresses:
+             Co: float = CO_DEFAULT, **law) -> Stresses:
     """T21 and T22 (eq 35) from disk diameter D, thickness d, density rho_s,
-    shear rate du/dx2, restitution epsilon and area concentration.
+    shear rate du/dx2, restitution epsilon and area concentration.  ``law``: the
+    keywords of :func:`evaluate` for the contact law and closure (mu, B, K, g0, ...).
 
     T = rho_s d C D^2 gamma^2 T* (eq 36).  Consistent units give the stress
     in force per unit length (D, d in m, rho_s in kg/m^3, shear rate in 1/s: N/m).
@@ -478,7 +493,7 @@ def stresses(D, d, rho_s, shear_rate, epsilon, concentration, *, model: str = "p
         arr = _as_float_array(name, value)
         _check_range(name, arr, 0.0, math.inf, True, True, allow_nan=False)
         dims[name] = arr
-    res = evaluate(epsilon, concentration, model=model, Co=Co)
+    res = evaluate(epsilon, concentration, model=model, Co=Co, **law)
     conc = _as_float_array("concentration", concentration)
     shapes = {"D": dims["D"].shape, "d": dims["d"].shape, "rho_s": dims["rho_s"].shape,
               "shear_rate": dims["shear_rate"].shape, "epsilon x concentration": np.shape(res.T21_star)}
@@ -488,4 +503,6 @@ def stresses(D, d, rho_s, shear_rate, epsilon, concentration, *, model: str = "p
         raise ValueError("D, d, rho_s, shear_rate, epsilon and concentration must broadcast together; got shapes "
                          + ", ".join(f"{k} {v}" for k, v in shapes.items())) from None
     scale = dims["rho_s"] * dims["d"] * conc * dims["D"] ** 2 * dims["shear_rate"] ** 2
-    return Stresses(T21=scale * res.T21_star, T22=scale * res.T22_star)
+    totals = {f"{k}_total": scale * getattr(res, f"{k}_star_total") for k in ("T21", "T22", "T11")
+              if hasattr(res, f"{k}_star_total")}
+    return Stresses(T21=scale * res.T21_star, T22=scale * res.T22_star, **totals)

@@ -364,3 +364,43 @@ def evaluate(epsilon, concentration, *, closure: str = "gaussian", g0: str = "he
     shape = e.shape
     return KineticResult(**{name: (np.float64(v) if shape == () else np.asarray(v, dtype=float).reshape(shape))
                             for name, v in out.items()})
+
+
+#: the step of the central differences where no table serves (relative to the point)
+DIFFERENCE_STEP = 1e-5
+
+
+def derivatives(epsilon, concentration, *, mu=math.inf, B=0.0, K=0.5, g0: str = "henderson",
+                closure: str = "gaussian") -> dict:
+    """dT21*/dC, dT22*/dC, dT21*/deps, dT22*/deps of the collisional stresses (the names of
+    roughdisks.api.Derivatives): from the law's table (built at the first call at a law),
+    differentiated term by term; where no table serves (C > C_TABLE, a law that loses no
+    energy at epsilon = 1) by central differences of the solved balances, step
+    DIFFERENCE_STEP.  mu, B, K must be one law (numbers)."""
+    from . import kinetic_table as kt
+
+    for name, value in (("mu", mu), ("B", B), ("K", K)):
+        if np.ndim(value):
+            raise ValueError(f"{name} must be one number for the kinetic model's derivatives; got shape "
+                             f"{np.shape(value)}")
+    evaluate(epsilon, concentration, closure=closure, g0=g0, mu=mu, B=B, K=K)  # the input checks
+    e, C = (np.asarray(v, dtype=float) for v in np.broadcast_arrays(epsilon, concentration))
+    shape, e, C = e.shape, e.ravel(), C.ravel()
+    mu, B, K = float(mu), float(B), float(K)
+    tab = None if kt.lossless_at_one(mu, B) else kt.table(mu, B, K, g0, make=True)
+    inside = (C <= C_TABLE) if tab is not None else np.zeros(e.shape, bool)
+    out = {f"d{n}_d{x}": np.full(e.shape, np.nan) for n in ("T21_star", "T22_star")
+           for x in ("concentration", "epsilon")}
+    if inside.any():
+        for (n, x), v in kt.derivatives(tab, e[inside], C[inside]).items():
+            out[f"d{n}_d{x}"][inside] = v
+    rest = ~inside & ~np.isnan(e) & ~np.isnan(C)
+    if rest.any():
+        er, Cr = e[rest], C[rest]
+        for x, (lo, hi) in (("concentration", (Cr * (1 - DIFFERENCE_STEP), Cr * (1 + DIFFERENCE_STEP))),
+                            ("epsilon", (np.maximum(er - DIFFERENCE_STEP, 0), np.minimum(er + DIFFERENCE_STEP, 1)))):
+            a = kinetic_outputs(*((lo, Cr) if x == "epsilon" else (er, lo)), mu, B, K, g0)
+            b = kinetic_outputs(*((hi, Cr) if x == "epsilon" else (er, hi)), mu, B, K, g0)
+            for n in ("T21_star", "T22_star"):
+                out[f"d{n}_d{x}"][rest] = (b[n] - a[n]) / (hi - lo)
+    return {k: (np.float64(v[0]) if shape == () else v.reshape(shape)) for k, v in out.items()}

@@ -107,6 +107,25 @@ class Table:
                 for i, (n, p) in enumerate(zip(self.names, self.powers))}
 
 
+def derivatives(tab: Table, epsilon: np.ndarray, C: np.ndarray, names=("T21_star", "T22_star")) -> dict:
+    """{(name, "epsilon" | "concentration"): derivative} at the points (flat arrays, C <= C_TABLE):
+    the series differentiated term by term (output = exp(f) / C^p, so d/dC = output (f_C - p / C))."""
+    Ve = np.polynomial.chebyshev.chebvander(2 * epsilon - 1, NODES[0] - 1)
+    Vc = np.polynomial.chebyshev.chebvander(2 * C / C_TABLE - 1, NODES[1] - 1)
+    out = {}
+    for name in names:
+        i = tab.names.index(name)
+        c = tab.coef.reshape(NODES[0], len(tab.names), NODES[1])[:, i, :]
+        p = tab.powers[i]
+        f = np.einsum("pi,ij,pj->p", Ve, c, Vc)
+        f_e = 2 * np.einsum("pi,ij,pj->p", Ve[:, :-1], np.polynomial.chebyshev.chebder(c, axis=0), Vc)
+        f_c = 2 / C_TABLE * np.einsum("pi,ij,pj->p", Ve, np.polynomial.chebyshev.chebder(c, axis=1), Vc[:, :-1])
+        value = np.exp(f) / C**p
+        out[(name, "epsilon")] = value * f_e
+        out[(name, "concentration")] = value * (f_c - p / C)
+    return out
+
+
 def table(mu: float, B: float, K: float, g0: str, make: bool) -> Table | None:
     """The law's table from memory or the disk cache; built (and stored) if ``make``."""
     key = _key(mu, B, K, g0)
