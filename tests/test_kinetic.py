@@ -325,6 +325,7 @@ def kinetic_table_law(tmp_path_factory):
 TABLE_TOLERANCE = {"Tr_over_Tt": 2e-13, "mean_spin": 1.2e-10}
 
 
+@pytest.mark.xdist_group("kinetic_table")  # one worker: the table is built once
 def test_a_batch_builds_the_laws_table_and_it_agrees_with_the_direct_solve(kinetic_table_law):
     """A batch of 200 points (>= 64) at one law builds its table: its values, at random points,
     the corners epsilon = 0 and 1, C = 1e-6 and C = 0.85, equal the balances solved point by
@@ -344,6 +345,7 @@ def test_a_batch_builds_the_laws_table_and_it_agrees_with_the_direct_solve(kinet
     np.testing.assert_allclose(r.v_prime[solved], direct["v_prime"][solved], rtol=1e-14)
 
 
+@pytest.mark.xdist_group("kinetic_table")  # one worker: the table is built once
 def test_a_scalar_call_reads_the_table_and_a_malformed_stored_table_is_a_miss(kinetic_table_law):
     """A scalar call at a law with a table takes it (the same value as the batch's to rounding);
     a table entry on disk that is not a table of the right shape is not read (built again)."""
@@ -361,6 +363,7 @@ def test_a_scalar_call_reads_the_table_and_a_malformed_stored_table_is_a_miss(ki
     assert kinetic_table.table(law["mu"], law["B"], law["K"], "henderson", make=False) is None
 
 
+@pytest.mark.xdist_group("kinetic_table")  # one worker: the table is built once
 def test_derivatives_of_the_kinetic_stresses_and_dimensional_totals(kinetic_table_law):
     """dT*/dC and dT*/deps from the table's series against Richardson-extrapolated central
     differences of the solved balances (relative steps 2e-4 and 1e-4: their own error about
@@ -372,17 +375,18 @@ def test_derivatives_of_the_kinetic_stresses_and_dimensional_totals(kinetic_tabl
     eps, C = np.array([0.3, 0.8, 0.95, 0.6]), np.array([0.2, 0.6, 0.05, 0.88])
     d = roughdisks.derivatives(eps, C, model="kinetic", **law)
 
-    def central(x, h):
-        lo, hi = {"epsilon": eps, "concentration": C}, {"epsilon": eps, "concentration": C}
-        lo[x], hi[x] = lo[x] * (1 - h), hi[x] * (1 + h)
-        a = kinetic.kinetic_outputs(lo["epsilon"], lo["concentration"], law["mu"], law["B"], law["K"])
-        b = kinetic.kinetic_outputs(hi["epsilon"], hi["concentration"], law["mu"], law["B"], law["K"])
-        return {n: (b[n] - a[n]) / (hi[x] - lo[x]) for n in ("T21_star", "T22_star")}
-
+    # every perturbed point in one solve: x in (C, eps), steps 2e-4 and 1e-4, each side
+    steps = [(x, h, side) for x in ("concentration", "epsilon") for h in (2e-4, 1e-4) for side in (-1, 1)]
+    E = np.concatenate([eps * (1 + side * h) if x == "epsilon" else eps for x, h, side in steps])
+    CC = np.concatenate([C * (1 + side * h) if x == "concentration" else C for x, h, side in steps])
+    solved = kinetic.kinetic_outputs(E, CC, law["mu"], law["B"], law["K"])
+    at = {key: {n: solved[n][i * 4:(i + 1) * 4] for n in ("T21_star", "T22_star")} for i, key in enumerate(steps)}
     for x in ("concentration", "epsilon"):
-        coarse, fine = central(x, 2e-4), central(x, 1e-4)
+        base = C if x == "concentration" else eps
+        central = {h: {n: (at[(x, h, 1)][n] - at[(x, h, -1)][n]) / (2 * h * base) for n in ("T21_star", "T22_star")}
+                   for h in (2e-4, 1e-4)}
         for n in ("T21_star", "T22_star"):
-            ref = (4 * fine[n] - coarse[n]) / 3
+            ref = (4 * central[1e-4][n] - central[2e-4][n]) / 3
             np.testing.assert_allclose(getattr(d, f"d{n}_d{x}"), ref, rtol=1.2e-7, err_msg=f"{n} {x}")
     s = roughdisks.stresses(0.5, 0.2, 917.0, 1e-3, 0.8, 0.4, model="kinetic", **law)
     r = roughdisks.evaluate(0.8, 0.4, model="kinetic", **law)
