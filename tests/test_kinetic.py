@@ -308,14 +308,14 @@ def kinetic_table_law(tmp_path_factory):
     folder = tmp_path_factory.mktemp("kinetic-cache")
     old = os.environ.get("ROUGHDISKS_CACHE_DIR")
     os.environ["ROUGHDISKS_CACHE_DIR"] = str(folder)
-    kinetic_table._TABLES.clear()
+    kinetic_table.forget()
     law = {"mu": 0.5, "B": 0.1, "K": 0.4}
     rng = np.random.default_rng(3)
     eps = np.concatenate([[0.0, 1.0, 0.5, 0.5, 0.3, 0.7], rng.uniform(0, 1, 194)])
     C = np.concatenate([[0.3, 0.3, 1e-6, kinetic.C_TABLE, 0.88, 0.9], rng.uniform(0, kinetic.C_TABLE, 194)])
     r = roughdisks.evaluate(eps, C, model="kinetic", **law)
     yield law, eps, C, r, folder
-    kinetic_table._TABLES.clear()
+    kinetic_table.forget()
     os.environ.pop("ROUGHDISKS_CACHE_DIR") if old is None else os.environ.update(ROUGHDISKS_CACHE_DIR=old)
 
 
@@ -359,7 +359,7 @@ def test_a_scalar_call_reads_the_table_and_a_malformed_stored_table_is_a_miss(ki
     for junk in ('{"v_prime": [[1, 2], [3, 4]]}', '{"nope": 1}', "[1, 2]", '{"v_prime": [[NaN]]}'):
         assert kinetic_table._well_formed(junk) is None
     cache.store("run_time_table", key, '{"v_prime": [[1, 2], [3, 4]]}')
-    kinetic_table._TABLES.clear()
+    kinetic_table.forget()
     assert kinetic_table.table(law["mu"], law["B"], law["K"], "henderson", make=False) is None
 
 

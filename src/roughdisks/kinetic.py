@@ -31,6 +31,8 @@ from functools import lru_cache
 
 import numpy as np
 
+from .friction import exerts_torque
+
 #: the contact values of the pair distribution chi(C) that g0= names
 G0 = ("henderson", "shy")
 #: the closures that closure= names
@@ -182,9 +184,10 @@ def integrals(Mxx, Mxy, Myy, W, Omega, epsilon, mu, K, B, angle_nodes: int | Non
     return {k: weight * np.sum(np.broadcast_to(v, psi.shape), axis=-1) for k, v in q.items()}
 
 
-def exerts_torque(mu, B) -> np.ndarray:
-    """Whether collisions change the spins at all (not for mu = 0 or B = 1: smooth disks)."""
-    return (np.asarray(mu) > 0) & (np.asarray(B) < 1)
+def loses_no_energy_at_one(mu, B):
+    """Whether a contact loses no energy at epsilon = 1 (mu = 0, B = 1, or B = -1 at mu = inf):
+    simple shear then has no steady state there (numbers or arrays)."""
+    return (mu == 0) | (B == 1) | ((B == -1) & np.isinf(mu))
 
 
 def _state(z):
@@ -301,7 +304,7 @@ def _tabled_or_solved(e, C, m, b, k, g0_kind: str) -> dict:
 
     law = [np.unique(a[~np.isnan(a)]) if a.size else a for a in (m, b, k)]
     tab = None
-    if all(len(v) == 1 for v in law) and not kt.lossless_at_one(law[0][0], law[1][0]):
+    if all(len(v) == 1 for v in law) and not loses_no_energy_at_one(law[0][0], law[1][0]):
         mu, B, K = (float(v[0]) for v in law)
         tab = kt.table(mu, B, K, g0_kind, make=e.size >= kt.TABLE_MIN)
     if tab is None:
@@ -318,28 +321,11 @@ def _tabled_or_solved(e, C, m, b, k, g0_kind: str) -> dict:
     return {name: v.reshape(shape) for name, v in out.items()}
 
 
-def evaluate(epsilon, concentration, *, closure: str = "gaussian", g0: str = "henderson", mu=math.inf, B=0.0,
-             K=0.5) -> KineticResult:
-    """The kinetic model at restitution ``epsilon`` and area concentration (roughdisks.evaluate
-    with model="kinetic"; the same input rules).
-
-    epsilon in [0, 1]; concentration in (0, pi/(2 sqrt 3)) (chi of either g0 is finite there);
-    mu in [0, inf], B in [-1, 1], K in (0, 1] (Walton's law, as model="exact"); epsilon = 1
-    with a contact that loses no energy (mu = 0, B = 1, or B = -1 with mu = inf) has no
-    steady state and is refused.  closure: "gaussian" (the anisotropic Gaussian).
-    g0: "henderson" or "shy" (:func:`g0`).  Arrays broadcast like a numpy ufunc.
-    """
+def _checked(epsilon, concentration, closure, g0, mu, B, K) -> tuple:
+    """The inputs as float64 arrays of the broadcast shape, after the checks of :func:`evaluate`
+    (ValueError naming the parameter and its range)."""
     from .api import _real
 
-    if (type(epsilon) is float and type(concentration) is float and type(mu) is float and type(B) is float
-            and type(K) is float and closure == "gaussian" and 0 <= epsilon <= 1 and 0 < concentration <= C_TABLE
-            and 0 <= mu and -1 <= B <= 1 and 0 < K <= 1):  # one point, in range: a table if the law has one
-        from . import kinetic_table as kt
-
-        tab = None if kt.lossless_at_one(mu, B) else kt.table(mu, B, K, g0, make=False)
-        if tab is not None:
-            out = tab.values(epsilon, concentration)
-            return KineticResult(**{name: np.float64(out.get(name, math.nan)) for name in OUTPUTS})
     if not isinstance(closure, str) or closure not in CLOSURES:
         raise ValueError(f"closure must be {' or '.join(map(repr, CLOSURES))}; got {closure!r}")
     if not isinstance(g0, str) or g0 not in G0:
@@ -354,11 +340,35 @@ def evaluate(epsilon, concentration, *, closure: str = "gaussian", g0: str = "he
         raise ValueError("epsilon, concentration, mu, B and K must broadcast together; got shapes "
                          + ", ".join(f"{k} {np.shape(v)}" for k, v in values.items())) from None
     e, C, m, b, k = arrays
-    lossless = (e == 1) & ((m == 0) | (b == 1) | ((b == -1) & np.isinf(m)))
+    lossless = (e == 1) & loses_no_energy_at_one(m, b)
     if lossless.any():
         idx = tuple(int(i) for i in np.argwhere(lossless)[0]) if lossless.ndim else ()
         raise ValueError("epsilon = 1 with mu = 0, B = 1 or B = -1 at mu = inf loses no energy: simple shear has "
                          f"no steady state (epsilon must be < 1 there){f'; at index {idx}' if idx else ''}")
+    return e, C, m, b, k
+
+
+def evaluate(epsilon, concentration, *, closure: str = "gaussian", g0: str = "henderson", mu=math.inf, B=0.0,
+             K=0.5) -> KineticResult:
+    """The kinetic model at restitution ``epsilon`` and area concentration (roughdisks.evaluate
+    with model="kinetic"; the same input rules).
+
+    epsilon in [0, 1]; concentration in (0, pi/(2 sqrt 3)) (chi of either g0 is finite there);
+    mu in [0, inf], B in [-1, 1], K in (0, 1] (Walton's law, as model="exact"); epsilon = 1
+    with a contact that loses no energy (mu = 0, B = 1, or B = -1 with mu = inf) has no
+    steady state and is refused.  closure: "gaussian" (the anisotropic Gaussian).
+    g0: "henderson" or "shy" (:func:`g0`).  Arrays broadcast like a numpy ufunc.
+    """
+    if (type(epsilon) is float and type(concentration) is float and type(mu) is float and type(B) is float
+            and type(K) is float and closure == "gaussian" and 0 <= epsilon <= 1 and 0 < concentration <= C_TABLE
+            and 0 <= mu and -1 <= B <= 1 and 0 < K <= 1):  # one point, in range: a table if the law has one
+        from . import kinetic_table as kt
+
+        tab = None if loses_no_energy_at_one(mu, B) else kt.table(mu, B, K, g0, make=False)
+        if tab is not None:
+            out = tab.values(epsilon, concentration)
+            return KineticResult(**{name: np.float64(out.get(name, math.nan)) for name in OUTPUTS})
+    e, C, m, b, k = _checked(epsilon, concentration, closure, g0, mu, B, K)
     with np.errstate(invalid="ignore", divide="ignore", over="ignore"):
         out = _tabled_or_solved(e, C, m, b, k, g0)
     shape = e.shape
@@ -383,11 +393,10 @@ def derivatives(epsilon, concentration, *, mu=math.inf, B=0.0, K=0.5, g0: str = 
         if np.ndim(value):
             raise ValueError(f"{name} must be one number for the kinetic model's derivatives; got shape "
                              f"{np.shape(value)}")
-    evaluate(epsilon, concentration, closure=closure, g0=g0, mu=mu, B=B, K=K)  # the input checks
-    e, C = (np.asarray(v, dtype=float) for v in np.broadcast_arrays(epsilon, concentration))
+    e, C, _, _, _ = _checked(epsilon, concentration, closure, g0, mu, B, K)
     shape, e, C = e.shape, e.ravel(), C.ravel()
     mu, B, K = float(mu), float(B), float(K)
-    tab = None if kt.lossless_at_one(mu, B) else kt.table(mu, B, K, g0, make=True)
+    tab = None if loses_no_energy_at_one(mu, B) else kt.table(mu, B, K, g0, make=True)
     inside = (C <= C_TABLE) if tab is not None else np.zeros(e.shape, bool)
     out = {f"d{n}_d{x}": np.full(e.shape, np.nan) for n in ("T21_star", "T22_star")
            for x in ("concentration", "epsilon")}
@@ -397,10 +406,13 @@ def derivatives(epsilon, concentration, *, mu=math.inf, B=0.0, K=0.5, g0: str = 
     rest = ~inside & ~np.isnan(e) & ~np.isnan(C)
     if rest.any():
         er, Cr = e[rest], C[rest]
-        for x, (lo, hi) in (("concentration", (Cr * (1 - DIFFERENCE_STEP), Cr * (1 + DIFFERENCE_STEP))),
-                            ("epsilon", (np.maximum(er - DIFFERENCE_STEP, 0), np.minimum(er + DIFFERENCE_STEP, 1)))):
-            a = kinetic_outputs(*((lo, Cr) if x == "epsilon" else (er, lo)), mu, B, K, g0)
-            b = kinetic_outputs(*((hi, Cr) if x == "epsilon" else (er, hi)), mu, B, K, g0)
-            for n in ("T21_star", "T22_star"):
-                out[f"d{n}_d{x}"][rest] = (b[n] - a[n]) / (hi - lo)
+        e_lo, e_hi = np.maximum(er - DIFFERENCE_STEP, 0), np.minimum(er + DIFFERENCE_STEP, 1)
+        C_lo, C_hi = Cr * (1 - DIFFERENCE_STEP), Cr * (1 + DIFFERENCE_STEP)
+        # the four perturbed sets in one solve: C below, C above, eps below, eps above
+        solved = kinetic_outputs(np.concatenate([er, er, e_lo, e_hi]), np.concatenate([C_lo, C_hi, Cr, Cr]),
+                                 mu, B, K, g0)
+        for n in ("T21_star", "T22_star"):
+            c_lo, c_hi, x_lo, x_hi = np.split(solved[n], 4)
+            out[f"d{n}_dconcentration"][rest] = (c_hi - c_lo) / (C_hi - C_lo)
+            out[f"d{n}_depsilon"][rest] = (x_hi - x_lo) / (e_hi - e_lo)
     return {k: (np.float64(v[0]) if shape == () else v.reshape(shape)) for k, v in out.items()}

@@ -7,7 +7,7 @@ Each output is tabled as log(|output| C^p) (p = 2 for the total stresses, which 
 1/C^2 as C -> 0, 1 for the collisional stresses, v' and w', 0 otherwise; the mean spin
 as it is), a smooth function on epsilon in [0, 1] and C in [0, C_TABLE], on the
 Chebyshev points of the first kind.  Where a contact loses no energy at epsilon = 1
-(mu = 0, B = 1, B = -1 with mu = inf) the state diverges there and no table is made.
+(kinetic.loses_no_energy_at_one) the state diverges there and no table is made.
 """
 
 from __future__ import annotations
@@ -39,6 +39,11 @@ _LOG = logging.getLogger("roughdisks")
 _TABLES: dict = {}
 
 
+def forget() -> None:
+    """Drop the tables kept in memory (those on disk stay)."""
+    _TABLES.clear()
+
+
 def _points(n: int) -> np.ndarray:
     return np.cos(np.pi * (np.arange(n) + 0.5) / n)
 
@@ -56,10 +61,6 @@ def _source_hash() -> str:
 def _key(mu: float, B: float, K: float, g0: str) -> str:
     text = f"kinetic table\n{_source_hash()}\n{NODES}\n{mu!r} {B!r} {K!r} {g0}"
     return hashlib.sha256(text.encode()).hexdigest()
-
-
-def lossless_at_one(mu: float, B: float) -> bool:
-    return mu == 0 or B == 1 or (B == -1 and math.isinf(mu))
 
 
 def build(mu: float, B: float, K: float, g0: str) -> dict:

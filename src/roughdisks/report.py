@@ -10,6 +10,7 @@ timeit runs in this process; the machine is stated in the report.
 
 from __future__ import annotations
 
+import contextlib
 import itertools
 import math
 import os
@@ -269,6 +270,19 @@ def machine() -> str:
 STRESSES = tuple(f.name for f in fields(Result) if f.name not in friction.SPIN_OUTPUTS)
 
 
+@contextlib.contextmanager
+def _empty_cache():
+    """ROUGHDISKS_CACHE_DIR set to a new empty folder for the block (a build timed from
+    nothing), then put back as it was."""
+    old = os.environ.get("ROUGHDISKS_CACHE_DIR")
+    try:
+        with tempfile.TemporaryDirectory() as empty:
+            os.environ["ROUGHDISKS_CACHE_DIR"] = empty
+            yield
+    finally:
+        os.environ.pop("ROUGHDISKS_CACHE_DIR") if old is None else os.environ.update(ROUGHDISKS_CACHE_DIR=old)
+
+
 def friction_measures(s: Settings, rng) -> dict:
     """Walton's law (evaluate(model="exact", mu=...)): time against exact on the same
     points, sharing friction_combos distinct (eps, mu) and all distinct, all outputs and
@@ -280,16 +294,13 @@ def friction_measures(s: Settings, rng) -> dict:
     combos = rng.integers(0, k, n)
     eps_k, mu_k = rng.uniform(0, 1, k)[combos], 10 ** rng.uniform(-2, 1, k)[combos]
     mu_n = 10 ** rng.uniform(-2, 1, n)
-    old = os.environ.get("ROUGHDISKS_CACHE_DIR")
-    with tempfile.TemporaryDirectory() as empty:  # the builds, timed in an empty cache (kept in memory after)
-        os.environ["ROUGHDISKS_CACHE_DIR"] = empty
+    with _empty_cache():  # the builds, timed in an empty cache (kept in memory after)
         friction.forget()
         t0 = time.perf_counter()
         evaluate(eps_k, C, model="exact", mu=mu_k, outputs=STRESSES)
         t1 = time.perf_counter()
         evaluate(eps_k, C, model="exact", mu=mu_k)
         t_build, t_build_w = t1 - t0, time.perf_counter() - t1
-    os.environ.pop("ROUGHDISKS_CACHE_DIR") if old is None else os.environ.update(ROUGHDISKS_CACHE_DIR=old)
     evaluate(eps, C, model="exact", mu=mu_n)  # the first call (no build: the same (B, K))
     t_exact = median_time(lambda: evaluate(eps, C, model="exact"), 1, s.repeats)
     t_k = median_time(unkept(lambda: evaluate(eps_k, C, model="exact", mu=mu_k)), 1, s.repeats)
@@ -379,14 +390,11 @@ def kinetic_measures(s: Settings, rng) -> dict:
            "solve": median_time(lambda: kinetic.kinetic_outputs(eps[:k], C[:k], math.inf, 0.1, 0.5), 1, 3) / k}
     if m < kinetic_table.TABLE_MIN:
         return out
-    old = os.environ.get("ROUGHDISKS_CACHE_DIR")
-    with tempfile.TemporaryDirectory() as empty:
-        os.environ["ROUGHDISKS_CACHE_DIR"] = empty
-        kinetic_table._TABLES.clear()
+    with _empty_cache():
+        kinetic_table.forget()
         t0 = time.perf_counter()
         evaluate(eps[:m], C[:m], model="kinetic", **law)
         out["t_build"] = time.perf_counter() - t0
-    os.environ.pop("ROUGHDISKS_CACHE_DIR") if old is None else os.environ.update(ROUGHDISKS_CACHE_DIR=old)
     eps, C = eps[:n], C[:n]
     t_exact = median_time(lambda: evaluate(eps, C, model="exact"), 1, s.repeats)
     t_table = median_time(lambda: evaluate(eps, C, model="kinetic", **law), 1, s.repeats)
