@@ -1,12 +1,15 @@
 """The dense-gas kinetic theory of rough disks: Enskog's collision integrals for
-steady simple shear with an anisotropic Gaussian (Jenkins & Richman 1988, for
-smooth disks; here with spins and Walton's contact law).
+a homogeneous flow (simple shear, or any 2-D velocity gradient L) with an
+anisotropic Gaussian (Jenkins & Richman 1988, for smooth disks in simple shear;
+here with spins and Walton's contact law).
 
-Units D = m = gamma = 1.  Disk 1 at x, disk 2 at x + k, k = (c_phi, s_phi) the
-contact vector, t = (-s_phi, c_phi).  The mean flow u = (y, 0) makes the
-relative velocity g = c1 - c2 = G - k_y e_x, G = C1 - C2 the difference of the
-peculiar velocities, a centred Gaussian of covariance 2 M (M the second moment
-of one disk's velocity fluctuation).  Spins omega = Omega + xi, xi ~ N(0, W)
+Units D = m = 1 and the mean flow's rate scale 1 (gamma in simple shear).
+Disk 1 at x, disk 2 at x + k, k = (c_phi, s_phi) the contact vector,
+t = (-s_phi, c_phi).  A homogeneous mean flow u = L x (L_ij = du_i/dx_j; simple
+shear u = (y, 0) is Lxy = 1, the rest 0) makes the relative velocity
+g = c1 - c2 = G - L k, G = C1 - C2 the difference of the peculiar velocities, a
+centred Gaussian of covariance 2 M (M the second moment of one disk's velocity
+fluctuation).  Spins omega = Omega + xi, xi ~ N(0, W)
 independent of the velocities; xi_1 = eta - delta, xi_2 = eta + delta with eta,
 delta independent N(0, W/2).  A pair approaches when the normal velocity
 g_n = g.k > 0; the contact slips with u_t = g.t + (omega_1 + omega_2)/2
@@ -53,6 +56,8 @@ Omega, W = sp.symbols("Omega W", real=True)  # mean spin, spin variance (units g
 m_n, m_u = sp.symbols("m_n m_u", real=True)  # means of g_n and u_t
 beta_n, beta_u, tau2 = sp.symbols("beta_n beta_u tau2", real=True)  # eta given (g_n, u_t)
 Mxx, Mxy, Myy = sp.symbols("Mxx Mxy Myy", real=True)  # second moment of one disk, units (D gamma)^2
+Lxx, Lxy, Lyx, Lyy = sp.symbols("Lxx Lxy Lyx Lyy", real=True)  # the mean velocity gradient, units gamma
+L_MATRIX = sp.Matrix([[Lxx, Lxy], [Lyx, Lyy]])
 
 #: moments (p, q) of g_n^p u_t^q an integrand needs: degree <= 3, times the flux weight g_n
 MONOMIALS = tuple((p, q) for p in range(1, 4) for q in range(4) if p + q <= 3)
@@ -97,7 +102,7 @@ def integrands(sliding: bool) -> dict[str, sp.Expr]:
     """Quantity -> its change in one collision times the flux weight g_n.
 
     rate: 1.  Qij: G_i D_j + D_i G_j + 2 D_i D_j, the change of C1_i C1_j + C2_i C2_j
-    (D = the velocity change of disk 1, -D that of disk 2; G = g + k_y e_x).
+    (D = the velocity change of disk 1, -D that of disk 2; G = g + L k).
     Pij: k_i D_j (the collisional stress, -n^2 chi D^2 / 2 integrated over k).
     spin: the change of xi_1^2 + xi_2^2.  torque: of omega_1 + omega_2.
     loss: the energy lost per unit mass, -(g.D + |D|^2) - K/8 (change of omega_1^2 + omega_2^2).
@@ -106,7 +111,8 @@ def integrands(sliding: bool) -> dict[str, sp.Expr]:
     k, t = (c_phi, s_phi), (-s_phi, c_phi)
     dv = [ch["dn"] * k[i] + ch["dt"] * t[i] for i in range(2)]
     g = [g_n * k[i] + g_t * t[i] for i in range(2)]
-    G = [g[0] + s_phi, g[1]]
+    Lk = L_MATRIX * sp.Matrix(k)
+    G = [g[0] + Lk[0], g[1] + Lk[1]]
     xi1, xi2 = eta - delta, eta + delta
     w1, w2 = Omega + xi1, Omega + xi2
     q = {"rate": sp.Integer(1)}
@@ -160,8 +166,9 @@ def wedge_averages() -> dict[str, sp.Expr]:
 
 
 def gaussian_parameters() -> dict[str, sp.Expr]:
-    """The Gaussian of (g_n, u_t, eta) at one contact angle from M, W and Omega: the means
-    m_n = -k_x k_y and m_u = k_y^2 + Omega (the mean flow's difference across the pair),
+    """The Gaussian of (g_n, u_t, eta) at one contact angle from M, W, Omega and L: the means
+    m_n = -k.L k and m_u = -t.L k + Omega (the mean flow's difference -L k across the pair;
+    in simple shear -k_x k_y and k_y^2 + Omega),
     the covariance S = 2 (k, t)^T M (k, t) of (G_n, G_t) plus W/2 on u_t, and eta's
     conditional law: beta = Sigma^-1 cov(eta, (g_n, u_t)), tau2 = W/2 - beta . cov."""
     k, t = sp.Matrix([c_phi, s_phi]), sp.Matrix([-s_phi, c_phi])
@@ -170,7 +177,8 @@ def gaussian_parameters() -> dict[str, sp.Expr]:
     sigma = sp.Matrix([[S_nn, S_nt], [S_nt, S_tt + W / 2]])
     cov = sp.Matrix([0, W / 2])
     beta = sigma.LUsolve(cov)
-    return {"m_n": -c_phi * s_phi, "m_u": s_phi**2 + Omega, "S_nn": sp.expand(S_nn), "S_nu": sp.expand(S_nt),
+    Lk = L_MATRIX * k
+    return {"m_n": sp.expand(-(k.T * Lk)[0]), "m_u": sp.expand(-(t.T * Lk)[0]) + Omega, "S_nn": sp.expand(S_nn), "S_nu": sp.expand(S_nt),
             "S_uu": sp.expand(S_tt + W / 2), "beta_n": sp.factor(beta[0]), "beta_u": sp.factor(beta[1]),
             "tau2": sp.factor(sp.cancel(W / 2 - (beta.T * cov)[0]))}
 
@@ -192,19 +200,21 @@ def render(config: KineticConfig = KINETIC) -> str:
               for r in ("stick", "slide", "signed")]
     funcs = [
         contact_function(),
-        _function("gaussian", "c_phi, s_phi, Mxx, Mxy, Myy, W, Omega", [], params,
+        _function("gaussian", "c_phi, s_phi, Mxx, Mxy, Myy, W, Omega, Lxx, Lxy, Lyx, Lyy", [], params,
                   "The Gaussian of the approach at contact angle phi (k = (c_phi, s_phi)):\n"
                   "    means m_n, m_u of (g_n, u_t), their covariance S_nn, S_nu, S_uu, and the law of\n"
                   "    eta given them (mean beta_n (g_n - m_n) + beta_u (u_t - m_u), variance tau2).\n"
-                  "    Units D = m = gamma = 1."),
+                  "    L: the mean velocity gradient (simple shear: Lxy = 1, the rest 0).\n"
+                  "    Units D = m = 1, rates in the flow's rate scale (gamma in simple shear)."),
         _function("averages", "N_stick, N_slide, N_signed, c_phi, s_phi, m_n, m_u, beta_n, beta_u, tau2, "
-                  "W, Omega, epsilon, mu, K, B", unpack, wedge_averages(),
+                  "W, Omega, epsilon, mu, K, B, Lxx, Lxy, Lyx, Lyy", unpack, wedge_averages(),
                   "Each quantity of one collision times g_n, averaged over the approaching pairs at\n"
                   "    contact angle phi (derivation/kinetic.py, integrands): rate; Qij, the change of the\n"
                   "    pair's second moment; Pij = k_i D_j, the collisional stress; spin, the change of the\n"
                   "    spin fluctuations' squares; torque; loss, the energy lost per unit mass.\n"
                   "    N_stick: E[g_n^p u_t^q] over the sticking wedge; N_slide, N_signed: over the\n"
-                  "    sliding wedges, unsigned and times their slip sign.  Units D = m = gamma = 1."),
+                  "    sliding wedges, unsigned and times their slip sign; L the mean velocity gradient.\n"
+                  "    Units D = m = 1, rates in the flow's rate scale (gamma in simple shear)."),
     ]
     h = inputs_hash(config)
     return f'''\
@@ -213,7 +223,7 @@ def render(config: KineticConfig = KINETIC) -> str:
 # Model: {config.name} ({config.key()})
 # SymPy {sp.__version__}; derivation inputs sha256: {h}
 # ---------------------------------------------------------------------------
-"""Enskog's collision integrals of rough disks for an anisotropic Gaussian in simple shear.
+"""Enskog's collision integrals of rough disks for an anisotropic Gaussian in a homogeneous flow.
 
 The averages at one contact angle as linear combinations of the moments of the
 Gaussian (g_n, u_t) over the sticking and sliding wedges, the spin fluctuations

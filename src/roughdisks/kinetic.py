@@ -1,5 +1,6 @@
-"""The kinetic model: Enskog's dense-gas theory of rough disks in steady simple shear,
-solved with an anisotropic Gaussian (model="kinetic", closure="gaussian").
+"""The kinetic model: Enskog's dense-gas theory of rough disks in steady simple shear
+(and, for roughdisks.rheology, any homogeneous 2-D velocity gradient L), solved with an
+anisotropic Gaussian (model="kinetic", closure="gaussian").
 
 State: each disk's velocity fluctuation is a Gaussian of second moment M
 (Mxx, Mxy, Myy), its spin omega = Omega + xi with xi ~ N(0, W) independent of
@@ -17,7 +18,9 @@ balances (units D = m = gamma = 1, n = 4C/pi):
     xy:  0 = -Myy + n chi I_Qxy          spin energy: 0 = I_spin     torque: 0 = I_torque
 
 (I_q = int_0^pi E[(g.k)_+ q] dphi; production by the mean shear on the left,
-the collisional source on the right).  Stresses, normalised as eq 36,
+the collisional source on the right).  For a general gradient L the production is
+-(L M + M L^T), plus q I for an isotropic supply of fluctuation energy q per unit mass
+(:func:`solve`).  Stresses, normalised as eq 36,
 T* = T / (rho_s d C D^2 gamma^2) = T / (n m D^2 gamma^2): collisional
 T21* = n chi I_Pxy, T22* = -n chi I_Pyy, T11* = -n chi I_Pxx; kinetic -Mxy,
 Myy, Mxx added in the totals.
@@ -152,19 +155,26 @@ def _angle_rule(n: int):
     return np.cos(phi), np.sin(phi), np.pi / n
 
 
+#: the velocity gradient (Lxx, Lxy, Lyx, Lyy) of simple shear u = (gamma y, 0), in units of gamma
+SIMPLE_SHEAR = (0.0, 1.0, 0.0, 0.0)
+
+
 def integrals(Mxx, Mxy, Myy, W, Omega, epsilon, mu, K, B, angle_nodes: int | None = None,
-              wedge_nodes: int | None = None) -> dict:
+              wedge_nodes: int | None = None, L=SIMPLE_SHEAR) -> dict:
     """I_q = int_0^pi E[(g.k)_+ q] dphi for every quantity q of generated/kinetic.py
     (rate, Qxx, Qxy, Qyy, Pxx, Pxy, Pyx, Pyy, spin, torque, loss) at the state (M, W,
-    Omega) and contact law (epsilon, mu, K, B); units D = m = gamma = 1.  Arrays
+    Omega), contact law (epsilon, mu, K, B) and mean velocity gradient L = (Lxx, Lxy, Lyx,
+    Lyy) (simple shear by default); units D = m = 1 and the rate scale of L.  Arrays
     broadcast.  The rules' nodes default to the generated module's (ANGLE_NODES,
     WEDGE_NODES)."""
     gen = _gen()
-    args = np.broadcast_arrays(*(np.asarray(v, dtype=float) for v in (Mxx, Mxy, Myy, W, Omega, epsilon, mu, K, B)))
-    Mxx, Mxy, Myy, W, Omega, eps, mu, K, B = (v[..., None] for v in args)
+    args = np.broadcast_arrays(*(np.asarray(v, dtype=float) for v in (Mxx, Mxy, Myy, W, Omega, epsilon, mu, K, B,
+                                                                      *L)))
+    Mxx, Mxy, Myy, W, Omega, eps, mu, K, B, Lxx, Lxy, Lyx, Lyy = (v[..., None] for v in args)
     cp, sp_, weight = _angle_rule(angle_nodes or gen.ANGLE_NODES)
     shape = np.broadcast_shapes(Mxx.shape, cp.shape)
-    par = {k: np.broadcast_to(v, shape) for k, v in gen.gaussian(cp, sp_, Mxx, Mxy, Myy, W, Omega).items()}
+    par = {k: np.broadcast_to(v, shape)
+           for k, v in gen.gaussian(cp, sp_, Mxx, Mxy, Myy, W, Omega, Lxx, Lxy, Lyx, Lyy).items()}
     a, b = gen.contact(eps, K, B)
     with np.errstate(invalid="ignore"):
         psi = np.arctan2(np.minimum(mu, 1e300) * b, a)  # the sticking cone |u_t| <= (mu b / a) g_n
@@ -180,7 +190,7 @@ def integrals(Mxx, Mxy, Myy, W, Omega, epsilon, mu, K, B, angle_nodes: int | Non
         slide = tuple(u + d for u, d in zip(up, down))
         signed = tuple(u - d for u, d in zip(up, down))
     q = gen.averages(stick, slide, signed, cp, sp_, par["m_n"], par["m_u"], par["beta_n"], par["beta_u"],
-                     par["tau2"], W, Omega, eps, np.minimum(mu, 1e100), K, B)
+                     par["tau2"], W, Omega, eps, np.minimum(mu, 1e100), K, B, Lxx, Lxy, Lyx, Lyy)
     return {k: weight * np.sum(np.broadcast_to(v, psi.shape), axis=-1) for k, v in q.items()}
 
 
@@ -191,53 +201,86 @@ def loses_no_energy_at_one(mu, B):
 
 
 def _state(z):
-    """(Mxx, Mxy, Myy, W, Omega) from the unknowns z = (ln T, a, c, ln(W / T), Omega):
-    Mxx = T (1 + a), Myy = T (1 - a), Mxy = T c."""
+    """(Mxx, Mxy, Myy, W, Omega) from the unknowns z = (ln T, u, v, ln(W / T), Omega):
+    Mxx = T (1 + a), Myy = T (1 - a), Mxy = T c with (a, c) = (u, v) / sqrt(1 + u^2 + v^2),
+    so that every z is a positive definite M (a^2 + c^2 < 1), however anisotropic."""
     T = np.exp(z[0])
-    return T * (1 + z[1]), T * z[2], T * (1 - z[1]), T * np.exp(z[3]), z[4]
+    r = 1 / np.sqrt(1 + z[1] * z[1] + z[2] * z[2])
+    return T * (1 + z[1] * r), T * z[2] * r, T * (1 - z[1] * r), T * np.exp(z[3]), z[4]
 
 
-def _residuals(z, nchi, law, torque):
+def unknowns(Mxx, Mxy, Myy, W, Omega):
+    """The unknowns z of a state (the inverse of :func:`_state`), for example to start a
+    solve from a neighbouring solution."""
+    T = (Mxx + Myy) / 2
+    a, c = (Mxx - Myy) / (2 * T), Mxy / T
+    r = 1 / np.sqrt(1 - a * a - c * c)
+    return np.stack(np.broadcast_arrays(np.log(T), a * r, c * r, np.log(W / T), Omega))
+
+
+def _residuals(z, nchi, law, torque, L=SIMPLE_SHEAR, source=0.0):
     """The five balances, each scaled by its collisional size (n chi T^(3/2), T W^(1/2),
-    T^(1/2) W^(1/2)); where collisions exert no torque the spins are pinned (W = T,
-    Omega = -1/2), their outputs NaN."""
+    T^(1/2) W^(1/2)): the second moment's production -(L M + M L^T) + source I plus the
+    collisional source, the spin energy, the torque.  Where collisions exert no torque the
+    spins are pinned (W = T, Omega = the flow's rotation rate (Lyx - Lxy)/2), their outputs NaN."""
     Mxx, Mxy, Myy, W, Omega = _state(z)
-    I = integrals(Mxx, Mxy, Myy, W, Omega, *law)
+    Lxx, Lxy, Lyx, Lyy = L
+    I = integrals(Mxx, Mxy, Myy, W, Omega, *law, L=L)
     T = np.exp(z[0])
     s = nchi * T**1.5
-    r = [(-2 * Mxy + nchi * I["Qxx"]) / s, nchi * I["Qyy"] / s, (-Myy + nchi * I["Qxy"]) / s,
+    r = [(-2 * (Lxx * Mxx + Lxy * Mxy) + source + nchi * I["Qxx"]) / s,
+         (-2 * (Lyx * Mxy + Lyy * Myy) + source + nchi * I["Qyy"]) / s,
+         (-(Lxx * Mxy + Lxy * Myy + Mxx * Lyx + Mxy * Lyy) + nchi * I["Qxy"]) / s,
          np.where(torque, I["spin"] / (T * np.sqrt(W)), z[3]),  # not W^(3/2): no false root at W = inf
-         np.where(torque, I["torque"] / np.sqrt(T * W), z[4] + 0.5)]
+         np.where(torque, I["torque"] / np.sqrt(T * W), z[4] - (Lyx - Lxy) / 2)]
     return np.stack(r), I
 
 
-def _start(nchi, C, chi, epsilon, B, K):
-    """A first guess: an isotropic state whose shear work balances the loss, with Gass's
-    Enskog viscosity and the smooth-disk dissipation (B's tangential loss added), and the
-    spin energy of a rough Maxwellian, W/T = 4 (1 - B) / (1 + 2K + B)."""
+def _start(nchi, C, chi, epsilon, B, K, L=SIMPLE_SHEAR, source=0.0):
+    """A first guess: an isotropic state whose deformation work (the shear rate
+    sqrt(2 D':D') of L's deviatoric strain rate D', and its compression) balances the loss,
+    with Gass's Enskog viscosity and the smooth-disk dissipation (B's tangential loss
+    added), or whose loss balances the supply, whichever is hotter; the spin energy of a
+    rough Maxwellian, W/T = 4 (1 - B) / (1 + 2K + B)."""
+    Lxx, Lxy, Lyx, Lyy = L
+    rate2 = (Lxx - Lyy) ** 2 + (Lxy + Lyx) ** 2 + np.maximum(-(Lxx + Lyy), 0) ** 2  # 2 D':D' + compression^2
     f = 1 / chi + 2 * C + (1 + 8 / np.pi) * C * C * chi
-    loss = (1 - epsilon**2) + (1 - B**2) * K / (1 + K)
-    T = f / (2 * np.pi * nchi**2 * np.maximum(loss, 1e-6)) * np.pi / 4
+    loss = np.maximum((1 - epsilon**2) + (1 - B**2) * K / (1 + K), 1e-6)
+    T = np.maximum(f * rate2 / (8 * nchi**2 * loss), (source / (np.sqrt(np.pi) * nchi * loss)) ** (2 / 3))
     z = np.zeros((5,) + np.shape(T))
     z[0] = np.log(T)
-    z[2] = -0.3
+    z[2] = -0.3 * (Lxy + Lyx) / np.sqrt(np.maximum(rate2, 1e-300))
     z[3] = np.log(np.clip(4 * (1 - B) / (1 + 2 * K + B), 1e-3, 1e12))  # a rough Maxwellian's spins
-    z[4] = -0.5
+    z[4] = (Lyx - Lxy) / 2
     return z
 
 
-def solve(epsilon, C, mu, B, K, g0_kind: str = "henderson", tol: float = 1e-13, iters: int = 60):
+def solve(epsilon, C, mu, B, K, g0_kind="henderson", tol: float = 1e-13, iters: int = 60, L=SIMPLE_SHEAR,
+          source=0.0, start_scale=1.0, z0=None):
     """The steady state (Mxx, Mxy, Myy, W, Omega), the integrals there, n chi and the
     final residual norm, by damped Newton (forward-difference Jacobian) on all points
-    at once.  Arrays broadcast; the results are flat (one entry per point)."""
-    epsilon, C, mu, B, K = (np.ravel(v) for v in np.broadcast_arrays(
-        *(np.asarray(v, dtype=float) for v in (epsilon, C, mu, B, K))))
-    chi = g0(C, g0_kind)
+    at once.  g0_kind: a name of :data:`G0`, or the contact value chi itself (numbers or
+    an array, for example a measured one).  L = (Lxx, Lxy, Lyx, Lyy) the mean velocity
+    gradient in units of the rate scale (simple shear by default), source the supply of
+    fluctuation energy per unit mass in those units; start_scale multiplies the first
+    guess's temperature, or z0 (:func:`unknowns`, one column per point) is the first guess.
+    Arrays broadcast; the results are flat (one entry per point)."""
+    given_chi = not isinstance(g0_kind, str)
+    arrays = np.broadcast_arrays(*(np.asarray(v, dtype=float) for v in (
+        epsilon, C, mu, B, K, *L, source, g0_kind if given_chi else 0.0)))
+    epsilon, C, mu, B, K, Lxx, Lxy, Lyx, Lyy, source, chi = (np.ravel(v) for v in arrays)
+    if not given_chi:
+        chi = g0(C, g0_kind)
+    L = (Lxx, Lxy, Lyx, Lyy)
     nchi = 4 * C / np.pi * chi
     law = (epsilon, mu, K, B)
     torque = exerts_torque(mu, B)
-    z = _start(nchi, C, chi, epsilon, B, K)
-    r, I = _residuals(z, nchi, law, torque)
+    if z0 is None:
+        z = _start(nchi, C, chi, epsilon, B, K, L, source)
+        z[0] += np.log(start_scale)
+    else:
+        z = np.array(np.broadcast_to(z0, (5,) + epsilon.shape), dtype=float)
+    r, I = _residuals(z, nchi, law, torque, L, source)
     norm = np.sqrt((r * r).sum(axis=0))
     active = np.isfinite(norm) & (norm > tol)
     for _ in range(iters):
@@ -245,7 +288,7 @@ def solve(epsilon, C, mu, B, K, g0_kind: str = "henderson", tol: float = 1e-13, 
         if not len(idx):
             break
         zs, rs, ns = z[:, idx], r[:, idx], norm[idx]
-        at = (nchi[idx], tuple(v[idx] for v in law), torque[idx])
+        at = (nchi[idx], tuple(v[idx] for v in law), torque[idx], tuple(v[idx] for v in L), source[idx])
         J = np.empty((len(idx), 5, 5))
         for j in range(5):
             h = 1e-7 * np.maximum(1, np.abs(zs[j]))
@@ -260,7 +303,6 @@ def solve(epsilon, C, mu, B, K, g0_kind: str = "henderson", tol: float = 1e-13, 
         lam = np.ones(len(idx))
         for _ in range(30):  # halve the step until the residual falls
             zt = zs + lam * step
-            zt[1] = np.clip(zt[1], -0.99, 0.99)
             rt, It = _residuals(zt, *at)
             nt = np.sqrt((rt * rt).sum(axis=0))
             bad = ~(nt < ns) & (lam > 1e-6)
@@ -270,7 +312,8 @@ def solve(epsilon, C, mu, B, K, g0_kind: str = "henderson", tol: float = 1e-13, 
         z[:, idx], r[:, idx], norm[idx] = zt, rt, nt
         for k in I:
             I[k][idx] = It[k]
-        active[idx] = (nt > tol) & np.isfinite(nt) & (np.abs(lam * step).max(axis=0) > 1e-15)
+        # a point stops where it converged, or where the halved steps no longer lower its residual
+        active[idx] = (nt > tol) & np.isfinite(nt) & (nt < ns) & (np.abs(lam * step).max(axis=0) > 1e-15)
     return _state(z), I, nchi, norm
 
 
