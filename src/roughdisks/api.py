@@ -10,9 +10,12 @@ and (for arrays) the first bad index and value.
 
 from __future__ import annotations
 
+import dataclasses
+import functools
 import math
 import numbers
 import warnings
+from collections.abc import Mapping
 from dataclasses import dataclass
 
 import numpy as np
@@ -145,6 +148,63 @@ def _check_Co(Co) -> float:
     return Co
 
 
+def _out_arrays(out, names: tuple, valid: tuple, shape: tuple, inputs: dict, contiguous: bool = False) -> dict:
+    """The caller's output arrays (``out=``) of the outputs ``names``, checked once: {name: array}.
+
+    ``out``: a result object (Result, Stresses, Derivatives, KineticResult: its fields that
+    are not None) or a mapping of output names to arrays.  Every name in it must be one of
+    ``valid`` (the result type's fields); arrays under names not computed are left untouched.
+    Each array of ``names`` must be a numpy.ndarray (not masked) of dtype float64 and of
+    ``shape`` (the inputs' broadcast shape, () for scalar inputs), writeable, C-contiguous
+    if ``contiguous`` (the numba kernels write through a flat view), and share no memory with
+    an input (``inputs``: parameter name -> the caller's argument) or another output.
+    ValueError naming the output and what is wrong otherwise."""
+    if dataclasses.is_dataclass(out) and not isinstance(out, type):
+        given = {f.name: getattr(out, f.name) for f in dataclasses.fields(out)}
+    elif isinstance(out, Mapping):
+        given = dict(out)
+    else:
+        raise ValueError(f"out must be a result (such as roughdisks.Result) or a mapping of output names to "
+                         f"arrays; got {type(out).__name__}")
+    given = {k: v for k, v in given.items() if v is not None}
+    unknown = next((k for k in given if k not in valid), None)
+    if unknown is not None:
+        raise ValueError(f"out[{unknown!r}] is not an output here; the outputs are {', '.join(valid)}")
+    missing = [n for n in names if n not in given]
+    if missing:
+        raise ValueError(f"out has no array for {', '.join(missing)} (computed here: {', '.join(names)})")
+    arrays = {}
+    for n in names:
+        a, label = given[n], f"out[{n!r}]"
+        if not isinstance(a, np.ndarray) or isinstance(a, np.ma.MaskedArray):
+            raise ValueError(f"{label} must be a numpy array (numpy.ndarray, not masked); got {type(a).__name__}")
+        if a.dtype != np.float64:
+            raise ValueError(f"{label} must have dtype float64; got {a.dtype}")
+        if a.shape != shape:
+            raise ValueError(f"{label} must have the inputs' broadcast shape {shape}; got shape {a.shape}")
+        if not a.flags.writeable:
+            raise ValueError(f"{label} is read-only; out arrays must be writeable")
+        if contiguous and not a.flags.c_contiguous:
+            raise ValueError(f"{label} must be C-contiguous with backend='numba' (numpy.ascontiguousarray); "
+                             "the kernels write through its flat view")
+        for other, x in [*((f"the input {k}", v) for k, v in inputs.items()),
+                         *((f"out[{m!r}]", b) for m, b in arrays.items())]:
+            if isinstance(x, np.ndarray) and np.may_share_memory(a, x) and np.shares_memory(a, x):
+                raise ValueError(f"{label} shares memory with {other}; out arrays must not overlap the inputs "
+                                 "or each other")
+        arrays[n] = a
+    return arrays
+
+
+def _filled(arrays: dict, values: dict) -> dict:
+    """``arrays`` (from :func:`_out_arrays`) with ``values`` copied in (np.copyto), but
+    those that already are the caller's arrays (written in place by a kernel)."""
+    for n, a in arrays.items():
+        if values[n] is not a:
+            np.copyto(a, values[n])
+    return arrays
+
+
 @dataclass(frozen=True)
 class Result:
     """Dimensionless outputs of one model (numpy float64 scalars or arrays).
@@ -174,6 +234,9 @@ class Result:
 
     def as_dict(self) -> dict:
         return {k: getattr(self, k) for k in self.__dataclass_fields__ if getattr(self, k) is not None}
+
+
+RESULT_FIELDS = tuple(Result.__dataclass_fields__)
 
 
 #: models derived with a closure choice other than the report's: (model, weighting) -> generated name
@@ -278,36 +341,40 @@ def _contact(model: str, mu, B, K, spins: str = "mean", distribution: str = "con
 
 
 def _walton(epsilon, concentration, Co: float, contact, weighting: str, outputs, spins: str = "mean",
-            distribution: str = "constant", rate: str = "free_path") -> Result:
-    """evaluate() with Walton's law (:mod:`roughdisks.friction`)."""
+            distribution: str = "constant", rate: str = "free_path", out=None) -> Result:
+    """evaluate() with Walton's law (:mod:`roughdisks.friction`); ``out``: as evaluate's,
+    filled from the computed outputs (np.copyto)."""
+    from .kernels import check_outputs, output_names
+
     eps = _real("epsilon", epsilon, 0.0, 1.0, False, False)
     conc = _real("concentration", concentration, 0.0, Co, True, True)
-    if outputs is None:
-        names = None
-    else:
-        from .kernels import check_outputs
-
-        names = check_outputs("exact", outputs)  # the run-time path has the exact model's outputs
+    # the run-time path has the exact model's outputs
+    names = None if outputs is None else check_outputs("exact", outputs)
     if all(type(v) is float for v in (eps, conc, *contact)):  # one point, checked: in float arithmetic
-        out = friction.point(eps, conc, Co, *contact, weighting=weighting, spins=spins, distribution=distribution,
-                             rate=rate, names=names)
-        return Result(**{k: np.float64(out[k]) for k in names or out})
+        values = friction.point(eps, conc, Co, *contact, weighting=weighting, spins=spins, distribution=distribution,
+                                rate=rate, names=names)
+        if out is not None:
+            return Result(**_filled(_out_arrays(out, names or output_names("exact"), RESULT_FIELDS, (), {}), values))
+        return Result(**{k: np.float64(values[k]) for k in names or values})
     arrays = {"epsilon": eps, "concentration": conc, "mu": contact[0], "B": contact[1], "K": contact[2]}
     try:
         shape = np.broadcast_shapes(*(np.shape(a) for a in arrays.values()))
     except ValueError:
         raise ValueError("epsilon, concentration, mu, B and K must broadcast together; got shapes "
                          + ", ".join(f"{k} {np.shape(a)}" for k, a in arrays.items())) from None
+    given = None if out is None else _out_arrays(out, names or output_names("exact"), RESULT_FIELDS, shape, arrays)
     with np.errstate(invalid="ignore", divide="ignore", over="ignore"):
-        out = friction.outputs(eps, conc, Co, *contact, weighting=weighting, spins=spins, distribution=distribution,
-                               rate=rate, names=names)
-    return Result(**{k: (np.float64(out[k]) if shape == () else out[k].reshape(shape)) for k in names or out})
+        values = friction.outputs(eps, conc, Co, *contact, weighting=weighting, spins=spins,
+                                  distribution=distribution, rate=rate, names=names)
+    if given is not None:
+        return Result(**_filled(given, {k: np.reshape(v, shape) for k, v in values.items()}))
+    return Result(**{k: (np.float64(values[k]) if shape == () else values[k].reshape(shape)) for k in names or values})
 
 
 def evaluate(epsilon, concentration, *, model: str = "paper", Co: float = CO_DEFAULT,
              outputs=None, backend: str = "numpy", weighting: str | None = None,
              mu=math.inf, B=0.0, K=0.5, spins: str | None = None, distribution: str | None = None,
-             rate: str | None = None, closure: str = "gaussian", g0: str = "henderson"):
+             rate: str | None = None, closure: str = "gaussian", g0: str = "henderson", out=None):
     """Evaluate the outputs of ``model`` at restitution ``epsilon`` and area concentration.
 
     epsilon: coefficient of restitution, in [0, 1].
@@ -353,11 +420,23 @@ def evaluate(epsilon, concentration, *, model: str = "paper", Co: float = CO_DEF
     ("gaussian") and g0 ("henderson" or "shy", the pair distribution at contact),
     not Co, outputs, backend or the closure choices of the report's framework.
     Array arguments broadcast against each other like a numpy ufunc.
+    out: None (fresh arrays) or the caller's output arrays, filled and returned (the
+    returned Result holds these very arrays), numpy's convention: a Result (its fields
+    that are not None) or a mapping of output names to arrays, one for each output
+    computed (every one, or those of ``outputs``; arrays under other output names are
+    left untouched and absent from the returned Result), each a float64 numpy array of
+    the inputs' broadcast shape (0-d arrays for scalar inputs), writeable, sharing no
+    memory with an input or another output, and C-contiguous with backend="numba".
+    Checked once, before computing; ValueError naming the output otherwise.  The numba
+    kernels (the report's law) write straight into them; elsewhere the values are
+    computed as without ``out`` and copied in (np.copyto), bit for bit the same.
+    With model="kinetic" out must hold every output of KineticResult.
     """
     model = current_name(model)
     if model == "kinetic":
         return _kinetic(epsilon, concentration, Co=Co, outputs=outputs, backend=backend, weighting=weighting,
-                        spins=spins, distribution=distribution, rate=rate, closure=closure, g0=g0, mu=mu, B=B, K=K)
+                        spins=spins, distribution=distribution, rate=rate, closure=closure, g0=g0, mu=mu, B=B, K=K,
+                        out=out)
     # fast path: the report's contact law and closure choices, as plain numbers and names
     report = (type(mu) is float and mu == math.inf and type(B) in _SCALARS and B == 0 and type(K) in _SCALARS
               and K == 0.5 and spins in (None, "mean") and distribution in (None, "constant")
@@ -375,23 +454,28 @@ def evaluate(epsilon, concentration, *, model: str = "paper", Co: float = CO_DEF
         if backend != "numpy":
             raise ValueError(f"backend must be 'numpy' with mu, B, K other than the report's or "
                              f"spins='fluctuating'; got {backend!r}")
-        return _walton(epsilon, concentration, _check_Co(Co), contact, weighting, outputs, spins, distribution, rate)
+        return _walton(epsilon, concentration, _check_Co(Co), contact, weighting, outputs, spins, distribution, rate,
+                       out)
     model = _model_name(model, weighting)
     mod = load_model(model)
     Co = _check_Co(Co)
-    fn = mod.evaluate
+    fn, want = mod.evaluate, None
     if backend not in ("numpy", "numba"):
         raise ValueError(f"backend must be 'numpy' or 'numba'; got {backend!r}")
-    if outputs is not None or backend == "numba":
+    if outputs is not None or backend == "numba" or out is not None:
         from .kernels import check_outputs, numba_kernel, numpy_kernel, output_names
 
         names = output_names(model) if outputs is None else check_outputs(model, outputs)
-        fn = (numba_kernel if backend == "numba" else numpy_kernel)(model, names)
-    return Result(**_call(fn, epsilon, concentration, Co))
+        if outputs is not None or backend == "numba":
+            fn = (numba_kernel if backend == "numba" else numpy_kernel)(model, names)
+        if out is not None:
+            want = functools.partial(_out_arrays, out, names, RESULT_FIELDS, contiguous=backend == "numba")
+    return Result(**_call(fn, epsilon, concentration, Co, want))
 
 
-def _kinetic(epsilon, concentration, *, Co, outputs, backend, closure, g0, mu, B, K, **choices):
-    """evaluate(model="kinetic"): the report framework's choices are refused, not ignored."""
+def _kinetic(epsilon, concentration, *, Co, outputs, backend, closure, g0, mu, B, K, out=None, **choices):
+    """evaluate(model="kinetic"): the report framework's choices are refused, not ignored;
+    ``out`` is filled from the computed outputs (np.copyto; the solver allocates its own)."""
     from . import kinetic
 
     for name, value in choices.items():
@@ -401,7 +485,21 @@ def _kinetic(epsilon, concentration, *, Co, outputs, backend, closure, g0, mu, B
     if Co != CO_DEFAULT or outputs is not None or backend != "numpy":
         raise ValueError("model 'kinetic' takes no Co, outputs or backend (its concentration range is "
                          f"(0, {format_bound(CO_MAX)}), every output is computed, numpy only)")
-    return kinetic.evaluate(epsilon, concentration, closure=closure, g0=g0, mu=mu, B=B, K=K)
+    fields = tuple(kinetic.KineticResult.__dataclass_fields__)
+    given = None if out is None else _kinetic_out(out, fields, fields, epsilon, concentration, closure=closure,
+                                                  g0=g0, mu=mu, B=B, K=K)
+    res = kinetic.evaluate(epsilon, concentration, closure=closure, g0=g0, mu=mu, B=B, K=K)
+    return res if given is None else kinetic.KineticResult(**_filled(given, res.as_dict()))
+
+
+def _kinetic_out(out, names, valid, epsilon, concentration, closure="gaussian", g0="henderson", mu=math.inf, B=0.0,
+                 K=0.5, **_):
+    """:func:`_out_arrays` for the kinetic model, after its input checks (the shape is theirs)."""
+    from .kinetic import _checked
+
+    shape = _checked(epsilon, concentration, closure, g0, mu, B, K)[0].shape
+    inputs = {"epsilon": epsilon, "concentration": concentration, "mu": mu, "B": B, "K": K}
+    return _out_arrays(out, names, valid, shape, inputs)
 
 
 @dataclass(frozen=True)
@@ -423,38 +521,57 @@ class Derivatives:
         return {k: getattr(self, k) for k in self.__dataclass_fields__}
 
 
+DERIVATIVE_FIELDS = tuple(Derivatives.__dataclass_fields__)
+
+
 def derivatives(epsilon, concentration, *, model: str = "paper", Co: float = CO_DEFAULT,
-                weighting: str = "uniform", **law) -> Derivatives:
+                weighting: str = "uniform", out=None, **law) -> Derivatives:
     """dT21*/dC, dT22*/dC, dT21*/deps, dT22*/deps of ``model``, differentiated
     symbolically when the code was generated (for ``exact``, through its
     Chebyshev block).  Inputs, ranges, weighting and broadcasting as :func:`evaluate`.
     model="kinetic" (with ``law``: mu, B, K, g0) differentiates its run-time table's
     series (:mod:`roughdisks.kinetic_table`; the first call at a law builds the table);
-    there dT*/dC and dT*/deps are those of the collisional stresses, T21_star and T22_star."""
+    there dT*/dC and dT*/deps are those of the collisional stresses, T21_star and T22_star.
+    out: None or the caller's arrays of all four, as :func:`evaluate`'s, filled (np.copyto)."""
     if current_name(model) == "kinetic":
         from .kinetic import derivatives as kinetic_derivatives
 
-        return Derivatives(**kinetic_derivatives(epsilon, concentration, **law))
+        given = None if out is None else _kinetic_out(out, DERIVATIVE_FIELDS, DERIVATIVE_FIELDS, epsilon,
+                                                      concentration, **law)
+        values = kinetic_derivatives(epsilon, concentration, **law)
+        return Derivatives(**(values if given is None else _filled(given, values)))
     if law:
         raise ValueError(f"derivatives of model {model!r} take no {', '.join(law)} (the report's law only)")
     mod = load_model(_model_name(model, weighting))
-    return Derivatives(**_call(mod.derivatives, epsilon, concentration, _check_Co(Co)))
+    want = None if out is None else functools.partial(_out_arrays, out, DERIVATIVE_FIELDS, DERIVATIVE_FIELDS)
+    return Derivatives(**_call(mod.derivatives, epsilon, concentration, _check_Co(Co), want))
 
 
-def _call(fn, epsilon, concentration, Co: float) -> dict:
+def _call(fn, epsilon, concentration, Co: float, want=None) -> dict:
     """``fn(epsilon, concentration, Co)`` after the input checks, as float64 scalars
-    or full-shape arrays of the broadcast shape."""
+    or full-shape arrays of the broadcast shape.  ``want``: None, or (shape, inputs) ->
+    the caller's checked output arrays (:func:`_out_arrays`), which are filled (by ``fn``
+    itself if it ``writes_out``) and returned."""
     eps = _real("epsilon", epsilon, 0.0, 1.0, False, False)
     conc = _real("concentration", concentration, 0.0, Co, True, True)
     if type(eps) is float and type(conc) is float:  # fast path: Python numbers, checked
+        if want is not None:
+            return _filled(want((), {}), fn(eps, conc, Co))
         return {k: np.float64(v) for k, v in fn(eps, conc, Co).items()}
+    inputs = {"epsilon": eps, "concentration": conc}
     try:
         eps, conc = np.broadcast_arrays(eps, conc)
     except ValueError:
         raise ValueError(f"epsilon and concentration must broadcast together; got shapes "
                          f"{eps.shape} and {conc.shape}") from None
+    given = None if want is None else want(eps.shape, inputs)
     with np.errstate(invalid="ignore"):  # NaN inputs propagate silently
-        out = fn(eps, conc, Co)
+        if given is not None and getattr(fn, "writes_out", False):
+            out = fn(eps, conc, Co, out=list(given.values()))
+        else:
+            out = fn(eps, conc, Co)
+    if given is not None:
+        return _filled(given, out)
     if eps.ndim == 0:
         return {k: np.float64(v) for k, v in out.items()}
     fields, seen = {}, {id(eps), id(conc)}
@@ -480,13 +597,17 @@ class Stresses:
 
 
 def stresses(D, d, rho_s, shear_rate, epsilon, concentration, *, model: str = "paper",
-             Co: float = CO_DEFAULT, **law) -> Stresses:
+             Co: float = CO_DEFAULT, out=None, **law) -> Stresses:
     """T21 and T22 (eq 35) from disk diameter D, thickness d, density rho_s,
     shear rate du/dx2, restitution epsilon and area concentration.  ``law``: the
     keywords of :func:`evaluate` for the contact law and closure (mu, B, K, g0, ...).
 
     T = rho_s d C D^2 gamma^2 T* (eq 36).  Consistent units give the stress
     in force per unit length (D, d in m, rho_s in kg/m^3, shear rate in 1/s: N/m).
+    out: None or the caller's arrays, as :func:`evaluate`'s (a Stresses or a mapping),
+    for T21 and T22 (and, with model="kinetic", T21_total, T22_total, T11_total), of
+    the broadcast shape of all the inputs; written in place (np.multiply(..., out=)); the
+    dimensionless outputs are computed afresh as without ``out``.
     """
     dims = {}
     for name, value in (("D", D), ("d", d), ("rho_s", rho_s), ("shear_rate", shear_rate)):
@@ -503,6 +624,17 @@ def stresses(D, d, rho_s, shear_rate, epsilon, concentration, *, model: str = "p
         raise ValueError("D, d, rho_s, shear_rate, epsilon and concentration must broadcast together; got shapes "
                          + ", ".join(f"{k} {v}" for k, v in shapes.items())) from None
     scale = dims["rho_s"] * dims["d"] * conc * dims["D"] ** 2 * dims["shear_rate"] ** 2
-    totals = {f"{k}_total": scale * getattr(res, f"{k}_star_total") for k in ("T21", "T22", "T11")
-              if hasattr(res, f"{k}_star_total")}
-    return Stresses(T21=scale * res.T21_star, T22=scale * res.T22_star, **totals)
+    stars = {"T21": res.T21_star, "T22": res.T22_star, **{f"{k}_total": getattr(res, f"{k}_star_total")
+                                                          for k in ("T21", "T22", "T11")
+                                                          if hasattr(res, f"{k}_star_total")}}
+    if out is None:
+        return Stresses(**{k: scale * v for k, v in stars.items()})
+    inputs = {"D": D, "d": d, "rho_s": rho_s, "shear_rate": shear_rate, "epsilon": epsilon,
+              "concentration": concentration, **{k: law[k] for k in ("mu", "B", "K") if k in law}}
+    given = _out_arrays(out, tuple(stars), STRESS_FIELDS, np.broadcast_shapes(*shapes.values()), inputs)
+    for k, v in stars.items():
+        np.multiply(scale, v, out=given[k])
+    return Stresses(**given)
+
+
+STRESS_FIELDS = tuple(Stresses.__dataclass_fields__)

@@ -98,12 +98,13 @@ def numba_source(model: str, outputs: tuple[str, ...]) -> str:
     lines = [f"# roughdisks numba kernel: model {model} ({mod.INPUTS_SHA256}), outputs {', '.join(outputs)}",
              "# written from the generated module's STATEMENTS by roughdisks.kernels; do not edit", "",
              "import numba", "import numpy", "", "",
-             "@numba.njit(cache=True, parallel=True)", "def kernel(eps, conc, Co, out):",
+             "@numba.njit(cache=True, parallel=True)",
+             f"def kernel(eps, conc, Co, {', '.join(f'out_{o}' for o in outputs)}):",
              "    for i in numba.prange(eps.shape[0]):", "        epsilon = eps[i]", "        concentration = conc[i]"]
     for target, code in body:
         match = re.fullmatch(r"_clenshaw\((_[A-Z0-9_]+), epsilon\)", code)
         lines += _clenshaw_lines(target, getattr(mod, match[1])) if match else [f"        {target} = {code}"]
-    lines += [f"        out[{k}, i] = {code}" for k, (_, code) in enumerate(results)]
+    lines += [f"        out_{name}[i] = {code}" for name, code in results]
     return "\n".join(lines) + "\n"
 
 
@@ -135,22 +136,29 @@ def numba_kernel(model: str, outputs: tuple[str, ...]):
     name = f"roughdisks_numba_{model}_{digest}"
     loop, first = _load_loop(path, name), True
 
-    def evaluate(epsilon, concentration, Co):
+    def evaluate(epsilon, concentration, Co, out=None):
+        """{output: array}; ``out``: None (fresh arrays, one block) or one array per output,
+        in the order of ``outputs``, C-contiguous, of the broadcast shape (unchecked: see
+        roughdisks.api), which the loop writes into and which are returned."""
         nonlocal loop, first
         e, c = np.broadcast_arrays(np.asarray(epsilon, dtype=np.float64), np.asarray(concentration, dtype=np.float64))
         shape = e.shape
         e, c = np.ascontiguousarray(e).reshape(-1), np.ascontiguousarray(c).reshape(-1)
-        out = np.empty((len(outputs), e.size))
+        if out is None:
+            out = [row.reshape(shape) for row in np.empty((len(outputs), e.size))]
+        flat = [a.reshape(-1) for a in out]  # views: the arrays are C-contiguous
         try:
-            loop(e, c, float(Co), out)
+            loop(e, c, float(Co), *flat)
         except Exception:  # the first call loads numba's cache: a corrupt, truncated or
             if not first:  # misplaced .nbi/.nbc (EOFError, UnpicklingError, ...) is removed
                 raise      # and the kernel compiled afresh; any other failure comes back
             _forget_compiled(path)
             loop = _load_loop(path, name)
-            loop(e, c, float(Co), out)
+            loop(e, c, float(Co), *flat)
         first = False
-        return {o: out[k].reshape(shape) for k, o in enumerate(outputs)}
+        return dict(zip(outputs, out))
+
+    evaluate.writes_out = True  # takes out= (roughdisks.api)
 
     evaluate.source = source
     evaluate.path = path
