@@ -5,13 +5,15 @@
 Each group is measured in one run; pytest-benchmark prints every entry's
 ratio to the fastest of its group in parentheses.  Targets (issue 4): the
 generated `paper` evaluate within 1.5x of the hand-written printed formulas,
-`exact` within 3x of `paper`, one scalar call under 20 us.
+`exact` within 3x of `paper`, one scalar call under 20 us; issue 29: numba
+`paper` and `exact` with out= within 1.5x of the np.copyto floor (the same
+measure in five separate processes: benchmarks/floor.py).
 """
 
 import numpy as np
 import pytest
 
-from roughdisks import evaluate
+from roughdisks import Result, evaluate
 from roughdisks.models import load_model
 from roughdisks.report import SIX, printed_formulas
 
@@ -61,6 +63,15 @@ def test_memory_floor_copyto_nine_arrays(benchmark):
 def test_numba_backend(benchmark, model):
     evaluate(EPS[:10], C[:10], model=model, backend="numba")  # compile (or load the cached compile) first
     benchmark(evaluate, EPS, C, model=model, backend="numba")
+
+
+@pytest.mark.benchmark(group="numba against the memory floor, 1e6 points")
+@pytest.mark.parametrize("model", ["paper", "exact"])
+def test_numba_backend_out(benchmark, model):
+    """out=: the caller's nine arrays, made once (no allocation, no page faults per call)."""
+    out = {name: np.empty(N) for name in Result.__dataclass_fields__}
+    evaluate(EPS[:10], C[:10], model=model, backend="numba")
+    benchmark(evaluate, EPS, C, model=model, backend="numba", out=out)
 
 
 @pytest.mark.benchmark(group="scalar call")

@@ -50,6 +50,9 @@ def test_scalar_inputs_fill_zero_dimensional_arrays(backend):
     res = evaluate(0.8, 0.5, model="exact", backend=backend, out=out)
     fresh = evaluate(0.8, 0.5, model="exact", backend=backend)
     assert all(getattr(res, k) is out[k] and same(out[k], np.float64(getattr(fresh, k))) for k in FIELDS)
+    res = evaluate(np.float64(0.3), np.array(0.6), model="exact", backend=backend, out=out)  # 0-d arrays in
+    fresh = evaluate(0.3, 0.6, model="exact", backend=backend)
+    assert all(getattr(res, k) is out[k] and same(out[k], np.float64(getattr(fresh, k))) for k in FIELDS)
 
 
 @pytest.mark.parametrize("backend", BACKENDS)

@@ -230,25 +230,50 @@ def targets(s: Settings, rng) -> dict:
     t_gen = median_time(lambda: paper.evaluate(0.8, 0.5, CO), s.scalar_calls, s.repeats)
     t_hand6 = median_time(lambda: printed_formulas(eps, C, nine=False), 1, s.repeats)
     t_six = median_time(lambda: evaluate(eps, C, model="paper", outputs=SIX), 1, s.repeats)
-    sources, targets = [rng.random(s.points) for _ in range(9)], [np.empty(s.points) for _ in range(9)]
-    t_floor = median_time(lambda: [np.copyto(d, x) for x, d in zip(sources, targets)], 1, s.repeats)
-    numba_rows = {}
-    for model in ("paper", "exact"):
-        t0 = time.perf_counter()
-        evaluate(eps[:10], C[:10], model=model, backend="numba")
-        compile_s = time.perf_counter() - t0
-        # one untimed call at full size first: the first large allocations of the nine
-        # outputs fault their pages in (the floor copies into arrays it already has)
-        evaluate(eps, C, model=model, backend="numba")
-        t_numba = median_time(lambda m=model: evaluate(eps, C, model=m, backend="numba"), 1, s.repeats)
-        numba_rows[f"numba {model} / memory floor (np.copyto of nine arrays)"] = (t_numba / t_floor, 2.5)
-        numba_rows[f"numba {model}: first call in this process, compile or cached load (s)"] = (compile_s, None)
+    numba_rows, fl = {}, numba_against_floor(eps, C, s.repeats)
+    for model in NUMBA_MODELS:
+        numba_rows[f"numba {model}, out= (the caller's arrays) / memory floor (np.copyto of nine arrays)"] = (
+            fl[model, "out"] / fl["floor"], 1.5)
+        numba_rows[f"numba {model}, fresh outputs / memory floor"] = (fl[model, "fresh"] / fl["floor"], 2.5)
+        numba_rows[f"numba {model}: first call in this process, compile or cached load (s)"] = (fl[model, "compile"],
+                                                                                               None)
     return {**numba_rows,
             "paper / hand-written printed formulas (vectorised)": (t_paper / t_hand, 1.5),
             "roughdisks.evaluate(outputs=six) / hand-written six (vectorised)": (t_six / t_hand6, 1.5),
             "exact / paper (vectorised)": (t_exact / t_paper, 3.0),
             "scalar generated paper.evaluate (us)": (t_gen * 1e6, 20.0),
             "scalar roughdisks.evaluate (us)": (t_api * 1e6, 20.0)}
+
+
+NUMBA_MODELS = ("paper", "exact")
+
+
+def numba_against_floor(eps, C, repeats: int) -> dict:
+    """Seconds per call of evaluate(eps, C, backend="numba") at the report's law, for each of
+    NUMBA_MODELS, with fresh outputs and with out= (the caller's nine arrays, made once),
+    and of the memory floor, np.copyto of nine float64 arrays of the same size (as many
+    writes as the outputs, nine reads): medians of ``repeats`` rounds, each round timing
+    the floor and every case once, in turn (a change of the machine's load falls on all).
+    {"floor": s, (model, "fresh"): s, (model, "out"): s, (model, "compile"): s of the first call}."""
+    n = np.size(eps)
+    gen = np.random.default_rng(1)
+    sources, copies = [gen.random(n) for _ in range(9)], [np.empty(n) for _ in range(9)]
+    cases = {"floor": lambda: [np.copyto(d, x) for x, d in zip(sources, copies)]}
+    found = {}
+    for model in NUMBA_MODELS:
+        t0 = time.perf_counter()
+        evaluate(eps[:10], C[:10], model=model, backend="numba")
+        found[model, "compile"] = time.perf_counter() - t0
+        mine = {k: np.empty(n) for k in Result.__dataclass_fields__}
+        cases[model, "fresh"] = lambda m=model: evaluate(eps, C, model=m, backend="numba")
+        cases[model, "out"] = lambda m=model, o=mine: evaluate(eps, C, model=m, backend="numba", out=o)
+    for fn in cases.values():  # untimed: page faults of the first large arrays, the floor's too
+        fn()
+    times = {k: [] for k in cases}
+    for _ in range(repeats):
+        for k, fn in cases.items():
+            times[k].append(timeit.timeit(fn, number=1))
+    return {**found, **{k: statistics.median(v) for k, v in times.items()}}
 
 
 def machine() -> str:
