@@ -174,26 +174,31 @@ def _out_arrays(out, names: tuple, valid: tuple, shape: tuple, inputs: dict, con
     if missing:
         raise ValueError(f"out has no array for {', '.join(missing)} (computed here: {', '.join(names)})")
     arrays = {}
+    others = [(f"the input {k}", v) for k, v in inputs.items() if isinstance(v, np.ndarray)]
     for n in names:
         a, label = given[n], f"out[{n!r}]"
-        if not isinstance(a, np.ndarray) or isinstance(a, np.ma.MaskedArray):
+        if type(a) is not np.ndarray and (not isinstance(a, np.ndarray) or isinstance(a, np.ma.MaskedArray)):
             raise ValueError(f"{label} must be a numpy array (numpy.ndarray, not masked); got {type(a).__name__}")
-        if a.dtype != np.float64:
+        if a.dtype != _FLOAT64:
             raise ValueError(f"{label} must have dtype float64; got {a.dtype}")
         if a.shape != shape:
             raise ValueError(f"{label} must have the inputs' broadcast shape {shape}; got shape {a.shape}")
-        if not a.flags.writeable:
+        flags = a.flags
+        if not flags.writeable:
             raise ValueError(f"{label} is read-only; out arrays must be writeable")
-        if contiguous and not a.flags.c_contiguous:
+        if contiguous and not flags.c_contiguous:
             raise ValueError(f"{label} must be C-contiguous with backend='numba' (numpy.ascontiguousarray); "
                              "the kernels write through its flat view")
-        for other, x in [*((f"the input {k}", v) for k, v in inputs.items()),
-                         *((f"out[{m!r}]", b) for m, b in arrays.items())]:
-            if isinstance(x, np.ndarray) and np.may_share_memory(a, x) and np.shares_memory(a, x):
+        for other, x in others:  # may_share_memory: bounds only, cheap; shares_memory: exact
+            if np.may_share_memory(a, x) and np.shares_memory(a, x):
                 raise ValueError(f"{label} shares memory with {other}; out arrays must not overlap the inputs "
                                  "or each other")
+        others.append((label, a))
         arrays[n] = a
     return arrays
+
+
+_FLOAT64 = np.dtype(np.float64)
 
 
 def _filled(arrays: dict, values: dict) -> dict:
