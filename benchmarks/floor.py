@@ -2,10 +2,10 @@
 
     python benchmarks/floor.py [--processes 5] [--points 1000000] [--repeats 9]
 
-Each process times, in turn round after round (roughdisks.report.numba_against_floor),
-np.copyto of nine float64 arrays (the floor) and evaluate(..., backend="numba") of
-`paper` and `exact` at the report's law, with fresh outputs and with out= (nine arrays
-the process made once), and reports medians of the rounds.  Whether fresh outputs come
+Each process times (roughdisks.report.numba_against_floor) evaluate(..., backend="numba")
+of `paper` and `exact` at the report's law, with fresh outputs and with out= (nine arrays
+the process made once), each right after np.copyto of nine float64 arrays (the floor),
+round after round, and reports the median over the rounds of each case / its floor.  Whether fresh outputs come
 with page faults depends on the allocator (glibc's mmap threshold, which adapts as a
 process frees large blocks), so the fresh figure varies from process to process; out=
 does not allocate.  Printed: one markdown row per process, the ratios to that
@@ -25,8 +25,8 @@ from roughdisks.report import NUMBA_MODELS, numba_against_floor
 n, repeats = int(sys.argv[1]), int(sys.argv[2])
 rng = np.random.default_rng(0)
 t = numba_against_floor(rng.uniform(0, 1, n), rng.uniform(0.05, 0.85, n), repeats)
-print(json.dumps({"floor_ms": t["floor"] * 1e3, **{f"{m} {k}": t[m, k] / t["floor"]
-                  for m in NUMBA_MODELS for k in ("fresh", "out")}}))
+print(json.dumps({"floor_ms": t["floor"] * 1e3, **{f"{m} {k}": t[m, k] for m in NUMBA_MODELS
+                                                   for k in ("fresh", "out")}}))
 """
 TARGET = 1.5
 
@@ -43,7 +43,8 @@ def main(argv=None) -> int:
                               text=True, check=True)
         rows.append(json.loads(done.stdout.splitlines()[-1]))
     keys = [k for k in rows[0] if k != "floor_ms"]
-    print(f"{a.points:.0e} points, medians of {a.repeats} rounds per process; × the floor (np.copyto of nine arrays)")
+    print(f"{a.points:.0e} points, {a.repeats} rounds per process; medians of case / its floor (np.copyto of nine "
+          "arrays, timed right before it); floor: median time")
     print("| process | floor (ms) | " + " | ".join(keys) + " |")
     print("|---|---|" + "---|" * len(keys))
     for i, r in enumerate(rows, 1):

@@ -233,8 +233,8 @@ def targets(s: Settings, rng) -> dict:
     numba_rows, fl = {}, numba_against_floor(eps, C, s.repeats)
     for model in NUMBA_MODELS:
         numba_rows[f"numba {model}, out= (the caller's arrays) / memory floor (np.copyto of nine arrays)"] = (
-            fl[model, "out"] / fl["floor"], 1.5)
-        numba_rows[f"numba {model}, fresh outputs / memory floor"] = (fl[model, "fresh"] / fl["floor"], 2.5)
+            fl[model, "out"], 1.5)
+        numba_rows[f"numba {model}, fresh outputs / memory floor"] = (fl[model, "fresh"], 2.5)
         numba_rows[f"numba {model}: first call in this process, compile or cached load (s)"] = (fl[model, "compile"],
                                                                                                None)
     return {**numba_rows,
@@ -249,17 +249,22 @@ NUMBA_MODELS = ("paper", "exact")
 
 
 def numba_against_floor(eps, C, repeats: int) -> dict:
-    """Seconds per call of evaluate(eps, C, backend="numba") at the report's law, for each of
-    NUMBA_MODELS, with fresh outputs and with out= (the caller's nine arrays, made once),
-    and of the memory floor, np.copyto of nine float64 arrays of the same size (as many
-    writes as the outputs, nine reads): medians of ``repeats`` rounds, each round timing
-    the floor and every case once, in turn (a change of the machine's load falls on all).
-    {"floor": s, (model, "fresh"): s, (model, "out"): s, (model, "compile"): s of the first call}."""
+    """evaluate(eps, C, backend="numba") at the report's law, for each of NUMBA_MODELS, with
+    fresh outputs and with out= (the caller's nine arrays, made once), against the memory
+    floor, np.copyto of nine float64 arrays of the same size (as many writes as the
+    outputs, nine reads): {"floor": s per copy, (model, "fresh"|"out"): the ratio to the
+    floor, (model, "compile"): s of the first call}.  Each of ``repeats`` rounds times
+    every case right after a floor of its own; a ratio is the median over the rounds of
+    case / its floor (paired, so a change of the machine's load between rounds cancels)."""
     n = np.size(eps)
     gen = np.random.default_rng(1)
     sources, copies = [gen.random(n) for _ in range(9)], [np.empty(n) for _ in range(9)]
-    cases = {"floor": lambda: [np.copyto(d, x) for x, d in zip(sources, copies)]}
-    found = {}
+
+    def floor():
+        for x, d in zip(sources, copies):
+            np.copyto(d, x)
+
+    cases, found = {}, {}
     for model in NUMBA_MODELS:
         t0 = time.perf_counter()
         evaluate(eps[:10], C[:10], model=model, backend="numba")
@@ -267,13 +272,14 @@ def numba_against_floor(eps, C, repeats: int) -> dict:
         mine = {k: np.empty(n) for k in Result.__dataclass_fields__}
         cases[model, "fresh"] = lambda m=model: evaluate(eps, C, model=m, backend="numba")
         cases[model, "out"] = lambda m=model, o=mine: evaluate(eps, C, model=m, backend="numba", out=o)
-    for fn in cases.values():  # untimed: page faults of the first large arrays, the floor's too
+    for fn in (floor, *cases.values()):  # untimed: page faults of the first large arrays, the floor's too
         fn()
-    times = {k: [] for k in cases}
+    floors, ratios = [], {k: [] for k in cases}
     for _ in range(repeats):
         for k, fn in cases.items():
-            times[k].append(timeit.timeit(fn, number=1))
-    return {**found, **{k: statistics.median(v) for k, v in times.items()}}
+            floors.append(timeit.timeit(floor, number=1))
+            ratios[k].append(timeit.timeit(fn, number=1) / floors[-1])
+    return {**found, "floor": statistics.median(floors), **{k: statistics.median(v) for k, v in ratios.items()}}
 
 
 def machine() -> str:
