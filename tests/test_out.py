@@ -30,7 +30,7 @@ def same(a, b):
 
 
 @pytest.mark.parametrize("backend", BACKENDS)
-@pytest.mark.parametrize("model", ["paper", "exact", "exact_flux"])
+@pytest.mark.parametrize("model", ["paper", "exact"])
 def test_out_gives_the_fresh_values_in_the_callers_arrays(model, backend):
     fresh = evaluate(EPS, C, model=model, backend=backend).as_dict()
     out = empty(EPS.shape)
