@@ -39,3 +39,30 @@ def test_cli_writes_the_document(tmp_path):
     assert done.returncode == 0, done.stderr
     assert out.read_text() == errata.markdown()
     assert [p.name for p in out.parent.iterdir()] == ["errata.md"]  # no temporary left behind
+
+
+def test_unexplained_verdicts_quote_the_distances_roughdisks_coefficients_prints():
+    """Eq 32's verdict once said "3 units ... from the method, 44 from exact" where
+    `roughdisks coefficients` prints 1.41 and the exact model is 22 units away; eq 25's
+    read "neither the method (0.0111) nor the exact value (0.0111)"."""
+    import re
+
+    from roughdisks import coefficients
+
+    paper = {r["key"]: r for r in coefficients.table("paper")}
+    exact = {r["key"]: r for r in coefficients.table("exact")}
+    rows = {r["key"]: r for r in errata.rows()}
+    for key in ("25/Dgamma2/eps0", "32/Dgamma2/eps0", "32/Dgamma2/eps2"):
+        verdict = rows[key]["verdict"]
+        assert verdict.startswith("unexplained: ")
+        assert re.findall(r"\d+\.\d\d(?= units| from exact| from the exact)", verdict) == [
+            f"{paper[key]['units_off']:.2f}", f"{exact[key]['units_off']:.2f}"], verdict
+        quoted = re.findall(r"\((-?0\.\d+)\)", verdict)
+        assert len(quoted) == len(set(quoted)), verdict  # two different values never print alike
+    assert "22.11 from exact" in rows["32/Dgamma2/eps0"]["verdict"]  # 0.0464 against 7/144
+
+
+def test_transcription_points_only_into_the_repository(repo):
+    text = (repo / "src" / "roughdisks" / "data" / "printed_coefficients.toml").read_text()
+    assert "../shared" not in text and "MODEL.md" not in text
+    assert "docs/model.md" in text and (repo / "docs" / "model.md").exists()

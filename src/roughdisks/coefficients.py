@@ -11,7 +11,7 @@ arithmetic (and its misprints) from its method.
 from __future__ import annotations
 
 import tomllib
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from decimal import Decimal
 from importlib import resources
 
@@ -43,13 +43,25 @@ class PrintedCoefficient:
 
 
 def load_printed() -> list[PrintedCoefficient]:
-    """The transcribed coefficients (``data/printed_coefficients.toml``)."""
+    """The transcribed coefficients (``data/printed_coefficients.toml``), with the numbers
+    their ``reason`` and ``verdict`` quote ({paper}, {exact}, {paper_units}, {exact_units})
+    filled in from the `paper` and `exact` models, formatted as :func:`markdown` prints them."""
     text = resources.files("roughdisks").joinpath("data/printed_coefficients.toml").read_text()
-    return [PrintedCoefficient(**row) for row in tomllib.loads(text)["coefficient"]]
+    rows = [PrintedCoefficient(**row) for row in tomllib.loads(text)["coefficient"]]
+    paper, exact = load_model("paper").COEFFICIENTS, load_model("exact").COEFFICIENTS
+
+    def filled(row, text):
+        if text is None:
+            return None
+        p, e = paper.get(row.key, 0.0), exact.get(row.key, 0.0)
+        return text.format(paper=f"{p:.6g}", exact=f"{e:.6g}",
+                           paper_units=f"{units_off(row, p):.2f}", exact_units=f"{units_off(row, e):.2f}")
+
+    return [replace(row, reason=filled(row, row.reason), verdict=filled(row, row.verdict)) for row in rows]
 
 
 def units_off(row: PrintedCoefficient, value: float) -> float:
-    """|value - printed| in units of the last printed digit."""
+    """|value - printed| in units of the last printed digit (dimensionless)."""
     return abs(value - row.value) / (2 * row.half_unit)
 
 
