@@ -105,6 +105,25 @@ def test_version(tmp_path, repo):
     assert tomllib.loads((repo / "pyproject.toml").read_text())["project"]["version"] == __version__
 
 
+def test_packaging_has_what_setuptools_no_longer_warns_about(repo):
+    """A current setuptools (84.2.1 with pip 26.3.1, run once in a fresh venv: `pip install -v .`
+    printed no deprecation warning) warned that `project.license` as a table is deprecated and
+    that `roughdisks.data` ships files but is absent from `packages`: every folder that ships a
+    file is a listed package."""
+    import tomllib
+
+    conf = tomllib.loads((repo / "pyproject.toml").read_text())
+    assert isinstance(conf["project"]["license"], str)  # an SPDX expression (PEP 639)
+    setup = conf["tool"]["setuptools"]
+    dirs = {name: repo / setup["package-dir"].get(name, "src/" + name.replace(".", "/"))
+            for name in setup["packages"]}
+    for name in list(dirs):
+        for sub in dirs[name].iterdir():
+            ships = sub.is_dir() and any(sub.glob("*.py")) or name + "." + sub.name in setup["package-data"]
+            if ships and sub.name != "__pycache__":
+                assert name + "." + sub.name in setup["packages"], sub
+
+
 def test_simulate_json_is_strict(monkeypatch, capsys):
     """A NaN from LAMMPS (here a stand-in result) is null in `simulate --json`."""
     import math
