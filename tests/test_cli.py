@@ -119,7 +119,8 @@ def test_packaging_has_what_setuptools_no_longer_warns_about(repo):
             for name in setup["packages"]}
     for name in list(dirs):
         for sub in dirs[name].iterdir():
-            ships = sub.is_dir() and any(sub.glob("*.py")) or name + "." + sub.name in setup["package-data"]
+            ships = sub.is_dir() and (any(sub.glob("*.py")) or name + "." + sub.name in setup["package-data"]
+                                      or any(p.startswith(sub.name + "/") for p in setup["package-data"].get(name, ())))
             if ships and sub.name != "__pycache__":
                 assert name + "." + sub.name in setup["packages"], sub
 
