@@ -46,17 +46,3 @@ def test_main_job_figure_has_a_difference_panel_when_models_are_compared(tmp_pat
     w2, h2 = _png_size(tmp_path / "both" / "stresses.png")
     w1, h1 = _png_size(tmp_path / "one" / "stresses.png")
     assert w1 == w2 and h2 > 1.5 * h1  # a second panel: paper against exact (and the simulation points)
-
-
-def test_readme_quotes_paper_against_printed_eq34_both_ways(repo):
-    """w' of `paper` against eq 34 as printed (denominator 0.372) and corrected (0.386)."""
-    import roughdisks
-
-    eps = np.linspace(0.0, 1.0, 1001)
-    w = roughdisks.evaluate(eps, 0.5, model="paper").w_prime
-    text = " ".join((repo / "README.md").read_text().split())
-    for den, quoted in ((0.372, "4.7 % (at ε = 1) against eq 34 as printed"), (0.386, "2.9 % (at ε = 0) against eq 34")):
-        printed = np.sqrt((-0.0038 * eps**2 + 0.109 * eps + 0.128) / (den - 0.244 * eps**2))
-        err = np.abs(w / printed - 1)
-        assert quoted in text and f"{100 * err.max():.1f} %" in quoted
-        assert f"ε = {eps[err.argmax()]:g}" in quoted

@@ -3,6 +3,8 @@
 import subprocess
 import sys
 
+import pytest
+
 from roughdisks import errata
 
 
@@ -66,3 +68,25 @@ def test_transcription_points_only_into_the_repository(repo):
     text = (repo / "src" / "roughdisks" / "data" / "printed_coefficients.toml").read_text()
     assert "../shared" not in text and "MODEL.md" not in text
     assert "docs/model.md" in text and (repo / "docs" / "model.md").exists()
+
+
+def test_paper_against_the_printed_formulas_from_the_report_digits():
+    """The errata's `paper`-against-printed table against eq 33 and 34 typed here from the report
+    (v' is largest at eps = 1, not at eps = 0 as the README once said of every output; w' both
+    with eq 34's printed denominator 0.372 and with the corrected 0.386)."""
+    import numpy as np
+
+    import roughdisks
+
+    eps = np.linspace(0.0, 1.0, 1001)
+    paper = roughdisks.evaluate(eps, 0.5, model="paper")
+    v = np.sqrt((0.0776 + 0.106 * eps + 0.0261 * eps**2) / (0.386 - 0.244 * eps**2))
+    w = {den: np.sqrt((-0.0038 * eps**2 + 0.109 * eps + 0.128) / (den - 0.244 * eps**2)) for den in (0.372, 0.386)}
+    rows = {r["output"]: r for r in errata.against_printed()}
+    for label, x, ref in (("v'", paper.v_prime, v), ("w'", paper.w_prime, w[0.386]),
+                          ("w' (eq 34 with its printed denominator 0.372)", paper.w_prime, w[0.372])):
+        err = np.abs(x / ref - 1)
+        # measured 0 for all three (the same printed digits); the table prints 3 digits
+        assert rows[label]["max_rel_diff"] == pytest.approx(err.max(), rel=1e-9), label
+        assert rows[label]["epsilon"] == eps[err.argmax()], label
+    assert rows["v'"]["epsilon"] == 1 and rows["Tr/Tt"]["epsilon"] == 0

@@ -62,6 +62,29 @@ def consequences() -> list[dict]:
             for key, label in OUTPUTS.items()]
 
 
+def against_printed(concentration: float = 0.5) -> list[dict]:
+    """Largest relative difference between `paper` and the report's formulas as printed
+    (``model="printed"``, eq 34's denominator corrected to 0.386), per output, over 1001 values of
+    epsilon in [0, 1] at one area concentration; then w' against eq 34 with its printed 0.372."""
+    import numpy as np
+
+    from .api import evaluate
+
+    eps = np.linspace(0.0, 1.0, 1001)
+    paper = evaluate(eps, concentration, model="paper")
+    printed = evaluate(eps, concentration, model="printed")
+    den = {row.key: row.value for row in load_printed() if "/den/" in row.key}
+    as_printed = printed.w_prime * np.sqrt((den["33/den/eps0"] + den["34/den/eps2"] * eps**2)
+                                           / (den["34/den/eps0"] + den["34/den/eps2"] * eps**2))
+    pairs = [(label, getattr(paper, key), getattr(printed, key)) for key, label in OUTPUTS.items()]
+    pairs.append(("w' (eq 34 with its printed denominator 0.372)", paper.w_prime, as_printed))
+    out = []
+    for label, x, y in pairs:
+        err = np.abs(x / y - 1)
+        out.append({"output": label, "max_rel_diff": float(err.max()), "epsilon": float(eps[err.argmax()])})
+    return out
+
+
 def markdown() -> str:
     lines = [
         "# Errata: Shen & Hopkins, *Constitutive relations for a planar, simple shear flow of rough disks*",
@@ -97,6 +120,12 @@ def markdown() -> str:
               "(1001 points; T21* and T22* differences do not depend on C):", "",
               "| output | max relative difference | at epsilon |", "|---|---|---|"]
     for c in consequences():
+        lines.append(f"| {c['output']} | {c['max_rel_diff']:.3g} | {c['epsilon']:g} |")
+    lines += ["", "Largest relative difference between `paper` and the report's formulas as printed",
+              "(`model=\"printed\"`: eq 33, 34, 36a, 36b, 38 digit for digit, eq 34's denominator",
+              "corrected to 0.386) at C = 0.5 over epsilon in [0, 1] (1001 points):", "",
+              "| output | max relative difference | at epsilon |", "|---|---|---|"]
+    for c in against_printed():
         lines.append(f"| {c['output']} | {c['max_rel_diff']:.3g} | {c['epsilon']:g} |")
     return "\n".join(lines) + "\n"
 
