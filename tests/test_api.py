@@ -32,7 +32,7 @@ def test_paper_close_to_printed_formulas_where_the_coefficients_agree(eps):
     ref = printed_formulas(eps, 0.5)
     # measured 1.2e-3: the model difference, not rounding
     assert float(res.v_prime) == pytest.approx(ref["v_prime"], rel=4e-3)
-    assert float(res.T21_star) == pytest.approx(ref["T21_star"], rel=4e-3)  # measured 3.4e-3 (README: <= 0.33 %)
+    assert float(res.T21_star) == pytest.approx(ref["T21_star"], rel=4e-3)  # measured 3.4e-3 (docs/errata.md: 0.00335)
     assert float(res.R) == pytest.approx(1 / (2 * math.sqrt(2) * ref["v_prime"]), rel=4e-3)  # measured 1.2e-3
 
 

@@ -54,6 +54,6 @@ def test_table_marks_status_and_markdown_lists_every_row():
     assert md.count("\n") == len(rows) + 2
 
 
-def test_readme_carries_the_current_table(repo):
-    readme = (repo / "README.md").read_text()
-    assert coefficients.markdown(coefficients.table("paper")) in readme
+def test_models_page_carries_the_current_table(repo):
+    page = (repo / "docs" / "models.md").read_text()
+    assert coefficients.markdown(coefficients.table("paper")) in page

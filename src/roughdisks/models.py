@@ -42,3 +42,15 @@ def load_model(model: str) -> ModuleType:
 def ladder_errors() -> dict:
     """The committed ``generated/ladder_errors.json``: every rung's error against exact."""
     return json.loads(resources.files("roughdisks.generated").joinpath("ladder_errors.json").read_text())
+
+
+def ladder_markdown() -> str:
+    """Markdown: each rung's maximum relative error (dimensionless) against `exact` over epsilon
+    in [0, 1], per output, from the committed ``generated/ladder_errors.json`` (the rungs in the
+    order of ``roughdisks.generated.LADDER``)."""
+    rungs = ladder_errors()["rungs"]
+    outputs = ("v_prime", "w_prime", "T21_star", "T22_star", "Tr_over_Tt")
+    lines = ["| rung | " + " | ".join(outputs) + " |", "|---|" + "---|" * len(outputs)]
+    for name in importlib.import_module("roughdisks.generated").LADDER:
+        lines.append(f"| `{name}` | " + " | ".join(f"{rungs[name][k]['max']:.2g}" for k in outputs) + " |")
+    return "\n".join(lines) + "\n"
