@@ -108,7 +108,7 @@ def table(model: str = "paper") -> list[dict]:
 
 
 def markdown(rows: list[dict]) -> str:
-    """The table as Markdown (the README carries the `paper` table)."""
+    """The table as Markdown (docs/models.md carries the `paper` table)."""
     lines = [
         "| eq | coefficient | printed | derived | off (last digit) | from printed | status |",
         "|---|---|---|---|---|---|---|",
