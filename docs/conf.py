@@ -31,5 +31,16 @@ def _render_notebook(app, docname, source):
         source[0] = jupytext.writes(nb, fmt="md")
 
 
+def _list_every_page(app, docname, source):
+    """A page of docs/ that index.md does not list (one another branch added) joins the end of its
+    first table of contents, so that no page is left out of the site."""
+    if docname == "index":
+        listed = set(source[0].split())
+        extra = [p.stem for p in sorted(Path(app.srcdir).glob("*.md")) if p.stem not in listed | {"index"}]
+        end = source[0].index("\n```", source[0].index("```{toctree}") + 3) + 1
+        source[0] = source[0][:end] + "".join(name + "\n" for name in extra) + source[0][end:]
+
+
 def setup(app):
     app.connect("source-read", _render_notebook)
+    app.connect("source-read", _list_every_page)
