@@ -90,3 +90,15 @@ def test_paper_against_the_printed_formulas_from_the_report_digits():
         assert rows[label]["max_rel_diff"] == pytest.approx(err.max(), rel=1e-9), label
         assert rows[label]["epsilon"] == eps[err.argmax()], label
     assert rows["v'"]["epsilon"] == 1 and rows["Tr/Tt"]["epsilon"] == 0
+
+
+def test_evidence_quotes_the_models_coefficients_it_names():
+    """No placeholder is left unfilled, and eq 25's evidence quotes the exact model's R^2
+    coefficients as the exact model derives them (it once read 0.011145 + 0.009553 eps by hand)."""
+    from roughdisks.models import load_model
+
+    rows = {r["key"]: r for r in errata.rows()}
+    assert not any("{" in r["reason"] + r["verdict"] or "}" in r["reason"] + r["verdict"] for r in rows.values())
+    exact = load_model("exact").COEFFICIENTS
+    quoted = f"{exact['25/Dgamma2/eps0']:.6g} + {exact['25/Dgamma2/eps1']:.6g} eps"
+    assert f"exact to R^2: {quoted}" in rows["25/Dgamma2/eps0"]["reason"]

@@ -42,9 +42,26 @@ class PrintedCoefficient:
         return float(Decimal(1).scaleb(Decimal(self.printed).as_tuple().exponent)) / 2
 
 
+class _Quoted:
+    """A model's coefficient as the transcription quotes it: ``{paper}`` the row's own,
+    ``{paper[KEY]}`` another's (6 significant digits)."""
+
+    def __init__(self, values: dict[str, float], key: str):
+        self.values, self.key = values, key
+
+    def __getitem__(self, key: str) -> "_Quoted":
+        if key not in self.values:
+            raise KeyError(f"no derived coefficient {key!r}")
+        return _Quoted(self.values, key)
+
+    def __format__(self, spec: str) -> str:
+        return f"{self.values.get(self.key, 0.0):.6g}"
+
+
 def load_printed() -> list[PrintedCoefficient]:
     """The transcribed coefficients (``data/printed_coefficients.toml``), with the numbers
-    their ``reason`` and ``verdict`` quote ({paper}, {exact}, {paper_units}, {exact_units})
+    their ``reason`` and ``verdict`` quote ({paper}, {exact}, {paper[KEY]}, {exact[KEY]},
+    {paper_units}, {exact_units})
     filled in from the `paper` and `exact` models, formatted as :func:`markdown` prints them."""
     text = resources.files("roughdisks").joinpath("data/printed_coefficients.toml").read_text()
     rows = [PrintedCoefficient(**row) for row in tomllib.loads(text)["coefficient"]]
@@ -54,7 +71,7 @@ def load_printed() -> list[PrintedCoefficient]:
         if text is None:
             return None
         p, e = paper.get(row.key, 0.0), exact.get(row.key, 0.0)
-        return text.format(paper=f"{p:.6g}", exact=f"{e:.6g}",
+        return text.format(paper=_Quoted(paper, row.key), exact=_Quoted(exact, row.key),
                            paper_units=f"{units_off(row, p):.2f}", exact_units=f"{units_off(row, e):.2f}")
 
     return [replace(row, reason=filled(row, row.reason), verdict=filled(row, row.verdict)) for row in rows]
