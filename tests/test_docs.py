@@ -95,6 +95,8 @@ def test_documentation_site_builds_without_a_warning(repo, tmp_path):
     assert done.returncode == 0, done.stderr[-3000:]
     api = (tmp_path / "html" / "api.html").read_text()
     assert 'id="roughdisks.evaluate"' in api and 'id="roughdisks.scene.run"' in api
+    figures = {p.name for p in (repo / "docs").rglob("*.png") if "_build" not in p.parts}
+    assert figures <= {p.name for p in (tmp_path / "html" / "_images").iterdir()}  # every figure is shown
     notebook = (tmp_path / "html" / "notebooks" / "collision.html").read_text()
     assert "A1a–f solved into A2a–f" in notebook  # rendered from notebooks/collision.py
     assert subprocess.run(["git", "status", "--porcelain", "--ignored", "docs"], cwd=repo,
