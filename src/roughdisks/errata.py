@@ -63,7 +63,7 @@ def consequences() -> list[dict]:
 
 
 def against_printed(concentration: float = 0.5) -> list[dict]:
-    """Largest relative difference between `paper` and the report's formulas as printed
+    """Largest relative difference (dimensionless) between `paper` and the report's formulas as printed
     (``model="printed"``, eq 34's denominator corrected to 0.386), per output, over 1001 values of
     epsilon in [0, 1] at one area concentration; then w' against eq 34 with its printed 0.372."""
     import numpy as np
