@@ -11,7 +11,7 @@ arithmetic (and its misprints) from its method.
 from __future__ import annotations
 
 import tomllib
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from decimal import Decimal
 from importlib import resources
 
@@ -42,14 +42,43 @@ class PrintedCoefficient:
         return float(Decimal(1).scaleb(Decimal(self.printed).as_tuple().exponent)) / 2
 
 
+class _Quoted:
+    """A model's coefficient as the transcription quotes it: ``{paper}`` the row's own,
+    ``{paper[KEY]}`` another's (6 significant digits)."""
+
+    def __init__(self, values: dict[str, float], key: str):
+        self.values, self.key = values, key
+
+    def __getitem__(self, key: str) -> "_Quoted":
+        if key not in self.values:
+            raise KeyError(f"no derived coefficient {key!r}")
+        return _Quoted(self.values, key)
+
+    def __format__(self, spec: str) -> str:
+        return f"{self.values.get(self.key, 0.0):.6g}"
+
+
 def load_printed() -> list[PrintedCoefficient]:
-    """The transcribed coefficients (``data/printed_coefficients.toml``)."""
+    """The transcribed coefficients (``data/printed_coefficients.toml``), with the numbers
+    their ``reason`` and ``verdict`` quote ({paper}, {exact}, {paper[KEY]}, {exact[KEY]},
+    {paper_units}, {exact_units})
+    filled in from the `paper` and `exact` models, formatted as :func:`markdown` prints them."""
     text = resources.files("roughdisks").joinpath("data/printed_coefficients.toml").read_text()
-    return [PrintedCoefficient(**row) for row in tomllib.loads(text)["coefficient"]]
+    rows = [PrintedCoefficient(**row) for row in tomllib.loads(text)["coefficient"]]
+    paper, exact = load_model("paper").COEFFICIENTS, load_model("exact").COEFFICIENTS
+
+    def filled(row, text):
+        if text is None:
+            return None
+        p, e = paper.get(row.key, 0.0), exact.get(row.key, 0.0)
+        return text.format(paper=_Quoted(paper, row.key), exact=_Quoted(exact, row.key),
+                           paper_units=f"{units_off(row, p):.2f}", exact_units=f"{units_off(row, e):.2f}")
+
+    return [replace(row, reason=filled(row, row.reason), verdict=filled(row, row.verdict)) for row in rows]
 
 
 def units_off(row: PrintedCoefficient, value: float) -> float:
-    """|value - printed| in units of the last printed digit."""
+    """|value - printed| in units of the last printed digit (dimensionless)."""
     return abs(value - row.value) / (2 * row.half_unit)
 
 
@@ -96,7 +125,7 @@ def table(model: str = "paper") -> list[dict]:
 
 
 def markdown(rows: list[dict]) -> str:
-    """The table as Markdown (the README carries the `paper` table)."""
+    """The table as Markdown (docs/models.md carries the `paper` table)."""
     lines = [
         "| eq | coefficient | printed | derived | off (last digit) | from printed | status |",
         "|---|---|---|---|---|---|---|",
