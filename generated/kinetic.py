@@ -1,7 +1,7 @@
 # ---------------------------------------------------------------------------
 # GENERATED FILE -- DO NOT EDIT.  Regenerate with:  roughdisks derive
 # Model: kinetic (angle_nodes=48;name=kinetic;wedge_nodes=32)
-# SymPy 1.14.0; derivation inputs sha256: 54a43609c82829a6d1aa938f7e55d1d8ffc78447096ed7b9110afc851937bc78
+# SymPy 1.14.0; derivation inputs sha256: d36bba4186ba118bba3a257d9abfe9177f1450182aaaa4e22477025f121d513e
 # ---------------------------------------------------------------------------
 """Enskog's collision integrals of rough disks for an anisotropic Gaussian in a homogeneous flow.
 
@@ -17,7 +17,7 @@ import numpy
 MODEL = 'kinetic'
 CONFIG = {'name': 'kinetic', 'angle_nodes': '48', 'wedge_nodes': '32'}
 SYMPY_VERSION = '1.14.0'
-INPUTS_SHA256 = '54a43609c82829a6d1aa938f7e55d1d8ffc78447096ed7b9110afc851937bc78'
+INPUTS_SHA256 = 'd36bba4186ba118bba3a257d9abfe9177f1450182aaaa4e22477025f121d513e'
 MONOMIALS = ((1, 0), (1, 1), (1, 2), (2, 0), (2, 1), (3, 0))
 QUANTITIES = ('rate', 'Qxx', 'Qxy', 'Qyy', 'Pxx', 'Pxy', 'Pyx', 'Pyy', 'spin', 'torque', 'loss')
 #: trapezoidal nodes on the contact angle in [0, pi) (KineticConfig.angle_nodes)
