@@ -9,7 +9,7 @@ import numpy as np
 
 DOCS = ("README.md", "docs/model.md", "docs/validation.md", "docs/c_fortran.md", "docs/assumptions.md", "docs/kinetic.md",
         "docs/usage.md", "docs/models.md", "docs/friction.md", "docs/simulation.md", "docs/speed.md",
-        "docs/development.md", "docs/api.md", "docs/index.md", "docs/performance.md")
+        "docs/development.md", "docs/api.md", "docs/index.md", "docs/performance.md", "docs/rheology.md")
 
 
 def test_documents_name_only_files_that_exist_in_the_repository(repo):

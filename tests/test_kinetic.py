@@ -394,3 +394,27 @@ def test_derivatives_of_the_kinetic_stresses_and_dimensional_totals(kinetic_tabl
     assert s.T21_total == pytest.approx(scale * r.T21_star_total, rel=1e-15)
     assert s.T11_total == pytest.approx(scale * r.T11_star_total, rel=1e-15)
     assert roughdisks.stresses(0.5, 0.2, 917.0, 1e-3, 0.8, 0.4).T21_total is None
+
+
+def test_a_given_contact_value_enters_only_through_n_chi():
+    """g0 as a number (a measured contact value): the balances and stresses of eq 36's scaling
+    hold n and chi only as their product n chi, so (C, chi) and (C/2, 2 chi) give one state
+    (measured 1e-15 relative; tolerance 1e-11), and chi = Henderson's value is g0="henderson"."""
+    C = np.array([0.3, 0.6])
+    chi = kinetic.g0(C)
+    a = roughdisks.evaluate(0.8, C, model="kinetic", g0=1.5 * chi, mu=0.4)
+    b = roughdisks.evaluate(0.8, C / 2, model="kinetic", g0=3.0 * chi, mu=0.4)
+    for name in ("T21_star", "T22_star", "T11_star_total", "v_prime", "w_prime", "Tr_over_Tt", "collision_rate"):
+        np.testing.assert_allclose(getattr(a, name), getattr(b, name), rtol=1e-11)
+    named = kinetic.kinetic_outputs(0.8, C, 0.4, 0.0, 0.5, "henderson")
+    np.testing.assert_allclose(roughdisks.evaluate(0.8, C, model="kinetic", g0=chi, mu=0.4).T21_star,
+                               named["T21_star"], rtol=1e-12)
+    assert a.T21_star[1] > named["T21_star"][1]
+
+
+@pytest.mark.parametrize("g0, message", [(0.5, "g0 must be in [1, 1000000]"), ("carnahan", "g0 must be 'henderson'"),
+                                         (np.ones(3) * 2, "must broadcast together")])
+def test_a_bad_contact_value_is_refused_in_one_line(g0, message):
+    with pytest.raises(ValueError) as info:
+        roughdisks.evaluate(0.8, [0.3, 0.6], model="kinetic", g0=g0)
+    assert message in str(info.value) and "\n" not in str(info.value)

@@ -47,6 +47,8 @@ OUTPUTS = ("T11_star", "T21_star", "T22_star", "T11_star_total", "T21_star_total
 CONVERGED = 1e-9
 #: the largest concentration of the run-time tables (roughdisks.kinetic_table)
 C_TABLE = 0.85
+#: the largest contact value g0= takes as a number (a measured one, say)
+CHI_MAX = 1e6
 #: hexagonal close packing of disks, pi / (2 sqrt 3)
 C_CLOSE = math.pi / (2 * math.sqrt(3))
 
@@ -317,9 +319,11 @@ def solve(epsilon, C, mu, B, K, g0_kind="henderson", tol: float = 1e-13, iters: 
     return _state(z), I, nchi, norm
 
 
-def kinetic_outputs(epsilon, C, mu=math.inf, B=0.0, K=0.5, g0_kind: str = "henderson") -> dict:
-    """Every output of :class:`KineticResult` as float64 arrays of the broadcast shape."""
-    shape = np.broadcast_shapes(*(np.shape(v) for v in (epsilon, C, mu, B, K)))
+def kinetic_outputs(epsilon, C, mu=math.inf, B=0.0, K=0.5, g0_kind="henderson") -> dict:
+    """Every output of :class:`KineticResult` as float64 arrays of the broadcast shape
+    (g0_kind: a name of :data:`G0` or contact values chi, as :func:`solve`)."""
+    shape = np.broadcast_shapes(*(np.shape(v) for v in (epsilon, C, mu, B, K)),
+                                () if isinstance(g0_kind, str) else np.shape(g0_kind))
     (Mxx, Mxy, Myy, W, Omega), I, nchi, norm = solve(epsilon, C, mu, B, K, g0_kind)
     given = np.stack([np.broadcast_to(v, shape).ravel() for v in (epsilon, C, mu, B, K)])
     failed = ~(norm < CONVERGED) & ~np.isnan(given).any(axis=0)  # NaN inputs give NaN, silently
@@ -339,7 +343,7 @@ def kinetic_outputs(epsilon, C, mu=math.inf, B=0.0, K=0.5, g0_kind: str = "hende
     return {k: v.reshape(shape) for k, v in out.items()}
 
 
-def _tabled_or_solved(e, C, m, b, k, g0_kind: str) -> dict:
+def _tabled_or_solved(e, C, m, b, k, g0_kind) -> dict:
     """The outputs at the points: from the law's table (:mod:`roughdisks.kinetic_table`) where
     one law holds for every point, its table exists or the batch is large enough to build it,
     and C <= C_TABLE; solved elsewhere."""
@@ -347,7 +351,8 @@ def _tabled_or_solved(e, C, m, b, k, g0_kind: str) -> dict:
 
     law = [np.unique(a[~np.isnan(a)]) if a.size else a for a in (m, b, k)]
     tab = None
-    if all(len(v) == 1 for v in law) and not loses_no_energy_at_one(law[0][0], law[1][0]):
+    if isinstance(g0_kind, str) and all(len(v) == 1 for v in law) and not loses_no_energy_at_one(law[0][0],
+                                                                                                 law[1][0]):
         mu, B, K = (float(v[0]) for v in law)
         tab = kt.table(mu, B, K, g0_kind, make=e.size >= kt.TABLE_MIN)
     if tab is None:
@@ -371,18 +376,21 @@ def _checked(epsilon, concentration, closure, g0, mu, B, K) -> tuple:
 
     if not isinstance(closure, str) or closure not in CLOSURES:
         raise ValueError(f"closure must be {' or '.join(map(repr, CLOSURES))}; got {closure!r}")
-    if not isinstance(g0, str) or g0 not in G0:
-        raise ValueError(f"g0 must be {' or '.join(map(repr, G0))}; got {g0!r}")
+    if isinstance(g0, str) and g0 not in G0:
+        raise ValueError(f"g0 must be {' or '.join(map(repr, G0))} or a contact value in [1, {CHI_MAX:g}]; "
+                         f"got {g0!r}")
+    chi = () if isinstance(g0, str) else (_real("g0", g0, 1.0, CHI_MAX, False, False),)
     values = {"epsilon": _real("epsilon", epsilon, 0.0, 1.0, False, False),
               "concentration": _real("concentration", concentration, 0.0, C_CLOSE, True, True),
               "mu": _real("mu", mu, 0.0, math.inf, False, False, allow_inf=True),
               "B": _real("B", B, -1.0, 1.0, False, False), "K": _real("K", K, 0.0, 1.0, True, False)}
     try:
-        arrays = np.broadcast_arrays(*(np.asarray(v, dtype=float) for v in values.values()))
+        arrays = np.broadcast_arrays(*(np.asarray(v, dtype=float) for v in (*values.values(), *chi)))
     except ValueError:
-        raise ValueError("epsilon, concentration, mu, B and K must broadcast together; got shapes "
-                         + ", ".join(f"{k} {np.shape(v)}" for k, v in values.items())) from None
-    e, C, m, b, k = arrays
+        raise ValueError("epsilon, concentration, mu, B, K (and a g0 contact value) must broadcast together; got "
+                         "shapes " + ", ".join(f"{k} {np.shape(v)}" for k, v in values.items())
+                         + (f", g0 {np.shape(chi[0])}" if chi else "")) from None
+    e, C, m, b, k = arrays[:5]
     lossless = (e == 1) & loses_no_energy_at_one(m, b)
     if lossless.any():
         idx = tuple(int(i) for i in np.argwhere(lossless)[0]) if lossless.ndim else ()
@@ -391,7 +399,7 @@ def _checked(epsilon, concentration, closure, g0, mu, B, K) -> tuple:
     return e, C, m, b, k
 
 
-def evaluate(epsilon, concentration, *, closure: str = "gaussian", g0: str = "henderson", mu=math.inf, B=0.0,
+def evaluate(epsilon, concentration, *, closure: str = "gaussian", g0="henderson", mu=math.inf, B=0.0,
              K=0.5) -> KineticResult:
     """The kinetic model at restitution ``epsilon`` and area concentration (roughdisks.evaluate
     with model="kinetic"; the same input rules).
@@ -400,11 +408,14 @@ def evaluate(epsilon, concentration, *, closure: str = "gaussian", g0: str = "he
     mu in [0, inf], B in [-1, 1], K in (0, 1] (Walton's law, as model="exact"); epsilon = 1
     with a contact that loses no energy (mu = 0, B = 1, or B = -1 with mu = inf) has no
     steady state and is refused.  closure: "gaussian" (the anisotropic Gaussian).
-    g0: "henderson" or "shy" (:func:`g0`).  Arrays broadcast like a numpy ufunc.
+    g0: "henderson" or "shy" (:func:`g0`), or the contact value chi itself, a number or an
+    array in [1, CHI_MAX] broadcasting with the rest -- for example the pair distribution at
+    contact measured in a simulation of the flow (no table then: each point is solved).
+    Arrays broadcast like a numpy ufunc.
     """
     if (type(epsilon) is float and type(concentration) is float and type(mu) is float and type(B) is float
-            and type(K) is float and closure == "gaussian" and 0 <= epsilon <= 1 and 0 < concentration <= C_TABLE
-            and 0 <= mu and -1 <= B <= 1 and 0 < K <= 1):  # one point, in range: a table if the law has one
+            and type(K) is float and closure == "gaussian" and isinstance(g0, str) and 0 <= epsilon <= 1
+            and 0 < concentration <= C_TABLE and 0 <= mu and -1 <= B <= 1 and 0 < K <= 1):  # one point, in range: a table if the law has one
         from . import kinetic_table as kt
 
         tab = None if loses_no_energy_at_one(mu, B) else kt.table(mu, B, K, g0, make=False)
@@ -412,6 +423,8 @@ def evaluate(epsilon, concentration, *, closure: str = "gaussian", g0: str = "he
             out = tab.values(epsilon, concentration)
             return KineticResult(**{name: np.float64(out.get(name, math.nan)) for name in OUTPUTS})
     e, C, m, b, k = _checked(epsilon, concentration, closure, g0, mu, B, K)
+    if not isinstance(g0, str):
+        g0 = np.broadcast_to(np.asarray(g0, dtype=float), e.shape)
     with np.errstate(invalid="ignore", divide="ignore", over="ignore"):
         out = _tabled_or_solved(e, C, m, b, k, g0)
     shape = e.shape
@@ -432,6 +445,9 @@ def derivatives(epsilon, concentration, *, mu=math.inf, B=0.0, K=0.5, g0: str = 
     DIFFERENCE_STEP.  mu, B, K must be one law (numbers)."""
     from . import kinetic_table as kt
 
+    if not isinstance(g0, str):
+        raise ValueError(f"g0 must be {' or '.join(map(repr, G0))} for the kinetic model's derivatives (a given "
+                         "contact value has no dependence on C to differentiate)")
     for name, value in (("mu", mu), ("B", B), ("K", K)):
         if np.ndim(value):
             raise ValueError(f"{name} must be one number for the kinetic model's derivatives; got shape "
