@@ -418,3 +418,8 @@ def test_a_bad_contact_value_is_refused_in_one_line(g0, message):
     with pytest.raises(ValueError) as info:
         roughdisks.evaluate(0.8, [0.3, 0.6], model="kinetic", g0=g0)
     assert message in str(info.value) and "\n" not in str(info.value)
+
+
+def test_the_outputs_are_the_result_s_fields_in_order():
+    """KineticResult is built positionally from OUTPUTS on the scalar path."""
+    assert kinetic.OUTPUTS == tuple(kinetic.KineticResult.__dataclass_fields__)

@@ -20,7 +20,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from . import friction
+from . import friction, kinetic
 from .models import load_model
 
 #: densest area concentration of the report (hexagonal packing, rounded as printed)
@@ -481,8 +481,6 @@ def evaluate(epsilon, concentration, *, model: str = "paper", Co: float = CO_DEF
 def _kinetic(epsilon, concentration, *, Co, outputs, backend, closure, g0, mu, B, K, out=None, **choices):
     """evaluate(model="kinetic"): the report framework's choices are refused, not ignored;
     ``out`` is filled from the computed outputs (np.copyto; the solver allocates its own)."""
-    from . import kinetic
-
     for name, value in choices.items():
         if value is not None:
             raise ValueError(f"{name}={value!r} is a closure choice of the report's framework; model 'kinetic' "
@@ -490,7 +488,7 @@ def _kinetic(epsilon, concentration, *, Co, outputs, backend, closure, g0, mu, B
     if Co != CO_DEFAULT or outputs is not None or backend != "numpy":
         raise ValueError("model 'kinetic' takes no Co, outputs or backend (its concentration range is "
                          f"(0, {format_bound(CO_MAX)}), every output is computed, numpy only)")
-    fields = tuple(kinetic.KineticResult.__dataclass_fields__)
+    fields = kinetic.OUTPUTS
     given = None if out is None else _kinetic_out(out, fields, fields, epsilon, concentration, closure=closure,
                                                   g0=g0, mu=mu, B=B, K=K)
     res = kinetic.evaluate(epsilon, concentration, closure=closure, g0=g0, mu=mu, B=B, K=K)

@@ -343,6 +343,14 @@ def kinetic_outputs(epsilon, C, mu=math.inf, B=0.0, K=0.5, g0_kind="henderson") 
     return {k: v.reshape(shape) for k, v in out.items()}
 
 
+@lru_cache(maxsize=1)
+def _table_module():
+    """roughdisks.kinetic_table (imported at the first call: it imports this module)."""
+    from . import kinetic_table
+
+    return kinetic_table
+
+
 def _tabled_or_solved(e, C, m, b, k, g0_kind) -> dict:
     """The outputs at the points: from the law's table (:mod:`roughdisks.kinetic_table`) where
     one law holds for every point, its table exists or the batch is large enough to build it,
@@ -416,12 +424,11 @@ def evaluate(epsilon, concentration, *, closure: str = "gaussian", g0="henderson
     if (type(epsilon) is float and type(concentration) is float and type(mu) is float and type(B) is float
             and type(K) is float and closure == "gaussian" and isinstance(g0, str) and 0 <= epsilon <= 1
             and 0 < concentration <= C_TABLE and 0 <= mu and -1 <= B <= 1 and 0 < K <= 1):  # one point, in range: a table if the law has one
-        from . import kinetic_table as kt
-
-        tab = None if loses_no_energy_at_one(mu, B) else kt.table(mu, B, K, g0, make=False)
+        lossless = mu == 0 or B == 1 or (B == -1 and mu == math.inf)  # loses_no_energy_at_one, for floats
+        tab = None if lossless else _table_module().table(mu, B, K, g0, make=False)
         if tab is not None:
             out = tab.values(epsilon, concentration)
-            return KineticResult(**{name: np.float64(out.get(name, math.nan)) for name in OUTPUTS})
+            return KineticResult(*(np.float64(out.get(name, math.nan)) for name in OUTPUTS))
     e, C, m, b, k = _checked(epsilon, concentration, closure, g0, mu, B, K)
     if not isinstance(g0, str):
         g0 = np.broadcast_to(np.asarray(g0, dtype=float), e.shape)
