@@ -26,8 +26,8 @@ def test_documents_name_only_files_that_exist_in_the_repository(repo):
 
 
 def test_outputs_of_the_readme_commands_are_ignored_by_git(repo):
-    for path in ("roughdisks-scene/results.csv", "report/report.md", "ice-floes-output/results.csv",
-                 "scenes/report-method-output/results.csv"):
+    for path in ("roughdisks-scene/results.csv", "report/report.md", "roughdisks-ice_floes/results.csv",
+                 "roughdisks-report_method/results.csv"):
         done = subprocess.run(["git", "check-ignore", "-q", path], cwd=repo)
         assert done.returncode == 0, path
 
@@ -45,7 +45,9 @@ def test_main_job_figure_has_a_difference_panel_when_models_are_compared(tmp_pat
     run(replace(sc, models=("paper",), out_dir=tmp_path / "one"), progress_bar=False, echo=lambda *a: None)
     w2, h2 = _png_size(tmp_path / "both" / "stresses.png")
     w1, h1 = _png_size(tmp_path / "one" / "stresses.png")
-    assert w1 == w2 and h2 > 1.5 * h1  # a second panel: paper against exact (and the simulation points)
+    # panels: the stresses, paper against exact (%), kinetic and LAMMPS over exact; with paper
+    # alone no difference panel (LAMMPS over paper remains)
+    assert w1 == w2 and h2 > 1.2 * h1
 
 
 def test_readme_quotes_paper_against_printed_eq34_both_ways(repo):

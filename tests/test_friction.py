@@ -243,7 +243,8 @@ def test_a_scene_runs_every_contact_combination(tmp_path):
         rows = list(csv.DictReader(fh))
     assert len(rows) == 4 * 2 * 2
     for r in rows[::3]:
-        mu, B = (float(x.split("=")[1]) for x in r["model"].strip("exact()").split(",")[:2])
+        assert r["model"] == "exact"
+        mu, B = float(r["mu"]), float(r["B"])
         ref = roughdisks.evaluate(float(r["epsilon"]), float(r["concentration"]), model="exact", mu=mu, B=B)
         # measured 0 (root iterations may differ)
         assert float(r["T21_star"]) == pytest.approx(float(ref.T21_star), rel=1e-12)
@@ -535,7 +536,7 @@ def test_scene_closure_choices(tmp_path):
     run(kinetic, progress_bar=False, echo=lambda *a: None)  # the Maxwellian at finite mu, through a scene
     with open(kinetic.out_dir / "results.csv", encoding="utf-8") as fh:
         row = next(csv.DictReader(fh))
-    assert row["model"] == "exact_flux_maxwellian(mu=0.1,B=0,K=0.5)"
+    assert (row["model"], row["mu"], row["B"], row["K"]) == ("exact_flux_maxwellian", "0.1", "0.0", "0.5")
     ref = roughdisks.evaluate(float(row["epsilon"]), float(row["concentration"]), model="exact_flux_maxwellian", mu=0.1)
     assert float(row["T21_star"]) == pytest.approx(float(ref.T21_star), rel=1e-12)  # measured 0
     with pytest.raises(SceneError, match="scene.spins: expected one of 'mean', 'fluctuating'"):

@@ -371,7 +371,8 @@ def test_a_model_named_twice_runs_once(tmp_path):
     sc = replace(parse_scene({**BASE, "scene": {"outputs": ["T21_star"], "models": ["paper", "paper"]}}, "t"),
                  out_dir=tmp_path / "o")
     run(sc, progress_bar=False, echo=lambda *a: None)
-    assert len((tmp_path / "o" / "results.csv").read_text().splitlines()) == 1 + 2
+    rows = (tmp_path / "o" / "results.csv").read_text().splitlines()[1:]
+    assert [r.split(",")[0] for r in rows if not r.startswith("LAMMPS,")] == ["paper"] * 2
 
 
 def test_non_utf8_scene_names_the_file(tmp_path):

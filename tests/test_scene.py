@@ -61,7 +61,9 @@ def test_scene_values_match_the_public_api(tmp_path, cold_cache):
     doc = json.loads((tmp_path / "out" / "results.json").read_text())
     assert doc["models"]["paper"]["values"]["T21_star"][0] == list(ref.T21_star)
     rows = (tmp_path / "out" / "results.csv").read_text().splitlines()
-    assert rows[0] == "model,epsilon,concentration,T21_star,T22_star,w_prime" and len(rows) == 6
+    assert rows[0] == "model,epsilon,concentration,T21_star,T22_star,w_prime,T21_star_err,T22_star_err"
+    assert len(rows) == 1 + 5 + 5  # the model's rows, then the LAMMPS points the figure draws (eps 0.8, C 0.2-0.6)
+    assert rows[1].startswith("paper,0.8,0.2,") and rows[2].startswith("paper,0.8,0.3,") and rows[-1].startswith("LAMMPS,")
 
 
 def test_dimensional_outputs_are_scaled_stresses(tmp_path):
@@ -172,7 +174,8 @@ def test_cli_scene_error_is_one_line(tmp_path):
 def test_example_scenes_parse(repo):
     for path in sorted((repo / "scenes").glob("*.toml")):
         sc = load_scene(path)
-        assert isinstance(sc, Scene) and sc.out_dir.parent == Path(path).parent
+        # output goes to the current folder, never beside the scene file
+        assert isinstance(sc, Scene) and sc.out_dir == Path(f"roughdisks-{path.stem}")
 
 
 def test_dask_grid_too_large_for_memory_is_written_band_by_band(tmp_path, monkeypatch):
@@ -226,3 +229,156 @@ def test_the_memory_estimate_counts_results_json():
         parse_scene(data, "test.toml")
     data["output"]["formats"] = ["csv", "png"]
     assert parse_scene(data, "test.toml").epsilon.size == 1200
+
+
+# --------------------------------------------------------------------------- the figure and its data
+
+def _default_run(tmp_path):
+    sc = replace(load_scene(None), out_dir=tmp_path / "out")
+    return sc, run(sc, progress_bar=False, echo=lambda *a: None)
+
+
+def _dataset_at(eps):
+    """The committed LAMMPS rows at mu = inf (the dataset's 1e6), read independently of the code."""
+    import csv as csv_module
+    from importlib import resources
+
+    text = resources.files("roughdisks").joinpath("data/dem.csv").read_text()
+    return [r for r in csv_module.DictReader(text.splitlines()) if float(r["mu"]) >= 1e6 and float(r["epsilon"]) == eps]
+
+
+def test_the_simulation_points_drawn_are_in_the_csv_and_json(tmp_path):
+    """The PNG drew the LAMMPS points; results.csv and results.json did not hold them."""
+    import csv as csv_module
+
+    sc, _ = _default_run(tmp_path)
+    expected = {(float(r["concentration"]), float(r["T21_star"]), float(r["T22_star_err"])) for r in _dataset_at(0.8)}
+    with open(sc.out_dir / "results.csv", encoding="utf-8") as fh:
+        rows = [r for r in csv_module.DictReader(fh) if r["model"] == "LAMMPS"]
+    assert {(float(r["concentration"]), float(r["T21_star"]), float(r["T22_star_err"])) for r in rows} == expected
+    assert len(expected) == 8
+    doc = json.loads((sc.out_dir / "results.json").read_text())
+    points = doc["simulation"]["points"]
+    assert {(p["concentration"], p["T21_star"], p["T22_star_err"]) for p in points} == expected
+    assert [p["rapid_flow"] for p in sorted(points, key=lambda p: p["concentration"])] == [True] * 7 + [False]
+
+
+def test_grid_values_print_as_the_user_wrote_them(tmp_path):
+    """A range's values are the decimals it names: 0.29, not linspace's 0.29000000000000004,
+    in results.csv, results.json and the terminal table."""
+    data = {"scene": {"outputs": ["T21_star"], "model": "paper"}, "material": {"epsilon": 0.8},
+            "flow": {"concentration": {"start": 0.12, "stop": 0.8, "count": 5}}, "output": {"formats": ["csv", "json"]}}
+    sc = parse_scene(data, "t", base=tmp_path)
+    assert list(np.linspace(0.12, 0.8, 5)) != [0.12, 0.29, 0.46, 0.63, 0.8]  # what linspace gives
+    printed = []
+    run(sc, progress_bar=False, echo=printed.append)
+    assert json.loads((sc.out_dir / "results.json").read_text())["concentration"] == [0.12, 0.29, 0.46, 0.63, 0.8]
+    column = [line.split(",")[2] for line in (sc.out_dir / "results.csv").read_text().splitlines()[1:6]]
+    assert column == ["0.12", "0.29", "0.46", "0.63", "0.8"]
+    assert "0000000" not in "\n".join(printed)
+    # every value is within 4 ulps of linspace's (only the rounding differs)
+    grid = np.linspace(0.05, 0.9, 1001)
+    assert np.all(np.abs(sc.concentration - np.linspace(0.12, 0.8, 5)) <= 4 * np.spacing(0.8))
+    from roughdisks.scene import decimal_grid
+
+    assert np.all(np.abs(decimal_grid(0.05, 0.9, 1001) - grid) <= 4 * np.spacing(grid))
+
+
+def _drawn(fig):
+    """The figure drawn (Agg), and every plotted data point in display coordinates."""
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+
+    FigureCanvasAgg(fig).draw()
+    points = []
+    for ax in fig.axes:
+        for line in ax.get_lines():
+            xy = np.column_stack(line.get_data()).astype(float)
+            xy = xy[np.all(np.isfinite(xy), axis=1)]
+            if xy.size:
+                points.append(line.get_transform().transform(xy))
+        for coll in ax.collections:  # error bars
+            for path in coll.get_paths():
+                points.append(coll.get_transform().transform(path.vertices))
+    return np.concatenate(points)
+
+
+def test_main_figure_legends_hide_no_points_and_labels_are_readable(tmp_path):
+    """The old figure: the legends covered 3 of 16 ratio points and the C = 0.8 points; a %
+    axis shared a panel with a log ratio axis labelled at 10 and 100 only; the unmelted
+    C = 0.8 points (69-81 x) set both log scales; labels were code names (T21_star) and
+    every legend entry repeated eps = 0.8."""
+    from roughdisks import figure
+
+    sc, done = _default_run(tmp_path)
+    results = done["results"]
+    sim = figure.simulation_points(sc, results)
+    fig = figure.build(sc, results, sim)
+    points = _drawn(fig)
+    renderer = fig.canvas.get_renderer()
+    legends = [ax.get_legend() for ax in fig.axes if ax.get_legend() is not None]
+    assert len(legends) == 3
+    for legend in legends:
+        box = legend.get_window_extent(renderer)
+        inside = (points[:, 0] >= box.x0) & (points[:, 0] <= box.x1) & (points[:, 1] >= box.y0) & (points[:, 1] <= box.y1)
+        assert not inside.any(), points[inside]
+        for ax in fig.axes:  # and outside every panel
+            assert not box.overlaps(ax.get_window_extent(renderer))
+        texts = [t.get_text() for t in legend.get_texts()]
+        assert not any("_star" in t or "ε" in t for t in texts), texts
+    assert legends[0].get_title().get_text() == "ε = 0.8"
+    # no twin axes: one y scale per panel; y labels never reach into another panel
+    value, difference, ratio = fig.axes
+    assert [ax.get_yscale() for ax in fig.axes] == ["log", "linear", "log"]
+    labels = [ax.yaxis.label.get_window_extent(renderer) for ax in fig.axes]
+    for i, ax in enumerate(fig.axes):
+        own = ax.get_window_extent(renderer)
+        assert own.y0 - 1 <= labels[i].y0 and labels[i].y1 <= own.y1 + 1
+    assert "T21*" in value.get_ylabel() and "_star" not in value.get_ylabel()
+    # the ratio axis reads 1x, 1.5x, 2x, 3x, 5x ...: at least four labelled ticks in its range
+    lo, hi = ratio.get_ylim()
+    ticks = [t for t in ratio.get_yticks() if lo <= t <= hi]
+    shown = [t.get_text() for t in ratio.get_yticklabels() if lo <= float(t.get_position()[1]) <= hi]
+    assert {1, 1.5, 2, 3, 5} <= set(ticks) and len(shown) >= 4 and all(t.endswith("×") for t in shown), shown
+    # the C = 0.8 points (not rapid flow) are off both scales, their values written beside the edge
+    ratios = {round(p["ratio"][o], 1) for p in sim if not p["rapid_flow"] for o in ("T21_star", "T22_star")}
+    rows = {float(r["concentration"]): r for r in _dataset_at(0.8)}
+    assert hi < min(ratios) and value.get_ylim()[1] < float(rows[0.8]["T21_star"])
+    assert value.get_ylim()[1] > float(rows[0.7]["T22_star"])  # the rapid-flow points stay on the scale
+    notes = " ".join(t.get_text() for ax in fig.axes for t in ax.texts)
+    assert "T21* 199" in notes and "T22* 539" in notes and "T21* 69.1×" in notes and "T22* 81.4×" in notes
+
+
+def test_mu_list_scene_has_mu_columns_an_aligned_table_and_every_output_drawn(tmp_path):
+    """mu was inside the model string (exact(mu=0.1,B=0,K=0.5)); the terminal table's columns
+    slid; w_prime and Tr_over_Tt were not drawn; the difference panel's label overlapped the
+    panel above."""
+    from roughdisks import figure
+
+    data = {"scene": {"name": "friction list", "outputs": ["T21_star", "w_prime", "Tr_over_Tt"], "model": "exact"},
+            "material": {"epsilon": 0.8, "mu": [0.1, float("inf")]}, "flow": {"concentration": [0.3, 0.5]}}
+    sc = parse_scene(data, "t", base=tmp_path)
+    printed = []
+    done = run(sc, progress_bar=False, echo=printed.append)
+    lines = (sc.out_dir / "results.csv").read_text().splitlines()
+    assert lines[0] == "model,mu,B,K,epsilon,concentration,T21_star,w_prime,Tr_over_Tt,T21_star_err"
+    assert lines[1].startswith("exact,0.1,0.0,0.5,0.8,0.3,") and lines[3].startswith("exact,inf,0.0,0.5,0.8,0.3,")
+    # LAMMPS at eps = 0.8, C in [0.3, 0.5]: mu = 0.1 at 0.3 and 0.5, mu = inf (1e6) at 0.3, 0.4, 0.5
+    lammps = sorted(line.split(",")[1] for line in lines if line.startswith("LAMMPS"))
+    assert lammps == ["0.1", "0.1", "inf", "inf", "inf"]
+    doc = json.loads((sc.out_dir / "results.json").read_text())
+    assert [m["contact"]["mu"] for m in doc["models"].values()] == [0.1, "inf"]  # JSON: infinity is "inf"
+    table = [line for line in "\n".join(printed).splitlines() if line.startswith(("model ", "exact ")) and ": " not in line]
+    assert len(table) == 3
+    for column in ("epsilon", "w_prime @ C=0.5"):  # right-aligned columns end at the header's end
+        end = table[0].index(column) + len(column)
+        assert all(len(row) >= end and row[end:end + 1] in ("", " ") and row[end - 1] != " " for row in table)
+    fig = figure.build(sc, done["results"], figure.simulation_points(sc, done["results"]))
+    _drawn(fig)
+    renderer = fig.canvas.get_renderer()
+    ylabels = [ax.get_ylabel() for ax in fig.axes]
+    assert any(lb.startswith("w′") for lb in ylabels) and any(lb.startswith("Tr/Tt") for lb in ylabels), ylabels
+    for ax in fig.axes:
+        box, own = ax.yaxis.label.get_window_extent(renderer), ax.get_window_extent(renderer)
+        assert own.y0 - 1 <= box.y0 and box.y1 <= own.y1 + 1, ax.get_ylabel()
+    names = [t.get_text() for t in fig.axes[0].get_legend().get_texts()]
+    assert names[:2] == ["μ = 0.1", "μ = ∞"]

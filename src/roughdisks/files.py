@@ -60,6 +60,15 @@ def json_text(doc, **kwargs) -> str:
     return json.dumps(_finite_or_null(doc), allow_nan=False, **kwargs)
 
 
+def json_input(x):
+    """An input value (a friction coefficient, ...) for JSON: infinity as the string "inf"
+    (strict JSON has no infinity; Python's float() reads "inf" back), finite numbers as
+    they are.  Outputs that are NaN or infinite are null (:func:`json_text`)."""
+    if isinstance(x, float) and math.isinf(x):
+        return "inf" if x > 0 else "-inf"
+    return x
+
+
 def _finite_or_null(x):
     if isinstance(x, float):
         return x if math.isfinite(x) else None

@@ -24,7 +24,7 @@ A scene is a TOML file::
     Co = 0.906                     # optional
 
     [output]
-    dir = "scene-output"           # relative to the scene file (the built-in scene: to the current folder)
+    dir = "scene-output"           # relative to the current folder; default ./roughdisks-<file name>/
     formats = ["csv", "json", "png"]
     chunks = 1000000               # optional: evaluate the grid chunked with dask
 
@@ -34,7 +34,10 @@ cheapest rung whose committed error is within ``accuracy`` over the scene's
 epsilon range, evaluates the epsilon x C grid, and writes the files all at
 once (into a temporary folder, then renamed), or nothing.  With ``chunks``
 the CSV is written one band of epsilon rows at a time, and grids over 10^5
-points keep their values out of the JSON and skip the plot.  The generated
+points keep their values out of the JSON and skip the plot (drawn by
+:mod:`roughdisks.figure`, with the committed LAMMPS points, which the CSV and JSON
+then hold too).  output.dir is relative to the current folder; without one,
+./roughdisks-<scene file name>/.  The generated
 functions use only numpy ufuncs and arithmetic, which dask (and CuPy, through
 the same ufunc protocol; not tested here, no GPU) dispatch to themselves.
 """
@@ -52,7 +55,7 @@ from pathlib import Path
 import numpy as np
 
 from .api import CHOICES, CO_DEFAULT, CO_MAX, format_bound
-from .files import OutputFolder, check_folder, json_text, write_file
+from .files import OutputFolder, check_folder, json_input, json_text, write_file
 from .kinetic import OUTPUTS as KINETIC_OUTPUTS
 
 DIMENSIONLESS = ("v_prime", "w_prime", "R", "T21_star", "T22_star", "Tr_over_Tt")
@@ -148,7 +151,7 @@ def _values(where, key, value, lo, hi, lo_open, hi_open) -> np.ndarray:
         count = value["count"]
         if isinstance(count, bool) or not isinstance(count, int) or not 1 <= count <= MAX_COUNT:
             raise _fail(where, f"{key}.count", f"an integer in [1, {MAX_COUNT:.0e}]", count)
-        return np.linspace(start, stop, count)
+        return decimal_grid(start, stop, count)
     if isinstance(value, list):
         if not value:
             raise _fail(where, key, expected + " (the list is empty)", value)
@@ -158,8 +161,25 @@ def _values(where, key, value, lo, hi, lo_open, hi_open) -> np.ndarray:
     raise _fail(where, key, expected, value)
 
 
-def parse_scene(data: dict, where: str = "scene", base: Path | None = None) -> Scene:
-    """Validate a scene's TOML data; every error names the key and what was expected."""
+def decimal_grid(start: float, stop: float, count: int) -> np.ndarray:
+    """np.linspace(start, stop, count), each value replaced by the float nearest its decimal
+    value start + i (stop - start) / (count - 1) at 12 significant digits when that is within
+    4 ulps of it: 0.29, not linspace's 0.29000000000000004, is evaluated and written (the
+    point the user named; at most 4 ulps from linspace's)."""
+    grid = np.linspace(start, stop, count)
+    scale = max(abs(start), abs(stop))
+    if scale == 0 or not math.isfinite(scale):
+        return grid
+    digits = 11 - math.floor(math.log10(scale))
+    with np.errstate(over="ignore", invalid="ignore"):
+        snapped = np.round(grid, digits)
+    return np.where(np.abs(snapped - grid) <= 4 * np.spacing(grid), snapped, grid)
+
+
+def parse_scene(data: dict, where: str = "scene", base: Path | None = None,
+                default_dir: str = "roughdisks-scene") -> Scene:
+    """Validate a scene's TOML data; every error names the key and what was expected.
+    output.dir (default ``default_dir``) is relative to ``base`` (default: the current folder)."""
     from .models import all_models
 
     for table, value in data.items():
@@ -246,7 +266,7 @@ def parse_scene(data: dict, where: str = "scene", base: Path | None = None) -> S
         elif needs_dims:
             raise _fail(where, f"{table}.{key}", "a positive number (the outputs T21, T22 need it)", "missing")
 
-    out_dir = out.get("dir", "roughdisks-scene")
+    out_dir = out.get("dir", default_dir)
     if not isinstance(out_dir, str) or not out_dir:
         raise _fail(where, "output.dir", "a folder name", out_dir)
     chunks = out.get("chunks")
@@ -305,16 +325,25 @@ def _contact(where, mat, models, chunks, choices, points: int, per_point: int) -
 
 
 def contact_label(mu: float, B: float, K: float, model: str = "exact", choices: dict | None = None) -> str:
-    """The model column of a run-time combination: exact(mu=..,B=..,K=..[,choices])."""
+    """A run-time combination's key in results.json: exact(mu=..,B=..,K=..[,choices])."""
     extra = "".join(f",{k}={v}" for k, v in (choices or {}).items())
     return f"{model}(mu={mu:g},B={B:g},K={K:g}{extra})"
 
 
+def with_choices(model: str, choices: dict) -> str:
+    """results.csv's model column: the model, and closure choices other than the report's:
+    exact(weighting=flux,distribution=maxwellian)."""
+    return f"{model}({','.join(f'{k}={v}' for k, v in choices.items())})" if choices else model
+
+
 def load_scene(path: str | Path | None = None) -> Scene:
-    """Read a scene file; None is the built-in default (its output goes to the current folder)."""
+    """Read a scene file; None is the built-in default.  Output goes to output.dir, relative
+    to the current folder; without one to ./roughdisks-<file name without .toml>/ (the
+    built-in scene: ./roughdisks-scene/)."""
+    default_dir = "roughdisks-scene"
     if path is None:
         text = resources.files("roughdisks").joinpath("data/default_scene.toml").read_text()
-        where, base = "built-in scene", None
+        where = "built-in scene"
     else:
         path = Path(path)
         try:
@@ -323,12 +352,12 @@ def load_scene(path: str | Path | None = None) -> Scene:
             raise SceneError(f"{path}: cannot read the scene file ({exc.strerror})") from None
         except UnicodeDecodeError as exc:
             raise SceneError(f"{path}: not UTF-8 text (byte {exc.start}: {exc.reason})") from None
-        where, base = str(path), path.parent
+        where, default_dir = str(path), f"roughdisks-{path.stem}"
     try:
         data = tomllib.loads(text)
     except tomllib.TOMLDecodeError as exc:
         raise SceneError(f"{where}: not valid TOML ({exc})") from None
-    return parse_scene(data, where, base)
+    return parse_scene(data, where, default_dir=default_dir)
 
 
 # --------------------------------------------------------------------------- model choice
@@ -418,19 +447,31 @@ def scene_outputs(scene: Scene, raw: dict, E, C) -> dict:
     return out
 
 
-def _write_csv(path: Path, models_results, progress_bar: bool):
+def _write_csv(path: Path, models_results, progress_bar: bool, simulation=()):
+    """results.csv: a row per (model, [mu, B, K,] epsilon, C), then the simulation points drawn
+    in the figure (model LAMMPS, with the outputs' standard errors in <output>_err columns)."""
     from tqdm import tqdm
 
+    first = models_results[0][1]
+    outs = first["outputs"]
+    contact = "contact" in first
+    errs = [o for o in outs if any(o in p for p in simulation)]
     with open(path, "w", newline="", encoding="utf-8") as fh:
         w = csv.writer(fh)
-        first = models_results[0][1]
-        w.writerow(["model", "epsilon", "concentration", *first["outputs"]])
-        for model, res in models_results:
-            for block in tqdm(res["blocks"](), desc=f"evaluating and writing {model}", unit="band",
+        w.writerow(["model", *(("mu", "B", "K") if contact else ()), "epsilon", "concentration", *outs,
+                    *(f"{o}_err" for o in errs)])
+        for _label, res in models_results:
+            law = [repr(float(x)) for x in res["contact"]] if contact else []
+            for block in tqdm(res["blocks"](), desc=f"evaluating and writing {_label}", unit="band",
                               delay=1.0, disable=not progress_bar, leave=False):
                 E, C, vals = block
-                for row in zip(E.ravel(), C.ravel(), *(vals[o].ravel() for o in res["outputs"])):
-                    w.writerow([model, *(repr(float(x)) for x in row)])
+                for row in zip(E.ravel(), C.ravel(), *(vals[o].ravel() for o in outs)):
+                    w.writerow([res["name"], *law, *(repr(float(x)) for x in row), *([""] * len(errs))])
+        by_label = dict(models_results)
+        for p in simulation:
+            law = [repr(float(x)) for x in by_label[p["law"]]["contact"]] if contact else []
+            w.writerow(["LAMMPS", *law, repr(p["epsilon"]), repr(p["concentration"]),
+                        *(repr(p[o]) if o in p else "" for o in outs), *(repr(p[f"{o}_err"]) for o in errs)])
 
 
 def shown_epsilons(scene: Scene) -> np.ndarray:
@@ -444,115 +485,27 @@ def _shown_note(scene: Scene) -> str:
     return "" if k == n else f"{k} of {n} epsilon values shown, evenly spread; all are in results.csv"
 
 
-def _plot(path: Path, scene: Scene, models_results):
-    """The stresses against C (log scale), and with two or more models a panel
-    of each model's relative difference from the reference (exact if present)."""
-    from matplotlib.figure import Figure
-
-    stresses = [o for o in scene.outputs if o in ("T21", "T22", "T21_star", "T22_star")] or [scene.outputs[0]]
-    names = [m for m, _ in models_results]
-    reference = "exact" if "exact" in names else names[-1]
-    compare = len(names) > 1
-    fig = Figure(figsize=(7, 7.5 if compare else 4.5))
-    axes = fig.subplots(2, 1, sharex=True, height_ratios=(2, 1)) if compare else [fig.subplots()]
-    ax = axes[0]
-    shown = shown_epsilons(scene)
-    styles = ["-", "--", ":", "-."]
-    by_model = dict(models_results)
-    for (model, res), ls in zip(models_results, styles * 4):
-        for o in stresses:
-            for i in shown:
-                ax.plot(scene.concentration, res["values"][o][i], ls, label=f"{o} ε={scene.epsilon[i]:g} ({model})")
-                if compare and model != reference and model != "kinetic":
-                    ref = by_model[reference]["values"][o][i]
-                    axes[1].plot(scene.concentration, 100 * (res["values"][o][i] / ref - 1), ls,
-                                 label=f"{o} ε={scene.epsilon[i]:g}: {model} / {reference} − 1")
-    from .models import available_models
-
-    # LAMMPS over theory only against a generated model (the dataset's points here are mu = inf)
-    twin = _simulation_points(scene, stresses, axes, reference if compare and reference in available_models() else None)
-    if compare and "kinetic" in by_model and reference != "kinetic":
-        if twin is None:
-            twin = axes[1].twinx()
-            twin.set_yscale("log")
-        for o in stresses:
-            for i in shown:
-                twin.plot(scene.concentration, by_model["kinetic"]["values"][o][i] / by_model[reference]["values"][o][i],
-                          color="tab:red", lw=1, ls="-" if o == "T21_star" else "--",
-                          label=f"{o} ε={scene.epsilon[i]:g}: kinetic / {reference}")
-        twin.set_ylabel(f"LAMMPS, kinetic / {reference} (log scale)")
-        twin.legend(fontsize=7, loc="lower right")
-    unit = UNITS.get(stresses[0], "units of ρs d C D² γ²" if stresses[0].endswith("_star") else "dimensionless")
-    ax.set_ylabel(f"{', '.join(stresses)} [{unit}]")
-    ax.set_yscale("log")
-    ax.set_title(scene.name, parse_math=False)  # a scene name is text, never mathtext
-    ax.grid(True, which="both", alpha=0.3)
-    ax.legend(fontsize=7)
-    note = _shown_note(scene)
-    if note:
-        ax.text(0.01, 0.01, note, transform=ax.transAxes, fontsize=7, parse_math=False)
-    if compare:
-        axes[1].set_ylabel(f"difference from {reference} [%]")
-        axes[1].axhline(0.0, color="k", lw=0.6)
-        axes[1].grid(True, alpha=0.3)
-        axes[1].legend(fontsize=7)
-    axes[-1].set_xlabel("area concentration C")
-    fig.tight_layout()
-    fig.savefig(path, dpi=120, format="png")
-
-
-def _simulation_points(scene: Scene, stresses, axes, reference):
-    """The committed LAMMPS points (collisional stresses, mu = inf) at the scene's epsilon values,
-    and, in the difference panel, their ratio to the reference model (on a log axis twinned
-    with the panel, returned; None when not drawn)."""
-    from .validation import infinite_friction, load
-
-    try:
-        rows = infinite_friction(load())
-    except FileNotFoundError:
-        return None
-    twin = None
-    for o in stresses:
-        if o not in ("T21_star", "T22_star"):
-            continue
-        for e in scene.epsilon[shown_epsilons(scene)]:
-            sim = [r for r in rows if abs(r["epsilon"] - e) < 1e-9]
-            if not sim:
-                continue
-            C = np.array([r["concentration"] for r in sim])
-            y, err = np.array([r[o] for r in sim]), np.array([r[f"{o}_err"] for r in sim])
-            marker = "o" if o == "T21_star" else "s"
-            axes[0].errorbar(C, y, yerr=err, fmt=marker, ms=4, capsize=2, color="k",
-                             label=f"{o} ε={e:g} (LAMMPS, collisional)")
-            if reference is not None:
-                from .api import evaluate
-
-                ref = getattr(evaluate(e, C, model=reference), o)
-                if twin is None:  # its own (log) scale: simulation and theory differ by far more than the models
-                    twin = axes[1].twinx()
-                    twin.set_yscale("log")
-                    twin.set_ylabel(f"LAMMPS / {reference} (points, log scale)")
-                twin.errorbar(C, y / ref, yerr=err / ref, fmt=marker, ms=4, capsize=2,
-                              color="k", label=f"{o} ε={e:g}: LAMMPS / {reference}")
-    if twin is not None:
-        twin.legend(fontsize=7, loc="lower right")
-    return twin
-
-
 def summary(scene: Scene, models_results) -> str:
-    """A short table: each output at the lowest and highest concentration, per model and epsilon."""
-    lines = [f"{'model':<10} {'epsilon':>8} " + " ".join(f"{o + ' @ C=' + format(c, 'g'):>18}"
-                                                   for o in scene.outputs
-                                                   for c in (scene.concentration[0], scene.concentration[-1]))]
-    for model, res in models_results:
+    """A short table: each output at the lowest and highest concentration, per model (and
+    contact law) and epsilon, in columns as wide as their widest cell."""
+    contact = "contact" in models_results[0][1]
+    head = ["model", *(("mu", "B", "K") if contact else ()), "epsilon"]
+    cells = [o + " @ C=" + format(c, "g") for o in scene.outputs for c in (scene.concentration[0], scene.concentration[-1])]
+    rows, notes = [], []
+    for _label, res in models_results:
+        law = [format(x, "g") for x in res["contact"]] if contact else []
         if res["values"] is None:
-            lines.append(f"{model:<10} (over {IN_MEMORY_POINTS:g} points: see results.csv)")
+            notes.append(f"{res['name']}: over {IN_MEMORY_POINTS:g} points, see results.csv")
             continue
         for i in shown_epsilons(scene):
-            cells = " ".join(f"{float(res['values'][o][i][j]):>18.6g}" for o in scene.outputs for j in (0, -1))
-            lines.append(f"{model:<10} {scene.epsilon[i]:>8g} {cells}")
+            rows.append([res["name"], *law, format(scene.epsilon[i], "g"),
+                         *(format(float(res["values"][o][i][j]), ".6g") for o in scene.outputs for j in (0, -1))])
+    table = [head + cells, *rows]
+    widths = [max(len(r[k]) for r in table) for k in range(len(table[0]))]
+    lines = [" ".join(c.ljust(w) if k == 0 else c.rjust(w) for k, (c, w) in enumerate(zip(r, widths))).rstrip()
+             for r in table]
     note = _shown_note(scene)
-    return "\n".join(lines + ([f"({note})"] if note else []))
+    return "\n".join(lines + notes + ([f"({note})"] if note else []))
 
 
 def run(scene: Scene, progress_bar: bool = True, echo=print) -> dict:
@@ -580,7 +533,7 @@ def run(scene: Scene, progress_bar: bool = True, echo=print) -> dict:
         if model == "kinetic":
             E, C = np.meshgrid(scene.epsilon, scene.concentration, indexing="ij")
             values = _kinetic_values(scene, E, C)
-            results.append((model, {"why": f"{why}, solved at run time (roughdisks.kinetic)",
+            results.append((model, {"name": model, "model": model, "why": f"{why}, solved at run time (roughdisks.kinetic)",
                                     "outputs": list(scene.outputs), "values": values,
                                     "blocks": lambda E=E, C=C, values=values: iter([(E, C, values)]),
                                     "executed": [], "cached": []}))
@@ -606,7 +559,8 @@ def run(scene: Scene, progress_bar: bool = True, echo=print) -> dict:
                 yield (np.asarray(E.blocks[i, :]), np.asarray(C.blocks[i, :]),
                        {o: np.asarray(v.blocks[i, :]) for o, v in lazy.items()})
 
-        results.append((model, {"why": why, "outputs": list(scene.outputs), "values": values, "blocks": blocks,
+        results.append((model, {"name": model, "model": model, "why": why, "outputs": list(scene.outputs),
+                                "values": values, "blocks": blocks,
                                 "executed": derived[model].executed, "cached": derived[model].cached}))
 
     return _write(scene, results, progress_bar, echo)
@@ -641,7 +595,7 @@ def _run_contact(scene: Scene, echo) -> dict:
         results.append((contact_label(mu, B, K, scene.models[0], scene.choices), {
             "why": "named in the scene, evaluated at run time (roughdisks.friction)", "outputs": list(scene.outputs),
             "values": values, "blocks": blocks, "executed": [], "cached": [],
-            "contact": {"mu": mu if math.isfinite(mu) else "inf", "B": B, "K": K}}))
+            "name": with_choices(scene.models[0], scene.choices), "model": scene.models[0], "contact": (mu, B, K)}))
     return _write(scene, results, False, echo)
 
 
@@ -650,27 +604,40 @@ def _write(scene: Scene, results, progress_bar: bool, echo) -> dict:
     written = []
     folder = OutputFolder(scene.out_dir)
     with folder as tmp:
+        drawn = "png" in scene.formats and all(r["values"] is not None for _, r in results)
+        from . import figure
+
+        simulation = figure.simulation_points(scene, results) if drawn else []
         if "csv" in scene.formats:
-            write_file(tmp / "results.csv", render=lambda path: _write_csv(path, results, progress_bar))
+            write_file(tmp / "results.csv", render=lambda path: _write_csv(path, results, progress_bar, simulation))
             written.append("results.csv")
         if "json" in scene.formats:
             doc = {"scene": scene.name, "epsilon": scene.epsilon.tolist(),
                    "concentration": scene.concentration.tolist(), "Co": scene.Co,
                    "units": {o: UNITS.get(o, "dimensionless") for o in scene.outputs},
-                   "models": {m: {"why": r["why"], "steps_derived": r["executed"], "steps_cached": r["cached"],
-                                  **({"contact": r["contact"]} if "contact" in r else {}),
+                   "models": {m: {"model": r["name"], "why": r["why"], "steps_derived": r["executed"],
+                                  "steps_cached": r["cached"],
+                                  **({"contact": dict(zip(("mu", "B", "K"), map(json_input, r["contact"])))}
+                                     if "contact" in r else {}),
                                   "values": None if r["values"] is None else
                                   {o: np.asarray(v).tolist() for o, v in r["values"].items()}}
                               for m, r in results}}
+            if simulation:
+                doc["simulation"] = {
+                    "source": "LAMMPS (roughdisks/data/dem.csv): collisional stresses, the points drawn in "
+                              "stresses.png; mu = 1e6 is the simulation's stand-in for inf; rapid_flow false: "
+                              "C > 0.7, the lattice does not melt (not the theory's flow)",
+                    "points": [{k: v for k, v in p.items() if k not in ("law", "ratio")} for p in simulation]}
             write_file(tmp / "results.json", json_text(doc, indent=1) + "\n")
             written.append("results.json")
-        if "png" in scene.formats and all(r["values"] is not None for _, r in results):
-            write_file(tmp / "stresses.png", render=lambda path: _plot(path, scene, results))
+        if drawn:
+            write_file(tmp / "stresses.png", render=lambda path: figure.save(path, scene, results, simulation))
             written.append("stresses.png")
     out = scene.out_dir
     for model, res in results:
         if "contact" in res:  # evaluated by roughdisks.friction: nothing derived
-            echo(f"{model}: {res['why']}")
+            mu, B, K = res["contact"]
+            echo(f"{res['name']} at mu {mu:g}, B {B:g}, K {K:g}: {res['why']}")
         else:
             echo(f"{model}: {res['why']}; steps derived: {', '.join(res['executed']) or 'none (all cached)'}")
     echo(summary(scene, results))
