@@ -56,11 +56,13 @@ class Settings:
     #: distinct random (eps, C) of the kinetic model's batch, and its scalar calls (each a solve)
     kinetic_points: int = 100
     kinetic_calls: int = 20
+    #: whether the targets are judged (full sizes); at --quick sizes the ratios mean nothing
+    judged: bool = True
 
 
 QUICK = Settings(points=10**4, repeats=3, scalar_calls=200, grid=11, mc_sizes=(10**3, 10**4),
                  quadrature_eps=(), derive_repeats=0, friction_points=60, friction_combos=10,
-                 finite_mu_closures=False, kinetic_points=10, kinetic_calls=2)
+                 finite_mu_closures=False, kinetic_points=10, kinetic_calls=2, judged=False)
 
 
 @dataclass
@@ -233,6 +235,11 @@ def targets(s: Settings, rng) -> dict:
     sources, targets = [rng.random(s.points) for _ in range(9)], [np.empty(s.points) for _ in range(9)]
     t_floor = median_time(lambda: [np.copyto(d, x) for x, d in zip(sources, targets)], 1, s.repeats)
     numba_rows = {}
+    try:
+        import numba  # noqa: F401  (the numba extra)
+    except ImportError:
+        numba_rows[NO_NUMBA] = (None, None)
+        return {**numba_rows, **_numpy_targets(t_paper, t_hand, t_six, t_hand6, t_exact, t_gen, t_api)}
     for model in ("paper", "exact"):
         t0 = time.perf_counter()
         evaluate(eps[:10], C[:10], model=model, backend="numba")
@@ -243,8 +250,15 @@ def targets(s: Settings, rng) -> dict:
         t_numba = median_time(lambda m=model: evaluate(eps, C, model=m, backend="numba"), 1, s.repeats)
         numba_rows[f"numba {model} / memory floor (np.copyto of nine arrays)"] = (t_numba / t_floor, 2.5)
         numba_rows[f"numba {model}: first call in this process, compile or cached load (s)"] = (compile_s, None)
-    return {**numba_rows,
-            "paper / hand-written printed formulas (vectorised)": (t_paper / t_hand, 1.5),
+    return {**numba_rows, **_numpy_targets(t_paper, t_hand, t_six, t_hand6, t_exact, t_gen, t_api)}
+
+
+#: the targets table's row when numba is not installed (a base install)
+NO_NUMBA = 'numba rows: skipped, numba is not installed (the numba extra: pip install ".[numba]" in a checkout)'
+
+
+def _numpy_targets(t_paper, t_hand, t_six, t_hand6, t_exact, t_gen, t_api) -> dict:
+    return {"paper / hand-written printed formulas (vectorised)": (t_paper / t_hand, 1.5),
             "roughdisks.evaluate(outputs=six) / hand-written six (vectorised)": (t_six / t_hand6, 1.5),
             "exact / paper (vectorised)": (t_exact / t_paper, 3.0),
             "scalar generated paper.evaluate (us)": (t_gen * 1e6, 20.0),
@@ -339,18 +353,18 @@ CLOSURES = {
 
 
 def closure_measures(s: Settings, rng) -> dict:
-    """The closure choices: time on friction_points points sharing 100 values of epsilon at
-    mu = inf, and (those the run-time path takes) sharing 100 distinct (epsilon, mu),
+    """The closure choices: time on friction_points points sharing _shared(s) values of epsilon
+    at mu = inf, and (those the run-time path takes) sharing as many distinct (epsilon, mu),
     after a first call (which builds the run-time tables), against exact on the same
     points; and scalar calls (Python numbers) at mu = inf against exact's scalar call:
     at one (epsilon, mu) with C changing from call to call (a solver's cells), and at a
     new epsilon every call (only where the batch built the tables).  {name: {"t", "ratio",
     "finite", "scalar_same", "scalar_new"}} (s per point, x exact, x exact at finite mu or
     None, x exact's scalar call twice, the last None without tables)."""
-    n, calls = s.friction_points, s.scalar_calls
-    pick = rng.integers(0, 100, n)
-    eps, C = rng.uniform(0, 1, 100)[pick], rng.uniform(0.05, 0.85, n)
-    mu = 10 ** rng.uniform(-2, 1, 100)[pick]
+    n, calls, k = s.friction_points, s.scalar_calls, _shared(s)
+    pick = rng.permutation(np.arange(n) % k)  # each of the k values used
+    eps, C = rng.uniform(0, 1, k)[pick], rng.uniform(0.05, 0.85, n)
+    mu = 10 ** rng.uniform(-2, 1, k)[pick]
     t_exact = median_time(lambda: evaluate(eps, C, model="exact"), 1, s.repeats)
     cells = itertools.cycle(rng.uniform(0.05, 0.85, 97).tolist())
     t_scalar = median_time(lambda: evaluate(0.8, next(cells), model="exact"), calls, s.repeats)
@@ -404,6 +418,16 @@ def kinetic_measures(s: Settings, rng) -> dict:
     return out
 
 
+def _count(n: int) -> str:
+    """A number of points as people read it: 60, 10 000, 1 000 000."""
+    return f"{n:,}".replace(",", " ")
+
+
+def _shared(s: Settings) -> int:
+    """How many distinct epsilon (and (epsilon, mu)) the closure choices' points share."""
+    return min(100, s.friction_points)
+
+
 def _blank(value, fmt: str) -> str:
     """A table cell: ``value`` formatted, or empty for None."""
     return "" if value is None else format(value, fmt)
@@ -413,7 +437,7 @@ def render_markdown(rows, tg, dt, s: Settings, others=(), friction=None, closure
     lines = [
         "# Speed against error", "",
         f"Machine: {machine()}.",
-        f"Times: medians of {s.repeats} runs; vectorised over {s.points:.0e} points, scalar over "
+        f"Times: medians of {s.repeats} runs; vectorised over {_count(s.points)} points, scalar over "
         f"{s.scalar_calls} calls. Error: relative, against the exact model at 30 digits, over "
         f"{s.grid} values of epsilon in [0, 1] (and C in {list(s.concentrations)} for T21*, T22*). "
         "Reference rows: time per epsilon (all outputs at once), error at the epsilon values they ran.", "",
@@ -455,14 +479,14 @@ def render_markdown(rows, tg, dt, s: Settings, others=(), friction=None, closure
                   "values kept by earlier calls forgotten before each (but in the last row); × `exact` on the "
                   "same points. \"stresses\": `outputs=` without w_prime and Tr_over_Tt, which need no eq 9.", "",
                   "| case | ns/point | × `exact` |", "|---|---|---|",
-                  f"| `exact`, μ = ∞ ({fr['n']:.0e} points) | {fr['t_exact'] * 1e9:.3g} | 1 |",
-                  f"| Walton, {fr['n']:.0e} points, {fr['k']} distinct (ε, μ), all outputs | {fr['t_k'] * 1e9:.3g} "
+                  f"| `exact`, μ = ∞ ({_count(fr['n'])} points) | {fr['t_exact'] * 1e9:.3g} | 1 |",
+                  f"| Walton, {_count(fr['n'])} points, {fr['k']} distinct (ε, μ), all outputs | {fr['t_k'] * 1e9:.3g} "
                   f"| {fr['ratio_k']:.3g} |",
-                  f"| Walton, {fr['n']:.0e} points, {fr['k']} distinct (ε, μ), stresses | {fr['t_ks'] * 1e9:.3g} "
+                  f"| Walton, {_count(fr['n'])} points, {fr['k']} distinct (ε, μ), stresses | {fr['t_ks'] * 1e9:.3g} "
                   f"| {fr['ratio_ks']:.3g} |",
-                  f"| Walton, {fr['n']:.0e} points, all distinct (ε, μ), all outputs | {fr['t_n'] * 1e9:.3g} "
+                  f"| Walton, {_count(fr['n'])} points, all distinct (ε, μ), all outputs | {fr['t_n'] * 1e9:.3g} "
                   f"| {fr['ratio_n']:.3g} |",
-                  f"| Walton, {fr['n']:.0e} points, all distinct (ε, μ), stresses | {fr['t_ns'] * 1e9:.3g} "
+                  f"| Walton, {_count(fr['n'])} points, all distinct (ε, μ), stresses | {fr['t_ns'] * 1e9:.3g} "
                   f"| {fr['ratio_ns']:.3g} |",
                   f"| Walton, {fr['k']} distinct (ε, μ), all outputs, called again (per-law values kept) "
                   f"| {fr['t_kept'] * 1e9:.3g} | {fr['ratio_kept']:.3g} |", "",
@@ -475,7 +499,7 @@ def render_markdown(rows, tg, dt, s: Settings, others=(), friction=None, closure
                   f"directly (a law's first small call, or C > 0.85): {k['solve'] * 1e3:.3g} ms/point."]
         if "t_build" in k:
             lines[-1] += (f" The first batch call at a law builds its table (the balances solved on {k['nodes']} "
-                          f"Chebyshev points in (ε, C), kept on disk): {k['t_build']:.3g} s here; then {k['n']:.0e} "
+                          f"Chebyshev points in (ε, C), kept on disk): {k['t_build']:.3g} s here; then {_count(k['n'])} "
                           f"distinct random (ε, C) from the table cost {k['t_table'] * 1e9:.3g} ns/point, "
                           f"{k['ratio']:.3g} × `exact` on the same points; a scalar call from the table "
                           f"{k['scalar'] * 1e6:.3g} µs.")
@@ -483,10 +507,10 @@ def render_markdown(rows, tg, dt, s: Settings, others=(), friction=None, closure
             lines[-1] += " (--quick: no table built.)"
     if closures:
         lines += ["", "## Closure choices", "",
-                  f"μ = ∞, {s.friction_points:.0e} points sharing 100 values of ε, after a first call (which "
-                  "builds the run-time tables in ε), the per-law values kept by earlier calls forgotten "
-                  "before each; medians; × `exact` on the same points. \"finite μ\": the same points with 100 "
-                  "distinct (ε, μ), μ in [0.01, 10]: the plane tables serve the mean-spin choices and the "
+                  f"μ = ∞, {_count(s.friction_points)} points sharing {_count(_shared(s))} values of ε, after a "
+                  "first call (which builds the run-time tables in ε), the per-law values kept by earlier calls "
+                  "forgotten before each; medians; × `exact` on the same points. \"finite μ\": the same points "
+                  f"with {_count(_shared(s))} distinct (ε, μ), μ in [0.01, 10]: the plane tables serve the mean-spin choices and the "
                   "Maxwellian's fluctuating spins (the constant distribution with Enskog's rate: the side "
                   "R < 1, its strip R > 1 and its w′ solved once per distinct set); the constant "
                   "distribution with fluctuating spins is solved once per distinct set; \"kept\": called "
@@ -499,9 +523,14 @@ def render_markdown(rows, tg, dt, s: Settings, others=(), friction=None, closure
         lines += [f"| {name} | {r['t'] * 1e9:.3g} | {r['ratio']:.2g} | {_blank(r['finite'], '.3g')} | "
                   f"{_blank(r['finite_kept'], '.3g')} | {r['scalar_same']:.2g} | {_blank(r['scalar_new'], '.2g')} |"
                   for name, r in closures.items()]
-    lines += ["", "## Targets", "", "| measure | value | target |", "|---|---|---|"]
+    lines += ["", "## Targets", ""]
+    if not s.judged:
+        lines += ["Not judged: at --quick sizes the times are dominated by per-call overheads and the "
+                  "ratios mean nothing; run `roughdisks report` (full sizes) to judge them.", ""]
+    lines += ["| measure | value | target | met |", "|---|---|---|---|"]
     for k, (v, t) in tg.items():
-        lines.append(f"| {k} | {v:.3g} | {'' if t is None else f'≤ {t:g}'} |")
+        met = "" if t is None or v is None else ("yes" if v <= t else "**no**") if s.judged else "not judged"
+        lines.append(f"| {k} | {'' if v is None else format(v, '.3g')} | {'' if t is None else f'≤ {t:g}'} | {met} |")
     if dt:
         lines += ["", "## Cost of the derivation", "",
                   f"`roughdisks derive` (all models, whole command): cold {dt['cold']:.1f} s, "
