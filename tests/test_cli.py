@@ -126,3 +126,25 @@ def test_evaluate_echoes_the_closure_choices_it_used(tmp_path):
         "weighting": "flux", "distribution": "maxwellian", "spins": "fluctuating", "rate": "enskog"}
     text = run("evaluate", cwd=tmp_path).stdout.splitlines()[0]
     assert text.endswith("weighting uniform, distribution constant, spins mean, rate free_path"), text
+
+
+def test_a_scene_file_writes_into_the_current_folder_and_help_says_where(tmp_path, repo):
+    """`roughdisks run scenes/ice_floes.toml` wrote into scenes/ (output.dir was relative to the
+    scene file) and `run --help` did not say where output goes."""
+    before = sorted(p.name for p in (repo / "scenes").iterdir())
+    out = run("run", str(repo / "scenes" / "ice_floes.toml"), "--no-progress", cwd=tmp_path)
+    assert out.returncode == 0, out.stderr
+    assert sorted(p.name for p in (tmp_path / "roughdisks-ice_floes").iterdir()) == [
+        ".roughdisks-output", "results.csv", "results.json", "stresses.png"]
+    assert sorted(p.name for p in (repo / "scenes").iterdir()) == before
+    text = " ".join(run("run", "--help", cwd=tmp_path).stdout.split())
+    assert "relative to the current folder, else ./roughdisks-<scene file name without .toml>/" in text
+
+
+def test_json_convention_for_infinity_is_documented_and_kept(tmp_path):
+    """mu = inf is the string "inf" in evaluate --json and in a scene's results.json (strict
+    JSON has no infinity), NaN outputs null; the --json help says so (it said nothing)."""
+    text = " ".join(run("evaluate", "--help", cwd=tmp_path).stdout.split())
+    assert 'an output that is NaN or infinite is null; an infinite input, mu = inf, is the string "inf"' in text
+    got = json.loads(run("evaluate", "--model", "exact", "--json", cwd=tmp_path).stdout)
+    assert (got["mu"], got["B"], got["K"]) == ("inf", 0.0, 0.5) and float(got["mu"]) == float("inf")

@@ -2,7 +2,7 @@
 
     roughdisks run [SCENE.toml] [--out DIR] [--no-cache]
     roughdisks derive [--out DIR] [--check] [--no-cache] [--lang python|c|fortran]
-    roughdisks evaluate [--model paper] [--epsilon 0.8] [--concentration 0.5] [--Co 0.906] [--json]
+    roughdisks evaluate [--model paper] [--epsilon 0.8] [--concentration 0.5] [--Co 0.906] [--mu inf] [--json]
     roughdisks coefficients [--model paper] [--json | --markdown]
     roughdisks errata [--out docs/errata.md]
     roughdisks report [--out report/] [--quick] [--no-cache]
@@ -121,7 +121,7 @@ def cmd_evaluate(args) -> int:
     contact = {"mu": args.mu, "B": args.B, "K": args.K}
     if args.json:
         print(files.json_text({"model": model, "epsilon": args.epsilon, "concentration": args.concentration,
-                               "Co": args.Co, **{k: (v if math.isfinite(v) else str(v)) for k, v in contact.items()},
+                               "Co": args.Co, **{k: files.json_input(v) for k, v in contact.items()},
                                **choices, **values}, indent=2))
     else:
         print(f"model {model}, epsilon {args.epsilon}, concentration {args.concentration}, Co {args.Co}, "
@@ -215,6 +215,10 @@ def cmd_validate(args) -> int:
     return 0
 
 
+#: how the JSON output writes what JSON has no number for (evaluate --json, run's results.json)
+JSON_RULES = 'strict JSON: an output that is NaN or infinite is null; an infinite input, mu = inf, is the string "inf"'
+
+
 def build_parser() -> argparse.ArgumentParser:
     from .models import all_models, available_models
 
@@ -226,9 +230,14 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--version", action="version", version=f"roughdisks {__version__}")
     sub = p.add_subparsers(dest="command", required=True, parser_class=_Parser)
 
-    ru = sub.add_parser("run", help="run a scene (TOML); without one, the built-in report comparison")
+    ru = sub.add_parser("run", help="run a scene (TOML); without one, the built-in report comparison",
+                        description="Run a scene: results.csv, results.json and stresses.png in one folder, "
+                                    "written all at once. Where: --out, else the scene's output.dir, relative to "
+                                    "the current folder, else ./roughdisks-<scene file name without .toml>/ in the "
+                                    "current folder (the built-in scene: ./roughdisks-scene/); never beside the "
+                                    f"scene file unless you run it there. results.json: {JSON_RULES}.")
     ru.add_argument("scene", nargs="?", help="scene file (default: the built-in scene)")
-    ru.add_argument("--out", help="output folder (default: the scene's output.dir)")
+    ru.add_argument("--out", help="output folder (default: the scene's output.dir, else ./roughdisks-<scene file name>/)")
     ru.add_argument("--no-progress", action="store_true", help="no progress bar")
     ru.add_argument("--no-cache", action="store_true", help="ignore the on-disk derivation cache")
     ru.set_defaults(func=cmd_run)
@@ -260,7 +269,7 @@ def build_parser() -> argparse.ArgumentParser:
     e.add_argument("--closure", default="gaussian", help="the kinetic model's closure: gaussian (default)")
     e.add_argument("--g0", default="henderson",
                    help="the kinetic model's pair distribution at contact: henderson (default) or shy")
-    e.add_argument("--json", action="store_true", help="print the inputs and outputs as one JSON object")
+    e.add_argument("--json", action="store_true", help=f"print the inputs and outputs as one JSON object ({JSON_RULES})")
     e.set_defaults(func=cmd_evaluate)
 
     c = sub.add_parser("coefficients", help="derived coefficients beside the report's printed ones")
