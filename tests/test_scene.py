@@ -302,6 +302,20 @@ def _drawn(fig):
     return np.concatenate(points)
 
 
+def _legends_hide_nothing(fig) -> list:
+    """The figure's legends, each checked to cover no plotted point and no panel."""
+    points = _drawn(fig)
+    renderer = fig.canvas.get_renderer()
+    legends = [ax.get_legend() for ax in fig.axes if ax.get_legend() is not None]
+    for legend in legends:
+        box = legend.get_window_extent(renderer)
+        inside = (points[:, 0] >= box.x0) & (points[:, 0] <= box.x1) & (points[:, 1] >= box.y0) & (points[:, 1] <= box.y1)
+        assert not inside.any(), points[inside]
+        for ax in fig.axes:  # and outside every panel
+            assert not box.overlaps(ax.get_window_extent(renderer))
+    return legends
+
+
 def test_main_figure_legends_hide_no_points_and_labels_are_readable(tmp_path):
     """The old figure: the legends covered 3 of 16 ratio points and the C = 0.8 points; a %
     axis shared a panel with a log ratio axis labelled at 10 and 100 only; the unmelted
@@ -313,16 +327,10 @@ def test_main_figure_legends_hide_no_points_and_labels_are_readable(tmp_path):
     results = done["results"]
     sim = figure.simulation_points(sc, results)
     fig = figure.build(sc, results, sim)
-    points = _drawn(fig)
+    legends = _legends_hide_nothing(fig)
     renderer = fig.canvas.get_renderer()
-    legends = [ax.get_legend() for ax in fig.axes if ax.get_legend() is not None]
     assert len(legends) == 3
     for legend in legends:
-        box = legend.get_window_extent(renderer)
-        inside = (points[:, 0] >= box.x0) & (points[:, 0] <= box.x1) & (points[:, 1] >= box.y0) & (points[:, 1] <= box.y1)
-        assert not inside.any(), points[inside]
-        for ax in fig.axes:  # and outside every panel
-            assert not box.overlaps(ax.get_window_extent(renderer))
         texts = [t.get_text() for t in legend.get_texts()]
         assert not any("_star" in t or "ε" in t for t in texts), texts
     assert legends[0].get_title().get_text() == "ε = 0.8"
@@ -373,7 +381,7 @@ def test_mu_list_scene_has_mu_columns_an_aligned_table_and_every_output_drawn(tm
         end = table[0].index(column) + len(column)
         assert all(len(row) >= end and row[end:end + 1] in ("", " ") and row[end - 1] != " " for row in table)
     fig = figure.build(sc, done["results"], figure.simulation_points(sc, done["results"]))
-    _drawn(fig)
+    assert len(_legends_hide_nothing(fig)) == 5  # T21*, w', Tr/Tt, difference, ratio (LAMMPS over mu = inf)
     renderer = fig.canvas.get_renderer()
     ylabels = [ax.get_ylabel() for ax in fig.axes]
     assert any(lb.startswith("w′") for lb in ylabels) and any(lb.startswith("Tr/Tt") for lb in ylabels), ylabels
