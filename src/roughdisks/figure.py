@@ -98,6 +98,7 @@ def build(scene, results, simulation) -> "Figure":  # noqa: F821
     fig.suptitle(title, fontsize=11, parse_math=False)  # a scene name is text, never mathtext
     for ax, (kind, outs) in zip(axes, panels):
         ax.grid(True, which="both", alpha=0.3)
+        ends = []  # (C, curve, text): each curve's epsilon, written at its right end
         if kind == "value":
             log = set(outs) <= set(STRESSES)
             kept = []
@@ -110,7 +111,7 @@ def build(scene, results, simulation) -> "Figure":  # noqa: F821
                         ax.plot(C, y, ls=style[o], color=colour[label], lw=2.8 if wide else 1.4)
                         kept.append(y)
                         if eps.size > 1 and label == labels[0]:
-                            _end_label(ax, C, y, f"ε = {number(e)}")
+                            ends.append((C, y, f"ε = {number(e)}"))
             points = [p for p in sims if any(o in p for o in outs)]
             _points(ax, points, outs, kept, log, lambda p, o: (p[o], p[f"{o}_err"]),
                     lambda p: "k" if p["law"] is None else colour[p["law"]], unit="")
@@ -122,6 +123,7 @@ def build(scene, results, simulation) -> "Figure":  # noqa: F821
             entries = _entries(labels, names, colour, outs if len(outs) > 1 or log else [], style, points, outs,
                                eps.size > 1)
             _legend(ax, entries, _legend_title(results, eps))
+            _end_labels(ax, ends)
         elif kind == "difference":
             ref = by_label[reference]["values"]
             for label in compared:
@@ -131,11 +133,12 @@ def build(scene, results, simulation) -> "Figure":  # noqa: F821
                             d = 100 * (np.asarray(by_label[label]["values"][o][i], float) / np.asarray(ref[o][i], float) - 1)
                         ax.plot(C, d, ls=style[o], color=colour[label], lw=1.4)
                         if eps.size > 1 and label == compared[0]:
-                            _end_label(ax, C, d, f"ε = {number(e)}")
+                            ends.append((C, d, f"ε = {number(e)}"))
             ax.axhline(0.0, color="k", lw=0.6)
             ax.set_ylabel("difference [%]")
             _legend(ax, _entries(compared, names, colour, outs, style, [], outs, eps.size > 1),
                     f"model / {names[reference]} − 1")
+            _end_labels(ax, ends)
         else:
             ref = by_label[reference]["values"]
             kept = []
@@ -292,10 +295,21 @@ def _legend(ax, entries, title: str) -> None:
                   loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0.0, frameon=False)
 
 
-def _end_label(ax, C, y, text) -> None:
-    ok = np.isfinite(y)
-    if ok.any():
+def _end_labels(ax, ends) -> None:
+    """Each curve's label at its right end, skipping one that would sit on a label already
+    placed (closer than 4 % of the axis' height: curves of several epsilon that coincide)."""
+    log = ax.get_yscale() == "log"
+    lo, hi = (np.log10(v) if log else v for v in ax.get_ylim())
+    placed = []
+    for C, y, text in ends:
+        ok = np.isfinite(y) & ((y > 0) if log else True)
+        if not ok.any():
+            continue
         j = np.flatnonzero(ok)[-1]
+        at = np.log10(y[j]) if log else y[j]
+        if any(abs(at - p) < 0.04 * abs(hi - lo) for p in placed):
+            continue
+        placed.append(at)
         ax.annotate(text, (C[j], y[j]), xytext=(3, 0), textcoords="offset points", fontsize=6,
                     va="center", annotation_clip=False)
 
