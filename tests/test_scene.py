@@ -233,8 +233,10 @@ def test_the_memory_estimate_counts_results_json():
 
 # --------------------------------------------------------------------------- the figure and its data
 
-def _default_run(tmp_path):
-    sc = replace(load_scene(None), out_dir=tmp_path / "out")
+@pytest.fixture(scope="module")
+def default_run(tmp_path_factory):
+    """The built-in scene run once for the tests below (about 4 s)."""
+    sc = replace(load_scene(None), out_dir=tmp_path_factory.mktemp("default") / "out")
     return sc, run(sc, progress_bar=False, echo=lambda *a: None)
 
 
@@ -247,11 +249,11 @@ def _dataset_at(eps):
     return [r for r in csv_module.DictReader(text.splitlines()) if float(r["mu"]) >= 1e6 and float(r["epsilon"]) == eps]
 
 
-def test_the_simulation_points_drawn_are_in_the_csv_and_json(tmp_path):
+def test_the_simulation_points_drawn_are_in_the_csv_and_json(default_run):
     """The PNG drew the LAMMPS points; results.csv and results.json did not hold them."""
     import csv as csv_module
 
-    sc, _ = _default_run(tmp_path)
+    sc, _ = default_run
     expected = {(float(r["concentration"]), float(r["T21_star"]), float(r["T22_star_err"])) for r in _dataset_at(0.8)}
     with open(sc.out_dir / "results.csv", encoding="utf-8") as fh:
         rows = [r for r in csv_module.DictReader(fh) if r["model"] == "LAMMPS"]
@@ -316,14 +318,14 @@ def _legends_hide_nothing(fig) -> list:
     return legends
 
 
-def test_main_figure_legends_hide_no_points_and_labels_are_readable(tmp_path):
+def test_main_figure_legends_hide_no_points_and_labels_are_readable(default_run):
     """The old figure: the legends covered 3 of 16 ratio points and the C = 0.8 points; a %
     axis shared a panel with a log ratio axis labelled at 10 and 100 only; the unmelted
     C = 0.8 points (69-81 x) set both log scales; labels were code names (T21_star) and
     every legend entry repeated eps = 0.8."""
     from roughdisks import figure
 
-    sc, done = _default_run(tmp_path)
+    sc, done = default_run
     results = done["results"]
     sim = figure.simulation_points(sc, results)
     fig = figure.build(sc, results, sim)
