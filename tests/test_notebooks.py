@@ -7,7 +7,7 @@ import sys
 
 import pytest
 
-NOTEBOOKS = ["collision", "averages", "constitutive", "speed_vs_error", "friction_and_choices"]
+NOTEBOOKS = ["collision", "averages", "constitutive", "speed_vs_error", "friction_and_choices", "sea_ice_shear_zone"]
 
 
 @pytest.mark.parametrize("name", NOTEBOOKS)
