@@ -423,3 +423,21 @@ def test_a_bad_contact_value_is_refused_in_one_line(g0, message):
 def test_the_outputs_are_the_result_s_fields_in_order():
     """KineticResult is built positionally from OUTPUTS on the scalar path."""
     assert kinetic.OUTPUTS == tuple(kinetic.KineticResult.__dataclass_fields__)
+
+
+def test_a_dissipation_factor_scales_the_loss_the_shear_work_balances():
+    """dissipation_factor f (a measured correlation): at the steady state the total shear
+    stress's work equals f n chi I_loss (measured 3e-15 relative; tolerance 1e-11); f < 1
+    makes the flow hotter and its stresses larger; f = 1 is Enskog's, bit for bit."""
+    eps, C, f = np.array([0.6, 0.9]), np.array([0.3, 0.65]), np.array([0.7, 0.85])
+    (Mxx, Mxy, Myy, W, Omega), I, nchi, norm = kinetic.solve(eps, C, 0.5, 0.0, 0.5, dissipation=f)
+    assert np.all(norm < 1e-12)
+    np.testing.assert_allclose(nchi * I["Pxy"] - Mxy, f * nchi * I["loss"], rtol=1e-11)
+    low = roughdisks.evaluate(eps, C, model="kinetic", mu=0.5, dissipation_factor=f)
+    base = roughdisks.evaluate(eps, C, model="kinetic", mu=0.5, dissipation_factor=np.ones(2))
+    assert np.all(low.v_prime > base.v_prime) and np.all(low.T21_star > base.T21_star)
+    np.testing.assert_array_equal(base.T21_star, kinetic.kinetic_outputs(eps, C, 0.5)["T21_star"])
+    with pytest.raises(ValueError, match="dissipation_factor must be in"):
+        roughdisks.evaluate(0.8, 0.5, model="kinetic", dissipation_factor=0.0)
+    with pytest.raises(ValueError, match="dissipation_factor is the kinetic model's"):
+        roughdisks.evaluate(0.8, 0.5, model="exact", dissipation_factor=0.9)

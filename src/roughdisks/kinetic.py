@@ -49,6 +49,8 @@ CONVERGED = 1e-9
 C_TABLE = 0.85
 #: the largest contact value g0= takes as a number (a measured one, say)
 CHI_MAX = 1e6
+#: the largest dissipation_factor (a measured dissipation over Enskog's uncorrelated rate)
+DISSIPATION_MAX = 10.0
 #: hexagonal close packing of disks, pi / (2 sqrt 3)
 C_CLOSE = math.pi / (2 * math.sqrt(3))
 
@@ -220,18 +222,21 @@ def unknowns(Mxx, Mxy, Myy, W, Omega):
     return np.stack(np.broadcast_arrays(np.log(T), a * r, c * r, np.log(W / T), Omega))
 
 
-def _residuals(z, nchi, law, torque, L=SIMPLE_SHEAR, source=0.0):
+def _residuals(z, nchi, law, torque, L=SIMPLE_SHEAR, source=0.0, dissipation=1.0):
     """The five balances, each scaled by its collisional size (n chi T^(3/2), T W^(1/2),
     T^(1/2) W^(1/2)): the second moment's production -(L M + M L^T) + source I plus the
     collisional source, the spin energy, the torque.  Where collisions exert no torque the
-    spins are pinned (W = T, Omega = the flow's rotation rate (Lyx - Lxy)/2), their outputs NaN."""
+    spins are pinned (W = T, Omega = the flow's rotation rate (Lyx - Lxy)/2), their outputs NaN.
+    dissipation: the energy loss's factor (1 - dissipation) n chi I_loss is given back to the
+    translational fluctuations, isotropically."""
     Mxx, Mxy, Myy, W, Omega = _state(z)
     Lxx, Lxy, Lyx, Lyy = L
     I = integrals(Mxx, Mxy, Myy, W, Omega, *law, L=L)
     T = np.exp(z[0])
     s = nchi * T**1.5
-    r = [(-2 * (Lxx * Mxx + Lxy * Mxy) + source + nchi * I["Qxx"]) / s,
-         (-2 * (Lyx * Mxy + Lyy * Myy) + source + nchi * I["Qyy"]) / s,
+    back = source + (1 - dissipation) * nchi * I["loss"]
+    r = [(-2 * (Lxx * Mxx + Lxy * Mxy) + back + nchi * I["Qxx"]) / s,
+         (-2 * (Lyx * Mxy + Lyy * Myy) + back + nchi * I["Qyy"]) / s,
          (-(Lxx * Mxy + Lxy * Myy + Mxx * Lyx + Mxy * Lyy) + nchi * I["Qxy"]) / s,
          np.where(torque, I["spin"] / (T * np.sqrt(W)), z[3]),  # not W^(3/2): no false root at W = inf
          np.where(torque, I["torque"] / np.sqrt(T * W), z[4] - (Lyx - Lxy) / 2)]
@@ -258,7 +263,7 @@ def _start(nchi, C, chi, epsilon, B, K, L=SIMPLE_SHEAR, source=0.0):
 
 
 def solve(epsilon, C, mu, B, K, g0_kind="henderson", tol: float = 1e-13, iters: int = 60, L=SIMPLE_SHEAR,
-          source=0.0, start_scale=1.0, z0=None):
+          source=0.0, start_scale=1.0, z0=None, dissipation=1.0):
     """The steady state (Mxx, Mxy, Myy, W, Omega), the integrals there, n chi and the
     final residual norm, by damped Newton (forward-difference Jacobian) on all points
     at once.  g0_kind: a name of :data:`G0`, or the contact value chi itself (numbers or
@@ -266,11 +271,13 @@ def solve(epsilon, C, mu, B, K, g0_kind="henderson", tol: float = 1e-13, iters: 
     gradient in units of the rate scale (simple shear by default), source the supply of
     fluctuation energy per unit mass in those units; start_scale multiplies the first
     guess's temperature, or z0 (:func:`unknowns`, one column per point) is the first guess.
+    dissipation: a factor on the collisional energy loss (a measured correlation; 1: Enskog's
+    uncorrelated pairs).
     Arrays broadcast; the results are flat (one entry per point)."""
     given_chi = not isinstance(g0_kind, str)
     arrays = np.broadcast_arrays(*(np.asarray(v, dtype=float) for v in (
-        epsilon, C, mu, B, K, *L, source, g0_kind if given_chi else 0.0)))
-    epsilon, C, mu, B, K, Lxx, Lxy, Lyx, Lyy, source, chi = (np.ravel(v) for v in arrays)
+        epsilon, C, mu, B, K, *L, source, g0_kind if given_chi else 0.0, dissipation)))
+    epsilon, C, mu, B, K, Lxx, Lxy, Lyx, Lyy, source, chi, dissipation = (np.ravel(v) for v in arrays)
     if not given_chi:
         chi = g0(C, g0_kind)
     L = (Lxx, Lxy, Lyx, Lyy)
@@ -282,7 +289,7 @@ def solve(epsilon, C, mu, B, K, g0_kind="henderson", tol: float = 1e-13, iters: 
         z[0] += np.log(start_scale)
     else:
         z = np.array(np.broadcast_to(z0, (5,) + epsilon.shape), dtype=float)
-    r, I = _residuals(z, nchi, law, torque, L, source)
+    r, I = _residuals(z, nchi, law, torque, L, source, dissipation)
     norm = np.sqrt((r * r).sum(axis=0))
     active = np.isfinite(norm) & (norm > tol)
     for _ in range(iters):
@@ -290,7 +297,8 @@ def solve(epsilon, C, mu, B, K, g0_kind="henderson", tol: float = 1e-13, iters: 
         if not len(idx):
             break
         zs, rs, ns = z[:, idx], r[:, idx], norm[idx]
-        at = (nchi[idx], tuple(v[idx] for v in law), torque[idx], tuple(v[idx] for v in L), source[idx])
+        at = (nchi[idx], tuple(v[idx] for v in law), torque[idx], tuple(v[idx] for v in L), source[idx],
+              dissipation[idx])
         J = np.empty((len(idx), 5, 5))
         for j in range(5):
             h = 1e-7 * np.maximum(1, np.abs(zs[j]))
@@ -319,12 +327,12 @@ def solve(epsilon, C, mu, B, K, g0_kind="henderson", tol: float = 1e-13, iters: 
     return _state(z), I, nchi, norm
 
 
-def kinetic_outputs(epsilon, C, mu=math.inf, B=0.0, K=0.5, g0_kind="henderson") -> dict:
+def kinetic_outputs(epsilon, C, mu=math.inf, B=0.0, K=0.5, g0_kind="henderson", dissipation=1.0) -> dict:
     """Every output of :class:`KineticResult` as float64 arrays of the broadcast shape
-    (g0_kind: a name of :data:`G0` or contact values chi, as :func:`solve`)."""
-    shape = np.broadcast_shapes(*(np.shape(v) for v in (epsilon, C, mu, B, K)),
+    (g0_kind: a name of :data:`G0` or contact values chi; dissipation: as :func:`solve`)."""
+    shape = np.broadcast_shapes(*(np.shape(v) for v in (epsilon, C, mu, B, K, dissipation)),
                                 () if isinstance(g0_kind, str) else np.shape(g0_kind))
-    (Mxx, Mxy, Myy, W, Omega), I, nchi, norm = solve(epsilon, C, mu, B, K, g0_kind)
+    (Mxx, Mxy, Myy, W, Omega), I, nchi, norm = solve(epsilon, C, mu, B, K, g0_kind, dissipation=dissipation)
     given = np.stack([np.broadcast_to(v, shape).ravel() for v in (epsilon, C, mu, B, K)])
     failed = ~(norm < CONVERGED) & ~np.isnan(given).any(axis=0)  # NaN inputs give NaN, silently
     if failed.any():
@@ -351,20 +359,19 @@ def _table_module():
     return kinetic_table
 
 
-def _tabled_or_solved(e, C, m, b, k, g0_kind) -> dict:
+def _tabled_or_solved(e, C, m, b, k, g0_kind, dissipation=1.0) -> dict:
     """The outputs at the points: from the law's table (:mod:`roughdisks.kinetic_table`) where
     one law holds for every point, its table exists or the batch is large enough to build it,
-    and C <= C_TABLE; solved elsewhere."""
-    from . import kinetic_table as kt
-
+    and C <= C_TABLE; solved elsewhere (and wherever chi or the dissipation factor is given)."""
+    kt = _table_module()
     law = [np.unique(a[~np.isnan(a)]) if a.size else a for a in (m, b, k)]
     tab = None
-    if isinstance(g0_kind, str) and all(len(v) == 1 for v in law) and not loses_no_energy_at_one(law[0][0],
-                                                                                                 law[1][0]):
+    if (isinstance(g0_kind, str) and np.all(dissipation == 1) and all(len(v) == 1 for v in law)
+            and not loses_no_energy_at_one(law[0][0], law[1][0])):
         mu, B, K = (float(v[0]) for v in law)
         tab = kt.table(mu, B, K, g0_kind, make=e.size >= kt.TABLE_MIN)
     if tab is None:
-        return kinetic_outputs(e, C, m, b, k, g0_kind)
+        return kinetic_outputs(e, C, m, b, k, g0_kind, dissipation)
     shape = e.shape
     e, C, m, b, k = (np.ravel(v) for v in (e, C, m, b, k))
     inside = (C <= kt.C_TABLE) & ~np.isnan(e) & ~np.isnan(C) & ~np.isnan(m) & ~np.isnan(b) & ~np.isnan(k)
@@ -377,7 +384,7 @@ def _tabled_or_solved(e, C, m, b, k, g0_kind) -> dict:
     return {name: v.reshape(shape) for name, v in out.items()}
 
 
-def _checked(epsilon, concentration, closure, g0, mu, B, K) -> tuple:
+def _checked(epsilon, concentration, closure, g0, mu, B, K, dissipation_factor=1.0) -> tuple:
     """The inputs as float64 arrays of the broadcast shape, after the checks of :func:`evaluate`
     (ValueError naming the parameter and its range)."""
     from .api import _real
@@ -388,6 +395,7 @@ def _checked(epsilon, concentration, closure, g0, mu, B, K) -> tuple:
         raise ValueError(f"g0 must be {' or '.join(map(repr, G0))} or a contact value in [1, {CHI_MAX:g}]; "
                          f"got {g0!r}")
     chi = () if isinstance(g0, str) else (_real("g0", g0, 1.0, CHI_MAX, False, False),)
+    chi += (_real("dissipation_factor", dissipation_factor, 0.0, DISSIPATION_MAX, True, False),)
     values = {"epsilon": _real("epsilon", epsilon, 0.0, 1.0, False, False),
               "concentration": _real("concentration", concentration, 0.0, C_CLOSE, True, True),
               "mu": _real("mu", mu, 0.0, math.inf, False, False, allow_inf=True),
@@ -395,9 +403,10 @@ def _checked(epsilon, concentration, closure, g0, mu, B, K) -> tuple:
     try:
         arrays = np.broadcast_arrays(*(np.asarray(v, dtype=float) for v in (*values.values(), *chi)))
     except ValueError:
-        raise ValueError("epsilon, concentration, mu, B, K (and a g0 contact value) must broadcast together; got "
-                         "shapes " + ", ".join(f"{k} {np.shape(v)}" for k, v in values.items())
-                         + (f", g0 {np.shape(chi[0])}" if chi else "")) from None
+        raise ValueError("epsilon, concentration, mu, B, K, dissipation_factor (and a g0 contact value) must "
+                         "broadcast together; got shapes " + ", ".join(f"{k} {np.shape(v)}" for k, v in values.items())
+                         + f", dissipation_factor {np.shape(chi[-1])}"
+                         + (f", g0 {np.shape(chi[0])}" if len(chi) > 1 else "")) from None
     e, C, m, b, k = arrays[:5]
     lossless = (e == 1) & loses_no_energy_at_one(m, b)
     if lossless.any():
@@ -408,7 +417,7 @@ def _checked(epsilon, concentration, closure, g0, mu, B, K) -> tuple:
 
 
 def evaluate(epsilon, concentration, *, closure: str = "gaussian", g0="henderson", mu=math.inf, B=0.0,
-             K=0.5) -> KineticResult:
+             K=0.5, dissipation_factor=1.0) -> KineticResult:
     """The kinetic model at restitution ``epsilon`` and area concentration (roughdisks.evaluate
     with model="kinetic"; the same input rules).
 
@@ -419,21 +428,25 @@ def evaluate(epsilon, concentration, *, closure: str = "gaussian", g0="henderson
     g0: "henderson" or "shy" (:func:`g0`), or the contact value chi itself, a number or an
     array in [1, CHI_MAX] broadcasting with the rest -- for example the pair distribution at
     contact measured in a simulation of the flow (no table then: each point is solved).
-    Arrays broadcast like a numpy ufunc.
+    dissipation_factor in (0, DISSIPATION_MAX]: the collisional energy loss's factor against
+    Enskog's uncorrelated pairs -- a measured velocity correlation, an input (1: Enskog; other
+    values are solved without a table).  Arrays broadcast like a numpy ufunc.
     """
     if (type(epsilon) is float and type(concentration) is float and type(mu) is float and type(B) is float
-            and type(K) is float and closure == "gaussian" and isinstance(g0, str) and 0 <= epsilon <= 1
+            and type(K) is float and closure == "gaussian" and isinstance(g0, str) and dissipation_factor == 1
+            and 0 <= epsilon <= 1
             and 0 < concentration <= C_TABLE and 0 <= mu and -1 <= B <= 1 and 0 < K <= 1):  # one point, in range: a table if the law has one
         lossless = mu == 0 or B == 1 or (B == -1 and mu == math.inf)  # loses_no_energy_at_one, for floats
         tab = None if lossless else _table_module().table(mu, B, K, g0, make=False)
         if tab is not None:
             out = tab.values(epsilon, concentration)
             return KineticResult(*(np.float64(out.get(name, math.nan)) for name in OUTPUTS))
-    e, C, m, b, k = _checked(epsilon, concentration, closure, g0, mu, B, K)
+    e, C, m, b, k = _checked(epsilon, concentration, closure, g0, mu, B, K, dissipation_factor)
     if not isinstance(g0, str):
         g0 = np.broadcast_to(np.asarray(g0, dtype=float), e.shape)
+    f = np.broadcast_to(np.asarray(dissipation_factor, dtype=float), e.shape)
     with np.errstate(invalid="ignore", divide="ignore", over="ignore"):
-        out = _tabled_or_solved(e, C, m, b, k, g0)
+        out = _tabled_or_solved(e, C, m, b, k, g0, f)
     shape = e.shape
     return KineticResult(**{name: (np.float64(v) if shape == () else np.asarray(v, dtype=float).reshape(shape))
                             for name, v in out.items()})
