@@ -441,3 +441,20 @@ def test_a_dissipation_factor_scales_the_loss_the_shear_work_balances():
         roughdisks.evaluate(0.8, 0.5, model="kinetic", dissipation_factor=0.0)
     with pytest.raises(ValueError, match="dissipation_factor is the kinetic model's"):
         roughdisks.evaluate(0.8, 0.5, model="exact", dissipation_factor=0.9)
+
+
+def test_the_cli_takes_a_contact_value_and_a_dissipation_factor():
+    import json
+    import subprocess
+    import sys
+
+    run = lambda *a: subprocess.run([sys.executable, "-m", "roughdisks.cli", "evaluate", "--model", "kinetic",  # noqa: E731
+                                     "--epsilon", "0.8", "--concentration", "0.3", *a], capture_output=True, text=True)
+    done = run("--g0", "2.5", "--dissipation-factor", "0.9", "--json")
+    assert done.returncode == 0, done.stderr
+    printed = json.loads(done.stdout)
+    direct = roughdisks.evaluate(0.8, 0.3, model="kinetic", g0=2.5, dissipation_factor=0.9)
+    assert printed["g0"] == 2.5 and printed["dissipation_factor"] == 0.9
+    assert printed["T21_star"] == pytest.approx(float(direct.T21_star), rel=1e-12)
+    bad = run("--dissipation-factor", "-1")
+    assert bad.returncode == 2 and bad.stderr.count("\n") == 1 and "dissipation_factor must be in" in bad.stderr

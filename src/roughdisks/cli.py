@@ -108,15 +108,25 @@ def cmd_derive(args) -> int:
     return 0
 
 
+def _contact_value(text: str):
+    """--g0: a name of kinetic.G0 as given, or a number (the contact value itself)."""
+    try:
+        return float(text)
+    except ValueError:
+        return text
+
+
 def cmd_evaluate(args) -> int:
     from .api import _preset, current_name, evaluate
 
     model = current_name(args.model)
     given = {k: getattr(args, k) for k in ("weighting", "spins", "distribution", "rate") if getattr(args, k)}
     res = evaluate(args.epsilon, args.concentration, model=model, Co=args.Co,
-                   mu=args.mu, B=args.B, K=args.K, closure=args.closure, g0=args.g0, **given).as_dict()
+                   mu=args.mu, B=args.B, K=args.K, closure=args.closure, g0=_contact_value(args.g0),
+                   dissipation_factor=args.dissipation_factor, **given).as_dict()
     # the closure choices used (checked by evaluate)
-    choices = {"closure": args.closure, "g0": args.g0} if model == "kinetic" else _preset(model, given)[1]
+    choices = ({"closure": args.closure, "g0": _contact_value(args.g0), "dissipation_factor": args.dissipation_factor}
+               if model == "kinetic" else _preset(model, given)[1])
     values = {k: float(v) for k, v in res.items()}
     contact = {"mu": args.mu, "B": args.B, "K": args.K}
     if args.json:
@@ -268,7 +278,11 @@ def build_parser() -> argparse.ArgumentParser:
     e.add_argument("--rate", help="free_path (default) or enskog (with --weighting flux)")
     e.add_argument("--closure", default="gaussian", help="the kinetic model's closure: gaussian (default)")
     e.add_argument("--g0", default="henderson",
-                   help="the kinetic model's pair distribution at contact: henderson (default) or shy")
+                   help="the kinetic model's pair distribution at contact: henderson (default), shy, or the "
+                        "contact value itself (a number in [1, 1e6], e.g. measured)")
+    e.add_argument("--dissipation-factor", type=_finite, default=1.0,
+                   help="the kinetic model's collisional energy loss over Enskog's uncorrelated rate, a measured "
+                        "correlation, in (0, 10] (default 1: Enskog)")
     e.add_argument("--json", action="store_true", help=f"print the inputs and outputs as one JSON object ({JSON_RULES})")
     e.set_defaults(func=cmd_evaluate)
 
