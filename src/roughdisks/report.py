@@ -432,6 +432,7 @@ def kinetic_measures(s: Settings, rng) -> dict:
     law = {"mu": math.inf, "B": 0.1}
     out = {"n": n, "nodes": " × ".join(map(str, kinetic_table.NODES)),
            "solve": median_time(lambda: kinetic.kinetic_outputs(eps[:k], C[:k], math.inf, 0.1, 0.5), 1, 3) / k}
+    out.update(rheology_measures(k, rng))
     if m < kinetic_table.TABLE_MIN:
         return out
     with _empty_cache():
@@ -446,6 +447,22 @@ def kinetic_measures(s: Settings, rng) -> dict:
     out["scalar"] = median_time(lambda: evaluate(0.8, next(cells), model="kinetic", **law), s.scalar_calls, s.repeats)
     out.update(t_exact=t_exact / n, t_table=t_table / n, ratio=t_table / t_exact)
     return out
+
+
+def rheology_measures(k: int, rng) -> dict:
+    """roughdisks.rheology: s per cell over k cells of random gradients (normal entries, 1e-5
+    1/s) and random C, and one simple-shear cell (each a direct solve; no table)."""
+    import warnings
+
+    from .rheology import rheology
+
+    L, C = rng.normal(size=(k, 2, 2)) * 1e-5, rng.uniform(0.05, 0.8, k)
+    ice = {"epsilon": 0.8, "diameter": 100.0, "thickness": 1.0}
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", RuntimeWarning)  # the weakly compressive cells taken as at rest
+        per_cell = median_time(lambda: rheology(L, C, **ice), 1, 3) / k
+    one = median_time(lambda: rheology([[0.0, 1e-5], [0.0, 0.0]], 0.5, **ice), 1, 3)
+    return {"rheology": per_cell, "rheology_scalar": one}
 
 
 def _count(n: int) -> str:
@@ -535,6 +552,9 @@ def render_markdown(rows, tg, dt, s: Settings, others=(), friction=None, closure
                           f"{k['scalar'] * 1e6:.3g} µs.")
         else:
             lines[-1] += " (--quick: no table built.)"
+        lines += ["", f"`roughdisks.rheology` (a direct solve per cell, no table yet): {k['rheology'] * 1e3:.3g} "
+                      f"ms per cell over {s.kinetic_calls} random gradients (normal entries) and C; one "
+                      f"simple-shear cell {k['rheology_scalar'] * 1e3:.3g} ms."]
     if closures:
         lines += ["", "## Closure choices", "",
                   f"μ = ∞, {_count(s.friction_points)} points sharing {_count(_shared(s))} values of ε, after a "
@@ -643,6 +663,8 @@ def run(out_dir: Path, s: Settings = Settings(), progress=print) -> list[Path]:
         tg["kinetic model, distinct (ε, C) after the table's build: × exact"] = (kin["ratio"], 20)
         tg["kinetic model, the table's build: s"] = (kin["t_build"], 60)
         tg["kinetic model, scalar call from the table: µs"] = (kin["scalar"] * 1e6, 50)
+        tg["rheology, random gradients: × exact per point"] = (kin["rheology"] / kin["t_exact"], 50)
+        tg["rheology, scalar call: µs"] = (kin["rheology_scalar"] * 1e6, 100)
     progress("derivation cost ...")
     dt = derive_times(s)
     with OutputFolder(out_dir) as stage:
