@@ -62,10 +62,10 @@ def test_rough_maxwellian_spin_balance(B, K):
     assert K * W / 4 == pytest.approx((1 - B) * K / (1 + 2 * K + B), rel=1e-10)
 
 
-def _raw_collisions(M, W, Omega, epsilon, mu, K, B, n, seed):
+def _raw_collisions(M, W, Omega, epsilon, mu, K, B, n, seed, grad=((0.0, 1.0), (0.0, 0.0))):
     """pi E[(g.k)_+ q] over contact angles phi in [0, pi) and pairs drawn from the Gaussians,
     each collision resolved from the impulse (Walton's law, written from the mechanics), and
-    the standard errors."""
+    the standard errors; the mean flow u = grad x (simple shear by default)."""
     rng = np.random.default_rng(seed)
     phi = rng.uniform(0, np.pi, n)
     k = np.stack([np.cos(phi), np.sin(phi)])
@@ -73,7 +73,7 @@ def _raw_collisions(M, W, Omega, epsilon, mu, K, B, n, seed):
     L = np.linalg.cholesky(np.asarray(M))
     C1, C2 = L @ rng.standard_normal((2, n)), L @ rng.standard_normal((2, n))
     w1, w2 = Omega + math.sqrt(W) * rng.standard_normal(n), Omega + math.sqrt(W) * rng.standard_normal(n)
-    c1, c2 = C1, C2 + np.stack([k[1], 0 * phi])  # disk 1 at the origin, disk 2 at k: u = (y, 0)
+    c1, c2 = C1, C2 + np.asarray(grad) @ k  # disk 1 at the origin, disk 2 at k: u(k) = grad k
     g = c1 - c2
     gn, gt = (g * k).sum(0), (g * t).sum(0)
     ut = gt + (w1 + w2) / 2  # contact slip, D = 1
@@ -458,3 +458,18 @@ def test_the_cli_takes_a_contact_value_and_a_dissipation_factor():
     assert printed["T21_star"] == pytest.approx(float(direct.T21_star), rel=1e-12)
     bad = run("--dissipation-factor", "-1")
     assert bad.returncode == 2 and bad.stderr.count("\n") == 1 and "dissipation_factor must be in" in bad.stderr
+
+
+def test_collision_integrals_for_a_general_gradient_match_a_monte_carlo():
+    """The same Monte Carlo for a gradient with compression, strain off the axes and vorticity
+    unlike simple shear's (the derivation's mean relative velocity -L k and G = g + L k)."""
+    grad = ((-0.4, 0.7), (-0.3, -0.8))
+    M = [[1.1, 0.25], [0.25, 0.9]]
+    W, Omega = 1.2, -0.5
+    law = dict(epsilon=0.8, mu=0.3, K=0.5, B=0.0)
+    I = kinetic.integrals(M[0][0], M[0][1], M[1][1], W, Omega, law["epsilon"], law["mu"], law["K"], law["B"],
+                          L=(grad[0][0], grad[0][1], grad[1][0], grad[1][1]))
+    mc, se = _raw_collisions(M, W, Omega, **law, n=4_000_000, seed=11, grad=grad)
+    for name in mc:
+        assert se[name] < 1e-2 * max(abs(mc[name]), abs(mc["rate"])), name
+        assert abs(I[name] - mc[name]) < 5 * se[name], (name, I[name], mc[name], se[name])
