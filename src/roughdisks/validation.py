@@ -432,17 +432,27 @@ KINETIC_COLUMNS = ("T21_star", "T22_star", "T21_star_total", "T22_star_total", "
 KINETIC_TARGET = ("T21_star", "T22_star", "T21_star_total", "T22_star_total", "v_prime", "Tr_over_Tt")
 
 
+#: the contact values validation takes from the simulation's own measurements (g0= names)
+MEASURED_CHI = {"measured": lambda f: f("chi_measured"),
+                "measured_rate": lambda f: np.maximum(f("chi_measured") * f("collision_rate_over_enskog"), 1.0)}
+#: how the kinetic table names them
+MEASURED_LABELS = {"measured": "chi_measured (input)",
+                   "measured_rate": "chi_measured × collision_rate_over_enskog (input)"}
+
+
 def kinetic_ratios(rows: list[dict], g0: str = "henderson") -> dict:
     """{output: simulation / kinetic model} at every row, the theory at the row's mu (inf for
     the dataset's 1e6) and its measured B (the calibrated contact law: an input, not a fit).
-    g0: a name of kinetic.G0, or "measured": the row's chi_measured, the pair distribution at
-    contact the simulation measured (an input of the theory, not a fit)."""
+    g0: a name of kinetic.G0; "measured": the row's chi_measured, the pair distribution at
+    contact the simulation measured; "measured_rate": the contact value that gives Enskog's
+    collision rate the measured one at the measured temperature, chi_measured x
+    collision_rate_over_enskog (measurements, inputs of the theory, not fits)."""
     from .kinetic import evaluate
 
     f = lambda k: np.array([r[k] for r in rows], dtype=float)  # noqa: E731
     mu = np.where(f("mu") >= dem.INFINITE_MU, math.inf, f("mu"))
     t = evaluate(f("epsilon"), f("concentration"), mu=mu, B=f("B"),
-                 g0=f("chi_measured") if g0 == "measured" else g0).as_dict()
+                 g0=MEASURED_CHI[g0](f) if g0 in MEASURED_CHI else g0).as_dict()
     return {k: f(k) / t[k] for k in KINETIC_COLUMNS}
 
 
@@ -466,11 +476,11 @@ def kinetic_table(rows: list[dict]) -> str:
     C = np.array([r["concentration"] for r in rows])
     lines += ["", "| g0 | points | " + " | ".join(names[k] for k in KINETIC_COLUMNS) + " | over T21*, T22* "
               "(collisional and total), v′, Tr/Tt |", "|---|---|" + "---|" * (len(KINETIC_COLUMNS) + 1)]
-    measured = ("measured",) if rows and "chi_measured" in rows[0] else ()
+    measured = tuple(MEASURED_CHI) if rows and "collision_rate_over_enskog" in rows[0] else ()
     for g0 in ("henderson", "shy") + measured:
         by = kinetic_ratios(rows, g0)
         for label, sel in (("0.1 ≤ C ≤ 0.7", (C >= 0.1) & (C <= 0.7)), ("0.6 ≤ C ≤ 0.7", (C >= 0.6) & (C <= 0.7))):
             cells = [f"{_factor(by[k][sel]):.3f}" for k in KINETIC_COLUMNS]
             overall = _factor(np.concatenate([by[k][sel] for k in KINETIC_TARGET]))
-            lines.append(f"| {'chi_measured (input)' if g0 == 'measured' else g0} | {label} ({int(sel.sum())}) | " + " | ".join(cells) + f" | {overall:.3f} |")
+            lines.append(f"| {MEASURED_LABELS.get(g0, g0)} | {label} ({int(sel.sum())}) | " + " | ".join(cells) + f" | {overall:.3f} |")
     return "\n".join(lines) + "\n"
