@@ -289,6 +289,20 @@ def solve(epsilon, C, mu, B, K, g0_kind="henderson", tol: float = 1e-13, iters: 
         z[0] += np.log(start_scale)
     else:
         z = np.array(np.broadcast_to(z0, (5,) + epsilon.shape), dtype=float)
+    parts = [_newton(z[:, c], nchi[c], tuple(v[c] for v in law), torque[c], tuple(v[c] for v in L), source[c],
+                     dissipation[c], tol, iters)
+             for c in (slice(i, i + SOLVE_CHUNK) for i in range(0, max(len(epsilon), 1), SOLVE_CHUNK))]
+    z = np.concatenate([p[0] for p in parts], axis=1)
+    I = {k: np.concatenate([p[1][k] for p in parts]) for k in parts[0][1]}
+    return _state(z), I, nchi, np.concatenate([p[2] for p in parts])
+
+
+#: points solved together (the integrals hold arrays of points x angle nodes x wedge nodes)
+SOLVE_CHUNK = 256
+
+
+def _newton(z, nchi, law, torque, L, source, dissipation, tol, iters):
+    """Damped Newton on the points of one chunk: (z, the integrals, the residual norm)."""
     r, I = _residuals(z, nchi, law, torque, L, source, dissipation)
     norm = np.sqrt((r * r).sum(axis=0))
     active = np.isfinite(norm) & (norm > tol)
@@ -324,7 +338,7 @@ def solve(epsilon, C, mu, B, K, g0_kind="henderson", tol: float = 1e-13, iters: 
             I[k][idx] = It[k]
         # a point stops where it converged, or where the halved steps no longer lower its residual
         active[idx] = (nt > tol) & np.isfinite(nt) & (nt < ns) & (np.abs(lam * step).max(axis=0) > 1e-15)
-    return _state(z), I, nchi, norm
+    return z, I, norm
 
 
 def kinetic_outputs(epsilon, C, mu=math.inf, B=0.0, K=0.5, g0_kind="henderson", dissipation=1.0) -> dict:
