@@ -112,10 +112,27 @@ def test_simulate_json_is_strict(monkeypatch, capsys):
     from roughdisks import dem
     from roughdisks.cli import main
 
-    monkeypatch.setattr(dem, "simulate", lambda settings, seeds, progress_bar: {k: math.nan for k in dem.COLUMNS})
+    monkeypatch.setattr(dem, "simulate", lambda settings, seeds, progress_bar, ranks: {k: math.nan for k in dem.COLUMNS})
     assert main(["simulate", "--json", "--no-progress"]) == 0
     text = capsys.readouterr().out
-    assert "NaN" not in text and set(json.loads(text).values()) == {None}
+    got = json.loads(text)
+    assert "NaN" not in text and got.pop("ranks") == 1 and set(got.values()) == {None}
+
+
+def test_simulate_json_writes_infinite_friction_as_evaluate_does(monkeypatch, capsys):
+    """mu = inf is "inf" in `simulate --json` as in `evaluate --json` (it was 1000000.0, the
+    number that stands for it inside the simulation and in dem.csv)."""
+    from roughdisks import dem
+    from roughdisks.cli import main
+
+    monkeypatch.setattr(dem, "simulate", lambda settings, seeds, progress_bar, ranks: {
+        **{k: 1.0 for k in dem.COLUMNS}, "mu": settings.mu, "ranks": ranks})
+    assert main(["simulate", "--json", "--no-progress"]) == 0
+    got = json.loads(capsys.readouterr().out)
+    assert main(["evaluate", "--json"]) == 0
+    assert got["mu"] == json.loads(capsys.readouterr().out)["mu"] == "inf" and got["ranks"] == 1
+    assert main(["simulate", "--json", "--no-progress", "--mu", "0.3"]) == 0
+    assert json.loads(capsys.readouterr().out)["mu"] == 0.3
 
 
 def test_evaluate_echoes_the_closure_choices_it_used(tmp_path):

@@ -7,8 +7,8 @@
     roughdisks errata [--out docs/errata.md]
     roughdisks report [--out report/] [--quick] [--no-cache]
     roughdisks simulate [--epsilon 0.8] [--concentration 0.5] [--mu inf] [--disks 480] [--strain 60]
-                        [--seeds 2] [--json]                   (needs the dem extra: LAMMPS)
-    roughdisks validate [--out docs/validation] [--figures] [--quick]
+                        [--seeds 2] [--ranks 1] [--json]       (needs the dem extra: LAMMPS)
+    roughdisks validate --out DIR [--figures | --quick | --install-data] [--workers N | --scheduler ADDRESS]
 
 Errors -- bad input, a file-system fault, Ctrl-C -- print one line to stderr
 and exit with status 2 (a closed output pipe, as in ``| head``, exits 2
@@ -189,10 +189,17 @@ def cmd_simulate(args) -> int:
     settings = dem.Settings(args.epsilon, args.concentration, mu=args.mu, disks=args.disks, strain=args.strain)
     if args.seeds < 1:
         raise ValueError(f"seeds must be a positive integer; got {args.seeds}")
-    res = dem.simulate(settings, seeds=args.seeds, progress_bar=not args.no_progress)
+    if args.ranks < 1:
+        raise ValueError(f"ranks must be a positive integer; got {args.ranks}")
+    res = dem.simulate(settings, seeds=args.seeds, progress_bar=not args.no_progress, ranks=args.ranks)
     row = {k: res[k] for k in dem.COLUMNS}
+    # infinite friction as the user wrote it and `evaluate` prints it (inf; "inf" in JSON), not the 1e6
+    # that stands for it in the simulation and in dem.csv
+    row["mu"] = math.inf if row["mu"] >= dem.INFINITE_MU else row["mu"]
+    row["ranks"] = res.get("ranks", args.ranks)
     if args.json:
-        print(files.json_text(row, indent=2))
+        print(files.json_text({**row, "mu": row["mu"] if math.isfinite(row["mu"]) or row["mu"] != row["mu"]
+                               else "inf"}, indent=2))
     else:
         for k, v in row.items():
             print(f"  {k:<15} {v:.6g}" if isinstance(v, float) else f"  {k:<15} {v}")
@@ -208,8 +215,13 @@ def cmd_validate(args) -> int:
     out = Path(args.out)
     if args.figures:
         written = validation.redraw(out)
+    elif args.install_data:
+        written = [validation.install_data(out)]
     else:
-        written = validation.run(out, progress=_progress, quick=args.quick)
+        if args.workers < 1:
+            raise ValueError(f"workers must be a positive integer; got {args.workers}")
+        written = validation.run(out, progress=_progress, quick=args.quick, workers=args.workers,
+                                 scheduler=args.scheduler)
     for path in written:
         print(f"wrote {path}")
     return 0
@@ -276,20 +288,32 @@ def build_parser() -> argparse.ArgumentParser:
 
     si = sub.add_parser("simulate", help="LAMMPS simulation of one sheared state point (needs the dem extra)")
     si.add_argument("--epsilon", type=_finite, default=0.8, help="restitution, in (0, 1) (default 0.8)")
-    si.add_argument("--concentration", type=_finite, default=0.5, help="area concentration, in (0, 0.85)")
+    si.add_argument("--concentration", type=_finite, default=0.5, help="area concentration, in [0.01, 0.85)")
     si.add_argument("--mu", type=float, default=math.inf, help="friction coefficient, > 0 (default inf)")
     si.add_argument("--B", type=_finite, default=0.0, help="slip ratio of a sticking contact (only 0)")
     si.add_argument("--disks", type=int, default=480, help="number of disks (default 480)")
     si.add_argument("--strain", type=_finite, default=60.0, help="total shear strain (default 60)")
     si.add_argument("--seeds", type=int, default=2, help="independent runs (default 2)")
+    si.add_argument("--ranks", type=int, default=1,
+                    help="MPI ranks of each LAMMPS run (mpirun -np; LAMMPS' domain decomposition; default 1)")
     si.add_argument("--json", action="store_true", help="print the result as one JSON object")
     si.add_argument("--no-progress", action="store_true", help="no progress bar")
     si.set_defaults(func=cmd_simulate)
 
-    va = sub.add_parser("validate", help="regenerate the simulation dataset and figures (docs/validation/)")
-    va.add_argument("--out", default="docs/validation", help="output folder (default docs/validation)")
-    va.add_argument("--figures", action="store_true", help="only redraw the figures from the folder's dem.csv")
-    va.add_argument("--quick", action="store_true", help="two short points (smoke test)")
+    va = sub.add_parser("validate", help="regenerate the simulation dataset and figures into --out "
+                                         "(the committed one: docs/validation)")
+    va.add_argument("--out", required=True, help="output folder, the only place written (the committed "
+                                                  "dataset: docs/validation)")
+    mode = va.add_mutually_exclusive_group()
+    mode.add_argument("--figures", action="store_true", help="only redraw the figures from the folder's dem.csv")
+    mode.add_argument("--quick", action="store_true", help="two short points (smoke test); refuses a folder "
+                                                            "holding a full dataset")
+    mode.add_argument("--install-data", action="store_true",
+                      help="only copy the folder's dem.csv into the installed package (roughdisks/data/dem.csv)")
+    va.add_argument("--workers", type=int, default=1,
+                    help="state points run at once on a Dask LocalCluster of this many processes (default 1: "
+                         "in this process)")
+    va.add_argument("--scheduler", help="run the state points on the Dask cluster at this address (tcp://host:port)")
     va.set_defaults(func=cmd_validate)
 
     rp = sub.add_parser("report", help="speed against error of every model (Markdown table and PNG plot)")

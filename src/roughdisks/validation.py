@@ -1,14 +1,17 @@
 """The validation dataset: LAMMPS simulations of sheared disks beside the theory.
 
-``roughdisks validate`` runs every state point of :data:`PLAN` (two seeds
-each, two at a time) and writes, all at once, into ``docs/validation/``:
-``dem.csv`` (one row per state point, columns :data:`roughdisks.dem.COLUMNS`),
-``dem.json`` (metadata: LAMMPS version, settings, wall time, the two-disk
-collision table, the hard-disk checks and the per-point distributions) and
-the figures; a copy of ``dem.csv`` is installed with the package
-(``roughdisks/data/dem.csv``) so the main job can draw the points.
-``roughdisks validate --figures`` redraws the figures from the committed
-dataset alone.
+``roughdisks validate --out DIR`` runs every state point of :data:`PLAN` (two
+seeds each, two at a time) and writes, all at once, into ``DIR`` and nowhere
+else: ``dem.csv`` (one row per state point, columns
+:data:`roughdisks.dem.COLUMNS`), ``dem.json`` (metadata: LAMMPS version,
+settings, wall time, the calibration and two-disk collision tables, the
+hard-disk checks and the per-point distributions) and the figures.  The
+committed dataset is ``docs/validation/``; ``--quick`` (a smoke run) refuses a
+folder that holds a full dataset.  The copy of ``dem.csv`` installed with the
+package (``roughdisks/data/dem.csv``, which the main job draws) changes only by
+the explicit step ``roughdisks validate --out DIR --install-data``
+(:func:`install_data`).  ``roughdisks validate --out DIR --figures`` redraws
+the figures from the folder's dataset alone.
 
 Nothing here fits or tunes anything to the data: the theory curves are the
 generated models, evaluated at the simulated epsilon and C.
@@ -17,12 +20,12 @@ generated models, evaluated at the simulated epsilon and C.
 from __future__ import annotations
 
 import csv
+import hashlib
 import io
 import json
 import math
 import os
 import time
-from concurrent.futures import ProcessPoolExecutor
 from dataclasses import asdict, replace
 from importlib import resources
 from pathlib import Path
@@ -30,13 +33,14 @@ from pathlib import Path
 import numpy as np
 
 from . import dem
-from .files import OutputFolder, check_folder, write_file
+from .files import OutputFolder, check_folder, json_text, write_file
 
 #: (epsilon, concentrations, mu) of the committed dataset
 PLAN: tuple = (
-    (0.8, (0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8), dem.INFINITE_MU),
-    (0.6, (0.2, 0.4, 0.6, 0.8), dem.INFINITE_MU),
-    (0.95, (0.2, 0.4, 0.6, 0.8), dem.INFINITE_MU),
+    (0.8, (0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.65, 0.7, 0.8), dem.INFINITE_MU),
+    (0.6, (0.2, 0.4, 0.6, 0.65, 0.8), dem.INFINITE_MU),
+    (0.7, (0.2, 0.4, 0.6, 0.65, 0.8), dem.INFINITE_MU),
+    (0.95, (0.2, 0.4, 0.6, 0.65, 0.8), dem.INFINITE_MU),
     *((0.8, (0.3, 0.5, 0.7), mu) for mu in (0.1, 0.3, 0.5, 1.0)),
 )
 SEEDS = 2
@@ -47,57 +51,222 @@ COLLISION_ANGLES = (0.0, 15.0, 30.0, 45.0, 60.0, 75.0)
 THEORY_MODELS = ("paper", "exact", "exact_flux")
 
 
-def _point(args):
-    settings, seeds = args
-    return dem.simulate(settings, seeds=seeds, progress_bar=False)
+def _point(settings: "dem.Settings", seeds: int, folder: str | None = None) -> dict:
+    """One state point (a task: run in this process, on a Dask worker, or on a cluster's)."""
+    return dem.simulate(settings, seeds=seeds, progress_bar=False, folder=Path(folder) if folder else None)
 
 
-def collision_table() -> list[dict]:
-    """Two-disk collisions through LAMMPS against the project's collision solution (A1a-f, B = 0)."""
+#: first-contact phases each angle of the collision table averages over
+TABLE_PHASES = 16
+
+
+def collision_table(epsilons=(0.6, 0.8, 0.95), angles=COLLISION_ANGLES) -> list[dict]:
+    """Two-disk collisions through LAMMPS against the project's collision solution (A1a-f,
+    B = 0), each the mean over :data:`TABLE_PHASES` phases of first contact."""
     from .references import collision_map
 
     rows = []
+    phases = (np.arange(TABLE_PHASES) + 0.5) / TABLE_PHASES
     for mu in (dem.INFINITE_MU, 0.3):
-        for eps in (0.6, 0.8, 0.95):
+        for eps in epsilons:
             contact = dem.calibrated(eps, mu)
-            for angle in COLLISION_ANGLES:
-                got = dem.two_disk_collision(contact, angle)
+            for angle in angles:
+                got = dem.collisions(contact, angle, phases)
                 phi = math.radians(angle)
                 # A1a-f in the frame of B: A approaches along N = +x with V_AN = cos phi, slip V_AP = sin phi
                 vAN, vAP, vBN, vBP, wA, wB = (float(v) for v in collision_map(
                     math.cos(phi), math.sin(phi), 0.0, 0.0, 0.0, 0.0, K=dem.K, eps=eps, B=0.0))
-                rows.append({"mu": mu, "epsilon": eps, "angle_deg": angle, "epsilon_measured": got["epsilon"],
-                             "B_measured": got["B"], "vB_normal": got["vB"][0], "vB_normal_theory": vBN,
-                             "wB": got["wB"], "wB_theory": wB})
+                rows.append({"mu": mu, "epsilon": eps, "angle_deg": angle,
+                             "epsilon_measured": float(got["epsilon"].mean()), "B_measured": float(got["B"].mean()),
+                             "vB_normal": float(got["vB"][:, 0].mean()), "vB_normal_theory": vBN,
+                             "wB": float(got["wB"].mean()), "wB_theory": wB})
     return rows
 
 
-def run(out: Path, progress=print, workers: int = 2, quick: bool = False) -> list[Path]:
-    """Simulate the whole plan and write the dataset, its metadata and the figures into ``out``."""
-    check_folder(out)
-    t0 = time.perf_counter()
+def calibration_table(pairs) -> list[dict]:
+    """Per (epsilon, mu): the contact law's parameter that LAMMPS is given, and the head-on
+    restitution averaged over first-contact phases (:func:`roughdisks.dem.phase_averaged_restitution`),
+    its spread (standard deviation) and range, and the restitution of a collision that begins
+    at a step boundary (what the calibration used before)."""
+    rows = []
+    for eps, mu in sorted(set(pairs)):
+        contact = dem.calibrated(eps, mu)
+        got = dem.phase_averaged_restitution(contact)
+        boundary = float(dem.collisions(contact, 0.0, [0.0])["epsilon"][0])
+        rows.append({"epsilon": eps, "mu": mu, "epsilon_law": contact.epsilon_law, "phases": dem.PHASES,
+                     "epsilon_phase_mean": got["mean"], "epsilon_phase_std": got["std"],
+                     "epsilon_phase_min": got["min"], "epsilon_phase_max": got["max"],
+                     "epsilon_at_step_boundary": boundary})
+    return rows
+
+
+def _holds_full_dataset(folder: Path) -> bool:
+    """Whether ``folder`` holds a dataset that is not a ``--quick`` run's (a dem.json without
+    ``"quick": true``; an unreadable one counts as full)."""
+    path = Path(folder) / "dem.json"
+    if not path.exists():
+        return False
+    try:
+        return json.loads(path.read_text()).get("quick") is not True
+    except (OSError, ValueError, AttributeError):
+        return True
+
+
+#: the smoke run (``--quick``): two short points of few disks, one seed each
+QUICK = tuple(dem.Settings(0.8, c, disks=120, strain=6.0) for c in (0.3, 0.6))
+
+
+def jobs(quick: bool = False) -> tuple[list, list]:
+    """(plan, checks): the state points of the dataset and of the hard-disk checks, each as
+    (settings, seeds)."""
+    if quick:
+        return [(s, 1) for s in QUICK], []
     plan = [(replace(BASE, epsilon=e, concentration=c, mu=mu), SEEDS) for e, cs, mu in PLAN for c in cs]
-    checks = [(replace(BASE, **change), SEEDS) for change in HARD_DISK.values()]
-    if quick:  # a smoke run: two points, short, one seed
-        plan = [(replace(BASE, concentration=c, strain=6.0, disks=120), 1) for c in (0.3, 0.6)]
-        checks = []
-    progress(f"{len(plan) + len(checks)} state points x {plan[0][1]} seeds on {workers} processes ...")
-    results = []
-    with ProcessPoolExecutor(max_workers=workers) as pool:
-        for i, res in enumerate(pool.map(_point, plan + checks)):
-            progress(f"  [{i + 1}/{len(plan) + len(checks)}] eps={res['epsilon']:g} C={res['concentration']:g} "
-                     f"mu={res['mu']:g}: T21*={res['T21_star']:.4g}+-{res['T21_star_err']:.2g} "
-                     f"({res['wall_time_s']:.0f} s)")
-            results.append(res)
+    return plan, [(replace(BASE, **change), SEEDS) for change in HARD_DISK.values()]
+
+
+def code_version() -> str:
+    """A fingerprint of the simulation code (dem.py and its LAMMPS templates): a finished
+    point is reused by a later run only if it was computed by the same code."""
+    h = hashlib.sha256(Path(dem.__file__).read_bytes())
+    for name in ("data/shear.in", "data/collision.in"):
+        h.update(resources.files("roughdisks").joinpath(name).read_bytes())
+    return h.hexdigest()[:16]
+
+
+def _point_file(folder: Path, settings: "dem.Settings", seeds: int) -> Path:
+    s = settings
+    return folder / (f"eps{s.epsilon:g}_C{s.concentration:g}_mu{s.mu:g}_N{s.disks}_strain{s.strain:g}_"
+                     f"kn{s.kn:g}_seed{s.seed}x{seeds}.json")
+
+
+def _finished(path: Path, header: dict) -> dict | None:
+    """The result stored in ``path`` if it was computed for ``header`` (settings, seeds, code)."""
+    try:
+        doc = json.loads(path.read_text())
+    except (OSError, ValueError):
+        return None
+    if not isinstance(doc, dict) or doc.get("header") != header or not isinstance(doc.get("result"), dict):
+        return None
+    return {k: (math.nan if v is None else v) for k, v in doc["result"].items()}
+
+
+def compute(tasks: list, workers: int = 1, scheduler: str | None = None, scratch: Path | None = None,
+            done=None) -> list[dict]:
+    """Every (settings, seeds) of ``tasks`` through :func:`_point`: in this process
+    (``workers`` = 1, no ``scheduler``), on a Dask ``LocalCluster`` of ``workers`` processes
+    (one thread each; its files in ``scratch``) or on the running Dask cluster at
+    ``scheduler`` ("tcp://host:port").  ``done(index, result)`` is called as each finishes;
+    the results come back in the order of ``tasks`` and do not depend on where they ran
+    (each is fixed by its settings and seeds)."""
+    results = [None] * len(tasks)
+
+    def finish(i, res):
+        results[i] = res
+        if done:
+            done(i, res)
+
+    if not tasks:
+        return results
+    if workers == 1 and not scheduler:
+        for i, (settings, seeds) in enumerate(tasks):
+            finish(i, _point(settings, seeds, str(scratch) if scratch else None))
+        return results
+    try:
+        from distributed import Client, LocalCluster, as_completed
+    except ImportError:
+        raise RuntimeError('--workers and --scheduler need Dask\'s distributed: pip install ".[dem]" in a '
+                           "checkout of roughdisks") from None
+    import contextlib
+
+    with contextlib.ExitStack() as stack:
+        if scheduler:
+            client = stack.enter_context(Client(scheduler, timeout="20s"))
+            where = None  # the workers' own temporary folders (another machine's /tmp)
+        else:
+            import dask
+
+            if scratch:  # the scheduler's and workers' own folders too
+                stack.enter_context(dask.config.set({"temporary-directory": str(scratch)}))
+            cluster = stack.enter_context(LocalCluster(
+                n_workers=workers, threads_per_worker=1, processes=True, dashboard_address=":0",
+                local_directory=str(scratch) if scratch else None))
+            client = stack.enter_context(Client(cluster))
+            where = str(scratch) if scratch else None
+        futures = {client.submit(_point, settings, seeds, where, pure=False): i
+                   for i, (settings, seeds) in enumerate(tasks)}
+        try:
+            for fut in as_completed(futures):
+                finish(futures[fut], fut.result())
+        except BaseException:
+            client.cancel(list(futures))
+            raise
+    return results
+
+
+def run(out: Path, progress=print, workers: int = 1, quick: bool = False, scheduler: str | None = None) -> list[Path]:
+    """Simulate the whole plan (:func:`jobs`; on :func:`compute`'s engines) and write the
+    dataset, its metadata and the figures into ``out``, and nothing anywhere else (the
+    package's copy: :func:`install_data`).  It resumes: each finished state point is kept
+    at once in ``out/points/`` (one JSON file, written whole), and a rerun computes only
+    the points missing there (or computed by other code, :func:`code_version`).  The
+    LAMMPS runs' temporary folders live in one scratch folder, removed at the end
+    whatever ends the run."""
+    import shutil
+    import tempfile
+
+    from .files import mark
+
+    if quick and _holds_full_dataset(out):
+        raise ValueError(f"{out} holds a full dataset, which --quick would replace; give --quick an --out "
+                         "of its own")
+    if workers < 1:
+        raise ValueError(f"workers must be a positive integer; got {workers}")
+    check_folder(out)
+    out = Path(out)
+    if not out.exists() or not any(out.iterdir()):
+        out.mkdir(exist_ok=True)
+        mark(out)
+    store = out / "points"
+    store.mkdir(exist_ok=True)
+    t0 = time.perf_counter()
+    plan, checks = jobs(quick)
+    tasks = plan + checks
+    version = code_version()
+    headers = [{"settings": asdict(st), "seeds": n, "code": version} for st, n in tasks]
+    results = [_finished(_point_file(store, st, n), h) for (st, n), h in zip(tasks, headers)]
+    missing = [i for i, r in enumerate(results) if r is None]
+    where = f"the Dask cluster at {scheduler}" if scheduler else (
+        f"{workers} Dask workers" if workers > 1 else "this process")
+    progress(f"{len(tasks)} state points x {tasks[0][1]} seeds: {len(tasks) - len(missing)} kept in {store}, "
+             f"{len(missing)} to run on {where} ...")
+    count = [len(tasks) - len(missing)]
+
+    def done(j, res):
+        i = missing[j]
+        (settings, seeds), header = tasks[i], headers[i]
+        write_file(_point_file(store, settings, seeds), json_text({"header": header, "result": res}) + "\n")
+        results[i] = res
+        count[0] += 1
+        progress(f"  [{count[0]}/{len(tasks)}] eps={res['epsilon']:g} C={res['concentration']:g} "
+                 f"mu={res['mu']:g}: T21*={res['T21_star']:.4g}+-{res['T21_star_err']:.2g} "
+                 f"({res['wall_time_s']:.0f} s)")
+
+    scratch = Path(tempfile.mkdtemp(prefix="roughdisks-validate-"))
+    try:
+        compute([tasks[i] for i in missing], workers, scheduler, scratch, done)
+    finally:
+        shutil.rmtree(scratch, ignore_errors=True)
     points, hard = results[:len(plan)], results[len(plan):]
     progress("two-disk collisions ...")
-    table = collision_table()
+    table = collision_table(*((sorted({p["epsilon"] for p in points}), (0.0, 45.0)) if quick else ()))
+    calibration = calibration_table((p["epsilon"], p["mu"]) for p in points)
     meta = {
         "lammps": dem.lammps_version(),
         "settings": {k: v for k, v in asdict(BASE).items() if k not in ("epsilon", "concentration", "mu", "seed")},
         "seeds": SEEDS, "contact_time": BASE.contact.contact_time, "dt": BASE.contact.dt,
-        "steps_per_contact": 50, "wall_time_s": time.perf_counter() - t0,
-        "machine_cores": os.cpu_count(), "collisions": table,
+        "steps_per_contact": 50, "wall_time_s": time.perf_counter() - t0, "quick": quick, "code": version,
+        "machine_cores": os.cpu_count(), "calibration": calibration, "collisions": table,
         "hard_disk": [{"change": name, **{k: v for k, v in res.items() if not isinstance(v, list)}}
                       for name, res in zip(HARD_DISK, hard)],
         "points": points,
@@ -105,14 +274,37 @@ def run(out: Path, progress=print, workers: int = 2, quick: bool = False) -> lis
     text = render_csv(points)
     with OutputFolder(out) as stage:
         write_file(stage / "dem.csv", text)
-        write_file(stage / "dem.json", json.dumps(meta, indent=1) + "\n")
+        write_file(stage / "dem.json", json_text(meta, indent=1) + "\n")
         figures(points, stage)
         friction_figure(points, stage)
         assumptions_figure(points, stage)
         distributions(points, stage)
-    if not quick:
-        write_file(Path(resources.files("roughdisks").joinpath("data/dem.csv")), text)
     return sorted(out.iterdir())
+
+
+def installed_data() -> Path:
+    """The package's copy of the dataset, ``roughdisks/data/dem.csv`` (in a checkout installed
+    with ``pip install -e``: ``src/roughdisks/data/dem.csv``)."""
+    return Path(resources.files("roughdisks").joinpath("data/dem.csv"))
+
+
+def install_data(folder: Path) -> Path:
+    """The explicit step that updates the package's copy (:func:`installed_data`) from
+    ``folder/dem.csv``: only a full dataset (not a ``--quick`` run's) with the current
+    columns; written through a temporary file and a rename."""
+    folder = Path(folder)
+    csv_path = folder / "dem.csv"
+    if not csv_path.is_file() or not (folder / "dem.json").is_file():
+        raise ValueError(f"{folder} holds no dataset (dem.csv and dem.json); run roughdisks validate --out {folder}")
+    if not _holds_full_dataset(folder):
+        raise ValueError(f"{folder} holds a --quick run's dataset, which is not installed")
+    text = csv_path.read_text()
+    header = text.splitlines()[0].split(",") if text.strip() else []
+    if tuple(header) != dem.COLUMNS:
+        raise ValueError(f"{csv_path} does not have the columns of this version ({', '.join(dem.COLUMNS)})")
+    target = installed_data()
+    write_file(target, text)
+    return target
 
 
 def render_csv(points: list[dict]) -> str:
@@ -126,8 +318,7 @@ def render_csv(points: list[dict]) -> str:
 
 def load(path: Path | None = None) -> list[dict]:
     """The dataset's rows as dicts of floats (default: the copy installed with the package)."""
-    text = (Path(path).read_text() if path else
-            resources.files("roughdisks").joinpath("data/dem.csv").read_text())
+    text = Path(path).read_text() if path else installed_data().read_text()
     return [{k: float(v) for k, v in row.items()} for row in csv.DictReader(io.StringIO(text))]
 
 
@@ -250,7 +441,8 @@ def distributions(points: list[dict], out: Path) -> Path:
     for ax in axes:
         ax.set_ylabel("probability density")
         ax.grid(True, alpha=0.3)
-        ax.legend(fontsize=7)
+        if ax.get_legend_handles_labels()[0]:  # (a smoke run's points may draw nothing here)
+            ax.legend(fontsize=7)
     fig.suptitle("the theory's assumptions against LAMMPS (μ = ∞, B = 0)")
     fig.tight_layout()
     path = out / "distributions.png"
@@ -392,7 +584,7 @@ def assumptions_figure(rows: list[dict], out: Path) -> Path:
     C = np.linspace(0.1, 0.75, 27)
     fig = Figure(figsize=(11, 8))
     axes = fig.subplots(2, 2).ravel()
-    colors = dict(zip(eps_values, ("tab:blue", "tab:orange", "tab:green")))
+    colors = dict(zip(eps_values, ("tab:blue", "tab:orange", "tab:green", "tab:red")))
     styles = dict(zip(ASSUMPTIONS, ("-", ":", "--", "-.", (0, (1, 3)), (0, (3, 1, 1, 1)), (0, (5, 2)),
                                     (0, (2, 2, 6, 2)), (0, (8, 2)), (0, (1, 1)), (0, (4, 1, 1, 1, 1, 1)),
                                     (0, (6, 3, 2, 3)))))

@@ -1,0 +1,90 @@
+"""The tables of ``docs/validation.md`` that quote the dataset's metadata (``dem.json``)
+and its kinetic-theory columns (``dem.csv``), each written from the committed files;
+``tests/test_validation.py`` keeps the document's copies current.
+
+Units are the dataset's: D = 1, rho_s d = 1 (m = pi/4), gamma = 1; stresses in
+T* = T / (rho_s d C D^2 gamma^2).
+"""
+
+from __future__ import annotations
+
+import math
+
+from . import dem
+
+
+def _mu(mu: float) -> str:
+    return "∞" if mu >= dem.INFINITE_MU else f"{mu:g}"
+
+
+def calibration_table(meta: dict) -> str:
+    """Per (ε, μ): the law parameter LAMMPS is given, and the head-on restitution averaged
+    over first-contact phases, its spread and range, and at a step boundary."""
+    lines = ["| ε | μ | law parameter | ε over 64 phases (mean) | spread (std) | min – max | ε at a step boundary |",
+             "|---|---|---|---|---|---|---|"]
+    for r in meta["calibration"]:
+        lines.append(f"| {r['epsilon']:g} | {_mu(r['mu'])} | {r['epsilon_law']:.6f} | {r['epsilon_phase_mean']:.6f} "
+                     f"| {r['epsilon_phase_std']:.4f} | {r['epsilon_phase_min']:.4f} – {r['epsilon_phase_max']:.4f} "
+                     f"| {r['epsilon_at_step_boundary']:.4f} |")
+    return "\n".join(lines) + "\n"
+
+
+def collision_table(meta: dict) -> str:
+    """The two-disk collisions (means over 16 phases of first contact) against A1a-f."""
+    lines = ["| μ | ε | impact angle | ε measured | B measured | V*_BN LAMMPS | V*_BN (A1a–f) | ω*_B LAMMPS "
+             "| ω*_B (A1a–f) |", "|---|---|---|---|---|---|---|---|---|"]
+    for r in meta["collisions"]:
+        lines.append(f"| {_mu(r['mu'])} | {r['epsilon']:g} | {r['angle_deg']:g}° | {r['epsilon_measured']:.4f} "
+                     f"| {r['B_measured']:.4f} | {r['vB_normal']:.5f} | {r['vB_normal_theory']:.5f} "
+                     f"| {r['wB']:.5f} | {r['wB_theory']:.5f} |")
+    return "\n".join(lines) + "\n"
+
+
+def hard_disk_table(meta: dict) -> str:
+    """The reference point (ε = 0.8, C = 0.5, μ = ∞) beside its stiffness and size changes."""
+    ref = next(p for p in meta["points"] if (p["epsilon"], p["concentration"], p["mu"]) == (0.8, 0.5, dem.INFINITE_MU))
+    lines = ["| run | T21* | T22* | T11* | v′/(Dγ) | w′/γ | Tr/Tt | χ measured | ψ6 |",
+             "|---|---|---|---|---|---|---|---|---|"]
+    for name, p in [(f"reference (kn = {ref['kn']:g}, N = {ref['N']})", ref)] + \
+            [(h["change"] + f" (N = {h['N']})", h) for h in meta["hard_disk"]]:
+        lines.append(f"| {name} | {p['T21_star']:.4f} ± {p['T21_star_err']:.4f} | {p['T22_star']:.4f} ± "
+                     f"{p['T22_star_err']:.4f} | {p['T11_star']:.4f} ± {p['T11_star_err']:.4f} | {p['v_prime']:.4f} ± "
+                     f"{p['v_prime_err']:.4f} | {p['w_prime']:.4f} ± {p['w_prime_err']:.4f} | {p['Tr_over_Tt']:.4f} "
+                     f"| {p['chi_measured']:.3f} ± {p['chi_measured_err']:.3f} | {p['psi6']:.3f} |")
+    return "\n".join(lines) + "\n"
+
+
+def statistics_table(meta: dict) -> str:
+    """The report's assumptions measured at each infinite-friction point."""
+    lines = ["| ε | C | ⟨\\|v′\\|⁴⟩/⟨\\|v′\\|²⟩² (1 const., 2 Maxwell) | spin kurtosis (1 ±w′, 3 Gauss) | ⟨sin 2θ⟩ sim "
+             "| ⟨sin 2θ⟩ report | ⟨\\|α\\|/α2⟩ sim (report 0.5) | impacts outside the report's domain | Ω/γ |",
+             "|---|---|---|---|---|---|---|---|---|"]
+    for p in sorted((p for p in meta["points"] if p["mu"] >= dem.INFINITE_MU),
+                    key=lambda p: (p["epsilon"], p["concentration"])):
+        lines.append(f"| {p['epsilon']:g} | {p['concentration']:g} | {p['speed_moment_ratio']:.2f} "
+                     f"| {p['spin_kurtosis']:.2f} | {p['mean_sin2theta']:.3f} | {p['mean_sin2theta_theory']:.3f} "
+                     f"| {p['mean_abs_alpha_over_alpha2']:.3f} | {100 * p['outside_collision_domain']:.1f} % "
+                     f"| {p['Omega_over_gamma']:.3f} ± {p['Omega_over_gamma_err']:.3f} |")
+    return "\n".join(lines) + "\n"
+
+
+def henderson(concentration: float) -> float:
+    """Henderson's contact value of hard disks, chi = (1 - 7C/16) / (1 - C)^2."""
+    return (1 - 7 * concentration / 16) / (1 - concentration) ** 2
+
+
+def inputs_table(rows: list[dict]) -> str:
+    """The kinetic theory's inputs at every row: T11*, the normal-stress difference, chi
+    measured beside Henderson's, the rate and dissipation over Enskog's, the spin-velocity
+    correlation at impact and psi6."""
+    lines = ["| ε | C | μ | T11* | T11* total | (T11* − T22*)/T22* total | χ measured | χ Henderson | rate / Enskog "
+             "| dissipation / Enskog | spin–velocity correlation | ψ6 |", "|---|---|---|" + "---|" * 9]
+    for r in rows:
+        t22 = r["T22_star_total"]
+        diff = (r["T11_star_total"] - t22) / t22 if t22 else math.nan
+        lines.append(f"| {r['epsilon']:g} | {r['concentration']:g} | {_mu(r['mu'])} | {r['T11_star']:.4g} ± "
+                     f"{r['T11_star_err']:.2g} | {r['T11_star_total']:.4g} | {diff:+.3f} | {r['chi_measured']:.3g} ± "
+                     f"{r['chi_measured_err']:.2g} | {henderson(r['concentration']):.3g} "
+                     f"| {r['collision_rate_over_enskog']:.3g} | {r['dissipation_over_enskog']:.3g} "
+                     f"| {r['spin_velocity_correlation']:+.3f} | {r['psi6']:.3f} |")
+    return "\n".join(lines) + "\n"
