@@ -399,7 +399,7 @@ def test_derivatives_of_the_kinetic_stresses_and_dimensional_totals(kinetic_tabl
 def test_a_given_contact_value_enters_only_through_n_chi():
     """g0 as a number (a measured contact value): the balances and stresses of eq 36's scaling
     hold n and chi only as their product n chi, so (C, chi) and (C/2, 2 chi) give one state
-    (measured 1e-15 relative; tolerance 1e-11), and chi = Henderson's value is g0="henderson"."""
+    (measured 8.9e-16 relative; tolerance 1e-11), and chi = Henderson's value is g0="henderson"."""
     C = np.array([0.3, 0.6])
     chi = kinetic.g0(C)
     a = roughdisks.evaluate(0.8, C, model="kinetic", g0=1.5 * chi, mu=0.4)
@@ -427,7 +427,7 @@ def test_the_outputs_are_the_result_s_fields_in_order():
 
 def test_a_dissipation_factor_scales_the_loss_the_shear_work_balances():
     """dissipation_factor f (a measured correlation): at the steady state the total shear
-    stress's work equals f n chi I_loss (measured 3e-15 relative; tolerance 1e-11); f < 1
+    stress's work equals f n chi I_loss (measured 4.4e-16 relative; tolerance 1e-11); f < 1
     makes the flow hotter and its stresses larger; f = 1 is Enskog's, bit for bit."""
     eps, C, f = np.array([0.6, 0.9]), np.array([0.3, 0.65]), np.array([0.7, 0.85])
     (Mxx, Mxy, Myy, W, Omega), I, nchi, norm = kinetic.solve(eps, C, 0.5, 0.0, 0.5, dissipation=f)

@@ -26,7 +26,7 @@ def _rotation(theta):
 
 def test_simple_shear_is_the_kinetic_model_s_totals():
     """sigma_xy = T21_total, sigma_xx = -T11_total, sigma_yy = -T22_total times rho h C D^2 gamma^2;
-    eta = sigma_xy / gamma; v' = v'* D gamma (largest difference measured: 2e-16 relative)."""
+    eta = sigma_xy / gamma; v' = v'* D gamma (largest difference measured: 3.3e-16 relative)."""
     C, eps = np.array([0.2, 0.5, 0.7]), 0.8
     L = np.zeros((3, 2, 2))
     L[:, 0, 1] = RATE
@@ -47,7 +47,7 @@ def test_simple_shear_is_the_kinetic_model_s_totals():
 @pytest.mark.parametrize("L", [[[0.0, 1.0], [0.0, 0.0]], [[0.3, 0.8], [-0.4, -0.6]], [[-0.5, 0.2], [0.1, -0.3]]])
 def test_rotating_the_flow_rotates_the_stress(L):
     """sigma(Q L Q^T) = Q sigma(L) Q^T: the trapezoidal contact-angle rule is not rotation
-    invariant, so this holds to its accuracy (measured 1.3e-15 of |sigma|; tolerance 1e-12)."""
+    invariant, so this holds to its accuracy (measured 3.3e-14 of |sigma|; tolerance 1e-12)."""
     L = np.array(L) * RATE
     Q = [_rotation(t) for t in (0.3, 1.1, 2.5)]
     r = rheology(np.stack([L] + [q @ L @ q.T for q in Q]), 0.55, epsilon=0.7, **ICE)
@@ -58,7 +58,7 @@ def test_rotating_the_flow_rotates_the_stress(L):
 
 
 def test_without_a_supply_the_stress_is_quadratic_in_the_gradient():
-    """sigma(lambda L) = lambda^2 sigma(L) (measured 4e-16 relative; tolerance 1e-12)."""
+    """sigma(lambda L) = lambda^2 sigma(L) (measured 3.4e-16 relative; tolerance 1e-12)."""
     L = np.array([[0.3, 0.8], [-0.4, -0.6]]) * RATE
     lam = np.array([1.0, 3.7, 1e-3])
     r = rheology(L * lam[:, None, None], 0.4, epsilon=0.8, **ICE)
@@ -95,7 +95,7 @@ def test_flows_that_do_not_compress_are_at_rest():
 def test_a_supply_at_rest_gives_the_pressure_of_its_temperature():
     """L = 0, smooth disks (mu = 0): the state is an isotropic Maxwellian whose dissipation
     sqrt(pi) n chi D (1 - eps^2) T^(3/2) per unit mass (T the temperature per unit mass)
-    equals the supply q; the stress is -n T (1 + (1 + eps) C chi) (measured 3e-15 relative;
+    equals the supply q; the stress is -n T (1 + (1 + eps) C chi) (measured 7e-16 relative;
     tolerance 1e-11)."""
     C, eps, q = 0.4, 0.7, 2e-7  # W/kg
     r = rheology(np.zeros((2, 2)), C, epsilon=eps, mu=0.0, fluctuation_source=q, **ICE)
