@@ -681,7 +681,7 @@ def test_one_point_calls_agree_with_a_batch_and_keep_their_per_law_values(kw, mo
     with monkeypatch.context() as m:
         refuse_solving(m, forget=False)
         for name in ("_table", "_plane"):
-            m.setattr(friction, name, lambda *a, **k: pytest.fail("looked up a table"))
+            m.setattr(friction.tables, name, lambda *a, **k: pytest.fail("looked up a table"))
         again = roughdisks.evaluate(eps[1], 0.3, **kw)
     for k in OUTPUTS:
         assert getattr(again, k) == pytest.approx(getattr(other_C, k)[0], rel=1e-13), k  # measured 1.0e-15 on AMD EPYC
@@ -699,7 +699,7 @@ def test_later_calls_at_the_same_laws_reuse_the_per_law_values(monkeypatch):
     kw = {"model": "exact", "weighting": "flux", "rate": "enskog", "B": -0.2}  # solved at every law
     eps, mu = np.repeat([0.3, 0.7, 0.9], 4), np.repeat([0.2, 1.0, 5.0], 4)
     C, C2 = np.linspace(0.1, 0.8, 12), np.linspace(0.8, 0.1, 12)
-    monkeypatch.setattr(friction, "KEEP", 3)
+    monkeypatch.setattr(friction.kept, "KEEP", 3)
     roughdisks.evaluate(eps, C, mu=mu, **kw)
     with monkeypatch.context() as m:
         refuse_solving(m, forget=False)
@@ -709,10 +709,10 @@ def test_later_calls_at_the_same_laws_reuse_the_per_law_values(monkeypatch):
     for k in OUTPUTS:
         np.testing.assert_array_equal(getattr(kept, k), getattr(fresh, k), err_msg=k)
     roughdisks.evaluate([0.5, 0.6], 0.5, mu=[0.3, 0.4], **kw)  # drops the two oldest laws
-    assert [row[1:3] for row in friction._KEPT] == [(0.9, 5.0), (0.5, 0.3), (0.6, 0.4)]
+    assert [row[1:3] for row in friction.kept._KEPT] == [(0.9, 5.0), (0.5, 0.3), (0.6, 0.4)]
     friction.forget(tables=False)
     roughdisks.evaluate(np.r_[eps, 0.1], 0.5, mu=np.r_[mu, 9.0], **kw)  # four laws: more than KEEP
-    assert not friction._KEPT
+    assert not friction.kept._KEPT
 
 
 def test_threads_share_the_kept_values_safely(monkeypatch):
@@ -725,7 +725,7 @@ def test_threads_share_the_kept_values_safely(monkeypatch):
 
     kw = {"model": "exact", "distribution": "maxwellian"}
     eps = np.linspace(0.0, 1.0, 100)
-    monkeypatch.setattr(friction, "KEEP", 2)
+    monkeypatch.setattr(friction.kept, "KEEP", 2)
     roughdisks.evaluate(eps, 0.5, **kw)  # (builds the table in epsilon; more laws than KEEP: none kept)
     points = [float(x) for x in eps[:12]]
     alone = {x: float(roughdisks.evaluate(np.array([x]), 0.5, **kw).T21_star[0]) for x in points}
@@ -765,7 +765,7 @@ def test_constant_distribution_with_enskog_reaches_past_R_one(mu):
     if mu == math.inf:
         # a large batch's Chebyshev table is split where R = 1 (tabled = direct: the table test)
         gen = importlib.import_module("roughdisks.generated.walton_flux")
-        table = friction._table(gen, 0.0, 0.5, {"spins": "mean", "distribution": "constant", "rate": "enskog"})
+        table = friction.tables._table(gen, 0.0, 0.5, {"spins": "mean", "distribution": "constant", "rate": "enskog"})
         assert [piece["edge"] for piece in table] == ["hi", "lo"]
         at_split = roughdisks.evaluate(table[0]["hi"], 0.5, model="exact", weighting="flux", rate="enskog")
         assert float(at_split.R) == pytest.approx(1.0, abs=1e-12)  # measured 1.3e-15 on AMD EPYC
@@ -818,8 +818,8 @@ def refuse_solving(patch, forget: bool = True) -> None:
 
     if forget:
         friction.forget(tables=False)
-    patch.setattr(friction, "solve", refuse)
-    patch.setattr(friction, "steady_spins", refuse)
+    patch.setattr(friction.balance, "solve", refuse)
+    patch.setattr(friction.balance, "steady_spins", refuse)
 
 
 def tables_off(patch) -> None:
@@ -827,7 +827,7 @@ def tables_off(patch) -> None:
     values kept from earlier calls forgotten: what is then computed is solved."""
     friction.forget(tables=False)
     for name in ("_table", "_plane"):
-        patch.setattr(friction, name, lambda *a, **k: None)
+        patch.setattr(friction.tables, name, lambda *a, **k: None)
 
 
 #: tabled against solved, relative: 1e-12, except the eq 9 outputs, where the solve
@@ -898,10 +898,10 @@ def test_enskog_rate_with_the_constant_distribution_tables_the_side_where_R_is_b
     mu = np.r_[10 ** rng.uniform(-2, 2, 30), 1e6, math.inf, 0.5, 0.1, 0.0, 1e-3, 1.0, 3.0, 1e6]
     strip = eps < 0.1009  # R > 1: the last three
     solved = []
-    real = friction.solve
+    real = friction.balance.solve
     with monkeypatch.context() as p:
         friction.forget(tables=False)
-        p.setattr(friction, "solve", lambda gen, e, *a, **k: solved.extend(e) or real(gen, e, *a, **k))
+        p.setattr(friction.balance, "solve", lambda gen, e, *a, **k: solved.extend(e) or real(gen, e, *a, **k))
         tabled = roughdisks.evaluate(eps, 0.5, mu=mu, outputs=stresses, **kw)
     assert sorted(solved) == sorted(eps[strip])
     with_w = roughdisks.evaluate(eps, 0.5, mu=mu, **kw)
@@ -948,10 +948,10 @@ def test_low_epsilon_w_beyond_the_apex_curve_comes_from_the_low_table(monkeypatc
     e = np.r_[eps[:24], 0.0, 0.0, 0.0, 0.2, friction.OUTSIDE_EPS - 1e-12, 0.05, 0.2, 0.2, 0.1, 0.1]
     m = np.r_[mu[:24], 0.1, 1.0, 30.0, math.inf, 2.0, 1e6, 0.0845, 0.0849, 0.069, 0.0695]
     used = set()
-    real = friction._series2
+    real = friction.series._series2
     with monkeypatch.context() as p:
         refuse_solving(p)
-        p.setattr(friction, "_series2", lambda coef, x, y, keys: used.update(keys) or real(coef, x, y, keys))
+        p.setattr(friction.series, "_series2", lambda coef, x, y, keys: used.update(keys) or real(coef, x, y, keys))
         tabled = roughdisks.evaluate(e, 0.5, model="exact", mu=m)
     assert {"lens", "upper", "left", "right"} <= used
     tables_off(monkeypatch)
@@ -984,10 +984,10 @@ def test_flux_weighting_w_comes_from_its_tables_on_both_sides_of_the_apex_curve(
     m = np.r_[mu[:30], 0.1355, 0.1370, 1.60, 1.62, 0.0918, 0.0920, 0.622, 0.623, math.inf, math.inf, 30.0,
               0.3, 10.0, 0.1, 3.0, 3.0, math.inf, 1e-3]
     used = set()
-    real = friction._series2
+    real = friction.series._series2
     with monkeypatch.context() as p:
         refuse_solving(p)
-        p.setattr(friction, "_series2", lambda coef, x, y, keys: used.update(keys) or real(coef, x, y, keys))
+        p.setattr(friction.series, "_series2", lambda coef, x, y, keys: used.update(keys) or real(coef, x, y, keys))
         tabled = roughdisks.evaluate(e, 0.5, mu=m, **kw)
     assert {"W_in", "W_top", "W", "lens", "upper", "left", "right"} <= used
     tables_off(monkeypatch)
@@ -1006,7 +1006,7 @@ def test_coupled_solve_falls_back_to_bracketing_where_newton_does_not_settle(mon
     args = (gen, e, mu, np.full(4, 0.5), np.array([0.0, 0.0, -0.3, 0.2]))
     choices = {"spins": "fluctuating", "distribution": "maxwellian", "rate": "enskog"}
     newton = friction.solve(*args, **choices)
-    monkeypatch.setattr(friction, "_coupled_newton",
+    monkeypatch.setattr(friction.balance, "_coupled_newton",
                         lambda at, transfer, R, W, points, **kw: (R * np.nan, W * np.nan, np.zeros(R.shape, bool)))
     bracketed = friction.solve(*args, **choices)
     for k, v in newton.items():
@@ -1021,7 +1021,7 @@ def test_averages_over_many_distinct_sets_run_in_batches_of_bounded_memory(distr
     (in one pass, 0.85 MB per point for the constant distribution's panels)."""
     import tracemalloc
 
-    gen = friction._generated("flux", distribution, True)
+    gen = friction.path._generated("flux", distribution, True)
     rng = np.random.default_rng(11)
     n = 6 * friction.BATCH
     e, mu, R, w = rng.uniform(0, 1, n), 10 ** rng.uniform(-2, 1, n), rng.uniform(0.2, 0.8, n), rng.uniform(0, 0.5, n)

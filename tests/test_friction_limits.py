@@ -17,7 +17,7 @@ EPS = np.array([0.0, 0.3, 0.8, 1.0])
 def _solved(monkeypatch):
     """Every value here solved, none read from a table another test left on disk."""
     for name in ("_table", "_plane"):
-        monkeypatch.setattr(friction, name, lambda *a, **k: None)
+        monkeypatch.setattr(friction.tables, name, lambda *a, **k: None)
 
 
 @pytest.mark.parametrize("mu", [1e15, 1e17, 1e20, 1e50, 1e100])

@@ -274,14 +274,14 @@ def test_a_forged_run_time_table_is_rebuilt(cold_cache, body):
 
     gen = importlib.import_module("roughdisks.generated.walton")
     choices = {"spins": "mean", "distribution": "constant", "rate": "free_path"}
-    key = friction._table_key("epsilon", gen.INPUTS_SHA256, 0.25, 0.5, tuple(choices.items()))
+    key = friction.tables._table_key("epsilon", gen.INPUTS_SHA256, 0.25, 0.5, tuple(choices.items()))
     cache.store("run_time_table", key, body)
     assert cache.load("run_time_table", key) == body  # (the planted entry is a valid one)
-    friction._TABLES.pop(key, None)
-    assert friction._stored("epsilon", gen, 0.25, 0.5, choices, False, None) is None
-    table = friction._stored("epsilon", gen, 0.25, 0.5, choices, True, lambda: [{"coef": {"R": [1.0, 0.5]}}])
+    friction.tables._TABLES.pop(key, None)
+    assert friction.tables._stored("epsilon", gen, 0.25, 0.5, choices, False, None) is None
+    table = friction.tables._stored("epsilon", gen, 0.25, 0.5, choices, True, lambda: [{"coef": {"R": [1.0, 0.5]}}])
     assert table[0]["coef"]["R"].tolist() == [1.0, 0.5]
-    friction._TABLES.pop(key, None)
+    friction.tables._TABLES.pop(key, None)
 
 
 @pytest.mark.parametrize("value", [{}, {"a": "b"}, "text"])
