@@ -765,7 +765,7 @@ def test_constant_distribution_with_enskog_reaches_past_R_one(mu):
     if mu == math.inf:
         # a large batch's Chebyshev table is split where R = 1 (tabled = direct: the table test)
         gen = importlib.import_module("roughdisks.generated.walton_flux")
-        table = friction.tables._table(gen, 0.0, 0.5, {"spins": "mean", "distribution": "constant", "rate": "enskog"})
+        table = friction.tables._table(gen, 0.0, 0.5, friction.Choices(weighting="flux", rate="enskog"))
         assert [piece["edge"] for piece in table] == ["hi", "lo"]
         at_split = roughdisks.evaluate(table[0]["hi"], 0.5, model="exact", weighting="flux", rate="enskog")
         assert float(at_split.R) == pytest.approx(1.0, abs=1e-12)  # measured 1.3e-15 on AMD EPYC
@@ -1004,11 +1004,11 @@ def test_coupled_solve_falls_back_to_bracketing_where_newton_does_not_settle(mon
     gen = importlib.import_module("roughdisks.generated.maxwell_walton_flux")
     e, mu = np.array([0.05, 0.5, 0.9, 0.7]), np.array([0.05, 0.5, 3.0, 20.0])
     args = (gen, e, mu, np.full(4, 0.5), np.array([0.0, 0.0, -0.3, 0.2]))
-    choices = {"spins": "fluctuating", "distribution": "maxwellian", "rate": "enskog"}
-    newton = friction.solve(*args, **choices)
+    choices = friction.Choices("flux", "maxwellian", "fluctuating", "enskog")
+    newton = friction.solve(*args, choices)
     monkeypatch.setattr(friction.balance, "_coupled_newton",
                         lambda at, transfer, R, W, points, **kw: (R * np.nan, W * np.nan, np.zeros(R.shape, bool)))
-    bracketed = friction.solve(*args, **choices)
+    bracketed = friction.solve(*args, choices)
     for k, v in newton.items():
         np.testing.assert_allclose(v, bracketed[k], rtol=1e-11, err_msg=k)  # measured 2.0e-15 on AMD EPYC
 
@@ -1021,7 +1021,7 @@ def test_averages_over_many_distinct_sets_run_in_batches_of_bounded_memory(distr
     (in one pass, 0.85 MB per point for the constant distribution's panels)."""
     import tracemalloc
 
-    gen = friction.path._generated("flux", distribution, True)
+    gen = friction.Choices("flux", distribution).generated(True)
     rng = np.random.default_rng(11)
     n = 6 * friction.BATCH
     e, mu, R, w = rng.uniform(0, 1, n), 10 ** rng.uniform(-2, 1, n), rng.uniform(0.2, 0.8, n), rng.uniform(0, 0.5, n)

@@ -273,8 +273,8 @@ def test_a_forged_run_time_table_is_rebuilt(cold_cache, body):
     from roughdisks import friction
 
     gen = importlib.import_module("roughdisks.generated.walton")
-    choices = {"spins": "mean", "distribution": "constant", "rate": "free_path"}
-    key = friction.tables._table_key("epsilon", gen.INPUTS_SHA256, 0.25, 0.5, tuple(choices.items()))
+    choices = friction.Choices()
+    key = friction.tables._table_key("epsilon", gen.INPUTS_SHA256, 0.25, 0.5, choices)
     cache.store("run_time_table", key, body)
     assert cache.load("run_time_table", key) == body  # (the planted entry is a valid one)
     friction.tables._TABLES.pop(key, None)

@@ -8,7 +8,7 @@ Gaussian averages at one theta with the report's law (derivation/maxwell.py),
 ``generated/maxwell_walton.py`` (``maxwell_walton_flux.py``) those with Walton's
 law as linear combinations of Gaussian wedge moments (derivation/maxwell_walton.py,
 :func:`wedge_moments`, :class:`MaxwellWaltonAverages`).  What depends on the
-numbers is done here, in one module per concern (:mod:`.geometry`, :mod:`.quadrature`,
+numbers is done here, in one module per concern (:mod:`.choices`, :mod:`.geometry`, :mod:`.quadrature`,
 :mod:`.distributions`, :mod:`.balance`, :mod:`.series`, :mod:`.tables`,
 :mod:`.spin_tables`, :mod:`.kept`, :mod:`.path`); this package re-exports their public
 names:
@@ -45,6 +45,7 @@ Units inside: sqrt(2) v' = 1 and D = 1, so D gamma = 2 R and w = w' D / (sqrt(2)
 
 from __future__ import annotations
 
+from .choices import Choices
 from .geometry import MU_CAP, STICK_ALL, cone, pieces, cone_angle
 from .quadrature import (R_SMOOTH, THIN, fluct_averages, mean_averages, needs_panels, pair_sums, spin_average,
                          wedge_moments)
@@ -57,10 +58,10 @@ from .kept import KEEP
 from .path import henderson_g0, forget, SPIN_OUTPUTS, outputs, point
 
 __all__ = [
-    "MU_CAP", "STICK_ALL", "cone", "pieces", "cone_angle", "R_SMOOTH", "THIN", "mean_averages", "needs_panels",
-    "pair_sums", "spin_average", "fluct_averages", "wedge_moments", "BATCH", "Averages", "MaxwellAverages",
-    "MaxwellWaltonAverages", "averages_for", "R_MAX", "R_LOW", "R_STEP_TOL", "W_STEP_TOL", "exerts_torque",
-    "steady_spins", "solve", "TABLE_TAIL", "OUTSIDE_EPS", "OUTSIDE_DEGREE", "INSIDE_DEGREE", "LOW_DEGREE",
-    "TABLE_MIN_DISTINCT", "TABLE_DEGREE", "ODD", "PLANE_DEGREE", "PLANE_R_MIN", "BELOW_ONE_DEGREE",
-    "CURVE_DEGREE", "KEEP", "henderson_g0", "forget", "SPIN_OUTPUTS", "outputs", "point",
+    "Choices", "MU_CAP", "STICK_ALL", "cone", "pieces", "cone_angle", "R_SMOOTH", "THIN", "mean_averages",
+    "needs_panels", "pair_sums", "spin_average", "fluct_averages", "wedge_moments", "BATCH", "Averages",
+    "MaxwellAverages", "MaxwellWaltonAverages", "averages_for", "R_MAX", "R_LOW", "R_STEP_TOL", "W_STEP_TOL",
+    "exerts_torque", "steady_spins", "solve", "TABLE_TAIL", "OUTSIDE_EPS", "OUTSIDE_DEGREE", "INSIDE_DEGREE",
+    "LOW_DEGREE", "TABLE_MIN_DISTINCT", "TABLE_DEGREE", "ODD", "PLANE_DEGREE", "PLANE_R_MIN",
+    "BELOW_ONE_DEGREE", "CURVE_DEGREE", "KEEP", "henderson_g0", "forget", "SPIN_OUTPUTS", "outputs", "point",
 ]

@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from .choices import Choices
 from .distributions import Averages, averages_for
 
 
@@ -119,8 +120,7 @@ def steady_spins(at: Averages, R, start=None) -> np.ndarray:
     return np.sqrt(W)
 
 
-def solve(gen, eps, mu, K, B, spins: str = "mean", distribution: str = "constant", rate: str = "free_path",
-          spin: bool = True, start: tuple | None = None) -> dict:
+def solve(gen, eps, mu, K, B, choices: Choices = Choices(), spin: bool = True, start: tuple | None = None) -> dict:
     """R, w and the averages at R for 1-D arrays of distinct (eps, mu, K, B).
 
     R: the root of 2 R dM1 - dE (eq 14 with D gamma = 2 R) in (0, 1); NaN where
@@ -128,6 +128,7 @@ def solve(gen, eps, mu, K, B, spins: str = "mean", distribution: str = "constant
     w: the root of <(omega*_B - Omega)^2>(w) = w^2 (eq 9); NaN where collisions
     exert no torque (mu = 0 or B = 1), since eq 9 then leaves w' free.  With
     ``spin=False`` (mean spins only) eq 9 is not solved and there is no "w".
+    ``choices`` (:class:`Choices`; the distribution's averages are those of ``gen``).
     ``spins="fluctuating"``: dM1, dM2, dE averaged over the spin signs too, so eq 14
     depends on w and eq 9 on R: eq 14 is solved in R with, at every trial R, the w of
     eq 9 at that R (where no torque acts the spins do not enter, and w = 0 is used);
@@ -136,7 +137,7 @@ def solve(gen, eps, mu, K, B, spins: str = "mean", distribution: str = "constant
     ``rate="enskog"``: the shear work in eq 14 is Enskog's, D gamma <V_AN sin(theta) J_1>
     against <V_AN dE> (flux-weighted averages), so dM1 is replaced by dM1_sin.
     """
-    transfer = "dM1_sin" if rate == "enskog" else "dM1"
+    transfer = "dM1_sin" if choices.enskog else "dM1"
     at = averages_for(gen, eps, mu, K, B)
     everywhere = np.arange(at.eps.size)
 
@@ -147,8 +148,8 @@ def solve(gen, eps, mu, K, B, spins: str = "mean", distribution: str = "constant
     # the free-path closures' roots are below R_MAX, where the single theta rule holds
     # (:func:`needs_panels`); Enskog's (and the Maxwellian's) reach past 1
     lo = np.full(at.eps.shape, 1e-3)
-    hi = np.full(at.eps.shape, R_MAX if distribution == "constant" and rate == "free_path" else 5.0)
-    if spins == "fluctuating":
+    hi = np.full(at.eps.shape, R_MAX if not (choices.maxwellian or choices.enskog) else 5.0)
+    if choices.fluctuating:
         # eq 14 by Chandrupatla in R, each trial R with its own steady spins W(R) (eq 9,
         # warm-started from the last W at that point): a W held fixed while R moves can
         # feed translation from rotation and leave eq 14 without a root

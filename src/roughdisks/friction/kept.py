@@ -25,10 +25,10 @@ KEEP = 4096
 _KEPT_LOCK = threading.Lock()
 
 
-def _law_tag(gen, choices: dict, spin: bool) -> tuple:
+def _law_tag(gen, choices, spin: bool) -> tuple:
     """What besides (epsilon, mu, K, B) sets the kept values: the generated module (the
     weighting, the distribution, the Maxwellian's finite-mu form), spins, rate, and whether w is in."""
-    return gen.__name__, choices["spins"], choices["rate"], spin
+    return gen.__name__, choices.spins, choices.rate, spin
 
 
 @lru_cache(maxsize=None)

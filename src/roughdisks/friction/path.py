@@ -5,13 +5,12 @@ else solved, the stresses then scaled by C.
 
 from __future__ import annotations
 
-import importlib
 import math
-from functools import lru_cache
 
 import numpy as np
 
 from . import balance, kept, tables
+from .choices import Choices, choices_of
 from .geometry import cone_angle
 from .distributions import averages_for
 from .balance import exerts_torque
@@ -67,7 +66,7 @@ def _distinct(flat: list) -> tuple[np.ndarray, np.ndarray]:
     return np.unique(np.stack(flat, axis=-1), axis=0, return_inverse=True)
 
 
-def _per_law(gen, e, m, k, b, choices: dict, enskog: bool, spin: bool) -> dict:
+def _per_law(gen, e, m, k, b, choices: Choices, enskog: bool, spin: bool) -> dict:
     """R, w (if ``spin``) and the averages at distinct (e, m, k, b): from a table where one
     applies (see :func:`outputs`), else by :func:`solve`.  A table read from disk that
     fails in use (a forged entry of the right shape, a series missing: KeyError,
@@ -85,22 +84,22 @@ def _per_law(gen, e, m, k, b, choices: dict, enskog: bool, spin: bool) -> dict:
         return _per_law_from(gen, e, m, k, b, choices, enskog, spin)
 
 
-def _per_law_from(gen, e, m, k, b, choices: dict, enskog: bool, spin: bool) -> dict:
+def _per_law_from(gen, e, m, k, b, choices: Choices, enskog: bool, spin: bool) -> dict:
     needed = ("R",) + _averages(enskog)
     one_law = (e.size > 0 and b[0] < 1 and (e.size == 1 or (k.min() == k.max() and b.min() == b.max()))
                and not np.isnan(e).any())
     build = e.size >= TABLE_MIN_DISTINCT
     if one_law and np.isinf(m).all():
         table = tables._table(gen, float(b[0]), float(k[0]), choices, build=build)
-        return balance.solve(gen, e, m, k, b, spin=spin, **choices) if table is None else \
+        return balance.solve(gen, e, m, k, b, choices, spin=spin) if table is None else \
             _table_values(table, e, _averages(enskog) + ("R", "w"))
     plane = None
     # (the fluctuating spins with the constant distribution are left out: the cone's apex
     # leaves the circle inside the averages, which are not analytic then)
-    if one_law and (choices["spins"] == "mean" or choices["distribution"] == "maxwellian") and not np.isnan(m).any():
+    if one_law and (not choices.fluctuating or choices.maxwellian) and not np.isnan(m).any():
         plane = tables._plane(gen, float(b[0]), float(k[0]), choices, build=build)
     if plane is None:
-        return balance.solve(gen, e, m, k, b, spin=spin, **choices)
+        return balance.solve(gen, e, m, k, b, choices, spin=spin)
     phi = cone_angle(gen, e, m, k, b)
     at = _plane_values(plane, e, phi, ("R2",) + needed[1:])
     at["R"] = np.sqrt(np.maximum(at.pop("R2"), 0.0))
@@ -109,7 +108,7 @@ def _per_law_from(gen, e, m, k, b, choices: dict, enskog: bool, spin: bool) -> d
             at[key] *= at["R"]
     low = np.nonzero(~(at["R"] >= PLANE_R_MIN))[0]  # near eps = 1, mu = 0, and past R = 1: solved
     if low.size:
-        direct = balance.solve(gen, e[low], m[low], k[low], b[low], spin=False, **choices)
+        direct = balance.solve(gen, e[low], m[low], k[low], b[low], choices, spin=False)
         for key in needed:
             at[key][low] = direct[key]
     if spin:
@@ -128,14 +127,6 @@ def _per_law_from(gen, e, m, k, b, choices: dict, enskog: bool, spin: bool) -> d
             at["w"][rest] = balance.steady_spins(averages_for(gen, e[rest], m[rest], k[rest], b[rest]), at["R"][rest],
                                          None if start is None else start[rest])
     return at
-
-
-@lru_cache(maxsize=None)
-def _generated(weighting: str, distribution: str, finite_mu: bool):
-    """The generated module of the averages under these choices (the Maxwellian's
-    closed-form half-plane where nothing slides at mu = inf, its wedge moments else)."""
-    base = ("maxwell_walton" if finite_mu else "maxwell") if distribution == "maxwellian" else "walton"
-    return importlib.import_module(f"roughdisks.generated.{base}{'_flux' if weighting == 'flux' else ''}")
 
 
 def _law_outputs(at: dict, k, rate: str, spin: bool) -> dict:
@@ -187,7 +178,8 @@ def outputs(eps, C, Co, mu, B, K, weighting="uniform", spins="mean", distributio
     Both agree with the direct solve to about 1e-13 (see tests).  Otherwise solved
     once per distinct set.  The per-law values of the KEEP most recent distinct sets
     are kept for later calls (:func:`_per_law_kept`)."""
-    gen = _generated(weighting, distribution, not np.all(np.isinf(np.asarray(mu))))
+    choices = Choices(weighting, distribution, spins, rate)
+    gen = choices.generated(not np.all(np.isinf(np.asarray(mu))))
     eps, C, mu, B, K = np.broadcast_arrays(*(np.asarray(a, dtype=float) for a in (eps, C, mu, B, K)))
     spin = names is None or any(n in SPIN_OUTPUTS for n in names)
     if eps.size:
@@ -195,7 +187,6 @@ def outputs(eps, C, Co, mu, B, K, weighting="uniform", spins="mean", distributio
     else:
         unique, inverse = np.empty((0, 4)), np.empty(0, dtype=int)
     e, m, k, b = unique.T
-    choices = {"spins": spins, "distribution": distribution, "rate": rate}
     law = _law_outputs(_per_law_kept(gen, e, m, k, b, choices, rate == "enskog", spin), k, rate, spin)
     out = {key: v[inverse].reshape(eps.shape) for key, v in law.items()}
     scale = _stress_scale(C, Co, rate)
@@ -209,8 +200,8 @@ def point(eps: float, C: float, Co: float, mu: float, B: float, K: float, weight
     kept (:data:`_KEPT`; found by :func:`_law_point` the first time), the rest in float
     arithmetic."""
     spin = names is None or any(n in SPIN_OUTPUTS for n in names)
-    gen = _generated(weighting, distribution, mu != math.inf)
-    choices = {"spins": spins, "distribution": distribution, "rate": rate}
+    choices = choices_of(weighting, distribution, spins, rate)
+    gen = choices.generated(mu != math.inf)
     row = (_law_tag(gen, choices, spin), eps, mu, K, B)
     values = _recall(row)
     if values is None:
@@ -221,19 +212,19 @@ def point(eps: float, C: float, Co: float, mu: float, B: float, K: float, weight
     return out
 
 
-def _law_point(gen, e: float, m: float, k: float, b: float, choices: dict, spin: bool) -> list:
+def _law_point(gen, e: float, m: float, k: float, b: float, choices: Choices, spin: bool) -> list:
     """:func:`_per_law` at one (e, m, k, b) in the order of :func:`_kept_keys`, as floats:
     at mu = inf from the table in epsilon in float arithmetic where one is stored."""
-    keys = _kept_keys(choices["rate"] == "enskog", spin)
+    keys = _kept_keys(choices.enskog, spin)
     if m == math.inf and b < 1:
         table = tables._table(gen, b, k, choices, build=False)
         if table is not None:
             return _table_point(table, e, keys)
-    at = _per_law(gen, *(np.array([v]) for v in (e, m, k, b)), choices, choices["rate"] == "enskog", spin)
+    at = _per_law(gen, *(np.array([v]) for v in (e, m, k, b)), choices, choices.enskog, spin)
     return [float(at[key][0]) for key in keys]
 
 
-def _per_law_kept(gen, e, m, k, b, choices: dict, enskog: bool, spin: bool) -> dict:
+def _per_law_kept(gen, e, m, k, b, choices: Choices, enskog: bool, spin: bool) -> dict:
     """:func:`_per_law` at distinct rows, those kept from earlier calls (:data:`_KEPT`) not
     found again; batches of more than KEEP distinct sets bypass it."""
     if not 0 < e.size <= kept.KEEP:

@@ -13,6 +13,7 @@ from functools import lru_cache
 import numpy as np
 
 from . import balance
+from .choices import Choices
 from .geometry import _mu_at
 from .quadrature import mean_averages
 from .distributions import averages_for
@@ -37,8 +38,7 @@ def _fit(gen, B, K, choices, lo, hi, edge):
     or the series has not converged by its last coefficients."""
     t = _chebyshev_points(TABLE_DEGREE)
     n = t.size
-    sol = balance.solve(gen, _nodes_to_eps(t, lo, hi, edge), np.full(n, np.inf), np.full(n, K), np.full(n, B),
-                        **choices)
+    sol = balance.solve(gen, _nodes_to_eps(t, lo, hi, edge), np.full(n, np.inf), np.full(n, K), np.full(n, B), choices)
     if not all(np.isfinite(v).all() for v in sol.values()):
         return None, sol["R"]
     coef = {k: np.polynomial.chebyshev.chebfit(t, v, TABLE_DEGREE) for k, v in sol.items()}
@@ -47,14 +47,14 @@ def _fit(gen, B, K, choices, lo, hi, edge):
     return {k: _trimmed(c) for k, c in coef.items()}, sol["R"]
 
 
-def _stored(kind: str, gen, B: float, K: float, choices: dict, build: bool, make) -> list | None:
+def _stored(kind: str, gen, B: float, K: float, choices: Choices, build: bool, make) -> list | None:
     """The table that ``make()`` builds (a list of pieces, each with a dict "coef" of
     coefficient lists, or None where it does not converge), kept in memory and in the
     on-disk derivation cache, keyed by ``kind``, the generated module, this package's source, B, K
     and the choices; None where none is stored yet and ``build`` is false.  A build (from
     seconds to about two minutes, once) is logged at INFO level on the "roughdisks"
     logger, when it starts and when it ends."""
-    key = _table_key(kind, gen.INPUTS_SHA256, B, K, tuple(choices.items()))
+    key = _table_key(kind, gen.INPUTS_SHA256, B, K, choices)
     if key in _TABLES:
         return _TABLES[key]
     import json
@@ -67,7 +67,7 @@ def _stored(kind: str, gen, B: float, K: float, choices: dict, build: bool, make
     if stored is None and not build:
         return None
     if stored is None:
-        what = f"the run-time {kind} table of {gen.MODEL} at B = {B:g}, K = {K:g}, {choices}"
+        what = f"the run-time {kind} table of {gen.MODEL} at B = {B:g}, K = {K:g}, {choices.tag}"
         _LOG.info("building %s (once: kept on disk)", what)
         start = time.perf_counter()
         table = make()
@@ -108,13 +108,13 @@ def _well_formed(text) -> tuple | None:
 
 
 @lru_cache(maxsize=256)
-def _table_key(kind: str, inputs: str, B: float, K: float, choices: tuple) -> str:
+def _table_key(kind: str, inputs: str, B: float, K: float, choices: Choices) -> str:
     """The cache key of a run-time table (kept: the hash would be a tenth of a scalar call)."""
-    text = f"{kind}\n{inputs}\n{_source_hash()}\n{B!r} {K!r} {dict(choices)}"
+    text = f"{kind}\n{inputs}\n{_source_hash()}\n{B!r} {K!r} {choices.tag}"
     return hashlib.sha256(text.encode()).hexdigest()
 
 
-def _table(gen, B: float, K: float, choices: dict, build: bool = True) -> list | None:
+def _table(gen, B: float, K: float, choices: Choices, build: bool = True) -> list | None:
     """Chebyshev tables in epsilon of every solve() result, at mu = inf and one (B, K), as
     pieces [{"lo", "hi", "edge", "coef"}]: solved once at the interpolation points, then
     kept (:func:`_stored`).
@@ -135,7 +135,7 @@ def _table(gen, B: float, K: float, choices: dict, build: bool = True) -> list |
 
         def past_one(e, i):  # 1 - R(eps): increasing in eps
             return 1 - balance.solve(gen, e, np.full(e.size, np.inf), np.full(e.size, K), np.full(e.size, B),
-                                     **choices)["R"]
+                                     choices)["R"]
 
         e_star = float(_chandrupatla(past_one, np.array([0.0]), np.array([1.0]))[0])
         pieces = [(0.0, e_star, "hi"), (e_star, 1.0, "lo")]
@@ -157,7 +157,7 @@ PLANE_DEGREE = (39, 31)
 PLANE_R_MIN = 0.05
 
 
-def _plane(gen, B: float, K: float, choices: dict, build: bool = True) -> list | None:
+def _plane(gen, B: float, K: float, choices: Choices, build: bool = True) -> list | None:
     """A Chebyshev table in (epsilon, phi) (:func:`cone_angle`) over [0, 1] x [0, pi/2] of
     R^2, the averages even in R and those odd in R (:data:`ODD`) divided by R, with the
     mean spins (or the Maxwellian's fluctuating spins, whose coupled solution is
@@ -184,18 +184,18 @@ def _plane(gen, B: float, K: float, choices: dict, build: bool = True) -> list |
     R < 1 only (:func:`_below_one_fit`, about 25 s) and w is solved at the tabled R."""
 
     def make():
-        if gen.MODEL.startswith("walton") and choices["rate"] == "enskog":
+        if not choices.maxwellian and choices.enskog:
             below = _below_one_fit(gen, B, K, choices)
             return None if below is None else [below]
         te, tp = (_chebyshev_points(d) for d in PLANE_DEGREE)
         e, phi = (a.ravel() for a in np.meshgrid((te + 1) / 2, np.pi / 4 * (tp + 1), indexing="ij"))
         n = e.size
         mu, Ks, Bs = _mu_at(gen, e, phi, K, B), np.full(n, K), np.full(n, B)
-        sol = balance.solve(gen, e, mu, Ks, Bs, spin=False, start=_coarse_start(gen, K, B, choices, te, tp, phi),
-                            **choices)
+        sol = balance.solve(gen, e, mu, Ks, Bs, choices, spin=False,
+                            start=_coarse_start(gen, K, B, choices, te, tp, phi))
         R, w = sol.pop("R"), sol.pop("w", None)  # (w: the coupled solve of the fluctuating spins)
         values = {"R2": R * R, **{k: v / R if k in ODD else v for k, v in sol.items()}}
-        if gen.MODEL == "walton":  # eq 9 is linear in W while the apex stays inside (:func:`_tabled_spins`)
+        if choices.closed_form_spins:  # eq 9 is linear in W while the apex stays inside (:func:`_tabled_spins`)
             at, i = averages_for(gen, e, mu, Ks, Bs), np.arange(n)
             S0, half = at.spin(R, 0 * R, i), ((1 - R) / 2) ** 2
             values["spin0"] = S0 / phi**2
@@ -203,11 +203,11 @@ def _plane(gen, B: float, K: float, choices: dict, build: bool = True) -> list |
         coef = _fit2(values, te, tp)
         if coef is None:
             return None
-        if gen.MODEL.startswith("maxwell_walton"):  # Gaussian spins: W is smooth, W/phi tabled if it converges
+        if choices.maxwellian:  # Gaussian spins: W is smooth, W/phi tabled if it converges
             w = balance.steady_spins(averages_for(gen, e, mu, Ks, Bs), R) if w is None else w
             coef.update(_fit2({"W_phi": w * w / phi}, te, tp) or {})
         table = [{"coef": coef}]
-        if gen.MODEL.startswith("walton"):  # the constant distribution: w in pieces about R + w = 1
+        if not choices.maxwellian:  # the constant distribution: w in pieces about R + w = 1
             top = _apex_top(gen, table, K, B)
             fits = [] if _closed_form(table) else [_inside_fit(gen, table, K, B, top)]
             fits += [_outside_fit(gen, table, K, B, top)] if top > OUTSIDE_EPS else []
@@ -223,7 +223,7 @@ BELOW_ONE_DEGREE = (55, 23)
 CURVE_DEGREE = 31
 
 
-def _below_one_fit(gen, B: float, K: float, choices: dict) -> dict | None:
+def _below_one_fit(gen, B: float, K: float, choices: Choices) -> dict | None:
     """The plane table of the constant distribution with Enskog's rate: its R crosses 1
     along a curve eps = eps_1(phi) (from eps = 0 at mu = 0, where R = 1 exactly, to 0.101
     at mu = inf for B = 0, K = 1/2; R > 1 below it), where the averages have half-integer
@@ -250,13 +250,13 @@ def _below_one_fit(gen, B: float, K: float, choices: dict) -> dict | None:
     tu, tp = (_chebyshev_points(d) for d in BELOW_ONE_DEGREE)
     e = _nodes_to_eps(tu[:, None], np.polynomial.chebyshev.chebval(tp, curve)[None, :], 1.0, "lo").ravel()
     phi, m = np.tile(np.pi / 4 * (tp + 1), tu.size), e.size
-    sol = balance.solve(gen, e, _mu_at(gen, e, phi, K, B), np.full(m, K), np.full(m, B), spin=False, **choices)
+    sol = balance.solve(gen, e, _mu_at(gen, e, phi, K, B), np.full(m, K), np.full(m, B), choices, spin=False)
     R = sol.pop("R")
     coef = _fit2({"R2": R * R, **{k: v / R if k in ODD else v for k, v in sol.items()}}, tu, tp)
     return None if coef is None else {"coef": {"eps1": _trimmed(curve), **coef}}
 
 
-def _low(gen, B: float, K: float, choices: dict, plane: list, build: bool = True) -> list | None:
+def _low(gen, B: float, K: float, choices: Choices, plane: list, build: bool = True) -> list | None:
     """The low-epsilon outside table of w (:func:`_low_fit`) of the constant distribution
     at one (B, K), kept as :func:`_stored`; built apart from its plane (about 80 s more
     under the uniform weighting, 90 s under the flux one) and only once a batch needs it."""
@@ -267,19 +267,19 @@ def _low(gen, B: float, K: float, choices: dict, plane: list, build: bool = True
     return _stored("low", gen, B, K, choices, build, make)
 
 
-def _coarse_start(gen, K: float, B: float, choices: dict, te, tp, phi, degree=(9, 7)) -> tuple | None:
+def _coarse_start(gen, K: float, B: float, choices: Choices, te, tp, phi, degree=(9, 7)) -> tuple | None:
     """For the coupled closure (fluctuating spins) on the plane grid te x tp (cone angles
     ``phi``, flattened with te outer): (R, W)
     interpolated from a full solve on a coarse Chebyshev grid (``degree``; R^2 and
     W / phi, which are analytic), a start for Newton's method within about 1e-4, which
     then takes 2-3 steps where the mean-spin start takes 4-5 after its own solves:
     the 40 x 32 solve in about half the time.  None for the mean spins."""
-    if choices["spins"] != "fluctuating":
+    if not choices.fluctuating:
         return None
     cx, cy = (_chebyshev_points(d) for d in degree)
     e, coarse = (a.ravel() for a in np.meshgrid((cx + 1) / 2, np.pi / 4 * (cy + 1), indexing="ij"))
     n = e.size
-    sol = balance.solve(gen, e, _mu_at(gen, e, coarse, K, B), np.full(n, K), np.full(n, B), **choices)
+    sol = balance.solve(gen, e, _mu_at(gen, e, coarse, K, B), np.full(n, K), np.full(n, B), choices)
     R2, W_phi = (np.polynomial.chebyshev.chebgrid2d(te, tp, _coef2(v, cx, cy)).ravel()
                  for v in (sol["R"] ** 2, np.nan_to_num(sol["w"] ** 2 / coarse)))
     return np.sqrt(np.maximum(R2, 1e-6)), np.maximum(W_phi, 0.0) * phi
