@@ -11,13 +11,29 @@ A pipeline of small pure steps, one per idea of the report:
 then :mod:`.report_forms` (the printed forms) and :mod:`.codegen` (numpy
 modules).  All approximation choices travel in one
 :class:`~.config.ModelConfig`.
+
+The names below are loaded on first use (PEP 562), so that importing a SymPy-free
+module of this package (:mod:`.chebyshev`, whose Clenshaw sums the run-time tables
+share with the generated code) does not import SymPy.
 """
 
-from .codegen import DerivedModel, derive, render_model
-from .config import MODELS, PAPER, ModelConfig
-from .writer import diff_files, render_all, write_files
+import importlib
 
-__all__ = [
-    "MODELS", "PAPER", "DerivedModel", "ModelConfig", "derive", "diff_files", "render_all",
-    "render_model", "write_files",
-]
+#: name -> the module of this package that defines it
+_WHERE = {
+    "MODELS": "config", "PAPER": "config", "ModelConfig": "config",
+    "DerivedModel": "codegen", "derive": "codegen", "render_model": "codegen",
+    "diff_files": "writer", "render_all": "writer", "write_files": "writer",
+}
+
+__all__ = sorted(_WHERE)
+
+
+def __getattr__(name: str):
+    if name not in _WHERE:
+        raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+    return getattr(importlib.import_module(f".{_WHERE[name]}", __name__), name)
+
+
+def __dir__():
+    return sorted(set(globals()) | set(_WHERE))

@@ -1044,3 +1044,46 @@ def test_averages_over_many_distinct_sets_run_in_batches_of_bounded_memory(distr
     for k in fluct1:
         np.testing.assert_array_equal(fluct[k], fluct1[k], err_msg=k)
     assert batched < 1.5 * one_batch < one_pass / 2, (batched, one_batch, one_pass)
+
+
+_WITHOUT_SYMPY = """
+import json, sys
+import numpy as np
+import roughdisks
+first = roughdisks.evaluate(np.array([0.2, 0.7]), 0.5, model="exact", mu=0.3)  # no table on disk: solved
+tabled = roughdisks.evaluate(np.array([0.3, 0.6]), 0.5, model="exact", mu=0.5, distribution="maxwellian")
+eps = np.linspace(0.0, 1.0, 64)
+built = roughdisks.evaluate(eps, 0.5, model="exact", B=0.3, outputs=("v_prime",)).v_prime  # builds, stores
+roughdisks.friction.forget()
+read = roughdisks.evaluate(eps, 0.5, model="exact", B=0.3, outputs=("v_prime",)).v_prime  # reads it back
+print(json.dumps({"sympy": "sympy" in sys.modules, "finite": bool(np.isfinite(first.T21_star).all()),
+                  "v_prime": tabled.v_prime.tolist(), "delta_M1": tabled.delta_M1.tolist(),
+                  "read_back": bool(np.array_equal(built, read))}))
+"""
+
+
+def test_the_run_time_path_leaves_sympy_out(cold_cache):
+    """The run-time path at finite mu imports no SymPy (0.6 s; roughdisks.store keeps the
+    cache folder without it): in a fresh interpreter, a first call (solved), a call whose
+    plane table is on disk (planted here, a constant series: its values come out, so it
+    was read, not solved) and a batch at mu = inf that builds its table in epsilon and
+    then reads it back from disk.  (Was: every table lookup imported derivation.cache.)"""
+    import json
+    import os
+    import subprocess
+    import sys
+
+    from roughdisks import store
+
+    choices = friction.Choices(distribution="maxwellian")
+    gen = choices.generated(True)
+    key = friction.tables._table_key("plane", gen.INPUTS_SHA256, 0.0, 0.5, choices)
+    series = {"R2": [[0.25]], "dM1": [[0.4]], "dM2": [[-0.3]], "dE": [[0.2]], "W_phi": [[0.1]]}  # (dM1 / R)
+    store.store_text("run_time_table", key, json.dumps([{"coef": series}]))
+    done = subprocess.run([sys.executable, "-c", _WITHOUT_SYMPY], capture_output=True, text=True, check=True,
+                          env={**os.environ, "ROUGHDISKS_CACHE_DIR": str(cold_cache)})
+    got = json.loads(done.stdout)
+    assert got["sympy"] is False and got["finite"] and got["read_back"]
+    # R = 0.5 from R2: v' / (D gamma) = 1 / (2 sqrt(2) R); delta_M1 = dM1 / (2 R) = 0.4 R / (2 R)
+    assert got["v_prime"] == pytest.approx([1 / math.sqrt(2)] * 2, rel=1e-15)
+    assert got["delta_M1"] == pytest.approx([0.2] * 2, rel=1e-15)

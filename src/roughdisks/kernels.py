@@ -36,6 +36,7 @@ from pathlib import Path
 import numpy as np
 
 from .models import load_model
+from .store import CacheWarning, usable_dir
 
 
 def output_names(model: str) -> tuple[str, ...]:
@@ -187,11 +188,9 @@ def _private(folder: Path) -> bool:
 @functools.lru_cache(maxsize=1)
 def _kernel_folder() -> Path:
     """The folder of the kernel modules, numba's cache (a pickle) in its ``__pycache__``:
-    ``numba/`` in the derivation cache if it and its ``__pycache__`` are private
+    ``numba/`` in the cache folder (:mod:`roughdisks.store`) if it and its ``__pycache__`` are private
     (:func:`_private`; numba loads what it finds there), else, and with the cache off,
     a private temporary folder for this process only, removed at exit."""
-    from .derivation.cache import CacheWarning, usable_dir
-
     root = usable_dir()
     if root is not None:
         folder = root / "numba"

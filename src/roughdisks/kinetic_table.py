@@ -22,6 +22,7 @@ from pathlib import Path
 
 import numpy as np
 
+from . import store
 from .kinetic import C_TABLE  # the largest concentration tabled (above it the balances are solved)
 
 #: Chebyshev points in epsilon and in C
@@ -132,9 +133,7 @@ def table(mu: float, B: float, K: float, g0: str, make: bool) -> Table | None:
     key = _key(mu, B, K, g0)
     if key in _TABLES:
         return _TABLES[key]
-    from .derivation import cache
-
-    stored = _well_formed(cache.load("run_time_table", key))
+    stored = _well_formed(store.load_text("run_time_table", key))
     if stored is None:
         if not make:
             return None
@@ -143,7 +142,7 @@ def table(mu: float, B: float, K: float, g0: str, make: bool) -> Table | None:
         start = time.perf_counter()
         stored = build(mu, B, K, g0)
         _LOG.info("built the kinetic model's table in %.1f s", time.perf_counter() - start)
-        cache.store("run_time_table", key, json.dumps({k: v.tolist() for k, v in stored.items()}))
+        store.store_text("run_time_table", key, json.dumps({k: v.tolist() for k, v in stored.items()}))
     _TABLES[key] = Table(stored)
     return _TABLES[key]
 

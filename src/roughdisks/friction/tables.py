@@ -12,6 +12,7 @@ from functools import lru_cache
 
 import numpy as np
 
+from .. import store
 from . import balance
 from .choices import Choices
 from .geometry import _mu_at
@@ -50,8 +51,8 @@ def _fit(gen, B, K, choices, lo, hi, edge):
 def _stored(kind: str, gen, B: float, K: float, choices: Choices, build: bool, make) -> list | None:
     """The table that ``make()`` builds (a list of pieces, each with a dict "coef" of
     coefficient lists, or None where it does not converge), kept in memory and in the
-    on-disk derivation cache, keyed by ``kind``, the generated module, this package's source, B, K
-    and the choices; None where none is stored yet and ``build`` is false.  A build (from
+    on-disk cache (:mod:`roughdisks.store`), keyed by ``kind``, the generated module, this
+    package's source, B, K and the choices; None where none is stored yet and ``build`` is false.  A build (from
     seconds to about two minutes, once) is logged at INFO level on the "roughdisks"
     logger, when it starts and when it ends."""
     key = _table_key(kind, gen.INPUTS_SHA256, B, K, choices)
@@ -59,9 +60,7 @@ def _stored(kind: str, gen, B: float, K: float, choices: Choices, build: bool, m
         return _TABLES[key]
     import json
 
-    from ..derivation import cache
-
-    stored = None if key in _DISTRUSTED else _well_formed(cache.load("run_time_table", key))
+    stored = None if key in _DISTRUSTED else _well_formed(store.load_text("run_time_table", key))
     if stored is not None:
         _READ.add(key)
     if stored is None and not build:
@@ -73,7 +72,7 @@ def _stored(kind: str, gen, B: float, K: float, choices: Choices, build: bool, m
         table = make()
         _LOG.info("built %s in %.1f s%s", what, time.perf_counter() - start,
                   "" if table is not None else " (not converged: those values are solved)")
-        cache.store("run_time_table", key, json.dumps(table))
+        store.store_text("run_time_table", key, json.dumps(table))
     else:
         table = stored[0]
     _TABLES[key] = None if table is None else [{**p, "coef": {k: np.array(v) for k, v in p["coef"].items()}}
