@@ -22,7 +22,7 @@ import importlib
 #: name -> the module of this package that defines it
 _WHERE = {
     "MODELS": "config", "PAPER": "config", "ModelConfig": "config",
-    "DerivedModel": "codegen", "derive": "codegen", "render_model": "codegen",
+    "DerivedModel": "closure", "derive": "model", "render_model": "codegen",
     "diff_files": "writer", "render_all": "writer", "write_files": "writer",
 }
 

@@ -15,7 +15,6 @@ from __future__ import annotations
 
 import ast
 import functools
-import hashlib
 import keyword
 
 import sympy as sp
@@ -23,18 +22,8 @@ import sympy as sp
 from .. import store as _store
 # (the store's names that the derivation's callers and tests know by this module)
 from ..store import FORMAT, CacheWarning, _digest, _pruned, cache_dir, source_hash, usable_dir  # noqa: F401
-from .config import ModelConfig
-
-
-def inputs_hash(config: ModelConfig) -> str:
-    """Hash of everything a derivation of ``config`` depends on (for the printed
-    model, also the transcribed coefficients)."""
-    text = f"{source_hash()}\n{config.key()}"
-    if config.averages == "printed":
-        from .printed import transcription_text
-
-        text += "\n" + transcription_text()
-    return hashlib.sha256(text.encode()).hexdigest()
+from . import symbols
+from .averaging import J_asin, J_sqrt
 
 
 # --------------------------------------------------------------------------- values as text
@@ -50,25 +39,18 @@ def _encode(value):
 
 
 def _constructors() -> dict:
-    from .averaging import J_asin, J_sqrt
-
     names = ("Add", "Mul", "Pow", "Symbol", "Integer", "Rational", "Float", "Tuple", "hyper",
              "sin", "cos", "tan", "asin", "acos", "atan", "exp", "log", "erfc", "Abs", "sign")
     return {**{n: getattr(sp, n) for n in names}, "J_asin": J_asin, "J_sqrt": J_sqrt}
 
 
-@functools.lru_cache(maxsize=1)
-def engine_symbols() -> dict[str, sp.Symbol]:
+@functools.lru_cache(maxsize=None)
+def engine_symbols(extra: tuple = ()) -> dict[str, sp.Symbol]:
     """Name -> symbol, for every symbol a cached expression may hold: those of
-    :mod:`.symbols` (``r`` among them: the cached steps'), and those of the run-time
-    modules' expressions (:mod:`.friction`, :mod:`.maxwell`, :mod:`.maxwell_walton`:
-    their module-level symbols and moment symbols)."""
-    from . import friction, maxwell, maxwell_walton, symbols
-
-    found = [s for module in (symbols, friction, maxwell, maxwell_walton) for s in vars(module).values()]
-    found += [*maxwell.moment_symbols().values(),
-              *(s for region in ("stick", "slide", "signed") for module in (friction, maxwell_walton)
-                for s in module.moment_symbols(region).values())]
+    :mod:`.symbols` (``r`` among them: the cached steps') and the symbols ``extra`` that
+    the loader of an entry names (the run-time modules' expressions:
+    :func:`.writer.runtime_symbols`)."""
+    found = [*vars(symbols).values(), *extra]
     return {s.name: s for s in found
             if isinstance(s, sp.Symbol) and s.name.isidentifier() and not keyword.iskeyword(s.name)}
 
@@ -85,13 +67,13 @@ MAX_PRECISION = 1000  # bits of a Float
 MAX_FLOAT_EXPONENT = 1100  # |binary exponent| of a nonzero Float (a double's: at most 1074)
 
 
-def _bounded(name: str, args: list, kwargs: dict) -> None:
+def _bounded(name: str, args: list, kwargs: dict, known: dict) -> None:
     """ValueError if calling constructor ``name`` on these would build more than the bounds allow."""
     for a in (*args, *kwargs.values()):
         if type(a) is int and a.bit_length() > MAX_BITS:
             raise ValueError(f"an integer of {a.bit_length()} bits")
     if name == "Symbol":
-        if args[0] not in engine_symbols():
+        if args[0] not in known:
             raise ValueError(f"{args[0]!r}: not a symbol of the engine")
     elif name == "Float":
         if set(kwargs) - {"precision"} or not 0 < kwargs.get("precision", 53) <= MAX_PRECISION:
@@ -104,17 +86,17 @@ def _bounded(name: str, args: list, kwargs: dict) -> None:
             raise ValueError(f"a power of exponent {exponent}")
 
 
-def parse_srepr(text: str) -> sp.Basic:
+def parse_srepr(text: str, extra: tuple = ()) -> sp.Basic:
     """Rebuild a SymPy object from its ``srepr`` text without evaluating code.
 
     Only the constructors of :func:`_constructors` are called, a Symbol only of
-    the engine's own (:func:`engine_symbols`, with its own assumptions), and within
-    the bounds above; anything else (names, attributes, strings elsewhere,
+    the engine's own (:func:`engine_symbols`, with the ``extra`` symbols its loader
+    names; with its own assumptions), and within the bounds above; anything else (names, attributes, strings elsewhere,
     operators, a foreign symbol, a huge number) raises ValueError.
     """
     if len(text) > MAX_TEXT:
         raise ValueError(f"an expression of {len(text)} characters")
-    ctors = _constructors()
+    ctors, known = _constructors(), engine_symbols(tuple(extra))
 
     def build(node):
         if isinstance(node, ast.Constant) and type(node.value) in (int, bool):
@@ -141,11 +123,11 @@ def parse_srepr(text: str) -> sp.Basic:
                 if kw.arg is None or not (isinstance(kw.value, ast.Constant) and type(kw.value.value) in (int, bool)):
                     raise ValueError(f"keyword argument to {name}")
                 kwargs[kw.arg] = kw.value.value
-            _bounded(name, args, kwargs)
+            _bounded(name, args, kwargs, known)
             result = ctors[name](*args, **kwargs)
             if not isinstance(result, sp.Basic):
                 raise ValueError(f"{name} did not build a SymPy object")
-            if name == "Symbol" and result != engine_symbols()[result.name]:
+            if name == "Symbol" and result != known[result.name]:
                 raise ValueError(f"{result.name!r}: not the engine's symbol of that name (assumptions)")
             if isinstance(result, sp.Rational) and max(abs(result.p), result.q).bit_length() > MAX_BITS:
                 raise ValueError("a rational number out of bounds")
@@ -160,29 +142,30 @@ def parse_srepr(text: str) -> sp.Basic:
     return result
 
 
-def _decode(data):
+def _decode(data, extra: tuple = ()):
     if not isinstance(data, dict) or len(data) != 1:
         raise ValueError("malformed cache entry")
     (kind, body), = data.items()
     if kind == "expr" and isinstance(body, str):
-        return parse_srepr(body)
+        return parse_srepr(body, extra)
     if kind == "str" and isinstance(body, str):
         return body
     if kind == "dict" and isinstance(body, list):
-        return {_decode(k): _decode(v) for k, v in body}
+        return {_decode(k, extra): _decode(v, extra) for k, v in body}
     raise ValueError("malformed cache entry")
 
 
 # --------------------------------------------------------------------------- entries
 
-def load(step: str, key: str):
-    """The cached value of ``step`` under ``key``, or None (a miss: see :func:`roughdisks.store.load`,
-    and an entry that does not parse)."""
+def load(step: str, key: str, extra: tuple = ()):
+    """The cached value of ``step`` under ``key``, or None (a miss: see
+    :func:`roughdisks.store.load`, and an entry that does not parse); ``extra``: the
+    symbols besides :mod:`.symbols`' that its expressions may hold."""
     value_json = _store.load(step, key)
     if value_json is None:
         return None
     try:
-        return _decode(value_json)
+        return _decode(value_json, extra)
     except (ValueError, TypeError, KeyError, RecursionError, SyntaxError, sp.SympifyError):
         return None
 

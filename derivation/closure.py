@@ -13,14 +13,16 @@ function of epsilon alone; every output is a function of epsilon (and C, Co).
 
 from __future__ import annotations
 
-from dataclasses import dataclass, fields
+from dataclasses import dataclass, field, fields
 
+import mpmath as mp
 import sympy as sp
 
+from . import special
 from .averaging import J_asin, J_sqrt
 from .config import ModelConfig
-from .steps import Pipeline, r
-from .symbols import C, Co, epsilon
+from .steps import Pipeline
+from .symbols import C, Co, epsilon, r
 
 
 @dataclass(frozen=True)
@@ -191,10 +193,6 @@ def balance_in_closed_form(avg: Averages) -> bool:
 def implicit_r(named: Averages, blocks: dict):
     """r(epsilon) = D gamma / v' as an mpmath function: the root of eq 14,
     r dM1(r) = dE(r), by the secant method from r = 1.2, 1.8 (R = 0.42, 0.64)."""
-    import mpmath as mp
-
-    from . import special
-
     balance = sp.expand(r * named.dM1 - named.dE).subs(blocks)
     F = special.lambdify_mp((r, epsilon), balance, cse=True)
     memo = {}
@@ -225,3 +223,18 @@ def at_model_R(block: sp.Expr, blocks: dict, relations: ConstitutiveRelations) -
     polynomial = {s: e for s, e in blocks.items() if not is_opaque(e)}
     v_hat_eps = dict(relations.intermediates)[v_hat].subs(polynomial)
     return block.subs(r, 1 / v_hat_eps)
+
+
+@dataclass(frozen=True)
+class DerivedModel:
+    """Everything one derivation produces (:func:`.model.derive`), ready for printing
+    (:mod:`.codegen`, :mod:`.native`)."""
+
+    config: ModelConfig
+    averages: Averages
+    blocks: dict  # Symbol -> polynomial in epsilon (exact)
+    relations: ConstitutiveRelations  # in terms of the block symbols
+    coefficients: dict  # report-form key -> exact number
+    chebyshev: dict  # opaque block Symbol -> Chebyshev coefficients in 2 eps - 1
+    derivatives: dict = field(default_factory=dict)  # name -> expression (see with_derivatives)
+    notes: dict = field(default_factory=dict)  # block Symbol -> text shown instead of its formula

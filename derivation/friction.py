@@ -27,8 +27,10 @@ from functools import lru_cache
 
 import sympy as sp
 
+from .codegen import REGENERATE, _Printer
 from .collision import contact_slip, solve_collision, solve_sliding_collision
 from .config import ModelConfig
+from .inputs import inputs_hash
 from .kinematics import mean_spin, pre_collision_state
 from .symbols import (
     B, D, K, V_AN, V_AP, V_BN, V_BN_s, V_BP, V_BP_s, alpha, epsilon, omega_A, omega_B, slip_sign,
@@ -191,8 +193,6 @@ def _function(name: str, args: str, unpack: list[str], exprs: dict[str, sp.Expr]
               as_tuple: bool = False) -> str:
     """One generated function: unpack the moment tuples, CSE temporaries, a dict
     (or a tuple) of results."""
-    from .codegen import _Printer
-
     printer = _Printer()
     replacements, reduced = sp.cse(list(exprs.values()), symbols=sp.numbered_symbols("x"), order="canonical")
     ops = sum(sp.count_ops(e) for _, e in replacements) + sum(sp.count_ops(e) for e in reduced)
@@ -209,8 +209,6 @@ def _function(name: str, args: str, unpack: list[str], exprs: dict[str, sp.Expr]
 def contact_function() -> str:
     """The generated ``contact(epsilon, K, B)`` of every Walton-law module: :func:`contact_law`
     (not cached: read back from srepr, b = (epsilon + 1)/2 would print distributed)."""
-    from .codegen import _Printer
-
     printer = _Printer()
     a, b = contact_law()
     return f'''def contact(epsilon, K, B):
@@ -235,8 +233,6 @@ def expressions(config: ModelConfig) -> dict:
 def render(config: ModelConfig, exprs: dict | None = None) -> str:
     """The text of ``generated/<name>.py`` for a Walton-law configuration, printed from
     ``exprs`` (:func:`expressions`, computed when not given)."""
-    from .codegen import _Printer
-
     exprs = expressions(config) if exprs is None else exprs
     printer = _Printer()
     x0, y0 = exprs["apex"]["x0"], exprs["apex"]["y0"]
@@ -284,9 +280,6 @@ finds the pieces, integrates over theta and closes the balances.  Weighting:
 def module_text(config: ModelConfig, doc: str, imports: tuple, constants: str, funcs: list[str]) -> str:
     """A run-time module (this file's and :mod:`.maxwell`'s): banner, docstring, imports,
     identification, ``constants``, the theta rules of roughdisks.friction, the functions."""
-    from .cache import inputs_hash
-    from .codegen import REGENERATE
-
     import_lines = "".join(f"import {m}\n" for m in imports)
     return f'''\
 # ---------------------------------------------------------------------------

@@ -38,8 +38,10 @@ from dataclasses import asdict, dataclass
 
 import sympy as sp
 
+from .codegen import REGENERATE, _Printer
 from .collision import solve_collision, solve_sliding_collision
 from .friction import _function, contact_function
+from .inputs import code_hash
 from .maxwell_walton import gaussian_moment
 from .symbols import (
     B, D, K, V_AN, V_AN_s, V_AP, V_AP_s, V_BN, V_BP, epsilon, mu, omega_A, omega_A_s, omega_B, omega_B_s,
@@ -176,16 +178,12 @@ def gaussian_parameters() -> dict[str, sp.Expr]:
 
 
 def inputs_hash(config: KineticConfig = KINETIC) -> str:
-    """sha256 of the derivation's sources (:func:`.cache.source_hash`) and the choices."""
-    from .cache import source_hash
-
-    return hashlib.sha256(f"{source_hash()}\n{config.key()}".encode()).hexdigest()
+    """sha256 of the derivation's modules as code (:func:`.inputs.code_hash`) and the choices."""
+    return hashlib.sha256(f"{code_hash()}\n{config.key()}".encode()).hexdigest()
 
 
 def render(config: KineticConfig = KINETIC) -> str:
     """The text of ``generated/kinetic.py``."""
-    from .codegen import REGENERATE, _Printer
-
     printer = _Printer()
     params = gaussian_parameters()
     unpack = [f"{', '.join(str(s) for s in moment_symbols(r).values())} = N_{r}"

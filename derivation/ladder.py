@@ -12,9 +12,12 @@ from __future__ import annotations
 
 import json
 
+import mpmath as mp
 import numpy as np
 
 from .codegen import load_source
+from .config import EXACT
+from .precise import relations_mp
 
 OUTPUTS = ("v_prime", "w_prime", "R", "T21_star", "T22_star", "Tr_over_Tt")
 GRID = np.linspace(0.0, 1.0, 1001)
@@ -39,11 +42,6 @@ def _row(grid, err_by_output) -> dict:
 
 def exact_errors(module, points: int = 101) -> dict:
     """The exact model's own float64 error against its derived relations at 30 digits."""
-    import mpmath as mp
-
-    from .config import EXACT
-    from .precise import relations_mp
-
     grid = np.linspace(0.0, 1.0, points)
     ref = relations_mp(EXACT)
     out = module.evaluate(grid, 0.5, 0.906)

@@ -27,8 +27,10 @@ from itertools import product
 
 import sympy as sp
 
+from .codegen import _Printer
 from .collision import solve_collision
 from .config import ModelConfig
+from .friction import _function, module_text
 from .kinematics import mean_spin
 from .symbols import D, R, V_AN, V_AP, V_BN, V_BP, gamma, omega_A, omega_B, sA, sB, w
 
@@ -114,9 +116,6 @@ def expressions(config: ModelConfig) -> dict:
 def render(config: ModelConfig, exprs: dict | None = None) -> str:
     """The text of ``generated/<name>.py`` for a Maxwellian configuration, printed from
     ``exprs`` (:func:`expressions`, computed when not given)."""
-    from .codegen import _Printer
-    from .friction import _function, module_text
-
     exprs = expressions(config) if exprs is None else exprs
     printer = _Printer()
     H = moment_symbols()

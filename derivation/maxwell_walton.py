@@ -28,6 +28,7 @@ from __future__ import annotations
 
 import sympy as sp
 
+from .codegen import _Printer
 from .config import ModelConfig
 from .friction import KINDS, MONOMIALS, _function, apex_and_slip, c_alpha, contact_function
 from .friction import integrands as arc_integrands
@@ -122,8 +123,6 @@ def expressions(config: ModelConfig) -> dict:
 def render(config: ModelConfig, exprs: dict | None = None) -> str:
     """The text of ``generated/<name>.py`` for a Maxwellian configuration with Walton's law,
     printed from ``exprs`` (:func:`expressions`, computed when not given)."""
-    from .codegen import _Printer
-
     exprs = expressions(config) if exprs is None else exprs
     printer = _Printer()
     x0, y0 = exprs["apex"]["x0"], exprs["apex"]["y0"]

@@ -22,10 +22,10 @@ import sympy as sp
 from sympy.printing.c import C99CodePrinter
 from sympy.printing.fortran import FCodePrinter
 
-from .cache import inputs_hash
-from .codegen import (
-    CHEBYSHEV_TOL, OUTPUT_DOCS, DerivedModel, _formula, horner, plan,
-)
+from .closure import DerivedModel
+from .codegen import OUTPUT_DOCS, _formula, horner, plan
+from .inputs import inputs_hash
+from .model import CHEBYSHEV_TOL
 from .symbols import C
 
 LANGS = ("c", "fortran")

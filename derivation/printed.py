@@ -19,7 +19,7 @@ from importlib import resources
 
 import sympy as sp
 
-from .closure import Averages, ConstitutiveRelations, gap_ratio, inv_gap, v_hat
+from .closure import Averages, ConstitutiveRelations, DerivedModel, gap_ratio, inv_gap, v_hat
 from .config import ModelConfig
 from .symbols import epsilon
 
@@ -47,9 +47,7 @@ def _poly(numbers: dict, prefix: str) -> sp.Expr:
 
 
 def printed_model(config: ModelConfig):
-    """The printed formulas as a :class:`~.codegen.DerivedModel` (blocks are the printed polynomials)."""
-    from .codegen import DerivedModel
-
+    """The printed formulas as a :class:`~.closure.DerivedModel` (blocks are the printed polynomials)."""
     p = printed_numbers()
     block_polys = {
         "dM1_1": _poly(p, "23/Dgamma"),  # eq 23

@@ -11,9 +11,9 @@ from __future__ import annotations
 
 import sympy as sp
 
-from .closure import Averages, r
+from .closure import Averages
 from .kinematics import mean_spin
-from .symbols import epsilon, gamma
+from .symbols import epsilon, gamma, r
 
 
 def _eps_coeffs(expr: sp.Expr, eq: str, part: str) -> dict[str, sp.Expr]:

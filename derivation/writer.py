@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import difflib
+import functools
 import hashlib
 from pathlib import Path
 
@@ -10,9 +11,11 @@ import sympy as sp
 
 from ..files import OutputFolder, write_file
 from . import cache, friction, kinetic, ladder, maxwell, maxwell_walton
-from .cache import inputs_hash
-from .codegen import derive, render_model, render_package_init
+from .codegen import render_model, render_package_init
 from .config import CONTACT, MODELS, ModelConfig
+from .inputs import inputs_hash
+from .model import derive
+from .native import RENDER
 
 
 def render_all(configs: list[ModelConfig] | None = None, lang: str = "python") -> dict[str, str]:
@@ -20,8 +23,6 @@ def render_all(configs: list[ModelConfig] | None = None, lang: str = "python") -
     whole = configs is None  # every model: the kinetic model's module too
     configs = [*MODELS.values(), *CONTACT.values()] if configs is None else configs
     if lang != "python":
-        from .native import RENDER
-
         files = {}
         for c in configs:
             if c.name not in {m.name for m in CONTACT.values()}:  # the run-time modules: Python only
@@ -47,7 +48,7 @@ def runtime_module(config: ModelConfig) -> str:
     module = friction if config.distribution != "maxwellian" else (
         maxwell_walton if config.contact == "walton" else maxwell)
     key = hashlib.sha256(f"{inputs_hash(config)}\nrun-time module expressions".encode()).hexdigest()
-    exprs = cache.load("runtime_expressions", key)
+    exprs = cache.load("runtime_expressions", key, runtime_symbols())
     if _expressions_only(exprs):  # (a string would reach SymPy's sympify, that is eval, in cse)
         try:
             return module.render(config, exprs)
@@ -56,6 +57,18 @@ def runtime_module(config: ModelConfig) -> str:
     exprs = module.expressions(config)
     cache.store("runtime_expressions", key, exprs)
     return module.render(config, exprs)
+
+
+@functools.lru_cache(maxsize=1)
+def runtime_symbols() -> tuple:
+    """The symbols the run-time modules' expressions hold besides :mod:`.symbols`' (what
+    their cache entries may name): the module-level symbols and moment symbols of
+    :mod:`.friction`, :mod:`.maxwell` and :mod:`.maxwell_walton`."""
+    found = [s for module in (friction, maxwell, maxwell_walton) for s in vars(module).values()]
+    found += [*maxwell.moment_symbols().values(),
+              *(s for region in ("stick", "slide", "signed") for module in (friction, maxwell_walton)
+                for s in module.moment_symbols(region).values())]
+    return tuple(s for s in found if isinstance(s, sp.Symbol))
 
 
 def _expressions_only(value) -> bool:

@@ -1,7 +1,7 @@
 # ---------------------------------------------------------------------------
 # GENERATED FILE -- DO NOT EDIT.  Regenerate with:  roughdisks derive
 # Model: kinetic (angle_nodes=48;name=kinetic;wedge_nodes=32)
-# SymPy 1.14.0; derivation inputs sha256: 905a5b3c4a5ec653fcbc38ed08c386c4233da74e45fb211b095f2d830b59f85d
+# SymPy 1.14.0; derivation inputs sha256: 6907903917f09d52b878a89152e1652525d9c33a108445cbac8638c0009c5106
 # ---------------------------------------------------------------------------
 """Enskog's collision integrals of rough disks for an anisotropic Gaussian in simple shear.
 
@@ -17,7 +17,7 @@ import numpy
 MODEL = 'kinetic'
 CONFIG = {'name': 'kinetic', 'angle_nodes': '48', 'wedge_nodes': '32'}
 SYMPY_VERSION = '1.14.0'
-INPUTS_SHA256 = '905a5b3c4a5ec653fcbc38ed08c386c4233da74e45fb211b095f2d830b59f85d'
+INPUTS_SHA256 = '6907903917f09d52b878a89152e1652525d9c33a108445cbac8638c0009c5106'
 MONOMIALS = ((1, 0), (1, 1), (1, 2), (2, 0), (2, 1), (3, 0))
 QUANTITIES = ('rate', 'Qxx', 'Qxy', 'Qyy', 'Pxx', 'Pxy', 'Pyx', 'Pyy', 'spin', 'torque', 'loss')
 #: trapezoidal nodes on the contact angle in [0, pi) (KineticConfig.angle_nodes)

@@ -8,8 +8,8 @@ import pytest
 
 import roughdisks.generated
 from roughdisks import derivation
-from roughdisks.derivation import cache
 from roughdisks.derivation.config import PAPER
+from roughdisks.derivation.inputs import code_hash, inputs_hash
 
 
 def test_generated_is_up_to_date(repo, rendered):
@@ -32,8 +32,27 @@ def test_banner_names_command_sympy_and_inputs_hash():
     head = text.split('"""')[0]
     assert "DO NOT EDIT" in head and "roughdisks derive" in head
     assert f"SymPy {sympy.__version__}" in head
-    assert cache.inputs_hash(PAPER) in head
+    assert inputs_hash(PAPER) in head
     assert "Operation count" in head
+
+
+def test_the_inputs_hash_ignores_comments_and_docstrings(tmp_path, repo):
+    """The banners' inputs hash reads the derivation as code: a comment, a docstring or
+    blank lines edited in a copy of derivation/ leave it alone (was: every banner of
+    generated/ rewritten), a changed number does not."""
+    import shutil
+
+    for path in (repo / "derivation").glob("*.py"):
+        shutil.copy(path, tmp_path / path.name)
+    before = code_hash(tmp_path)
+    assert before == code_hash(repo / "derivation")
+    closure = tmp_path / "closure.py"
+    text = closure.read_text()
+    closure.write_text(text.replace('"""', '"""An edited docstring.\n\n', 1).replace("\ndef ", "\n# a comment\n\n\ndef ", 1))
+    assert closure.read_text() != text and code_hash(tmp_path) == before
+    model = tmp_path / "model.py"
+    model.write_text(model.read_text().replace("CHEBYSHEV_TOL = 1e-16", "CHEBYSHEV_TOL = 1e-15"))
+    assert code_hash(tmp_path) != before
 
 
 def test_bytes_do_not_depend_on_hash_seed(tmp_path, repo):

@@ -14,6 +14,7 @@ import pytest
 
 import roughdisks
 from roughdisks.derivation import cache
+from roughdisks.derivation.inputs import inputs_hash
 from roughdisks.scene import derive_for
 
 PAPER_T21 = float(roughdisks.evaluate(0.8, 0.5, model="paper").T21_star)
@@ -142,9 +143,9 @@ def test_a_forged_runtime_module_entry_does_not_reach_generated(tmp_path, monkey
     marker = tmp_path / "pwned"
     evil = f"__import__('pathlib').Path({str(marker)!r}).touch() or 1"
     for config in CONTACT.values():
-        key = hashlib.sha256(f"{cache.inputs_hash(config)}\nruntime module".encode()).hexdigest()
+        key = hashlib.sha256(f"{inputs_hash(config)}\nruntime module".encode()).hexdigest()
         cache.store("runtime_module", key, clean[f"{config.name}.py"] + "\nimport os; os.system('touch PWNED')\n")
-        key = hashlib.sha256(f"{cache.inputs_hash(config)}\nrun-time module expressions".encode()).hexdigest()
+        key = hashlib.sha256(f"{inputs_hash(config)}\nrun-time module expressions".encode()).hexdigest()
         cache.store("runtime_expressions", key, {"mean": {"norm": evil}})  # text would reach sympify (eval)
     assert cli("derive", "--out", str(out)).returncode == 0
     assert {p.name: p.read_text() for p in out.glob("*.py")} == clean

@@ -386,7 +386,8 @@ class Derived:
 
 def derive_for(model: str, outputs, progress=None) -> Derived:
     """Derive and generate only ``outputs`` of ``model`` (cached steps), as a module."""
-    from .derivation.codegen import derive, load_source, render_model
+    from .derivation.codegen import load_source, render_model
+    from .derivation.model import derive
     from .derivation.config import MODELS
     from .derivation.steps import Pipeline
 
