@@ -18,7 +18,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from . import friction
-from .models import load_model
+from .models import CONTACT, RUN_TIME, load_model, models_with, registry
 
 #: densest area concentration of the report (hexagonal packing, rounded as printed)
 CO_DEFAULT = 0.906
@@ -176,18 +176,16 @@ class Result:
         return {k: getattr(self, k) for k in self.__dataclass_fields__ if getattr(self, k) is not None}
 
 
-#: models derived with a closure choice other than the report's: (model, weighting) -> generated name
-VARIANTS = {("exact", "flux"): "exact_flux"}
-
-
 def _model_name(model: str, weighting: str) -> str:
-    """The generated model of ``model`` under ``weighting``; ValueError naming what accepts it."""
+    """The generated model of ``model`` under ``weighting`` (the registry's
+    :meth:`~roughdisks.models.Model.generated`); ValueError naming what accepts it."""
     if weighting == "uniform":
         return model
     _check_choice("weighting", weighting)
-    name = VARIANTS.get((model, weighting))
+    entry = registry().get(model) if isinstance(model, str) else None
+    name = None if entry is None else entry.generated(weighting)
     if name is None:
-        accepted = ", ".join(m for m, w in VARIANTS if w == weighting)
+        accepted = ", ".join(m.name for m in registry().values() if m.generated(weighting))
         raise ValueError(f"weighting={weighting!r} is derived for model {accepted} only; got model {model!r}")
     return name
 
@@ -195,7 +193,7 @@ def _model_name(model: str, weighting: str) -> str:
 #: the report's contact law: mu = inf (no sliding), B = 0, K = 1/2
 REPORT_CONTACT = {"mu": math.inf, "B": 0.0, "K": 0.5}
 #: the models whose contact law is chosen at run time (Walton's law, roughdisks.friction)
-CONTACT_MODELS = ("exact",)
+CONTACT_MODELS = tuple(CONTACT)
 
 
 #: the closure choices, each with its values, the report's first: how collisions are
@@ -206,13 +204,9 @@ CHOICES = {"weighting": ("uniform", "flux"), "distribution": ("constant", "maxwe
            "spins": ("mean", "fluctuating"), "rate": ("free_path", "enskog")}
 
 
-#: named combinations of closure choices: model name -> (the model, its choices).
-#: exact_flux_maxwellian: the combination of the report's framework closest to the LAMMPS
-#: dataset (docs/assumptions.md): collisions counted by approach speed, Maxwellian
-#: fluctuations, spins averaged with their fluctuations (still the free-path rate and
-#: collisional stress only: not a kinetic theory, which is model="kinetic").
-PRESETS = {"exact_flux_maxwellian": ("exact", {"weighting": "flux", "distribution": "maxwellian",
-                                               "spins": "fluctuating"})}
+#: named combinations of closure choices (the registry's run-time models with a preset):
+#: model name -> (the model, its choices)
+PRESETS = {m.name: (m.base, dict(m.preset)) for m in RUN_TIME if m.preset}
 #: old model names still taken, with a DeprecationWarning: old -> new
 RENAMED = {"exact_kinetic": "exact_flux_maxwellian"}
 
@@ -437,6 +431,9 @@ def derivatives(epsilon, concentration, *, model: str = "paper", Co: float = CO_
         return Derivatives(**kinetic_derivatives(epsilon, concentration, **law))
     if law:
         raise ValueError(f"derivatives of model {model!r} take no {', '.join(law)} (the report's law only)")
+    if isinstance(model, str) and model in registry() and not registry()[model].derivatives:
+        raise ValueError(f"derivatives are derived for models {', '.join(models_with('derivatives'))}; "
+                         f"got model {model!r}")
     mod = load_model(_model_name(model, weighting))
     return Derivatives(**_call(mod.derivatives, epsilon, concentration, _check_Co(Co)))
 

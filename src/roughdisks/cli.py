@@ -216,9 +216,9 @@ def cmd_validate(args) -> int:
 
 
 def build_parser() -> argparse.ArgumentParser:
-    from .models import all_models, available_models
+    from .models import all_models, models_with
 
-    models = ", ".join(available_models())
+    models = ", ".join(models_with("coefficients"))
     p = _Parser(prog="roughdisks", description="Derive, audit and evaluate the Shen & Hopkins constitutive "
                                                 "relations of rapid granular flow of rough disks.")
     from . import __version__

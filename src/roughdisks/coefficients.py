@@ -15,7 +15,7 @@ from dataclasses import dataclass
 from decimal import Decimal
 from importlib import resources
 
-from .models import load_model
+from .models import load_model, models_with
 
 
 @dataclass(frozen=True)
@@ -74,7 +74,11 @@ def from_printed() -> dict[str, float]:
 
 
 def table(model: str = "paper") -> list[dict]:
-    """One dict per printed coefficient: printed, derived, units off, verdict, reason."""
+    """One dict per printed coefficient: printed, derived, units off, verdict, reason;
+    ValueError for a model without the report's forms (the registry's ``coefficients``)."""
+    if model not in models_with("coefficients"):
+        raise ValueError(f"model must be one of {', '.join(models_with('coefficients'))} (the models with the "
+                         f"report's coefficients); got {model!r}")
     derived = load_model(model).COEFFICIENTS
     upstream = from_printed()
     rows = []
