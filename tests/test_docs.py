@@ -7,7 +7,8 @@ from dataclasses import replace
 
 import numpy as np
 
-DOCS = ("README.md", "docs/model.md", "docs/validation.md", "docs/c_fortran.md", "docs/assumptions.md", "docs/kinetic.md")
+DOCS = ("README.md", "docs/model.md", "docs/validation.md", "docs/c_fortran.md", "docs/assumptions.md", "docs/kinetic.md",
+        "docs/architecture.md")
 
 
 def test_documents_name_only_files_that_exist_in_the_repository(repo):
