@@ -14,6 +14,7 @@ import pytest
 
 import roughdisks
 from roughdisks.derivation import cache
+from roughdisks.derivation.inputs import inputs_hash
 from roughdisks.scene import derive_for
 
 PAPER_T21 = float(roughdisks.evaluate(0.8, 0.5, model="paper").T21_star)
@@ -142,9 +143,9 @@ def test_a_forged_runtime_module_entry_does_not_reach_generated(tmp_path, monkey
     marker = tmp_path / "pwned"
     evil = f"__import__('pathlib').Path({str(marker)!r}).touch() or 1"
     for config in CONTACT.values():
-        key = hashlib.sha256(f"{cache.inputs_hash(config)}\nruntime module".encode()).hexdigest()
+        key = hashlib.sha256(f"{inputs_hash(config)}\nruntime module".encode()).hexdigest()
         cache.store("runtime_module", key, clean[f"{config.name}.py"] + "\nimport os; os.system('touch PWNED')\n")
-        key = hashlib.sha256(f"{cache.inputs_hash(config)}\nrun-time module expressions".encode()).hexdigest()
+        key = hashlib.sha256(f"{inputs_hash(config)}\nrun-time module expressions".encode()).hexdigest()
         cache.store("runtime_expressions", key, {"mean": {"norm": evil}})  # text would reach sympify (eval)
     assert cli("derive", "--out", str(out)).returncode == 0
     assert {p.name: p.read_text() for p in out.glob("*.py")} == clean
@@ -273,15 +274,15 @@ def test_a_forged_run_time_table_is_rebuilt(cold_cache, body):
     from roughdisks import friction
 
     gen = importlib.import_module("roughdisks.generated.walton")
-    choices = {"spins": "mean", "distribution": "constant", "rate": "free_path"}
-    key = friction._table_key("epsilon", gen.INPUTS_SHA256, 0.25, 0.5, tuple(choices.items()))
+    choices = friction.Choices()
+    key = friction.tables._table_key("epsilon", gen.INPUTS_SHA256, 0.25, 0.5, choices)
     cache.store("run_time_table", key, body)
     assert cache.load("run_time_table", key) == body  # (the planted entry is a valid one)
-    friction._TABLES.pop(key, None)
-    assert friction._stored("epsilon", gen, 0.25, 0.5, choices, False, None) is None
-    table = friction._stored("epsilon", gen, 0.25, 0.5, choices, True, lambda: [{"coef": {"R": [1.0, 0.5]}}])
+    friction.tables._TABLES.pop(key, None)
+    assert friction.tables._stored("epsilon", gen, 0.25, 0.5, choices, False, None) is None
+    table = friction.tables._stored("epsilon", gen, 0.25, 0.5, choices, True, lambda: [{"coef": {"R": [1.0, 0.5]}}])
     assert table[0]["coef"]["R"].tolist() == [1.0, 0.5]
-    friction._TABLES.pop(key, None)
+    friction.tables._TABLES.pop(key, None)
 
 
 @pytest.mark.parametrize("value", [{}, {"a": "b"}, "text"])

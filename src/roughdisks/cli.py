@@ -242,9 +242,9 @@ JSON_RULES = 'strict JSON: an output that is NaN or infinite is null; an infinit
 
 
 def build_parser() -> argparse.ArgumentParser:
-    from .models import all_models, available_models
+    from .models import all_models, models_with
 
-    models = ", ".join(available_models())
+    models = ", ".join(models_with("coefficients"))
     p = _Parser(prog="roughdisks", description="Derive, audit and evaluate the Shen & Hopkins constitutive "
                                                 "relations of rapid granular flow of rough disks.")
     from . import __version__
