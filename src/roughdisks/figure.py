@@ -23,6 +23,8 @@ import math
 
 import numpy as np
 
+from .shown import DIMENSIONAL, _shown_note, scene_outputs, shown_epsilons
+
 #: how people read each output: (symbol, meaning); names follow the report's notation
 HUMAN = {
     "T21_star": ("T21*", "shear stress"), "T22_star": ("T22*", "normal stress"),
@@ -61,7 +63,6 @@ def build(scene, results, simulation) -> "Figure":  # noqa: F821
     simulation points (:func:`simulation_points`)."""
     from matplotlib.figure import Figure
 
-    from .scene import shown_epsilons
 
     shown = shown_epsilons(scene)
     eps = scene.epsilon[shown]
@@ -173,7 +174,6 @@ def simulation_points(scene, results) -> list[dict]:
     output: value, output_err: its standard error, "ratio": {output: value / theory}} (the
     ratio to the figure's reference model, or the law's own result)."""
     from .dem import INFINITE_MU
-    from .scene import DIMENSIONAL
     from .validation import load, rapid_flow
 
     outs = [o for o in scene.outputs if o in STRESSES]
@@ -219,7 +219,6 @@ def simulation_points(scene, results) -> list[dict]:
 def theory_at(scene, res: dict, epsilon: float, concentration: float) -> dict:
     """The scene's outputs of one result's model (and contact law) at one (epsilon, C)."""
     from .api import evaluate
-    from .scene import scene_outputs
 
     contact = dict(zip(("mu", "B", "K"), res["contact"])) if "contact" in res else {}
     choices = scene.choices if "contact" in res and res["model"] != "kinetic" else {}
@@ -368,10 +367,6 @@ def _ratio_ticks(ax) -> None:
     ax.yaxis.set_minor_locator(NullLocator())
 
 
-def _shown_note(scene) -> str:
-    from .scene import _shown_note
-
-    return _shown_note(scene)
 
 
 def save(path, scene, results, simulation) -> None:

@@ -34,7 +34,10 @@ from functools import lru_cache
 
 import numpy as np
 
+from . import kinetic_table as kt
+from .checks import _real
 from .friction import exerts_torque
+from .kinetic_table import C_TABLE  # the largest concentration of the run-time tables
 
 #: the contact values of the pair distribution chi(C) that g0= names
 G0 = ("henderson", "shy")
@@ -45,8 +48,6 @@ OUTPUTS = ("T11_star", "T21_star", "T22_star", "T11_star_total", "T21_star_total
            "v_prime", "w_prime", "Tr_over_Tt", "mean_spin", "collision_rate")
 #: the scaled residual below which a solve is taken as converged (solve() iterates to 1e-13)
 CONVERGED = 1e-9
-#: the largest concentration of the run-time tables (roughdisks.kinetic_table)
-C_TABLE = 0.85
 #: the largest contact value g0= takes as a number (a measured one, say)
 CHI_MAX = 1e6
 #: the largest dissipation_factor (a measured dissipation over Enskog's uncorrelated rate)
@@ -365,25 +366,16 @@ def kinetic_outputs(epsilon, C, mu=math.inf, B=0.0, K=0.5, g0_kind="henderson", 
     return {k: v.reshape(shape) for k, v in out.items()}
 
 
-@lru_cache(maxsize=1)
-def _table_module():
-    """roughdisks.kinetic_table (imported at the first call: it imports this module)."""
-    from . import kinetic_table
-
-    return kinetic_table
-
-
 def _tabled_or_solved(e, C, m, b, k, g0_kind, dissipation=1.0) -> dict:
     """The outputs at the points: from the law's table (:mod:`roughdisks.kinetic_table`) where
     one law holds for every point, its table exists or the batch is large enough to build it,
     and C <= C_TABLE; solved elsewhere (and wherever chi or the dissipation factor is given)."""
-    kt = _table_module()
     law = [np.unique(a[~np.isnan(a)]) if a.size else a for a in (m, b, k)]
     tab = None
     if (isinstance(g0_kind, str) and np.all(dissipation == 1) and all(len(v) == 1 for v in law)
             and not loses_no_energy_at_one(law[0][0], law[1][0])):
         mu, B, K = (float(v[0]) for v in law)
-        tab = kt.table(mu, B, K, g0_kind, make=e.size >= kt.TABLE_MIN)
+        tab = kt.table(mu, B, K, g0_kind, make=e.size >= kt.TABLE_MIN, solve=kinetic_outputs)
     if tab is None:
         return kinetic_outputs(e, C, m, b, k, g0_kind, dissipation)
     shape = e.shape
@@ -401,8 +393,6 @@ def _tabled_or_solved(e, C, m, b, k, g0_kind, dissipation=1.0) -> dict:
 def _checked(epsilon, concentration, closure, g0, mu, B, K, dissipation_factor=1.0) -> tuple:
     """The inputs as float64 arrays of the broadcast shape, after the checks of :func:`evaluate`
     (ValueError naming the parameter and its range)."""
-    from .api import _real
-
     if not isinstance(closure, str) or closure not in CLOSURES:
         raise ValueError(f"closure must be {' or '.join(map(repr, CLOSURES))}; got {closure!r}")
     if isinstance(g0, str) and g0 not in G0:
@@ -451,7 +441,7 @@ def evaluate(epsilon, concentration, *, closure: str = "gaussian", g0="henderson
             and 0 <= epsilon <= 1
             and 0 < concentration <= C_TABLE and 0 <= mu and -1 <= B <= 1 and 0 < K <= 1):  # one point, in range: a table if the law has one
         lossless = mu == 0 or B == 1 or (B == -1 and mu == math.inf)  # loses_no_energy_at_one, for floats
-        tab = None if lossless else _table_module().table(mu, B, K, g0, make=False)
+        tab = None if lossless else kt.table(mu, B, K, g0, make=False)
         if tab is not None:
             out = tab.values(epsilon, concentration)
             return KineticResult(*(np.float64(out.get(name, math.nan)) for name in OUTPUTS))
@@ -477,7 +467,6 @@ def derivatives(epsilon, concentration, *, mu=math.inf, B=0.0, K=0.5, g0: str = 
     differentiated term by term; where no table serves (C > C_TABLE, a law that loses no
     energy at epsilon = 1) by central differences of the solved balances, step
     DIFFERENCE_STEP.  mu, B, K must be one law (numbers)."""
-    from . import kinetic_table as kt
 
     if not isinstance(g0, str):
         raise ValueError(f"g0 must be {' or '.join(map(repr, G0))} for the kinetic model's derivatives (a given "
@@ -489,7 +478,7 @@ def derivatives(epsilon, concentration, *, mu=math.inf, B=0.0, K=0.5, g0: str = 
     e, C, _, _, _ = _checked(epsilon, concentration, closure, g0, mu, B, K)
     shape, e, C = e.shape, e.ravel(), C.ravel()
     mu, B, K = float(mu), float(B), float(K)
-    tab = None if loses_no_energy_at_one(mu, B) else kt.table(mu, B, K, g0, make=True)
+    tab = None if loses_no_energy_at_one(mu, B) else kt.table(mu, B, K, g0, make=True, solve=kinetic_outputs)
     inside = (C <= C_TABLE) if tab is not None else np.zeros(e.shape, bool)
     out = {f"d{n}_d{x}": np.full(e.shape, np.nan) for n in ("T21_star", "T22_star")
            for x in ("concentration", "epsilon")}

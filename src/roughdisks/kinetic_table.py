@@ -23,7 +23,8 @@ from pathlib import Path
 import numpy as np
 
 from . import store
-from .kinetic import C_TABLE  # the largest concentration tabled (above it the balances are solved)
+#: the largest concentration tabled (above it the kinetic model solves its balances)
+C_TABLE = 0.85
 
 #: Chebyshev points in epsilon and in C
 NODES = (36, 56)
@@ -52,10 +53,10 @@ def _points(n: int) -> np.ndarray:
 @lru_cache(maxsize=1)
 def _source_hash() -> str:
     """sha256 of the run-time code a table depends on: this file, kinetic.py, the generated module's inputs."""
-    from .kinetic import _gen
+    from .generated import kinetic as gen
 
     source = Path(__file__).read_bytes() + Path(__file__).with_name("kinetic.py").read_bytes()
-    return hashlib.sha256(source + _gen().INPUTS_SHA256.encode()).hexdigest()
+    return hashlib.sha256(source + gen.INPUTS_SHA256.encode()).hexdigest()
 
 
 @lru_cache(maxsize=256)
@@ -64,14 +65,13 @@ def _key(mu: float, B: float, K: float, g0: str) -> str:
     return hashlib.sha256(text.encode()).hexdigest()
 
 
-def build(mu: float, B: float, K: float, g0: str) -> dict:
-    """{output: (NODES) Chebyshev coefficients} from the balances solved on the nodes."""
-    from .kinetic import kinetic_outputs
-
+def build(mu: float, B: float, K: float, g0: str, solve) -> dict:
+    """{output: (NODES) Chebyshev coefficients} from the balances solved on the nodes by
+    ``solve(epsilon, C, mu, B, K, g0)`` (roughdisks.kinetic.kinetic_outputs)."""
     te, tc = _points(NODES[0]), _points(NODES[1])
     E, C = np.meshgrid((te + 1) / 2, C_TABLE * (tc + 1) / 2, indexing="ij")
     with np.errstate(invalid="ignore", divide="ignore"):
-        out = kinetic_outputs(E.ravel(), C.ravel(), mu, B, K, g0)
+        out = solve(E.ravel(), C.ravel(), mu, B, K, g0)
     Ve = np.polynomial.chebyshev.chebvander(te, NODES[0] - 1)
     Vc = np.polynomial.chebyshev.chebvander(tc, NODES[1] - 1)
     coef = {}
@@ -128,8 +128,9 @@ def derivatives(tab: Table, epsilon: np.ndarray, C: np.ndarray, names=("T21_star
     return out
 
 
-def table(mu: float, B: float, K: float, g0: str, make: bool) -> Table | None:
-    """The law's table from memory or the disk cache; built (and stored) if ``make``."""
+def table(mu: float, B: float, K: float, g0: str, make: bool, solve=None) -> Table | None:
+    """The law's table from memory or the disk cache; built (and stored) if ``make``, with
+    ``solve`` (:func:`build`)."""
     key = _key(mu, B, K, g0)
     if key in _TABLES:
         return _TABLES[key]
@@ -140,7 +141,7 @@ def table(mu: float, B: float, K: float, g0: str, make: bool) -> Table | None:
         _LOG.info("building the kinetic model's table at mu = %g, B = %g, K = %g, g0 = %s (once: kept on disk)",
                   mu, B, K, g0)
         start = time.perf_counter()
-        stored = build(mu, B, K, g0)
+        stored = build(mu, B, K, g0, solve)
         _LOG.info("built the kinetic model's table in %.1f s", time.perf_counter() - start)
         store.store_text("run_time_table", key, json.dumps({k: v.tolist() for k, v in stored.items()}))
     _TABLES[key] = Table(stored)

@@ -27,6 +27,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from . import kinetic
+from .checks import _as_float_array, _real
 
 #: a compression below this fraction of the rate scale counts as none (its stress is smaller
 #: than ~1e-18 of the scale's: the eigenvalue of a rotated uniaxial extension rounds to -1e-17)
@@ -70,8 +71,6 @@ class Rheology:
 
 
 def _gradient(L) -> np.ndarray:
-    from .api import _as_float_array
-
     arr = _as_float_array("L", L)
     if arr.ndim < 2 or arr.shape[-2:] != (2, 2):
         raise ValueError(f"L must be a velocity gradient of shape (..., 2, 2), L[..., i, j] = du_i/dx_j in 1/s; "
@@ -163,8 +162,6 @@ def rheology(L, concentration, *, epsilon, diameter, thickness, density=917.0, m
     """
     if model != "kinetic":
         raise ValueError(f"model must be 'kinetic' (the rheology is the kinetic model's); got {model!r}")
-    from .api import _real
-
     L = _gradient(L)
     given = {"diameter": _real("diameter", diameter, 0.0, math.inf, True, True),
              "thickness": _real("thickness", thickness, 0.0, math.inf, True, True),

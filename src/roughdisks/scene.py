@@ -55,11 +55,11 @@ from pathlib import Path
 import numpy as np
 
 from .api import CHOICES, CO_DEFAULT, CO_MAX, format_bound
+from .shown import DIMENSIONAL, SHOWN_EPSILONS, _shown_note, scene_outputs, shown_epsilons  # noqa: F401
 from .files import OutputFolder, check_folder, json_input, json_text, write_file
 from .kinetic import OUTPUTS as KINETIC_OUTPUTS
 
 DIMENSIONLESS = ("v_prime", "w_prime", "R", "T21_star", "T22_star", "Tr_over_Tt")
-DIMENSIONAL = {"T21": "T21_star", "T22": "T22_star"}
 FORMATS = ("csv", "json", "png")
 KEYS = {
     "scene": {"name", "outputs", "accuracy", "model", "models", "weighting", "spins", "distribution", "rate"},
@@ -88,8 +88,6 @@ JSON_BYTES_PER_VALUE = 200
 #: the smallest accuracy a scene may ask for: the exact model is certified to
 #: 1e-13 relative against 30-digit references by the test suite
 MIN_ACCURACY = 1e-13
-#: epsilon values drawn in the figure and listed in the summary, at most
-SHOWN_EPSILONS = 10
 
 
 class SceneError(ValueError):
@@ -436,18 +434,6 @@ def evaluate_grid(module, scene: Scene, xp=np):
     return E, C, scene_outputs(scene, module.evaluate(E, C, scene.Co), E, C)
 
 
-def scene_outputs(scene: Scene, raw: dict, E, C) -> dict:
-    """The scene's outputs from evaluated dimensionless ones on the grid (E, C): T21, T22
-    scaled by rho_s d C D^2 gamma^2, each broadcast to the grid (some depend on epsilon only)."""
-    out = {}
-    for o in scene.outputs:
-        value = raw[DIMENSIONAL.get(o, o)]
-        if o in DIMENSIONAL:
-            value = scene.rho_s * scene.d * C * scene.D**2 * scene.shear_rate**2 * value
-        out[o] = value + 0 * E
-    return out
-
-
 def _write_csv(path: Path, models_results, progress_bar: bool, simulation=()):
     """results.csv: a row per (model, [mu, B, K,] epsilon, C), then the simulation points drawn
     in the figure (model LAMMPS, with the outputs' standard errors in <output>_err columns)."""
@@ -473,17 +459,6 @@ def _write_csv(path: Path, models_results, progress_bar: bool, simulation=()):
             law = [repr(float(x)) for x in by_label[p["law"]]["contact"]] if contact else []
             w.writerow(["LAMMPS", *law, repr(p["epsilon"]), repr(p["concentration"]),
                         *(repr(p[o]) if o in p else "" for o in outs), *(repr(p[f"{o}_err"]) for o in errs)])
-
-
-def shown_epsilons(scene: Scene) -> np.ndarray:
-    """Indices of the epsilon values drawn and listed: all, or SHOWN_EPSILONS spread evenly (ends included)."""
-    n = scene.epsilon.size
-    return np.arange(n) if n <= SHOWN_EPSILONS else np.unique(np.linspace(0, n - 1, SHOWN_EPSILONS).round().astype(int))
-
-
-def _shown_note(scene: Scene) -> str:
-    n, k = scene.epsilon.size, shown_epsilons(scene).size
-    return "" if k == n else f"{k} of {n} epsilon values shown, evenly spread; all are in results.csv"
 
 
 def summary(scene: Scene, models_results) -> str:
