@@ -1,9 +1,9 @@
 # ---------------------------------------------------------------------------
 # GENERATED FILE -- DO NOT EDIT.  Regenerate with:  roughdisks derive
 # Model: kinetic (angle_nodes=48;name=kinetic;wedge_nodes=32)
-# SymPy 1.14.0; derivation inputs sha256: 6907903917f09d52b878a89152e1652525d9c33a108445cbac8638c0009c5106
+# SymPy 1.14.0; derivation inputs sha256: dc0e442074db57ae8f01b0fe4457446e0acc7fcd6b8b93f6bee52d9d488a2782
 # ---------------------------------------------------------------------------
-"""Enskog's collision integrals of rough disks for an anisotropic Gaussian in simple shear.
+"""Enskog's collision integrals of rough disks for an anisotropic Gaussian in a homogeneous flow.
 
 The averages at one contact angle as linear combinations of the moments of the
 Gaussian (g_n, u_t) over the sticking and sliding wedges, the spin fluctuations
@@ -17,7 +17,7 @@ import numpy
 MODEL = 'kinetic'
 CONFIG = {'name': 'kinetic', 'angle_nodes': '48', 'wedge_nodes': '32'}
 SYMPY_VERSION = '1.14.0'
-INPUTS_SHA256 = '6907903917f09d52b878a89152e1652525d9c33a108445cbac8638c0009c5106'
+INPUTS_SHA256 = 'dc0e442074db57ae8f01b0fe4457446e0acc7fcd6b8b93f6bee52d9d488a2782'
 MONOMIALS = ((1, 0), (1, 1), (1, 2), (2, 0), (2, 1), (3, 0))
 QUANTITIES = ('rate', 'Qxx', 'Qxy', 'Qyy', 'Pxx', 'Pxy', 'Pyx', 'Pyy', 'spin', 'torque', 'loss')
 #: trapezoidal nodes on the contact angle in [0, pi) (KineticConfig.angle_nodes)
@@ -36,52 +36,54 @@ def contact(epsilon, K, B):
     return -1/2*K*(B - 1)/(K + 1), (1/2)*(epsilon + 1)
 
 
-def gaussian(c_phi, s_phi, Mxx, Mxy, Myy, W, Omega):
+def gaussian(c_phi, s_phi, Mxx, Mxy, Myy, W, Omega, Lxx, Lxy, Lyx, Lyy):
     """The Gaussian of the approach at contact angle phi (k = (c_phi, s_phi)):
     means m_n, m_u of (g_n, u_t), their covariance S_nn, S_nu, S_uu, and the law of
     eta given them (mean beta_n (g_n - m_n) + beta_u (u_t - m_u), variance tau2).
-    Units D = m = gamma = 1.
+    L: the mean velocity gradient (simple shear: Lxy = 1, the rest 0).
+    Units D = m = 1, rates in the flow's rate scale (gamma in simple shear).
 
-    Operation count (after CSE): 76.
+    Operation count (after CSE): 90.
     """
     x0 = c_phi*s_phi
-    x1 = s_phi**2
-    x2 = Mxy*x0
-    x3 = 4*x2
-    x4 = c_phi**2
-    x5 = Mxx*x4
-    x6 = Myy*x1
+    x1 = c_phi**2
+    x2 = s_phi**2
+    x3 = Mxy*x0
+    x4 = 4*x3
+    x5 = Mxx*x1
+    x6 = Myy*x2
     x7 = 2*Mxx
-    x8 = Mxy*x1
-    x9 = 2*x2
+    x8 = Mxy*x2
+    x9 = 2*x3
     x10 = c_phi**4
     x11 = Mxx*Myy
     x12 = 4*x11
     x13 = s_phi**4
     x14 = Mxy**2
     x15 = 4*x14
-    x16 = W/(W*x5 + W*x6 + W*x9 + x10*x12 + x12*x13 + 8*x5*x6 - 8*x1*x14*x4 - x10*x15 - x13*x15)
+    x16 = W/(W*x5 + W*x6 + W*x9 + x10*x12 + x12*x13 + 8*x5*x6 - 8*x1*x14*x2 - x10*x15 - x13*x15)
     return {
-        'm_n': -x0,
-        'm_u': Omega + x1,
-        'S_nn': x3 + 2*x5 + 2*x6,
-        'S_nu': 2*Mxy*x4 + 2*Myy*c_phi*s_phi - x0*x7 - 2*x8,
-        'S_uu': 2*Myy*x4 + (1/2)*W + x1*x7 - x3,
-        'beta_n': x16*(Mxx*x0 + x8 - Mxy*x4 - Myy*x0),
+        'm_n': -Lxx*x1 - Lxy*x0 - Lyx*x0 - Lyy*x2,
+        'm_u': Lxx*x0 + Lxy*x2 + Omega - Lyx*x1 - Lyy*x0,
+        'S_nn': x4 + 2*x5 + 2*x6,
+        'S_nu': 2*Mxy*x1 + 2*Myy*c_phi*s_phi - x0*x7 - 2*x8,
+        'S_uu': 2*Myy*x1 + (1/2)*W + x2*x7 - x4,
+        'beta_n': x16*(Mxx*x0 + x8 - Mxy*x1 - Myy*x0),
         'beta_u': x16*(x5 + x6 + x9),
-        'tau2': 2*x16*(x1 + x4)**2*(x11 - x14),
+        'tau2': 2*x16*(x1 + x2)**2*(x11 - x14),
     }
 
 
-def averages(N_stick, N_slide, N_signed, c_phi, s_phi, m_n, m_u, beta_n, beta_u, tau2, W, Omega, epsilon, mu, K, B):
+def averages(N_stick, N_slide, N_signed, c_phi, s_phi, m_n, m_u, beta_n, beta_u, tau2, W, Omega, epsilon, mu, K, B, Lxx, Lxy, Lyx, Lyy):
     """Each quantity of one collision times g_n, averaged over the approaching pairs at
     contact angle phi (derivation/kinetic.py, integrands): rate; Qij, the change of the
     pair's second moment; Pij = k_i D_j, the collisional stress; spin, the change of the
     spin fluctuations' squares; torque; loss, the energy lost per unit mass.
     N_stick: E[g_n^p u_t^q] over the sticking wedge; N_slide, N_signed: over the
-    sliding wedges, unsigned and times their slip sign.  Units D = m = gamma = 1.
+    sliding wedges, unsigned and times their slip sign; L the mean velocity gradient.
+    Units D = m = 1, rates in the flow's rate scale (gamma in simple shear).
 
-    Operation count (after CSE): 732.
+    Operation count (after CSE): 816.
     """
     N10_stick, N11_stick, N12_stick, N20_stick, N21_stick, N30_stick = N_stick
     N10_slide, N11_slide, N12_slide, N20_slide, N21_slide, N30_slide = N_slide
@@ -102,7 +104,7 @@ def averages(N_stick, N_slide, N_signed, c_phi, s_phi, m_n, m_u, beta_n, beta_u,
     x13 = mu*x12
     x14 = beta_u*x13
     x15 = epsilon*x13
-    x16 = beta_u*x15
+    x16 = epsilon*x14
     x17 = beta_n*x13
     x18 = mu*x2
     x19 = -x18
@@ -112,142 +114,160 @@ def averages(N_stick, N_slide, N_signed, c_phi, s_phi, m_n, m_u, beta_n, beta_u,
     x23 = mu**2
     x24 = (1/2)*x12
     x25 = epsilon*x12
-    x26 = x23*x7
-    x27 = Omega*x0
-    x28 = epsilon*x27
-    x29 = m_n*x8
-    x30 = m_u*x1
-    x31 = m_n*x9
-    x32 = beta_u*m_u
-    x33 = x2*x32
-    x34 = x0 + x2
-    x35 = x29 + x30 + x31 + x33 - x27 - x28 - x34
-    x36 = Omega*x13
-    x37 = epsilon*x36
-    x38 = m_n*x17
-    x39 = m_u*x14
-    x40 = m_n*x20
-    x41 = K*x0
-    x42 = -x41
-    x43 = K*x1
-    x44 = K*x3
-    x45 = B*K
-    x46 = x2*x45
-    x47 = K*x12
-    x48 = beta_n*x47
-    x49 = B*x47
-    x50 = beta_n*x49
-    x51 = x50 - x48
-    x52 = 1/(K + 1)
-    x53 = N21_stick*x52
-    x54 = x49 - K*x12
-    x55 = Omega*x47
-    x56 = beta_u*x47
-    x57 = B*x55 + m_n*x48 + m_u*x56 - m_n*x50 - x32*x49 - x55
-    x58 = N11_stick*x52
-    x59 = 2*x47
-    x60 = 2*B
-    x61 = K**2
-    x62 = x12*x61
-    x63 = 2*x61
-    x64 = beta_u*x12
-    x65 = x63*x64
-    x66 = B**2
-    x67 = beta_u*x59 + x47*x60 + x62*x66 + x65 - B*x65 - x56*x60 - x59 - x62
-    x68 = 4*K
-    x69 = N12_stick/(x63 + x68 + 2)
-    x70 = (1/2)*x0
-    x71 = beta_n*x6
-    x72 = epsilon*x6
-    x73 = beta_n*x72
-    x74 = epsilon*x24
-    x75 = x7*x70 + x71 + x73 - beta_n*x24 - beta_n*x74 - x70
-    x76 = mu*x72
-    x77 = (1/2)*x15
-    x78 = (1/2)*x13
-    x79 = beta_u*x6
-    x80 = epsilon*x79
-    x81 = x24 + x74
-    x82 = (1/2)*mu
-    x83 = x2*x82 + (1/2)*x21
-    x84 = 2*K
-    x85 = B*x84
-    x86 = B*x41 + x42
-    x87 = 1/(x84 + 2)
-    x88 = N11_stick*x87
-    x89 = Omega*x24
-    x90 = m_n*x71
-    x91 = m_u*x79
-    x92 = epsilon*x91
-    x93 = (1/2)*Omega*epsilon*x5 + (1/2)*Omega*x5 + (1/2)*beta_n*epsilon*m_n*x12 + (1/2)*beta_n*m_n*x12 + (1/2)*beta_u*epsilon*m_u*x12 + (1/2)*beta_u*m_u*x12 - epsilon*x89 - m_n*x73 - x81 - x89 - x90 - x91 - x92
-    x94 = beta_u*x5
-    x95 = K*x5
-    x96 = -x95
-    x97 = epsilon*x5
-    x98 = K*x94
-    x99 = epsilon*x94
-    x100 = N21_stick*x87
-    x101 = x10 + x24*x7 - x24
-    x102 = mu*x5
-    x103 = beta_n*x102
-    x104 = mu*x97
-    x105 = beta_n*x104
-    x106 = mu*x94
-    x107 = mu*x99
-    x108 = x23*x97
-    x109 = x27 + x28 - x29 - x30 - x31 - x33
-    x110 = Omega*x95
-    x111 = beta_n*x95
-    x112 = m_n*x111
-    x113 = m_u*x98
-    x114 = B*x110 + x112 + x113 - B*x112 - B*x113 - x110
-    x115 = B*x111 - x111
-    x116 = x5*x84
-    x117 = x5*x61
-    x118 = x63*x94
-    x119 = B*x116 + x117*x66 + x118 + x84*x94 - B*x118 - x116 - x117 - x85*x94
-    x120 = -x6 - x72
-    x121 = mu*x6 + x76
-    x122 = -1/2*x2 - x70
-    x123 = N20_slide*x122 + N20_stick*x122
-    x124 = x77 + x78
-    x125 = -x81
-    x126 = 1/(K)
-    x127 = 4*beta_u
-    x128 = mu*x127
-    x129 = 4*beta_n
-    x130 = mu*x129
-    x131 = 4*B
-    x132 = beta_n*x131
-    x133 = 2*x23
-    x134 = beta_u*x131
-    x135 = m_n*mu*x129
-    x136 = m_u*mu*x127
-    x137 = N20_signed*x126
-    x138 = beta_u*x68
-    x139 = 2*mu
-    x140 = (1/4)*x12 + (1/4)*x5 - (1/4)*x12*x7 - (1/4)*x5*x7
-    x141 = beta_n*x76
-    x142 = K*beta_n
-    x143 = beta_u*x82
-    x144 = epsilon*x133
-    x145 = K*Omega
-    x146 = m_n*x142
-    x147 = K*x32
-    x148 = Omega*x82
-    x149 = beta_n*m_n*x82
-    x150 = m_u*x143
-    x151 = Omega*x6
+    x26 = x23*x25
+    x27 = x23*x7
+    x28 = Lxy*x0
+    x29 = Omega*x0
+    x30 = Lxx*x5
+    x31 = epsilon*x28
+    x32 = epsilon*x29
+    x33 = epsilon*x30
+    x34 = m_n*x8
+    x35 = m_u*x1
+    x36 = m_n*x9
+    x37 = beta_u*m_u
+    x38 = x2*x37
+    x39 = x34 + x35 + x36 + x38 - x28 - x29 - x30 - x31 - x32 - x33
+    x40 = K*x0
+    x41 = -x40
+    x42 = K*x1
+    x43 = K*x3
+    x44 = B*K
+    x45 = x2*x44
+    x46 = K*x12
+    x47 = beta_n*x46
+    x48 = B*x47 - x47
+    x49 = 1/(K + 1)
+    x50 = N21_stick*x49
+    x51 = Lxy*x13
+    x52 = Omega*x13
+    x53 = epsilon*x52
+    x54 = m_n*x17
+    x55 = m_u*x14
+    x56 = m_n*x20
+    x57 = epsilon*x55
+    x58 = Omega*x46
+    x59 = m_n*x47
+    x60 = beta_u*x46
+    x61 = m_u*x60
+    x62 = B*x58 + x59 + x61 - B*x59 - B*x61 - x58
+    x63 = N11_stick*x49
+    x64 = 2*K
+    x65 = x12*x64
+    x66 = beta_u*x12
+    x67 = K**2
+    x68 = x12*x67
+    x69 = B*x64
+    x70 = 2*x67
+    x71 = x66*x70
+    x72 = B**2
+    x73 = B*x65 + x64*x66 + x68*x72 + x71 - B*x71 - x65 - x66*x69 - x68
+    x74 = 4*K
+    x75 = N12_stick/(x70 + x74 + 2)
+    x76 = (1/2)*x0
+    x77 = beta_n*x6
+    x78 = epsilon*x6
+    x79 = beta_n*x78
+    x80 = epsilon*x24
+    x81 = x7*x76 + x77 + x79 - beta_n*x24 - beta_n*x80 - x76
+    x82 = beta_n*x18
+    x83 = mu*x78
+    x84 = (1/2)*x15
+    x85 = (1/2)*x13
+    x86 = beta_u*x6
+    x87 = epsilon*x86
+    x88 = x24 + x80
+    x89 = (1/2)*mu
+    x90 = (1/2)*x21
+    x91 = Lyx*x2
+    x92 = Lyx*x40
+    x93 = Lyy*x46
+    x94 = K*x28
+    x95 = K*x30
+    x96 = 1/(x64 + 2)
+    x97 = N11_stick*x96
+    x98 = beta_u*x5
+    x99 = K*x5
+    x100 = -x99
+    x101 = epsilon*x5
+    x102 = K*x98
+    x103 = epsilon*x98
+    x104 = beta_u*x25
+    x105 = N21_stick*x96
+    x106 = Lxy*x24
+    x107 = Lyx*x6
+    x108 = Omega*x24
+    x109 = (1/2)*x2
+    x110 = m_n*x77
+    x111 = m_u*x86
+    x112 = epsilon*x111
+    x113 = (1/2)*Omega*epsilon*x5 + (1/2)*Omega*x5 + (1/2)*beta_n*epsilon*m_n*x12 + (1/2)*beta_n*m_n*x12 + (1/2)*beta_u*epsilon*m_u*x12 + (1/2)*beta_u*m_u*x12 - Lxx*x109 - Lxx*x76 - Lyy*x109 - Lyy*x76 - epsilon*x106 - epsilon*x107 - epsilon*x108 - m_n*x79 - x106 - x107 - x108 - x110 - x111 - x112
+    x114 = x10 + x24*x7 - x24
+    x115 = mu*x5
+    x116 = beta_n*x115
+    x117 = mu*x101
+    x118 = beta_n*x117
+    x119 = mu*x98
+    x120 = mu*x103
+    x121 = x101*x23
+    x122 = x29 + x32 - Lyx*x0 - Lyy*x12 - Lyy*x25 - x34 - x35 - x36 - x38 - x91
+    x123 = beta_n*x99
+    x124 = B*x123 - x123
+    x125 = Omega*x99
+    x126 = Lyy*x40
+    x127 = Lyx*x99
+    x128 = B*x125
+    x129 = m_n*x123
+    x130 = m_u*x102
+    x131 = B*x129
+    x132 = B*x130
+    x133 = x5*x64
+    x134 = x5*x67
+    x135 = x70*x98
+    x136 = B*x133 + x134*x72 + x135 + x64*x98 - B*x135 - x133 - x134 - x69*x98
+    x137 = x2*x89 + x90
+    x138 = -x6 - x78
+    x139 = B*x40 + x41
+    x140 = mu*x6 + x83
+    x141 = -x109 - x76
+    x142 = N20_slide*x141 + N20_stick*x141
+    x143 = x84 + x85
+    x144 = -x88
+    x145 = 1/(K)
+    x146 = 4*beta_u
+    x147 = mu*x146
+    x148 = 4*beta_n
+    x149 = mu*x148
+    x150 = 4*B
+    x151 = beta_n*x150
+    x152 = 2*x23
+    x153 = beta_u*x150
+    x154 = m_n*mu*x148
+    x155 = m_u*mu*x146
+    x156 = N20_signed*x145
+    x157 = beta_u*x74
+    x158 = 2*mu
+    x159 = (1/4)*x12 + (1/4)*x5 - (1/4)*x12*x7 - (1/4)*x5*x7
+    x160 = beta_n*x83
+    x161 = K*beta_n
+    x162 = beta_u*x89
+    x163 = K*Omega
+    x164 = m_n*x161
+    x165 = K*x37
+    x166 = Omega*x89
+    x167 = beta_n*m_n*x89
+    x168 = m_u*x162
+    x169 = Omega*x6
     return {
         'rate': N10_slide + N10_stick,
-        'Qxx': N20_signed*(x13 + x15 + x36 + x37 - x15*x32 - x38 - x39 - x40) + N20_slide*x35 + N20_stick*x35 + N21_signed*(x14 + x16 - x13 - x15) + N30_signed*(x17 + x19 + x20 - x22) + N30_slide*x11 + N30_slide*(x23*x24 + x23*x25 + x24*x26) + N30_stick*x11 + x53*(x46 - x4 - x42 - x43 - x44 - x51) + x58*(-x54 - x57) + x67*x69 - N21_slide*x4,
-        'Qxy': N20_signed*(beta_n*c_phi*epsilon*m_n*mu*s_phi + beta_n*c_phi*m_n*mu*s_phi + beta_u*c_phi*epsilon*m_u*mu*s_phi + beta_u*c_phi*m_u*mu*s_phi - mu*x27 - mu*x28 - x83) + N20_slide*x93 + N20_stick*x93 + N21_signed*(c_phi*mu*s_phi - mu*x1 - mu*x3 - x19) + N21_slide*(x79 + x80 + x81 - beta_u*x24 - beta_u*x74 - x6 - x72) + N30_signed*((1/2)*mu*x5*x7 + x76 - beta_n*x18 - mu*x8 - x7*x78 - x77) + N30_slide*x75 + N30_slide*(-x2*x23 - x23*x70 - x26*x70) + N30_stick*x75 + x100*(K*x99 + epsilon*x49 + x12 + x25 + x47 + x8*x85 + x94 + x96 + x98 + x99 - beta_u*x25 - epsilon*x56 - x45*x97 - x5 - x56 - x64 - x8*x84 - x97) + x69*(2*B*K*beta_u*c_phi*s_phi + 2*B*beta_u*c_phi*s_phi*x61 + 2*K*c_phi*s_phi + c_phi*s_phi*x61 - x0*x61*x66 - x0*x85 - x1*x63 - x1*x84) + x88*(x27*x85 + x29*x84 + x30*x84 + x86 - x27*x84 - x29*x85 - x30*x85),
-        'Qyy': N20_signed*(Omega*epsilon*mu*x5 + Omega*mu*x5 - m_n*x103 - m_n*x105 - m_u*x106 - m_u*x107) + N20_slide*x109 + N20_stick*x109 + N21_signed*(x106 + x107 - x102 - x104) + N21_slide*x4 + N30_signed*(x103 + x105 + x18 + x22) + N30_slide*x101 + N30_slide*(x108 + x23*x6 + x26*x6) + N30_stick*x101 + x119*x69 + x53*(x1 + x3 + x43 + x44 - x115 - x34 - x41 - x46) - x114*x58,
-        'Pxx': N20_signed*x83 + N20_slide*x120 + N20_stick*x120 - x86*x88,
-        'Pxy': x123 + x88*(B*x95 + x96) - N20_signed*x121,
-        'Pyx': N20_signed*x124 + x123 - x54*x88,
-        'Pyy': N20_slide*x125 + N20_stick*x125 + x86*x88 - N20_signed*x83,
-        'spin': N12_stick*(B*x138 + x134 + 2*x66 + 2 - x127 - x131 - x138)/(x61 + x84 + 1) + N21_signed*x126*(-epsilon*x128 - x128) + N30_signed*x126*(-epsilon*x130 - x130) + N30_slide*(4*epsilon*x23 + x133*x7 + x133)/x61 + x137*(epsilon*x135 + epsilon*x136 + x135 + x136) + x53*(x132 - x129) + x58*(4*beta_n*m_n + 4*beta_u*m_u - m_n*x132 - m_u*x134),
-        'torque': x137*(-epsilon*x139 - x139) + x58*(x60 - 2),
-        'loss': N12_stick*(2*B*K + 2*K*beta_u + 2*beta_u*x61 - B*beta_u*x63 - K*x66 - K - beta_u*x85 - x119 - x67)/(8*K + 4*x61 + 4) + N20_signed*(epsilon*x148 + m_n*x141 + mu*x90 + mu*x91 + mu*x92 + x148 + x32*x77 + (1/2)*x38 + (1/2)*x39 + (1/2)*x40 - epsilon*mu*x151 - epsilon*x149 - epsilon*x150 - mu*x151 - x149 - x150 - (1/2)*x36 - (1/2)*x37) + N21_signed*(epsilon*x143 + x121 + x124 + x143 - mu*x79 - mu*x80 - (1/2)*x14 - (1/2)*x16) + N30_signed*((1/2)*beta_n*epsilon*mu + (1/2)*beta_n*mu - mu*x71 - x141 - (1/2)*x17 - (1/2)*x20) + (1/4)*N30_slide*x126*(-x108*x84 - x144*x47 - x144 - x23*x47 - x23*x95 - x23 - x26*x47 - x26*x95 - x26) + N30_slide*x140 + N30_stick*x140 + x100*(x115 + x142 + x51 - B*x142) + x88*(B*x146 + B*x147 + x114 + x145 + x57 - B*x145 - x146 - x147),
+        'Qxx': N20_signed*(Lxx*x18 + Lxx*x21 + epsilon*x51 + x51 + x52 + x53 - x54 - x55 - x56 - x57) + N20_slide*x39 + N20_stick*x39 + N21_signed*(x14 + x16 - x13 - x15) + N30_signed*(x17 + x19 + x20 - x22) + N30_slide*x11 + N30_slide*(x23*x24 + x24*x27 + x26) + N30_stick*x11 + x50*(x45 - x4 - x41 - x42 - x43 - x48) + x63*(K*Lxx*c_phi*s_phi + K*Lxy*x12 - B*Lxx*x40 - B*Lxy*x46 - x62) + x73*x75 - N21_slide*x4,
+        'Qxy': N20_signed*(Lyx*x90 + Lyy*x84 + Lyy*x85 + m_n*x82 + mu*x34 + mu*x35 + x18*x37 + x89*x91 - mu*x29 - mu*x32 - x28*x89 - x30*x89 - x31*x89 - x33*x89) + N20_slide*x113 + N20_stick*x113 + N21_signed*(c_phi*mu*s_phi - mu*x1 - mu*x3 - x19) + N21_slide*(x86 + x87 + x88 - beta_u*x24 - beta_u*x80 - x6 - x78) + N30_signed*((1/2)*mu*x5*x7 + x83 - mu*x8 - x7*x85 - x82 - x84) + N30_slide*x81 + N30_slide*(-x2*x23 - x23*x76 - x27*x76) + N30_stick*x81 + x105*(K*x103 + x100 + x102 + x103 + x12 + x25*x44 + x25 + x46 + x69*x8 + x98 - K*x104 - x101*x44 - x101 - x104 - x5 - x60 - x64*x8 - x66) + x75*(2*B*K*beta_u*c_phi*s_phi + 2*B*beta_u*c_phi*s_phi*x67 + 2*K*c_phi*s_phi + c_phi*s_phi*x67 - x0*x67*x72 - x0*x69 - x1*x64 - x1*x70) + x97*(B*x94 + B*x95 + x29*x69 + x34*x64 + x35*x64 + x92 + x93 - B*x92 - B*x93 - x29*x64 - x34*x69 - x35*x69 - x94 - x95),
+        'Qyy': N20_signed*(Omega*epsilon*mu*x5 + Omega*mu*x5 - Lyx*x115 - Lyx*x117 - Lyy*x18 - Lyy*x21 - m_n*x116 - m_n*x118 - m_u*x119 - m_u*x120) + N20_slide*x122 + N20_stick*x122 + N21_signed*(x119 + x120 - x115 - x117) + N21_slide*x4 + N30_signed*(x116 + x118 + x18 + x22) + N30_slide*x114 + N30_slide*(x121 + x23*x6 + x27*x6) + N30_stick*x114 + x136*x75 + x50*(x1 + x3 + x42 + x43 - x0 - x124 - x2 - x40 - x45) + x63*(B*x126 + B*x127 + x125 + x131 + x132 - x126 - x127 - x128 - x129 - x130),
+        'Pxx': N20_signed*x137 + N20_slide*x138 + N20_stick*x138 - x139*x97,
+        'Pxy': x142 + x97*(B*x99 + x100) - N20_signed*x140,
+        'Pyx': N20_signed*x143 + x142 + x97*(K*x12 - B*x46),
+        'Pyy': N20_slide*x144 + N20_stick*x144 + x139*x97 - N20_signed*x137,
+        'spin': N12_stick*(B*x157 + x153 + 2*x72 + 2 - x146 - x150 - x157)/(x64 + x67 + 1) + N21_signed*x145*(-epsilon*x147 - x147) + N30_signed*x145*(-epsilon*x149 - x149) + N30_slide*(4*epsilon*x23 + x152*x7 + x152)/x67 + x156*(epsilon*x154 + epsilon*x155 + x154 + x155) + x50*(x151 - x148) + x63*(4*beta_n*m_n + 4*beta_u*m_u - m_n*x151 - m_u*x153),
+        'torque': x156*(-epsilon*x158 - x158) + x63*(2*B - 2),
+        'loss': N12_stick*(2*B*K + 2*K*beta_u + 2*beta_u*x67 - B*beta_u*x70 - K*x72 - K - beta_u*x69 - x136 - x73)/(8*K + 4*x67 + 4) + N20_signed*(epsilon*x166 + m_n*x160 + mu*x110 + mu*x111 + mu*x112 + x166 + (1/2)*x54 + (1/2)*x55 + (1/2)*x56 + (1/2)*x57 - epsilon*mu*x169 - epsilon*x167 - epsilon*x168 - mu*x169 - x167 - x168 - (1/2)*x52 - (1/2)*x53) + N21_signed*(epsilon*x162 + x140 + x143 + x162 - mu*x86 - mu*x87 - (1/2)*x14 - (1/2)*x16) + N30_signed*((1/2)*beta_n*epsilon*mu + (1/2)*beta_n*mu - mu*x77 - x160 - (1/2)*x17 - (1/2)*x20) + (1/4)*N30_slide*x145*(-epsilon*x152 - x121*x64 - x23*x46 - x23*x99 - x23 - x26*x64 - x27*x46 - x27*x99 - x27) + N30_slide*x159 + N30_stick*x159 + x105*(x124 + x161 + x48 - B*x161) + x97*(B*x164 + B*x165 + x128 + x129 + x130 + x163 + x62 - B*x163 - x125 - x131 - x132 - x164 - x165),
     }

@@ -12,8 +12,9 @@ REPO = Path(__file__).resolve().parents[1]
 #: package -> its folder
 PACKAGES = {"roughdisks": REPO / "src/roughdisks", "roughdisks.friction": REPO / "src/roughdisks/friction",
             "roughdisks.derivation": REPO / "derivation"}
-#: the parts whose import graph must have no cycle
-ACYCLIC = ("roughdisks.derivation", "roughdisks.friction", "roughdisks.store")
+#: the parts whose import graph must have no cycle: the whole package (was: the derivation, and
+#: api -> kinetic -> kinetic_table -> kinetic, scene <-> figure at run time)
+ACYCLIC = ("roughdisks",)
 
 
 def _modules() -> dict:
