@@ -20,7 +20,9 @@ from dataclasses import dataclass
 import numpy as np
 
 from . import friction, kinetic
-from .checks import _SCALARS, _as_float_array, _check_range, _real, _refuse_between, format_bound  # noqa: F401
+from .checks import (  # noqa: F401  (re-exported: the API's input rules)
+    _SCALARS, B_MAX, K_MIN, MU_MIN, _as_float_array, _check_range, _real, _refuse_between, format_bound,
+)
 from .models import CONTACT, RUN_TIME, load_model, models_with, registry
 
 #: densest area concentration of the report (hexagonal packing, rounded as printed)

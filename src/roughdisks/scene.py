@@ -55,7 +55,7 @@ from pathlib import Path
 import numpy as np
 
 from .api import CHOICES, CO_DEFAULT, CO_MAX, format_bound
-from .shown import DIMENSIONAL, SHOWN_EPSILONS, _shown_note, scene_outputs, shown_epsilons  # noqa: F401
+from .shown import DIMENSIONAL, _shown_note, scene_outputs, shown_epsilons
 from .files import OutputFolder, check_folder, json_input, json_text, write_file
 from .kinetic import OUTPUTS as KINETIC_OUTPUTS
 
