@@ -126,9 +126,11 @@ def jobs(quick: bool = False) -> tuple[list, list]:
 
 
 def code_version() -> str:
-    """A fingerprint of the simulation code (dem.py and its LAMMPS templates): a finished
-    point is reused by a later run only if it was computed by the same code."""
+    """A fingerprint of the simulation code (dem.py, its frame analysis dem_frames.py and its
+    LAMMPS templates): a finished point is reused by a later run only if it was computed by
+    the same code."""
     h = hashlib.sha256(Path(dem.__file__).read_bytes())
+    h.update(Path(dem.__file__).with_name("dem_frames.py").read_bytes())
     for name in ("data/shear.in", "data/collision.in"):
         h.update(resources.files("roughdisks").joinpath(name).read_bytes())
     return h.hexdigest()[:16]
