@@ -14,6 +14,7 @@ import sys
 import numpy as np
 import pytest
 
+import roughdisks
 from roughdisks import kinetic, rheology
 
 ICE = {"diameter": 50.0, "thickness": 1.5, "density": 917.0}
@@ -145,3 +146,20 @@ def test_rheology_is_public():
     out = subprocess.run([sys.executable, "-c", "import roughdisks; print(roughdisks.rheology.__doc__[:40])"],
                          capture_output=True, text=True, check=True)
     assert "stress" in out.stdout
+
+
+def test_out_arrays_are_filled_and_returned():
+    """out= (issue 29's convention): the caller's arrays, checked first, filled with the
+    values a call without out gives, bit for bit; a wrong shape is a one-line ValueError."""
+    L = np.zeros((2, 2, 2))
+    L[:, 0, 1] = RATE
+    fresh = rheology(L, 0.5, epsilon=0.8, **ICE)
+    out = {name: np.empty(np.shape(getattr(fresh, name))) for name in roughdisks.Rheology.__dataclass_fields__}
+    got = rheology(L, 0.5, epsilon=0.8, out=out, **ICE)
+    for name, a in out.items():
+        assert getattr(got, name) is a
+        np.testing.assert_array_equal(a, getattr(fresh, name))
+    out["stress"] = np.empty((2, 2))
+    with pytest.raises(ValueError) as info:
+        rheology(L, 0.5, epsilon=0.8, out=out, **ICE)
+    assert "out['stress'] must have the inputs' broadcast shape (2, 2, 2)" in str(info.value)

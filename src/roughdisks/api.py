@@ -50,7 +50,8 @@ def _out_arrays(out, names: tuple, valid: tuple, shape: tuple, inputs: dict, con
     are not None) or a mapping of output names to arrays.  Every name in it must be one of
     ``valid`` (the result type's fields); arrays under names not computed are left untouched.
     Each array of ``names`` must be a numpy.ndarray (not masked) of dtype float64 and of
-    ``shape`` (the inputs' broadcast shape, () for scalar inputs), writeable, C-contiguous
+    ``shape`` (the inputs' broadcast shape, () for scalar inputs; or a mapping of output
+    names to their shapes, where outputs differ, as a stress tensor's), writeable, C-contiguous
     if ``contiguous`` (the numba kernels write through a flat view), and share no memory with
     an input (``inputs``: parameter name -> the caller's argument) or another output.
     ValueError naming the output and what is wrong otherwise."""
@@ -76,8 +77,9 @@ def _out_arrays(out, names: tuple, valid: tuple, shape: tuple, inputs: dict, con
             raise ValueError(f"{label} must be a numpy array (numpy.ndarray, not masked); got {type(a).__name__}")
         if a.dtype != _FLOAT64:
             raise ValueError(f"{label} must have dtype float64; got {a.dtype}")
-        if a.shape != shape:
-            raise ValueError(f"{label} must have the inputs' broadcast shape {shape}; got shape {a.shape}")
+        want = shape[n] if isinstance(shape, Mapping) else shape
+        if a.shape != want:
+            raise ValueError(f"{label} must have the inputs' broadcast shape {want}; got shape {a.shape}")
         flags = a.flags
         if not flags.writeable:
             raise ValueError(f"{label} is read-only; out arrays must be writeable")

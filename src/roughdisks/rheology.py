@@ -140,7 +140,7 @@ def _solved(e, C, m, b, k, g0, Lh, qh):
 
 def rheology(L, concentration, *, epsilon, diameter, thickness, density=917.0, mu=math.inf, B=0.0, K=0.5,
              model: str = "kinetic", closure: str = "gaussian", g0: str = "henderson",
-             fluctuation_source=0.0) -> Rheology:
+             fluctuation_source=0.0, out=None) -> Rheology:
     """The stress of a field of rough disks for the velocity gradient ``L`` (SI units).
 
     L                 velocity gradient L[..., i, j] = du_i/dx_j, 1/s, shape (..., 2, 2): any
@@ -155,10 +155,14 @@ def rheology(L, concentration, *, epsilon, diameter, thickness, density=917.0, m
     model, closure, g0  "kinetic", "gaussian", "henderson" or "shy" (roughdisks.evaluate)
     fluctuation_source  supply of fluctuation energy q, W/kg (m^2/s^3), >= 0, isotropic in
                       the plane: at L = 0 the stress is then the pressure of its temperature
+    out               None, or the caller's arrays for every output (a Rheology or a mapping
+                      of its field names to float64 arrays: stress of shape (..., 2, 2), the
+                      rest of the broadcast shape), checked first and filled (np.copyto;
+                      roughdisks.evaluate's out= rules); the returned Rheology holds them
 
     Every argument but L broadcasts against L's leading axes (L.shape[:-2]).  Returns a
     :class:`Rheology`.  Each cell is a direct solve of the kinetic model's balances (no
-    table): about a millisecond per cell in a batch.
+    table; `roughdisks report` times it).
     """
     if model != "kinetic":
         raise ValueError(f"model must be 'kinetic' (the rheology is the kinetic model's); got {model!r}")
@@ -174,6 +178,13 @@ def rheology(L, concentration, *, epsilon, diameter, thickness, density=917.0, m
         raise ValueError("L[..., 2, 2] and the other arguments must broadcast together; got L's leading shape "
                          f"{L.shape[:-2]}, the law's {e.shape}, "
                          + ", ".join(f"{n} {np.shape(v)}" for n, v in given.items())) from None
+    arrays = None
+    if out is not None:
+        from .api import _out_arrays
+
+        fields = tuple(Rheology.__dataclass_fields__)
+        arrays = _out_arrays(out, fields, fields, {f: shape + (2, 2) if f == "stress" else shape for f in fields},
+                             {"L": L, "concentration": concentration, "epsilon": epsilon, **given})
     flat = [np.broadcast_to(v, shape).ravel() for v in (e, C, m, b, k, *given.values())]
     e, C, m, b, k, D, h, rho, q = flat
     Lf = np.broadcast_to(L, shape + (2, 2)).reshape(-1, 2, 2)
@@ -218,8 +229,13 @@ def rheology(L, concentration, *, epsilon, diameter, thickness, density=917.0, m
     torque = kinetic.exerts_torque(m, b)
     sigma[unknown], p[unknown], eta[unknown], zeta[unknown], trM[unknown] = np.nan, np.nan, np.nan, np.nan, np.nan
     W[unknown], Omega[unknown], rate[unknown] = np.nan, np.nan, np.nan
-    out = {"stress": sigma.reshape(shape + (2, 2)), "pressure": p, "shear_viscosity": eta, "bulk_viscosity": zeta,
+    values = {"stress": sigma.reshape(shape + (2, 2)), "pressure": p, "shear_viscosity": eta, "bulk_viscosity": zeta,
            "fluctuation_velocity": np.sqrt(trM), "temperature": trM / 2,
            "spin_fluctuation": np.where(torque, np.sqrt(W), np.nan),
            "mean_spin": np.where(torque | ~warm, Omega, np.nan), "collision_rate": rate}
-    return Rheology(**{name: (v if name == "stress" else v.reshape(shape)) for name, v in out.items()})
+    result = {name: (v if name == "stress" else v.reshape(shape)) for name, v in values.items()}
+    if arrays is not None:
+        from .api import _filled
+
+        result = _filled(arrays, result)
+    return Rheology(**result)
