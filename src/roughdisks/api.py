@@ -388,19 +388,18 @@ def _kinetic(epsilon, concentration, *, Co, outputs, backend, closure, g0, mu, B
                          f"(0, {format_bound(CO_MAX)}), every output is computed, numpy only)")
     fields = kinetic.OUTPUTS
     given = None if out is None else _kinetic_out(out, fields, fields, epsilon, concentration, closure=closure,
-                                                  g0=g0, mu=mu, B=B, K=K)
+                                                  g0=g0, mu=mu, B=B, K=K, dissipation_factor=dissipation_factor)
     res = kinetic.evaluate(epsilon, concentration, closure=closure, g0=g0, mu=mu, B=B, K=K,
                            dissipation_factor=dissipation_factor)
     return res if given is None else kinetic.KineticResult(**_filled(given, res.as_dict()))
 
 
 def _kinetic_out(out, names, valid, epsilon, concentration, closure="gaussian", g0="henderson", mu=math.inf, B=0.0,
-                 K=0.5, **_):
+                 K=0.5, dissipation_factor=1.0, **_):
     """:func:`_out_arrays` for the kinetic model, after its input checks (the shape is theirs)."""
-    from .kinetic import _checked
-
-    shape = _checked(epsilon, concentration, closure, g0, mu, B, K)[0].shape
-    inputs = {"epsilon": epsilon, "concentration": concentration, "mu": mu, "B": B, "K": K}
+    shape = kinetic._checked(epsilon, concentration, closure, g0, mu, B, K, dissipation_factor)[0].shape
+    inputs = {"epsilon": epsilon, "concentration": concentration, "mu": mu, "B": B, "K": K,
+              "dissipation_factor": dissipation_factor}
     return _out_arrays(out, names, valid, shape, inputs)
 
 

@@ -202,6 +202,8 @@ def integrals(Mxx, Mxy, Myy, W, Omega, epsilon, mu, K, B, angle_nodes: int | Non
 def loses_no_energy_at_one(mu, B):
     """Whether a contact loses no energy at epsilon = 1 (mu = 0, B = 1, or B = -1 at mu = inf):
     simple shear then has no steady state there (numbers or arrays)."""
+    if type(mu) is float and type(B) is float:  # one point (the scalar path): no numpy
+        return mu == 0 or B == 1 or (B == -1 and mu == math.inf)
     return (mu == 0) | (B == 1) | ((B == -1) & np.isinf(mu))
 
 
@@ -212,15 +214,6 @@ def _state(z):
     T = np.exp(z[0])
     r = 1 / np.sqrt(1 + z[1] * z[1] + z[2] * z[2])
     return T * (1 + z[1] * r), T * z[2] * r, T * (1 - z[1] * r), T * np.exp(z[3]), z[4]
-
-
-def unknowns(Mxx, Mxy, Myy, W, Omega):
-    """The unknowns z of a state (the inverse of :func:`_state`), for example to start a
-    solve from a neighbouring solution."""
-    T = (Mxx + Myy) / 2
-    a, c = (Mxx - Myy) / (2 * T), Mxy / T
-    r = 1 / np.sqrt(1 - a * a - c * c)
-    return np.stack(np.broadcast_arrays(np.log(T), a * r, c * r, np.log(W / T), Omega))
 
 
 def _residuals(z, nchi, law, torque, L=SIMPLE_SHEAR, source=0.0, dissipation=1.0):
@@ -264,14 +257,14 @@ def _start(nchi, C, chi, epsilon, B, K, L=SIMPLE_SHEAR, source=0.0):
 
 
 def solve(epsilon, C, mu, B, K, g0_kind="henderson", tol: float = 1e-13, iters: int = 60, L=SIMPLE_SHEAR,
-          source=0.0, start_scale=1.0, z0=None, dissipation=1.0):
+          source=0.0, z0=None, dissipation=1.0):
     """The steady state (Mxx, Mxy, Myy, W, Omega), the integrals there, n chi and the
     final residual norm, by damped Newton (forward-difference Jacobian) on all points
     at once.  g0_kind: a name of :data:`G0`, or the contact value chi itself (numbers or
     an array, for example a measured one).  L = (Lxx, Lxy, Lyx, Lyy) the mean velocity
     gradient in units of the rate scale (simple shear by default), source the supply of
-    fluctuation energy per unit mass in those units; start_scale multiplies the first
-    guess's temperature, or z0 (:func:`unknowns`, one column per point) is the first guess.
+    fluctuation energy per unit mass in those units; z0, if given, the first guess of the
+    unknowns (ln T, u, v, ln(W/T), Omega of :func:`_state`, one column per point).
     dissipation: a factor on the collisional energy loss (a measured correlation; 1: Enskog's
     uncorrelated pairs).
     Arrays broadcast; the results are flat (one entry per point)."""
@@ -287,7 +280,6 @@ def solve(epsilon, C, mu, B, K, g0_kind="henderson", tol: float = 1e-13, iters: 
     torque = exerts_torque(mu, B)
     if z0 is None:
         z = _start(nchi, C, chi, epsilon, B, K, L, source)
-        z[0] += np.log(start_scale)
     else:
         z = np.array(np.broadcast_to(z0, (5,) + epsilon.shape), dtype=float)
     parts = [_newton(z[:, c], nchi[c], tuple(v[c] for v in law), torque[c], tuple(v[c] for v in L), source[c],
@@ -440,8 +432,7 @@ def evaluate(epsilon, concentration, *, closure: str = "gaussian", g0="henderson
             and type(K) is float and closure == "gaussian" and isinstance(g0, str) and dissipation_factor == 1
             and 0 <= epsilon <= 1
             and 0 < concentration <= C_TABLE and 0 <= mu and -1 <= B <= 1 and 0 < K <= 1):  # one point, in range: a table if the law has one
-        lossless = mu == 0 or B == 1 or (B == -1 and mu == math.inf)  # loses_no_energy_at_one, for floats
-        tab = None if lossless else kt.table(mu, B, K, g0, make=False)
+        tab = None if loses_no_energy_at_one(mu, B) else kt.table(mu, B, K, g0, make=False)
         if tab is not None:
             out = tab.values(epsilon, concentration)
             return KineticResult(*(np.float64(out.get(name, math.nan)) for name in OUTPUTS))

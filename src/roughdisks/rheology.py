@@ -27,6 +27,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from . import kinetic
+from .api import _filled, _out_arrays
 from .checks import _as_float_array, _real
 
 #: a compression below this fraction of the rate scale counts as none (its stress is smaller
@@ -180,8 +181,6 @@ def rheology(L, concentration, *, epsilon, diameter, thickness, density=917.0, m
                          + ", ".join(f"{n} {np.shape(v)}" for n, v in given.items())) from None
     arrays = None
     if out is not None:
-        from .api import _out_arrays
-
         fields = tuple(Rheology.__dataclass_fields__)
         arrays = _out_arrays(out, fields, fields, {f: shape + (2, 2) if f == "stress" else shape for f in fields},
                              {"L": L, "concentration": concentration, "epsilon": epsilon, **given})
@@ -229,13 +228,11 @@ def rheology(L, concentration, *, epsilon, diameter, thickness, density=917.0, m
     torque = kinetic.exerts_torque(m, b)
     sigma[unknown], p[unknown], eta[unknown], zeta[unknown], trM[unknown] = np.nan, np.nan, np.nan, np.nan, np.nan
     W[unknown], Omega[unknown], rate[unknown] = np.nan, np.nan, np.nan
-    values = {"stress": sigma.reshape(shape + (2, 2)), "pressure": p, "shear_viscosity": eta, "bulk_viscosity": zeta,
-           "fluctuation_velocity": np.sqrt(trM), "temperature": trM / 2,
-           "spin_fluctuation": np.where(torque, np.sqrt(W), np.nan),
-           "mean_spin": np.where(torque | ~warm, Omega, np.nan), "collision_rate": rate}
-    result = {name: (v if name == "stress" else v.reshape(shape)) for name, v in values.items()}
+    result = {"stress": sigma.reshape(shape + (2, 2)), "pressure": p, "shear_viscosity": eta,
+              "bulk_viscosity": zeta, "fluctuation_velocity": np.sqrt(trM), "temperature": trM / 2,
+              "spin_fluctuation": np.where(torque, np.sqrt(W), np.nan),
+              "mean_spin": np.where(torque | ~warm, Omega, np.nan), "collision_rate": rate}
+    result = {name: (v if name == "stress" else v.reshape(shape)) for name, v in result.items()}
     if arrays is not None:
-        from .api import _filled
-
         result = _filled(arrays, result)
     return Rheology(**result)
