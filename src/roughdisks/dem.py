@@ -87,8 +87,7 @@ def lmp_executable() -> str:
             raise SimulationError(f"ROUGHDISKS_LMP={own} is not an executable; unset it to use the dem extra's "
                                   'LAMMPS (pip install ".[dem]" in a checkout of roughdisks)')
         return own
-    here = Path(sys.executable).parent / "lmp"
-    found = str(here) if here.exists() else shutil.which("lmp")
+    found = _beside_python("lmp")
     if not found:
         raise SimulationError('LAMMPS is not installed: pip install ".[dem]" in a checkout of roughdisks '
                               "(the dem extra)")
@@ -173,11 +172,17 @@ def _silence_limit() -> float:
     return value
 
 
+def _beside_python(name: str) -> str | None:
+    """The program ``name`` beside this Python (a venv's bin/, where the dem extra's wheels put
+    it), else on PATH; None if neither."""
+    here = Path(sys.executable).parent / name
+    return str(here) if here.exists() else shutil.which(name)
+
+
 def mpirun_executable() -> str:
     """MPICH's ``mpirun`` of the ``dem`` extra (beside this Python, from the ``lammps[mpi]``
     wheel), else ``mpirun`` on PATH."""
-    here = Path(sys.executable).parent / "mpirun"
-    found = str(here) if here.exists() else shutil.which("mpirun")
+    found = _beside_python("mpirun")
     if not found:
         raise SimulationError('mpirun is not installed (it comes with the dem extra: pip install ".[dem]" in a '
                               "checkout of roughdisks)")
