@@ -25,20 +25,10 @@ import roughdisks
 from roughdisks.derivation import cache
 from roughdisks.scene import SceneError, derive_for, load_scene, parse_scene, run
 
+from tests.helpers import cli, one_line_error
+
 BASE = {"scene": {"outputs": ["T21_star"], "model": "paper"}, "material": {"epsilon": 0.8},
         "flow": {"concentration": [0.3, 0.5]}}
-
-
-def cli(*args, cwd=None, env=None, **kw):
-    return subprocess.run([sys.executable, "-m", "roughdisks.cli", *args], capture_output=True, text=True,
-                          cwd=cwd, env={**os.environ, **(env or {})}, **kw)
-
-
-def one_line_error(done, needle=""):
-    assert done.returncode == 2, (done.returncode, done.stdout, done.stderr)
-    assert "Traceback" not in done.stderr
-    assert len(done.stderr.strip().splitlines()) == 1, done.stderr
-    assert needle in done.stderr, done.stderr
 
 
 def entries(root):

@@ -17,19 +17,9 @@ from roughdisks.derivation import cache
 from roughdisks.derivation.inputs import inputs_hash
 from roughdisks.scene import derive_for
 
+from tests.helpers import cli, one_line_error
+
 PAPER_T21 = float(roughdisks.evaluate(0.8, 0.5, model="paper").T21_star)
-
-
-def cli(*args, cwd=None, env=None, **kw):
-    return subprocess.run([sys.executable, "-m", "roughdisks.cli", *args], capture_output=True, text=True,
-                          cwd=cwd, env={**os.environ, **(env or {})}, timeout=600, **kw)
-
-
-def one_line_error(done, needle=""):
-    assert done.returncode == 2, (done.returncode, done.stdout, done.stderr)
-    assert "Traceback" not in done.stderr
-    assert len(done.stderr.strip().splitlines()) == 1 and len(done.stderr) < 1000, done.stderr
-    assert needle in done.stderr, done.stderr
 
 
 def entry_of(root, step):

@@ -15,19 +15,9 @@ import pytest
 
 from roughdisks import dem, validation
 
+from tests.helpers import cli, one_line_error
+
 TINY = tuple(dem.Settings(0.8, c, disks=40, strain=4.0) for c in (0.3, 0.6))
-
-
-def cli(*args, cwd=None, env=None, **kw):
-    return subprocess.run([sys.executable, "-m", "roughdisks.cli", *args], capture_output=True, text=True,
-                          cwd=cwd, env={**os.environ, **(env or {})}, timeout=600, **kw)
-
-
-def one_line_error(done, needle=""):
-    assert done.returncode == 2, (done.returncode, done.stdout, done.stderr)
-    assert "Traceback" not in done.stderr
-    assert len(done.stderr.strip().splitlines()) == 1, done.stderr
-    assert needle in done.stderr, done.stderr
 
 
 def tree(folder: Path) -> dict:
