@@ -59,6 +59,7 @@ m_n, m_u = sp.symbols("m_n m_u", real=True)  # means of g_n and u_t
 beta_n, beta_u, tau2 = sp.symbols("beta_n beta_u tau2", real=True)  # eta given (g_n, u_t)
 Mxx, Mxy, Myy = sp.symbols("Mxx Mxy Myy", real=True)  # second moment of one disk, units (D gamma)^2
 Lxx, Lxy, Lyx, Lyy = sp.symbols("Lxx Lxy Lyx Lyy", real=True)  # the mean velocity gradient, units gamma
+rho_spin = sp.Symbol("rho_spin", real=True)  # the spin-velocity correlation of a pair at contact, in (-1, 1)
 L_MATRIX = sp.Matrix([[Lxx, Lxy], [Lyx, Lyy]])
 
 #: moments (p, q) of g_n^p u_t^q an integrand needs: degree <= 3, times the flux weight g_n
@@ -168,21 +169,28 @@ def wedge_averages() -> dict[str, sp.Expr]:
 
 
 def gaussian_parameters() -> dict[str, sp.Expr]:
-    """The Gaussian of (g_n, u_t, eta) at one contact angle from M, W, Omega and L: the means
-    m_n = -k.L k and m_u = -t.L k + Omega (the mean flow's difference -L k across the pair;
-    in simple shear -k_x k_y and k_y^2 + Omega),
-    the covariance S = 2 (k, t)^T M (k, t) of (G_n, G_t) plus W/2 on u_t, and eta's
-    conditional law: beta = Sigma^-1 cov(eta, (g_n, u_t)), tau2 = W/2 - beta . cov."""
+    """The Gaussian of (g_n, u_t, eta) at one contact angle from M, W, Omega, L and rho_spin:
+    the means m_n = -k.L k and m_u = -t.L k + Omega (the mean flow's difference -L k across
+    the pair; in simple shear -k_x k_y and k_y^2 + Omega), the covariance of (G_n, G_t)
+    S = 2 (k, t)^T M (k, t), and eta's covariance with the pair's tangential velocity
+    c = rho_spin sqrt(W/2 (S_tt - S_nt^2 / S_nn)): rho_spin is the correlation of eta with G_t
+    given G_n (the standard closure: 0, spins independent of the velocities; for |rho_spin| < 1
+    the covariance of (G_n, G_t, eta) is positive definite at every angle; for an isotropic M,
+    S_nt = 0 and it is the plain correlation of eta with G_t).  Then u_t = G_t - t.L k + Omega
+    + eta has variance S_tt + W/2 + 2c, covariance S_nt with g_n, and eta's conditional law
+    given (g_n, u_t): beta = Sigma^-1 cov(eta, (g_n, u_t)), cov = (0, W/2 + c), tau2 = W/2 - beta . cov."""
     k, t = sp.Matrix([c_phi, s_phi]), sp.Matrix([-s_phi, c_phi])
     M = sp.Matrix([[Mxx, Mxy], [Mxy, Myy]])
-    S_nn, S_nt, S_tt = (2 * (a.T * M * b)[0] for a, b in ((k, k), (k, t), (t, t)))
-    sigma = sp.Matrix([[S_nn, S_nt], [S_nt, S_tt + W / 2]])
-    cov = sp.Matrix([0, W / 2])
-    beta = sigma.LUsolve(cov)
+    S_nn, S_nt, S_tt = (sp.expand(2 * (a.T * M * b)[0]) for a, b in ((k, k), (k, t), (t, t)))
+    det_S = 4 * (Mxx * Myy - Mxy**2)  # S_nn S_tt - S_nt^2: (k, t) is a rotation
+    c = rho_spin * sp.sqrt(W / 2 * det_S / S_nn)  # S_tt - S_nt^2 / S_nn = det S / S_nn
+    v = W / 2 + c  # cov(eta, u_t)
+    det = det_S + S_nn * (W / 2 + 2 * c)  # of Sigma: S_nn (S_tt + W/2 + 2c) - S_nt^2
     Lk = L_MATRIX * k
-    return {"m_n": sp.expand(-(k.T * Lk)[0]), "m_u": sp.expand(-(t.T * Lk)[0]) + Omega, "S_nn": sp.expand(S_nn), "S_nu": sp.expand(S_nt),
-            "S_uu": sp.expand(S_tt + W / 2), "beta_n": sp.factor(beta[0]), "beta_u": sp.factor(beta[1]),
-            "tau2": sp.factor(sp.cancel(W / 2 - (beta.T * cov)[0]))}
+    # tau2 = W/2 - S_nn v^2 / det, written without its cancellation: (W/2) (1 - rho^2) det S / det
+    return {"m_n": sp.expand(-(k.T * Lk)[0]), "m_u": sp.expand(-(t.T * Lk)[0]) + Omega, "S_nn": S_nn, "S_nu": S_nt,
+            "S_uu": S_tt + W / 2 + 2 * c, "beta_n": -S_nt * v / det, "beta_u": S_nn * v / det,
+            "tau2": W / 2 * (1 - rho_spin**2) * det_S / det}
 
 
 def inputs_hash(config: KineticConfig = KINETIC) -> str:
@@ -198,11 +206,12 @@ def render(config: KineticConfig = KINETIC) -> str:
               for r in ("stick", "slide", "signed")]
     funcs = [
         contact_function(),
-        _function("gaussian", "c_phi, s_phi, Mxx, Mxy, Myy, W, Omega, Lxx, Lxy, Lyx, Lyy", [], params,
+        _function("gaussian", "c_phi, s_phi, Mxx, Mxy, Myy, W, Omega, Lxx, Lxy, Lyx, Lyy, rho_spin", [], params,
                   "The Gaussian of the approach at contact angle phi (k = (c_phi, s_phi)):\n"
                   "    means m_n, m_u of (g_n, u_t), their covariance S_nn, S_nu, S_uu, and the law of\n"
                   "    eta given them (mean beta_n (g_n - m_n) + beta_u (u_t - m_u), variance tau2).\n"
-                  "    L: the mean velocity gradient (simple shear: Lxy = 1, the rest 0).\n"
+                  "    L: the mean velocity gradient (simple shear: Lxy = 1, the rest 0); rho_spin: the\n"
+                  "    correlation of eta with the pair's tangential velocity G_t given G_n (0: independent).\n"
                   "    Units D = m = 1, rates in the flow's rate scale (gamma in simple shear)."),
         _function("averages", "N_stick, N_slide, N_signed, c_phi, s_phi, m_n, m_u, beta_n, beta_u, tau2, "
                   "W, Omega, epsilon, mu, K, B, Lxx, Lxy, Lyx, Lyy", unpack, wedge_averages(),

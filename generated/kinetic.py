@@ -1,7 +1,7 @@
 # ---------------------------------------------------------------------------
 # GENERATED FILE -- DO NOT EDIT.  Regenerate with:  roughdisks derive
 # Model: kinetic (angle_nodes=48;name=kinetic;wedge_nodes=32)
-# SymPy 1.14.0; derivation inputs sha256: dc0e442074db57ae8f01b0fe4457446e0acc7fcd6b8b93f6bee52d9d488a2782
+# SymPy 1.14.0; derivation inputs sha256: 91ed813953fcb2cd20f24047e8bfd60153a043367e56c5851b22ad623b136721
 # ---------------------------------------------------------------------------
 """Enskog's collision integrals of rough disks for an anisotropic Gaussian in a homogeneous flow.
 
@@ -17,7 +17,7 @@ import numpy
 MODEL = 'kinetic'
 CONFIG = {'name': 'kinetic', 'angle_nodes': '48', 'wedge_nodes': '32'}
 SYMPY_VERSION = '1.14.0'
-INPUTS_SHA256 = 'dc0e442074db57ae8f01b0fe4457446e0acc7fcd6b8b93f6bee52d9d488a2782'
+INPUTS_SHA256 = '91ed813953fcb2cd20f24047e8bfd60153a043367e56c5851b22ad623b136721'
 MONOMIALS = ((1, 0), (1, 1), (1, 2), (2, 0), (2, 1), (3, 0))
 QUANTITIES = ('rate', 'Qxx', 'Qxy', 'Qyy', 'Pxx', 'Pxy', 'Pyx', 'Pyy', 'spin', 'torque', 'loss')
 #: trapezoidal nodes on the contact angle in [0, pi) (KineticConfig.angle_nodes)
@@ -36,41 +36,39 @@ def contact(epsilon, K, B):
     return -1/2*K*(B - 1)/(K + 1), (1/2)*(epsilon + 1)
 
 
-def gaussian(c_phi, s_phi, Mxx, Mxy, Myy, W, Omega, Lxx, Lxy, Lyx, Lyy):
+def gaussian(c_phi, s_phi, Mxx, Mxy, Myy, W, Omega, Lxx, Lxy, Lyx, Lyy, rho_spin):
     """The Gaussian of the approach at contact angle phi (k = (c_phi, s_phi)):
     means m_n, m_u of (g_n, u_t), their covariance S_nn, S_nu, S_uu, and the law of
     eta given them (mean beta_n (g_n - m_n) + beta_u (u_t - m_u), variance tau2).
-    L: the mean velocity gradient (simple shear: Lxy = 1, the rest 0).
+    L: the mean velocity gradient (simple shear: Lxy = 1, the rest 0); rho_spin: the
+    correlation of eta with the pair's tangential velocity G_t given G_n (0: independent).
     Units D = m = 1, rates in the flow's rate scale (gamma in simple shear).
 
-    Operation count (after CSE): 90.
+    Operation count (after CSE): 72.
     """
     x0 = c_phi*s_phi
     x1 = c_phi**2
     x2 = s_phi**2
-    x3 = Mxy*x0
-    x4 = 4*x3
-    x5 = Mxx*x1
-    x6 = Myy*x2
-    x7 = 2*Mxx
-    x8 = Mxy*x2
-    x9 = 2*x3
-    x10 = c_phi**4
-    x11 = Mxx*Myy
-    x12 = 4*x11
-    x13 = s_phi**4
-    x14 = Mxy**2
-    x15 = 4*x14
-    x16 = W/(W*x5 + W*x6 + W*x9 + x10*x12 + x12*x13 + 8*x5*x6 - 8*x1*x14*x2 - x10*x15 - x13*x15)
+    x3 = 4*Mxy*x0
+    x4 = 2*x1
+    x5 = 2*x2
+    x6 = Mxx*x4 + Myy*x5 + x3
+    x7 = 2*Mxx*x0 + Mxy*x5 - 2*Mxy*x1 - 2*Myy*c_phi*s_phi
+    x8 = (1/2)*W
+    x9 = 4*Mxx*Myy - 4*Mxy**2
+    x10 = numpy.sqrt(2)*rho_spin*numpy.sqrt(W*x9/x6)
+    x11 = x10 + x8
+    x12 = 1/(x11*x6 + x9)
+    x13 = x12*((1/2)*x10 + x8)
     return {
         'm_n': -Lxx*x1 - Lxy*x0 - Lyx*x0 - Lyy*x2,
         'm_u': Lxx*x0 + Lxy*x2 + Omega - Lyx*x1 - Lyy*x0,
-        'S_nn': x4 + 2*x5 + 2*x6,
-        'S_nu': 2*Mxy*x1 + 2*Myy*c_phi*s_phi - x0*x7 - 2*x8,
-        'S_uu': 2*Myy*x1 + (1/2)*W + x2*x7 - x4,
-        'beta_n': x16*(Mxx*x0 + x8 - Mxy*x1 - Myy*x0),
-        'beta_u': x16*(x5 + x6 + x9),
-        'tau2': 2*x16*(x1 + x2)**2*(x11 - x14),
+        'S_nn': x6,
+        'S_nu': -x7,
+        'S_uu': Mxx*x5 + Myy*x4 + x11 - x3,
+        'beta_n': x13*x7,
+        'beta_u': x13*x6,
+        'tau2': x12*x8*x9*(1 - rho_spin**2),
     }
 
 

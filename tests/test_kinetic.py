@@ -3,6 +3,7 @@ of dense-gas kinetic theory, a Monte Carlo of raw collisions, its own energy bal
 
 from __future__ import annotations
 
+import json
 import math
 
 import numpy as np
@@ -11,6 +12,7 @@ from scipy.optimize import brentq
 
 import roughdisks
 from roughdisks import kinetic
+from tests.helpers import cli, one_line_error
 
 # units D = m = gamma = 1; n = 4C/pi; a temperature T (per unit mass) this large makes the
 # mean flow's difference across a pair (order 1) negligible: the unsheared gas
@@ -62,17 +64,26 @@ def test_rough_maxwellian_spin_balance(B, K):
     assert K * W / 4 == pytest.approx((1 - B) * K / (1 + 2 * K + B), rel=1e-10)
 
 
-def _raw_collisions(M, W, Omega, epsilon, mu, K, B, n, seed, grad=((0.0, 1.0), (0.0, 0.0))):
+def _raw_collisions(M, W, Omega, epsilon, mu, K, B, n, seed, grad=((0.0, 1.0), (0.0, 0.0)), rho=0.0):
     """pi E[(g.k)_+ q] over contact angles phi in [0, pi) and pairs drawn from the Gaussians,
     each collision resolved from the impulse (Walton's law, written from the mechanics), and
-    the standard errors; the mean flow u = grad x (simple shear by default)."""
+    the standard errors; the mean flow u = grad x (simple shear by default).  rho: the pair's
+    spins eta = (xi_1 + xi_2)/2 drawn correlated with the part of G_t = (C1 - C2).t
+    independent of G_n (correlation rho), delta = (xi_2 - xi_1)/2 independent."""
     rng = np.random.default_rng(seed)
     phi = rng.uniform(0, np.pi, n)
     k = np.stack([np.cos(phi), np.sin(phi)])
     t = np.stack([-k[1], k[0]])
     L = np.linalg.cholesky(np.asarray(M))
     C1, C2 = L @ rng.standard_normal((2, n)), L @ rng.standard_normal((2, n))
-    w1, w2 = Omega + math.sqrt(W) * rng.standard_normal(n), Omega + math.sqrt(W) * rng.standard_normal(n)
+    G = C1 - C2
+    Gn, Gt = (G * k).sum(0), (G * t).sum(0)
+    S_nn, S_nt = 2 * np.einsum("in,ij,jn->n", k, np.asarray(M), k), 2 * np.einsum("in,ij,jn->n", k, np.asarray(M), t)
+    R = Gt - S_nt / S_nn * Gn  # independent of G_n
+    eta = math.sqrt(W / 2) * (rho * R / np.sqrt(4 * np.linalg.det(M) / S_nn)
+                              + math.sqrt(1 - rho * rho) * rng.standard_normal(n))
+    delta = math.sqrt(W / 2) * rng.standard_normal(n)
+    w1, w2 = Omega + eta - delta, Omega + eta + delta
     c1, c2 = C1, C2 + np.asarray(grad) @ k  # disk 1 at the origin, disk 2 at k: u(k) = grad k
     g = c1 - c2
     gn, gt = (g * k).sum(0), (g * t).sum(0)
@@ -473,3 +484,46 @@ def test_collision_integrals_for_a_general_gradient_match_a_monte_carlo():
     for name in mc:
         assert se[name] < 1e-2 * max(abs(mc[name]), abs(mc["rate"])), name
         assert abs(I[name] - mc[name]) < 5 * se[name], (name, I[name], mc[name], se[name])
+
+
+@pytest.mark.parametrize("rho", [-0.45, 0.3])
+def test_collision_integrals_with_correlated_spins_match_a_monte_carlo(rho):
+    """spin_velocity_correlation: the same Monte Carlo with the pair's spins drawn correlated
+    with its tangential velocity (given the normal one), at finite friction and B != 0 in a
+    general gradient; against rho = 0 the integrals move by many standard errors."""
+    grad = ((-0.2, 0.9), (-0.1, 0.1))
+    M = [[1.2, -0.3], [-0.3, 0.8]]
+    W, Omega = 1.1, -0.4
+    law = dict(epsilon=0.8, mu=0.4, K=0.5, B=0.3)
+    L = (grad[0][0], grad[0][1], grad[1][0], grad[1][1])
+    I = kinetic.integrals(M[0][0], M[0][1], M[1][1], W, Omega, *law.values(), L=L, rho_spin=rho)
+    I0 = kinetic.integrals(M[0][0], M[0][1], M[1][1], W, Omega, *law.values(), L=L)
+    mc, se = _raw_collisions(M, W, Omega, **law, n=4_000_000, seed=13, grad=grad, rho=rho)
+    for name in mc:
+        assert se[name] < 1e-2 * max(abs(mc[name]), abs(mc["rate"])), name
+        assert abs(I[name] - mc[name]) < 5 * se[name], (name, I[name], mc[name], se[name])
+    assert max(abs(I0[q] - mc[q]) / se[q] for q in ("spin", "torque", "loss")) > 20
+
+
+def test_a_spin_velocity_correlation_is_an_input_of_the_kinetic_model_only():
+    """rho = 0 is the standard closure (the table's values); a negative rho (spins that cancel
+    part of the slip, as measured in dense flow) raises Tr/Tt; NaN gives NaN; out of (-1, 1) is refused,
+    and so is rho for another model; the CLI takes it."""
+    base = roughdisks.evaluate([0.8, 0.6], 0.6, model="kinetic", mu=0.5)
+    zero = roughdisks.evaluate([0.8, 0.6], 0.6, model="kinetic", mu=0.5, spin_velocity_correlation=np.zeros(2))
+    low = roughdisks.evaluate([0.8, 0.6], 0.6, model="kinetic", mu=0.5, spin_velocity_correlation=-0.3)
+    np.testing.assert_allclose(zero.T21_star, base.T21_star, rtol=1e-10)
+    assert np.all(low.Tr_over_Tt > 1.05 * base.Tr_over_Tt)
+    assert np.isnan(roughdisks.evaluate(0.8, 0.5, model="kinetic", spin_velocity_correlation=np.nan).T21_star)
+    for bad in (1.0, -1.0):
+        with pytest.raises(ValueError, match=r"spin_velocity_correlation must be in \(-1, 1\)"):
+            roughdisks.evaluate(0.8, 0.5, model="kinetic", spin_velocity_correlation=bad)
+    with pytest.raises(ValueError, match="spin_velocity_correlation is the kinetic model's"):
+        roughdisks.evaluate(0.8, 0.5, model="exact", spin_velocity_correlation=-0.2)
+    run = lambda *a: cli("evaluate", "--model", "kinetic", "--epsilon", "0.8", "--concentration", "0.6",  # noqa: E731
+                         "--json", *a)
+    printed = json.loads(run("--spin-velocity-correlation", "-0.3").stdout)
+    assert printed["spin_velocity_correlation"] == -0.3
+    assert printed["Tr_over_Tt"] == pytest.approx(float(roughdisks.evaluate(
+        0.8, 0.6, model="kinetic", spin_velocity_correlation=-0.3).Tr_over_Tt), rel=1e-12)
+    one_line_error(run("--spin-velocity-correlation", "1.5"), "spin_velocity_correlation must be in")

@@ -123,9 +123,11 @@ def cmd_evaluate(args) -> int:
     given = {k: getattr(args, k) for k in ("weighting", "spins", "distribution", "rate") if getattr(args, k)}
     res = evaluate(args.epsilon, args.concentration, model=model, Co=args.Co,
                    mu=args.mu, B=args.B, K=args.K, closure=args.closure, g0=_contact_value(args.g0),
-                   dissipation_factor=args.dissipation_factor, **given).as_dict()
+                   dissipation_factor=args.dissipation_factor,
+                   spin_velocity_correlation=args.spin_velocity_correlation, **given).as_dict()
     # the closure choices used (checked by evaluate)
-    choices = ({"closure": args.closure, "g0": _contact_value(args.g0), "dissipation_factor": args.dissipation_factor}
+    choices = ({"closure": args.closure, "g0": _contact_value(args.g0), "dissipation_factor": args.dissipation_factor,
+                "spin_velocity_correlation": args.spin_velocity_correlation}
                if model == "kinetic" else _preset(model, given)[1])
     values = {k: float(v) for k, v in res.items()}
     contact = {"mu": args.mu, "B": args.B, "K": args.K}
@@ -295,6 +297,9 @@ def build_parser() -> argparse.ArgumentParser:
     e.add_argument("--dissipation-factor", type=_finite, default=1.0,
                    help="the kinetic model's collisional energy loss over Enskog's uncorrelated rate, a measured "
                         "correlation, in (0, 10] (default 1: Enskog)")
+    e.add_argument("--spin-velocity-correlation", type=_finite, default=0.0,
+                   help="the kinetic model's correlation of a colliding pair's spins with its tangential velocity, "
+                        "a measured input, in (-1, 1) (default 0: independent)")
     e.add_argument("--json", action="store_true", help=f"print the inputs and outputs as one JSON object ({JSON_RULES})")
     e.set_defaults(func=cmd_evaluate)
 

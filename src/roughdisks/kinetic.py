@@ -165,21 +165,22 @@ SIMPLE_SHEAR = (0.0, 1.0, 0.0, 0.0)
 
 
 def integrals(Mxx, Mxy, Myy, W, Omega, epsilon, mu, K, B, angle_nodes: int | None = None,
-              wedge_nodes: int | None = None, L=SIMPLE_SHEAR) -> dict:
+              wedge_nodes: int | None = None, L=SIMPLE_SHEAR, rho_spin=0.0) -> dict:
     """I_q = int_0^pi E[(g.k)_+ q] dphi for every quantity q of generated/kinetic.py
     (rate, Qxx, Qxy, Qyy, Pxx, Pxy, Pyx, Pyy, spin, torque, loss) at the state (M, W,
     Omega), contact law (epsilon, mu, K, B) and mean velocity gradient L = (Lxx, Lxy, Lyx,
-    Lyy) (simple shear by default); units D = m = 1 and the rate scale of L.  Arrays
-    broadcast.  The rules' nodes default to the generated module's (ANGLE_NODES,
+    Lyy) (simple shear by default) and pair spin-velocity correlation rho_spin (the
+    correlation of the pair's spins with its tangential velocity at contact, given the normal
+    one; 0: independent); units D = m = 1 and the rate scale of L.  Arrays broadcast.  The rules' nodes default to the generated module's (ANGLE_NODES,
     WEDGE_NODES)."""
     gen = _gen()
     args = np.broadcast_arrays(*(np.asarray(v, dtype=float) for v in (Mxx, Mxy, Myy, W, Omega, epsilon, mu, K, B,
-                                                                      *L)))
-    Mxx, Mxy, Myy, W, Omega, eps, mu, K, B, Lxx, Lxy, Lyx, Lyy = (v[..., None] for v in args)
+                                                                      *L, rho_spin)))
+    Mxx, Mxy, Myy, W, Omega, eps, mu, K, B, Lxx, Lxy, Lyx, Lyy, rho = (v[..., None] for v in args)
     cp, sp_, weight = _angle_rule(angle_nodes or gen.ANGLE_NODES)
     shape = np.broadcast_shapes(Mxx.shape, cp.shape)
     par = {k: np.broadcast_to(v, shape)
-           for k, v in gen.gaussian(cp, sp_, Mxx, Mxy, Myy, W, Omega, Lxx, Lxy, Lyx, Lyy).items()}
+           for k, v in gen.gaussian(cp, sp_, Mxx, Mxy, Myy, W, Omega, Lxx, Lxy, Lyx, Lyy, rho).items()}
     a, b = gen.contact(eps, K, B)
     with np.errstate(invalid="ignore"):
         psi = np.arctan2(np.minimum(mu, 1e300) * b, a)  # the sticking cone |u_t| <= (mu b / a) g_n
@@ -216,16 +217,16 @@ def _state(z):
     return T * (1 + z[1] * r), T * z[2] * r, T * (1 - z[1] * r), T * np.exp(z[3]), z[4]
 
 
-def _residuals(z, nchi, law, torque, L=SIMPLE_SHEAR, source=0.0, dissipation=1.0):
+def _residuals(z, nchi, law, torque, L=SIMPLE_SHEAR, source=0.0, dissipation=1.0, rho_spin=0.0):
     """The five balances, each scaled by its collisional size (n chi T^(3/2), T W^(1/2),
     T^(1/2) W^(1/2)): the second moment's production -(L M + M L^T) + source I plus the
     collisional source, the spin energy, the torque.  Where collisions exert no torque the
     spins are pinned (W = T, Omega = the flow's rotation rate (Lyx - Lxy)/2), their outputs NaN.
     dissipation: the energy loss's factor (1 - dissipation) n chi I_loss is given back to the
-    translational fluctuations, isotropically."""
+    translational fluctuations, isotropically.  rho_spin: as :func:`integrals`."""
     Mxx, Mxy, Myy, W, Omega = _state(z)
     Lxx, Lxy, Lyx, Lyy = L
-    I = integrals(Mxx, Mxy, Myy, W, Omega, *law, L=L)
+    I = integrals(Mxx, Mxy, Myy, W, Omega, *law, L=L, rho_spin=rho_spin)
     T = np.exp(z[0])
     s = nchi * T**1.5
     back = source + (1 - dissipation) * nchi * I["loss"]
@@ -237,16 +238,17 @@ def _residuals(z, nchi, law, torque, L=SIMPLE_SHEAR, source=0.0, dissipation=1.0
     return np.stack(r), I
 
 
-def _start(nchi, C, chi, epsilon, B, K, L=SIMPLE_SHEAR, source=0.0):
+def _start(nchi, C, chi, epsilon, B, K, L=SIMPLE_SHEAR, source=0.0, dissipation=1.0):
     """A first guess: an isotropic state whose deformation work (the shear rate
     sqrt(2 D':D') of L's deviatoric strain rate D', and its compression) balances the loss,
     with Gass's Enskog viscosity and the smooth-disk dissipation (B's tangential loss
-    added), or whose loss balances the supply, whichever is hotter; the spin energy of a
+    added, times the dissipation factor), or whose loss balances the supply, whichever is hotter;
+    the spin energy of a
     rough Maxwellian, W/T = 4 (1 - B) / (1 + 2K + B)."""
     Lxx, Lxy, Lyx, Lyy = L
     rate2 = (Lxx - Lyy) ** 2 + (Lxy + Lyx) ** 2 + np.maximum(-(Lxx + Lyy), 0) ** 2  # 2 D':D' + compression^2
     f = 1 / chi + 2 * C + (1 + 8 / np.pi) * C * C * chi
-    loss = np.maximum((1 - epsilon**2) + (1 - B**2) * K / (1 + K), 1e-6)
+    loss = dissipation * np.maximum((1 - epsilon**2) + (1 - B**2) * K / (1 + K), 1e-6)
     T = np.maximum(f * rate2 / (8 * nchi**2 * loss), (source / (np.sqrt(np.pi) * nchi * loss)) ** (2 / 3))
     z = np.zeros((5,) + np.shape(T))
     z[0] = np.log(T)
@@ -257,7 +259,7 @@ def _start(nchi, C, chi, epsilon, B, K, L=SIMPLE_SHEAR, source=0.0):
 
 
 def solve(epsilon, C, mu, B, K, g0_kind="henderson", tol: float = 1e-13, iters: int = 60, L=SIMPLE_SHEAR,
-          source=0.0, z0=None, dissipation=1.0):
+          source=0.0, z0=None, dissipation=1.0, rho_spin=0.0):
     """The steady state (Mxx, Mxy, Myy, W, Omega), the integrals there, n chi and the
     final residual norm, by damped Newton (forward-difference Jacobian) on all points
     at once.  g0_kind: a name of :data:`G0`, or the contact value chi itself (numbers or
@@ -266,12 +268,12 @@ def solve(epsilon, C, mu, B, K, g0_kind="henderson", tol: float = 1e-13, iters: 
     fluctuation energy per unit mass in those units; z0, if given, the first guess of the
     unknowns (ln T, u, v, ln(W/T), Omega of :func:`_state`, one column per point).
     dissipation: a factor on the collisional energy loss (a measured correlation; 1: Enskog's
-    uncorrelated pairs).
+    uncorrelated pairs); rho_spin: the pairs' spin-velocity correlation (:func:`integrals`).
     Arrays broadcast; the results are flat (one entry per point)."""
     given_chi = not isinstance(g0_kind, str)
     arrays = np.broadcast_arrays(*(np.asarray(v, dtype=float) for v in (
-        epsilon, C, mu, B, K, *L, source, g0_kind if given_chi else 0.0, dissipation)))
-    epsilon, C, mu, B, K, Lxx, Lxy, Lyx, Lyy, source, chi, dissipation = (np.ravel(v) for v in arrays)
+        epsilon, C, mu, B, K, *L, source, g0_kind if given_chi else 0.0, dissipation, rho_spin)))
+    epsilon, C, mu, B, K, Lxx, Lxy, Lyx, Lyy, source, chi, dissipation, rho = (np.ravel(v) for v in arrays)
     if not given_chi:
         chi = g0(C, g0_kind)
     L = (Lxx, Lxy, Lyx, Lyy)
@@ -279,11 +281,11 @@ def solve(epsilon, C, mu, B, K, g0_kind="henderson", tol: float = 1e-13, iters: 
     law = (epsilon, mu, K, B)
     torque = exerts_torque(mu, B)
     if z0 is None:
-        z = _start(nchi, C, chi, epsilon, B, K, L, source)
+        z = _start(nchi, C, chi, epsilon, B, K, L, source, dissipation)
     else:
         z = np.array(np.broadcast_to(z0, (5,) + epsilon.shape), dtype=float)
     parts = [_newton(z[:, c], nchi[c], tuple(v[c] for v in law), torque[c], tuple(v[c] for v in L), source[c],
-                     dissipation[c], tol, iters)
+                     dissipation[c], rho[c], tol, iters)
              for c in (slice(i, i + SOLVE_CHUNK) for i in range(0, max(len(epsilon), 1), SOLVE_CHUNK))]
     z = np.concatenate([p[0] for p in parts], axis=1)
     I = {k: np.concatenate([p[1][k] for p in parts]) for k in parts[0][1]}
@@ -294,9 +296,9 @@ def solve(epsilon, C, mu, B, K, g0_kind="henderson", tol: float = 1e-13, iters: 
 SOLVE_CHUNK = 256
 
 
-def _newton(z, nchi, law, torque, L, source, dissipation, tol, iters):
+def _newton(z, nchi, law, torque, L, source, dissipation, rho, tol, iters):
     """Damped Newton on the points of one chunk: (z, the integrals, the residual norm)."""
-    r, I = _residuals(z, nchi, law, torque, L, source, dissipation)
+    r, I = _residuals(z, nchi, law, torque, L, source, dissipation, rho)
     norm = np.sqrt((r * r).sum(axis=0))
     active = np.isfinite(norm) & (norm > tol)
     for _ in range(iters):
@@ -305,7 +307,7 @@ def _newton(z, nchi, law, torque, L, source, dissipation, tol, iters):
             break
         zs, rs, ns = z[:, idx], r[:, idx], norm[idx]
         at = (nchi[idx], tuple(v[idx] for v in law), torque[idx], tuple(v[idx] for v in L), source[idx],
-              dissipation[idx])
+              dissipation[idx], rho[idx])
         J = np.empty((len(idx), 5, 5))
         for j in range(5):
             h = 1e-7 * np.maximum(1, np.abs(zs[j]))
@@ -334,18 +336,21 @@ def _newton(z, nchi, law, torque, L, source, dissipation, tol, iters):
     return z, I, norm
 
 
-def kinetic_outputs(epsilon, C, mu=math.inf, B=0.0, K=0.5, g0_kind="henderson", dissipation=1.0) -> dict:
+def kinetic_outputs(epsilon, C, mu=math.inf, B=0.0, K=0.5, g0_kind="henderson", dissipation=1.0,
+                    rho_spin=0.0) -> dict:
     """Every output of :class:`KineticResult` as float64 arrays of the broadcast shape
-    (g0_kind: a name of :data:`G0` or contact values chi; dissipation: as :func:`solve`)."""
-    shape = np.broadcast_shapes(*(np.shape(v) for v in (epsilon, C, mu, B, K, dissipation)),
+    (g0_kind: a name of :data:`G0` or contact values chi; dissipation, rho_spin: as :func:`solve`)."""
+    shape = np.broadcast_shapes(*(np.shape(v) for v in (epsilon, C, mu, B, K, dissipation, rho_spin)),
                                 () if isinstance(g0_kind, str) else np.shape(g0_kind))
-    (Mxx, Mxy, Myy, W, Omega), I, nchi, norm = solve(epsilon, C, mu, B, K, g0_kind, dissipation=dissipation)
-    given = np.stack([np.broadcast_to(v, shape).ravel() for v in (epsilon, C, mu, B, K)])
+    (Mxx, Mxy, Myy, W, Omega), I, nchi, norm = solve(epsilon, C, mu, B, K, g0_kind, dissipation=dissipation,
+                                                 rho_spin=rho_spin)
+    chi = () if isinstance(g0_kind, str) else (g0_kind,)
+    given = np.stack([np.broadcast_to(v, shape).ravel() for v in (epsilon, C, mu, B, K, dissipation, rho_spin, *chi)])
     failed = ~(norm < CONVERGED) & ~np.isnan(given).any(axis=0)  # NaN inputs give NaN, silently
     if failed.any():
         i = int(np.argmax(failed))
         raise RuntimeError("the kinetic model's balances did not converge at epsilon={}, C={}, mu={}, B={}, K={} "
-                           "(scaled residual {:.2g})".format(*given[:, i], norm[i]))
+                           "(scaled residual {:.2g})".format(*given[:5, i], norm[i]))
     K = np.broadcast_to(K, shape).ravel()
     torque = exerts_torque(np.broadcast_to(mu, shape).ravel(), np.broadcast_to(B, shape).ravel())
     v2 = Mxx + Myy
@@ -358,18 +363,19 @@ def kinetic_outputs(epsilon, C, mu=math.inf, B=0.0, K=0.5, g0_kind="henderson", 
     return {k: v.reshape(shape) for k, v in out.items()}
 
 
-def _tabled_or_solved(e, C, m, b, k, g0_kind, dissipation=1.0) -> dict:
+def _tabled_or_solved(e, C, m, b, k, g0_kind, dissipation=1.0, rho_spin=0.0) -> dict:
     """The outputs at the points: from the law's table (:mod:`roughdisks.kinetic_table`) where
     one law holds for every point, its table exists or the batch is large enough to build it,
-    and C <= C_TABLE; solved elsewhere (and wherever chi or the dissipation factor is given)."""
+    and C <= C_TABLE; solved elsewhere (and wherever chi, the dissipation factor or the spin-velocity
+    correlation is given)."""
     law = [np.unique(a[~np.isnan(a)]) if a.size else a for a in (m, b, k)]
     tab = None
-    if (isinstance(g0_kind, str) and np.all(dissipation == 1) and all(len(v) == 1 for v in law)
+    if (isinstance(g0_kind, str) and np.all(dissipation == 1) and np.all(rho_spin == 0) and all(len(v) == 1 for v in law)
             and not loses_no_energy_at_one(law[0][0], law[1][0])):
         mu, B, K = (float(v[0]) for v in law)
         tab = kt.table(mu, B, K, g0_kind, make=e.size >= kt.TABLE_MIN, solve=kinetic_outputs)
     if tab is None:
-        return kinetic_outputs(e, C, m, b, k, g0_kind, dissipation)
+        return kinetic_outputs(e, C, m, b, k, g0_kind, dissipation, rho_spin)
     shape = e.shape
     e, C, m, b, k = (np.ravel(v) for v in (e, C, m, b, k))
     inside = (C <= kt.C_TABLE) & ~np.isnan(e) & ~np.isnan(C) & ~np.isnan(m) & ~np.isnan(b) & ~np.isnan(k)
@@ -382,7 +388,8 @@ def _tabled_or_solved(e, C, m, b, k, g0_kind, dissipation=1.0) -> dict:
     return {name: v.reshape(shape) for name, v in out.items()}
 
 
-def _checked(epsilon, concentration, closure, g0, mu, B, K, dissipation_factor=1.0) -> tuple:
+def _checked(epsilon, concentration, closure, g0, mu, B, K, dissipation_factor=1.0,
+             spin_velocity_correlation=0.0) -> tuple:
     """The inputs as float64 arrays of the broadcast shape, after the checks of :func:`evaluate`
     (ValueError naming the parameter and its range)."""
     if not isinstance(closure, str) or closure not in CLOSURES:
@@ -391,7 +398,8 @@ def _checked(epsilon, concentration, closure, g0, mu, B, K, dissipation_factor=1
         raise ValueError(f"g0 must be {' or '.join(map(repr, G0))} or a contact value in [1, {CHI_MAX:g}]; "
                          f"got {g0!r}")
     chi = () if isinstance(g0, str) else (_real("g0", g0, 1.0, CHI_MAX, False, False),)
-    chi += (_real("dissipation_factor", dissipation_factor, 0.0, DISSIPATION_MAX, True, False),)
+    chi += (_real("dissipation_factor", dissipation_factor, 0.0, DISSIPATION_MAX, True, False),
+            _real("spin_velocity_correlation", spin_velocity_correlation, -1.0, 1.0, True, True))
     values = {"epsilon": _real("epsilon", epsilon, 0.0, 1.0, False, False),
               "concentration": _real("concentration", concentration, 0.0, C_CLOSE, True, True),
               "mu": _real("mu", mu, 0.0, math.inf, False, False, allow_inf=True),
@@ -399,10 +407,11 @@ def _checked(epsilon, concentration, closure, g0, mu, B, K, dissipation_factor=1
     try:
         arrays = np.broadcast_arrays(*(np.asarray(v, dtype=float) for v in (*values.values(), *chi)))
     except ValueError:
-        raise ValueError("epsilon, concentration, mu, B, K, dissipation_factor (and a g0 contact value) must "
-                         "broadcast together; got shapes " + ", ".join(f"{k} {np.shape(v)}" for k, v in values.items())
-                         + f", dissipation_factor {np.shape(chi[-1])}"
-                         + (f", g0 {np.shape(chi[0])}" if len(chi) > 1 else "")) from None
+        raise ValueError("epsilon, concentration, mu, B, K, dissipation_factor, spin_velocity_correlation (and a "
+                         "g0 contact value) must broadcast together; got shapes "
+                         + ", ".join(f"{k} {np.shape(v)}" for k, v in values.items())
+                         + f", dissipation_factor {np.shape(chi[-2])}, spin_velocity_correlation {np.shape(chi[-1])}"
+                         + (f", g0 {np.shape(chi[0])}" if len(chi) > 2 else "")) from None
     e, C, m, b, k = arrays[:5]
     lossless = (e == 1) & loses_no_energy_at_one(m, b)
     if lossless.any():
@@ -413,7 +422,7 @@ def _checked(epsilon, concentration, closure, g0, mu, B, K, dissipation_factor=1
 
 
 def evaluate(epsilon, concentration, *, closure: str = "gaussian", g0="henderson", mu=math.inf, B=0.0,
-             K=0.5, dissipation_factor=1.0) -> KineticResult:
+             K=0.5, dissipation_factor=1.0, spin_velocity_correlation=0.0) -> KineticResult:
     """The kinetic model at restitution ``epsilon`` and area concentration (roughdisks.evaluate
     with model="kinetic"; the same input rules).
 
@@ -426,22 +435,30 @@ def evaluate(epsilon, concentration, *, closure: str = "gaussian", g0="henderson
     contact measured in a simulation of the flow (no table then: each point is solved).
     dissipation_factor in (0, DISSIPATION_MAX]: the collisional energy loss's factor against
     Enskog's uncorrelated pairs -- a measured velocity correlation, an input (1: Enskog; other
-    values are solved without a table).  Arrays broadcast like a numpy ufunc.
+    values are solved without a table).
+    spin_velocity_correlation in (-1, 1): the correlation, at contact, of a pair's spin
+    fluctuations (xi_1 + xi_2)/2 with its tangential relative velocity, given the normal
+    one -- the spins of colliding neighbours in a dense flow, a measured input (0: the
+    standard closure's independent spins; other values are solved without a table).
+    Arrays broadcast like a numpy ufunc.
     """
     if (type(epsilon) is float and type(concentration) is float and type(mu) is float and type(B) is float
             and type(K) is float and closure == "gaussian" and isinstance(g0, str) and dissipation_factor == 1
+            and spin_velocity_correlation == 0
             and 0 <= epsilon <= 1
             and 0 < concentration <= C_TABLE and 0 <= mu and -1 <= B <= 1 and 0 < K <= 1):  # one point, in range: a table if the law has one
         tab = None if loses_no_energy_at_one(mu, B) else kt.table(mu, B, K, g0, make=False)
         if tab is not None:
             out = tab.values(epsilon, concentration)
             return KineticResult(*(np.float64(out.get(name, math.nan)) for name in OUTPUTS))
-    e, C, m, b, k = _checked(epsilon, concentration, closure, g0, mu, B, K, dissipation_factor)
+    e, C, m, b, k = _checked(epsilon, concentration, closure, g0, mu, B, K, dissipation_factor,
+                             spin_velocity_correlation)
     if not isinstance(g0, str):
         g0 = np.broadcast_to(np.asarray(g0, dtype=float), e.shape)
-    f = np.broadcast_to(np.asarray(dissipation_factor, dtype=float), e.shape)
+    f, rho = (np.broadcast_to(np.asarray(v, dtype=float), e.shape) for v in (dissipation_factor,
+                                                                           spin_velocity_correlation))
     with np.errstate(invalid="ignore", divide="ignore", over="ignore"):
-        out = _tabled_or_solved(e, C, m, b, k, g0, f)
+        out = _tabled_or_solved(e, C, m, b, k, g0, f, rho)
     shape = e.shape
     return KineticResult(**{name: (np.float64(v) if shape == () else np.asarray(v, dtype=float).reshape(shape))
                             for name, v in out.items()})
