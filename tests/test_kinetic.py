@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import json
 import math
+import re
 
 import numpy as np
 import pytest
@@ -239,7 +240,7 @@ def test_kinetic_api_inputs():
 
 
 def test_kinetic_model_in_a_scene_and_at_the_cli(tmp_path, capsys):
-    """A scene naming the kinetic model (with a friction coefficient) writes what the API gives;
+    """A scene naming the kinetic model (with a friction coefficient, then with g0) writes what the API gives;
     the CLI prints every output, and refuses a bad g0 in one line with exit 2."""
     import json
 
@@ -255,6 +256,19 @@ def test_kinetic_model_in_a_scene_and_at_the_cli(tmp_path, capsys):
     (values,) = doc["models"].values()
     ref = roughdisks.evaluate(np.array([[0.7], [0.9]]), np.array([0.2, 0.4, 0.6]), model="kinetic", mu=0.3)
     np.testing.assert_array_equal(values["values"]["T21_star"], ref.T21_star)
+    data["scene"].update(g0="shy")  # the scene's g0= and closure= are evaluate's
+    data["output"]["dir"] = str(tmp_path / "shy")
+    run(parse_scene(data, "test.toml"), progress_bar=False, echo=lambda *a: None)
+    (label, values), = json.loads((tmp_path / "shy" / "results.json").read_text())["models"].items()
+    ref = roughdisks.evaluate(np.array([[0.7], [0.9]]), np.array([0.2, 0.4, 0.6]), model="kinetic", mu=0.3, g0="shy")
+    np.testing.assert_array_equal(values["values"]["T21_star"], ref.T21_star)
+    assert "g0=shy" in label and values["model"] == "kinetic(g0=shy)"
+    for key, bad, message in (("g0", 0.5, "scene.g0: expected 'henderson' or 'shy', or a contact value in [1, 1e+06]"),
+                              ("g0", "carnahan", "scene.g0: expected"), ("closure", "sonine", "scene.closure")):
+        with pytest.raises(SceneError, match=re.escape(message)):
+            parse_scene({**data, "scene": {**data["scene"], key: bad}}, "test.toml")
+    with pytest.raises(SceneError, match="no such key unless the scene names model"):
+        parse_scene({**data, "scene": {**data["scene"], "model": "exact"}}, "test.toml")
     data["scene"]["outputs"] = ["R"]
     with pytest.raises(SceneError, match="outputs the kinetic model has"):
         parse_scene(data, "test.toml")

@@ -57,12 +57,14 @@ import numpy as np
 from .api import CHOICES, CO_DEFAULT, CO_MAX, format_bound
 from .shown import DIMENSIONAL, _shown_note, scene_outputs, shown_epsilons
 from .files import OutputFolder, check_folder, json_input, json_text, write_file
+from .kinetic import CHI_MAX, CLOSURES, G0
 from .kinetic import OUTPUTS as KINETIC_OUTPUTS
 
 DIMENSIONLESS = ("v_prime", "w_prime", "R", "T21_star", "T22_star", "Tr_over_Tt")
 FORMATS = ("csv", "json", "png")
 KEYS = {
-    "scene": {"name", "outputs", "accuracy", "model", "models", "weighting", "spins", "distribution", "rate"},
+    "scene": {"name", "outputs", "accuracy", "model", "models", "weighting", "spins", "distribution", "rate",
+              "closure", "g0"},
     "material": {"epsilon", "mu", "B", "K"},
     "geometry": {"D", "d", "rho_s"},
     "flow": {"concentration", "shear_rate", "Co"},
@@ -115,6 +117,8 @@ class Scene:
     contact: tuple[tuple[float, float, float], ...] = ()
     #: closure choices other than the report's: weighting, spins, distribution
     choices: dict = field(default_factory=dict)
+    #: the kinetic model's closure= and g0= (scene.closure, scene.g0) where not its defaults
+    kinetic: dict = field(default_factory=dict)
 
     @property
     def star_outputs(self) -> tuple[str, ...]:
@@ -242,6 +246,7 @@ def parse_scene(data: dict, where: str = "scene", base: Path | None = None,
                 raise _fail(where, f"scene.{key}", f"one of {', '.join(map(repr, allowed))}", sc[key])
             if sc[key] != allowed[0]:
                 choices[key] = sc[key]
+    kinetic = _kinetic_choices(where, sc, models)
     from .api import PRESETS
 
     for m in models:  # a named combination's choices given otherwise (the report's too)
@@ -282,7 +287,28 @@ def parse_scene(data: dict, where: str = "scene", base: Path | None = None,
     path = Path(out_dir)
     return Scene(name=name, outputs=tuple(dict.fromkeys(outputs)), epsilon=epsilon, concentration=concentration,
                  Co=Co, accuracy=accuracy, models=models, out_dir=path if base is None else base / path,
-                 formats=tuple(dict.fromkeys(formats)), chunks=chunks, contact=contact, choices=choices, **dims)
+                 formats=tuple(dict.fromkeys(formats)), chunks=chunks, contact=contact, choices=choices,
+                 kinetic=kinetic, **dims)
+
+
+def _kinetic_choices(where: str, sc: dict, models: tuple) -> dict:
+    """scene.closure (a name of kinetic.CLOSURES) and scene.g0 (a name of kinetic.G0, or the
+    contact value itself, a number in [1, CHI_MAX]): the kinetic model's, as roughdisks.evaluate
+    takes them; only with a scene that names the kinetic model."""
+    given = {k: sc[k] for k in ("closure", "g0") if k in sc}
+    if given and "kinetic" not in models:
+        raise _fail(where, f"scene.{next(iter(given))}", "no such key unless the scene names model \"kinetic\"",
+                    given[next(iter(given))])
+    if given.get("closure", CLOSURES[0]) not in CLOSURES:
+        raise _fail(where, "scene.closure", f"one of {', '.join(map(repr, CLOSURES))}", given["closure"])
+    g0 = given.get("g0", G0[0])
+    if g0 not in G0:
+        number = isinstance(g0, (int, float)) and not isinstance(g0, bool) and math.isfinite(g0)
+        if not (number and 1 <= g0 <= CHI_MAX):
+            raise _fail(where, "scene.g0", f"{' or '.join(map(repr, G0))}, or a contact value in [1, {CHI_MAX:g}]",
+                        g0)
+        given["g0"] = float(g0)
+    return {k: v for k, v in given.items() if v != {"closure": CLOSURES[0], "g0": G0[0]}[k]}
 
 
 def _contact(where, mat, models, chunks, choices, points: int, per_point: int) -> tuple:
@@ -548,7 +574,7 @@ def _kinetic_values(scene: Scene, E, C, mu=math.inf, B=0.0, K=0.5) -> dict:
 
     if scene.chunks:
         raise SceneError("output.chunks: the kinetic model is evaluated in memory (no chunks)")
-    return scene_outputs(scene, evaluate(E, C, model="kinetic", mu=mu, B=B, K=K).as_dict(), E, C)
+    return scene_outputs(scene, evaluate(E, C, model="kinetic", mu=mu, B=B, K=K, **scene.kinetic).as_dict(), E, C)
 
 
 def _run_contact(scene: Scene, echo) -> dict:
@@ -568,10 +594,11 @@ def _run_contact(scene: Scene, echo) -> dict:
         def blocks(values=values):
             yield E, C, values
 
-        results.append((contact_label(mu, B, K, scene.models[0], scene.choices), {
+        choices = scene.kinetic if scene.models[0] == "kinetic" else scene.choices
+        results.append((contact_label(mu, B, K, scene.models[0], choices), {
             "why": "named in the scene, evaluated at run time (roughdisks.friction)", "outputs": list(scene.outputs),
             "values": values, "blocks": blocks, "executed": [], "cached": [],
-            "name": with_choices(scene.models[0], scene.choices), "model": scene.models[0], "contact": (mu, B, K)}))
+            "name": with_choices(scene.models[0], choices), "model": scene.models[0], "contact": (mu, B, K)}))
     return _write(scene, results, False, echo)
 
 
