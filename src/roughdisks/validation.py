@@ -535,6 +535,8 @@ ASSUMPTIONS = {
     for sp in ("mean", "fluctuating") if rate == "free_path" or w == "flux"  # Enskog's rate is flux-weighted
 }
 ASSUMPTION_OUTPUTS = ("T21_star", "T22_star", "v_prime", "Tr_over_Tt")
+#: the kinetic model at the same contact law, the last row of the assumption table (the framework it leaves)
+KINETIC_ROW = {"kinetic model (Enskog, anisotropic Gaussian, Henderson's χ)": {"model": "kinetic"}}
 
 
 def rapid_flow(rows: list[dict]) -> list[dict]:
@@ -543,12 +545,12 @@ def rapid_flow(rows: list[dict]) -> list[dict]:
 
 
 def assumption_ratios(rows: list[dict]) -> dict:
-    """{choice: {output: simulation / theory at every rapid-flow point}}."""
+    """{choice: {output: simulation / theory at every rapid-flow point}}, the kinetic model last."""
     from .api import evaluate
 
     pts = rapid_flow(rows)
     out = {}
-    for name, kw in ASSUMPTIONS.items():
+    for name, kw in {**ASSUMPTIONS, **KINETIC_ROW}.items():
         eps = np.array([r["epsilon"] for r in pts])
         conc = np.array([r["concentration"] for r in pts])
         t = evaluate(eps, conc, **kw)
