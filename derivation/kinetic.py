@@ -65,6 +65,10 @@ L_MATRIX = sp.Matrix([[Lxx, Lxy], [Lyx, Lyy]])
 MONOMIALS = tuple((p, q) for p in range(1, 4) for q in range(4) if p + q <= 3)
 #: the quantities of one collision (see :func:`integrands`)
 QUANTITIES = ("rate", "Qxx", "Qxy", "Qyy", "Pxx", "Pxy", "Pyx", "Pyy", "spin", "torque", "loss")
+#: the arguments of the generated gaussian() and averages(), in order (Python, C and Fortran)
+GAUSSIAN_ARGS = ("c_phi", "s_phi", "Mxx", "Mxy", "Myy", "W", "Omega", "Lxx", "Lxy", "Lyx", "Lyy")
+AVERAGES_ARGS = ("N_stick", "N_slide", "N_signed", "c_phi", "s_phi", "m_n", "m_u", "beta_n", "beta_u", "tau2",
+                 "W", "Omega", "epsilon", "mu", "K", "B", "Lxx", "Lxy", "Lyx", "Lyy")
 
 
 @dataclass(frozen=True)
@@ -198,14 +202,13 @@ def render(config: KineticConfig = KINETIC) -> str:
               for r in ("stick", "slide", "signed")]
     funcs = [
         contact_function(),
-        _function("gaussian", "c_phi, s_phi, Mxx, Mxy, Myy, W, Omega, Lxx, Lxy, Lyx, Lyy", [], params,
+        _function("gaussian", ", ".join(GAUSSIAN_ARGS), [], params,
                   "The Gaussian of the approach at contact angle phi (k = (c_phi, s_phi)):\n"
                   "    means m_n, m_u of (g_n, u_t), their covariance S_nn, S_nu, S_uu, and the law of\n"
                   "    eta given them (mean beta_n (g_n - m_n) + beta_u (u_t - m_u), variance tau2).\n"
                   "    L: the mean velocity gradient (simple shear: Lxy = 1, the rest 0).\n"
                   "    Units D = m = 1, rates in the flow's rate scale (gamma in simple shear)."),
-        _function("averages", "N_stick, N_slide, N_signed, c_phi, s_phi, m_n, m_u, beta_n, beta_u, tau2, "
-                  "W, Omega, epsilon, mu, K, B, Lxx, Lxy, Lyx, Lyy", unpack, wedge_averages(),
+        _function("averages", ", ".join(AVERAGES_ARGS), unpack, wedge_averages(),
                   "Each quantity of one collision times g_n, averaged over the approaching pairs at\n"
                   "    contact angle phi (derivation/kinetic.py, integrands): rate; Qij, the change of the\n"
                   "    pair's second moment; Pij = k_i D_j, the collisional stress; spin, the change of the\n"

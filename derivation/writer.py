@@ -10,7 +10,7 @@ from pathlib import Path
 import sympy as sp
 
 from ..files import OutputFolder, write_file
-from . import cache, friction, kinetic, ladder, maxwell, maxwell_walton
+from . import cache, friction, kinetic, ladder, maxwell, maxwell_walton, native_kinetic
 from .codegen import render_model, render_package_init
 from .config import CONTACT, MODELS, ModelConfig
 from .inputs import inputs_hash
@@ -27,6 +27,8 @@ def render_all(configs: list[ModelConfig] | None = None, lang: str = "python") -
         for c in configs:
             if c.name not in {m.name for m in CONTACT.values()}:  # the run-time modules: Python only
                 files.update(RENDER[lang](derive(c)))
+        if whole:  # the kinetic model and its rheology (derivation/native_kinetic.py)
+            files.update(native_kinetic.render(lang))
         return dict(sorted(files.items()))
     runtime = {c.name for c in CONTACT.values()}
     sources = {c.name: render_model(derive(c)) for c in configs if c.name not in runtime}

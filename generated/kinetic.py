@@ -1,7 +1,7 @@
 # ---------------------------------------------------------------------------
 # GENERATED FILE -- DO NOT EDIT.  Regenerate with:  roughdisks derive
 # Model: kinetic (angle_nodes=48;name=kinetic;wedge_nodes=32)
-# SymPy 1.14.0; derivation inputs sha256: dc0e442074db57ae8f01b0fe4457446e0acc7fcd6b8b93f6bee52d9d488a2782
+# SymPy 1.14.0; derivation inputs sha256: fdeefe4d03b88abd27dc290ac321756f65970c5b1d5d6be4d99f8e0a9dbbbcd1
 # ---------------------------------------------------------------------------
 """Enskog's collision integrals of rough disks for an anisotropic Gaussian in a homogeneous flow.
 
@@ -17,7 +17,7 @@ import numpy
 MODEL = 'kinetic'
 CONFIG = {'name': 'kinetic', 'angle_nodes': '48', 'wedge_nodes': '32'}
 SYMPY_VERSION = '1.14.0'
-INPUTS_SHA256 = 'dc0e442074db57ae8f01b0fe4457446e0acc7fcd6b8b93f6bee52d9d488a2782'
+INPUTS_SHA256 = 'fdeefe4d03b88abd27dc290ac321756f65970c5b1d5d6be4d99f8e0a9dbbbcd1'
 MONOMIALS = ((1, 0), (1, 1), (1, 2), (2, 0), (2, 1), (3, 0))
 QUANTITIES = ('rate', 'Qxx', 'Qxy', 'Qyy', 'Pxx', 'Pxy', 'Pyx', 'Pyy', 'spin', 'torque', 'loss')
 #: trapezoidal nodes on the contact angle in [0, pi) (KineticConfig.angle_nodes)

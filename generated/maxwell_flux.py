@@ -1,7 +1,7 @@
 # ---------------------------------------------------------------------------
 # GENERATED FILE -- DO NOT EDIT.  Regenerate with:  roughdisks derive
 # Model: maxwell_flux (B=0;K=1/2;asin=exact;averages=derived;contact=rough;distribution=maxwellian;maclaurin_terms=4;name=maxwell_flux;panel_nodes=40;r_order=None;theta_nodes=64;trig=exact;wedge_nodes=32;weighting=flux)
-# SymPy 1.14.0; derivation inputs sha256: 20560f65a34674a7d0e409e961fc33267aa744dacadf5ad02674ae74b2c0f57a
+# SymPy 1.14.0; derivation inputs sha256: 586db4f6dfa398fb6d4f0aee29e6e7c58dd34d2283a9d732f010959a09ccc46f
 # ---------------------------------------------------------------------------
 """Maxwellian fluctuations in the collision averages (report's contact law, K and B at run time).
 
@@ -16,7 +16,7 @@ import scipy.special
 MODEL = 'maxwell_flux'
 CONFIG = {'name': 'maxwell_flux', 'asin': 'exact', 'trig': 'exact', 'maclaurin_terms': '4', 'r_order': 'None', 'K': '1/2', 'B': '0', 'averages': 'derived', 'weighting': 'flux', 'contact': 'rough', 'distribution': 'maxwellian', 'theta_nodes': '64', 'panel_nodes': '40', 'wedge_nodes': '32'}
 SYMPY_VERSION = '1.14.0'
-INPUTS_SHA256 = '20560f65a34674a7d0e409e961fc33267aa744dacadf5ad02674ae74b2c0f57a'
+INPUTS_SHA256 = '586db4f6dfa398fb6d4f0aee29e6e7c58dd34d2283a9d732f010959a09ccc46f'
 #: the theta rules of roughdisks.friction (ModelConfig.theta_nodes, .panel_nodes)
 THETA_NODES = 64
 PANEL_NODES = 40

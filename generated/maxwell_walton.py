@@ -1,7 +1,7 @@
 # ---------------------------------------------------------------------------
 # GENERATED FILE -- DO NOT EDIT.  Regenerate with:  roughdisks derive
 # Model: maxwell_walton (B=0;K=1/2;asin=exact;averages=derived;contact=walton;distribution=maxwellian;maclaurin_terms=4;name=maxwell_walton;panel_nodes=40;r_order=None;theta_nodes=64;trig=exact;wedge_nodes=32;weighting=uniform)
-# SymPy 1.14.0; derivation inputs sha256: 30b522c1a7d25745990f65138a7d8ec953905de59072161bb64d58dc95cd8b91
+# SymPy 1.14.0; derivation inputs sha256: 2e41720257c290bb7463ede5f2e55413d48aef28a9d41417b55829aa47869d11
 # ---------------------------------------------------------------------------
 """Maxwellian fluctuations with Walton's contact law (friction mu, roughness B, inertia K).
 
@@ -17,7 +17,7 @@ import numpy
 MODEL = 'maxwell_walton'
 CONFIG = {'name': 'maxwell_walton', 'asin': 'exact', 'trig': 'exact', 'maclaurin_terms': '4', 'r_order': 'None', 'K': '1/2', 'B': '0', 'averages': 'derived', 'weighting': 'uniform', 'contact': 'walton', 'distribution': 'maxwellian', 'theta_nodes': '64', 'panel_nodes': '40', 'wedge_nodes': '32'}
 SYMPY_VERSION = '1.14.0'
-INPUTS_SHA256 = '30b522c1a7d25745990f65138a7d8ec953905de59072161bb64d58dc95cd8b91'
+INPUTS_SHA256 = '2e41720257c290bb7463ede5f2e55413d48aef28a9d41417b55829aa47869d11'
 MONOMIALS = ((0, 0), (0, 1), (0, 2), (0, 3), (1, 0), (1, 1), (1, 2), (2, 0), (2, 1), (3, 0))
 #: Gauss-Legendre nodes on each wedge (ModelConfig.wedge_nodes)
 WEDGE_NODES = 32

@@ -1,7 +1,7 @@
 # ---------------------------------------------------------------------------
 # GENERATED FILE -- DO NOT EDIT.  Regenerate with:  roughdisks derive
 # Model: walton (B=0;K=1/2;asin=exact;averages=derived;contact=walton;distribution=constant;maclaurin_terms=4;name=walton;panel_nodes=40;r_order=None;theta_nodes=64;trig=exact;wedge_nodes=32;weighting=uniform)
-# SymPy 1.14.0; derivation inputs sha256: 836e195fbebdad8788fd7f9098217482c6c20b842cc4bdd3f73eb3c5ef05a852
+# SymPy 1.14.0; derivation inputs sha256: a83ff802c411ed4c9ef97f7271d5915efebc7b9b2f8b5563827d001ddebcc39f
 # ---------------------------------------------------------------------------
 """Walton's contact law (friction mu, roughness B, inertia K) in the collision averages.
 
@@ -16,7 +16,7 @@ import numpy
 MODEL = 'walton'
 CONFIG = {'name': 'walton', 'asin': 'exact', 'trig': 'exact', 'maclaurin_terms': '4', 'r_order': 'None', 'K': '1/2', 'B': '0', 'averages': 'derived', 'weighting': 'uniform', 'contact': 'walton', 'distribution': 'constant', 'theta_nodes': '64', 'panel_nodes': '40', 'wedge_nodes': '32'}
 SYMPY_VERSION = '1.14.0'
-INPUTS_SHA256 = '836e195fbebdad8788fd7f9098217482c6c20b842cc4bdd3f73eb3c5ef05a852'
+INPUTS_SHA256 = 'a83ff802c411ed4c9ef97f7271d5915efebc7b9b2f8b5563827d001ddebcc39f'
 MONOMIALS = ((0, 0), (0, 1), (0, 2), (0, 3), (1, 0), (1, 1), (1, 2), (2, 0), (2, 1), (3, 0))
 #: the theta rules of roughdisks.friction (ModelConfig.theta_nodes, .panel_nodes)
 THETA_NODES = 64

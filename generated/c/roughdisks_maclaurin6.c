@@ -2,7 +2,7 @@
  * ---------------------------------------------------------------------------
  * GENERATED FILE -- DO NOT EDIT.  Regenerate with:  roughdisks derive --lang c
  * Model: maclaurin6 (B=0;K=1/2;asin=linear;averages=derived;contact=rough;distribution=constant;maclaurin_terms=6;name=maclaurin6;panel_nodes=40;r_order=2;theta_nodes=64;trig=maclaurin;wedge_nodes=32;weighting=uniform)
- * SymPy 1.14.0; derivation inputs sha256: e3a4366fb378002b7d13341b7559f1fb1c9da54d82c81441492de396064dfd9a
+ * SymPy 1.14.0; derivation inputs sha256: 436c746cf1aeeda6aee007251cefaff142266a935e3d7a2c1737aec8136342a8
  * Operation count (after CSE): R: 16, v_prime: 12, w_prime: 17, delta_M1: 2, delta_M2: 19, delta_E: 15, T21_star: 22, T22_star: 29, Tr_over_Tt: 17, dT21_star_dconcentration: 29, dT22_star_dconcentration: 33, dT21_star_depsilon: 34, dT22_star_depsilon: 45, evaluate: 104
  * ---------------------------------------------------------------------------
  * Constitutive relations of the 'maclaurin6' model (Shen & Hopkins, rough disks).

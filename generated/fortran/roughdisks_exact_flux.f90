@@ -1,7 +1,7 @@
 ! ---------------------------------------------------------------------------
 ! GENERATED FILE -- DO NOT EDIT.  Regenerate with:  roughdisks derive --lang fortran
 ! Model: exact_flux (B=0;K=1/2;asin=exact;averages=derived;contact=rough;distribution=constant;maclaurin_terms=4;name=exact_flux;panel_nodes=40;r_order=None;theta_nodes=64;trig=exact;wedge_nodes=32;weighting=flux)
-! SymPy 1.14.0; derivation inputs sha256: e5a8f3c5a48351359405a040f840db5894bf6d1f4537e28de6a776ba5e7dc081
+! SymPy 1.14.0; derivation inputs sha256: 120b1cb9dce470522d451f306e0e800cc2459caa7ee0ea2f95b10bc67dc5e91f
 ! Operation count (after CSE): R: 159, v_prime: 155, w_prime: 229, delta_M1: 293, delta_M2: 224, delta_E: 228, T21_star: 303, T22_star: 235, Tr_over_Tt: 72, dT21_star_dconcentration: 310, dT22_star_dconcentration: 242, dT21_star_depsilon: 594, dT22_star_depsilon: 457, evaluate: 905
 ! ---------------------------------------------------------------------------
 ! Constitutive relations of the 'exact_flux' model (Shen & Hopkins, rough disks).
