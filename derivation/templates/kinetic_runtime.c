@@ -22,6 +22,7 @@ typedef struct {
     double epsilon, mu, K, B;     /* the contact law */
     double Lxx, Lxy, Lyx, Lyy;    /* the velocity gradient, in units of the rate scale */
     double nchi, source;          /* n chi; the supply of fluctuation energy (scaled) */
+    double rho_spin;              /* the pairs' spin-velocity correlation (0: the standard closure) */
     int torque;                   /* whether collisions exert a torque */
 } problem;
 
@@ -66,7 +67,7 @@ static void integrals(double Mxx, double Mxy, double Myy, double W, double Omega
 {
     const double epsilon = pb->epsilon, K = pb->K, B = pb->B;
     const double Lxx = pb->Lxx, Lxy = pb->Lxy, Lyx = pb->Lyx, Lyy = pb->Lyy;
-    const double mu = fmin(pb->mu, 1e100);
+    const double mu = fmin(pb->mu, 1e100), rho_spin = pb->rho_spin;
     double ab[RD_NAB], g[RD_NG], q[RD_NI];
     double N_stick[RD_NMONOMIALS], N_slide[RD_NMONOMIALS], N_signed[RD_NMONOMIALS];
     double up[RD_NMONOMIALS], down[RD_NMONOMIALS];
@@ -269,7 +270,7 @@ static void start(const problem *pb, double C, double chi, double z[5])
 static problem make_problem(double epsilon, double C, double mu, double B, double K, const double L[4],
                             double source)
 {
-    problem pb = {epsilon, mu, K, B, L[0], L[1], L[2], L[3], 4 * C / PI * henderson(C), source,
+    problem pb = {epsilon, mu, K, B, L[0], L[1], L[2], L[3], 4 * C / PI * henderson(C), source, 0.0,
                   mu > 0 && B < 1};
     return pb;
 }

@@ -49,6 +49,7 @@ module roughdisks_kinetic
 
   type :: problem
     real(c_double) :: epsilon, mu, K, B, Lxx, Lxy, Lyx, Lyy, nchi, source
+    real(c_double) :: rho_spin  ! the pairs' spin-velocity correlation (0: the standard closure)
     logical :: torque
   end type problem
 
@@ -110,7 +111,7 @@ contains
     real(c_double), intent(in) :: Mxx, Mxy, Myy, W, Omega
     type(problem), intent(in) :: pb
     real(c_double), intent(out) :: res(RD_NI)
-    real(c_double) :: epsilon, mu, K, B, Lxx, Lxy, Lyx, Lyy, psi, phi, c_phi, s_phi
+    real(c_double) :: epsilon, mu, K, B, Lxx, Lxy, Lyx, Lyy, rho_spin, psi, phi, c_phi, s_phi
     real(c_double) :: ab(RD_NAB), g(RD_NG), q(RD_NI)
     real(c_double), dimension(RD_NMONOMIALS) :: N_stick, N_slide, N_signed, up, down
     integer :: node
@@ -122,6 +123,7 @@ contains
     Lyx = pb%Lyx
     Lyy = pb%Lyy
     mu = min(pb%mu, 1d100)
+    rho_spin = pb%rho_spin
     @CALL_CONTACT@
     psi = atan2(min(pb%mu, 1d300) * ab(AB_b), ab(AB_a))  ! the sticking cone
     res = 0
@@ -299,7 +301,7 @@ contains
   pure function make_problem(epsilon, conc, mu, B, K, L, source) result(pb)
     real(c_double), intent(in) :: epsilon, conc, mu, B, K, L(4), source
     type(problem) :: pb
-    pb = problem(epsilon, mu, K, B, L(1), L(2), L(3), L(4), 4 * conc / PI * henderson(conc), source, &
+    pb = problem(epsilon, mu, K, B, L(1), L(2), L(3), L(4), 4 * conc / PI * henderson(conc), source, 0d0, &
                  mu > 0 .and. B < 1)
   end function make_problem
 

@@ -2,8 +2,8 @@
  * ---------------------------------------------------------------------------
  * GENERATED FILE -- DO NOT EDIT.  Regenerate with:  roughdisks derive --lang c
  * Model: kinetic (angle_nodes=48;name=kinetic;wedge_nodes=32)
- * SymPy 1.14.0; derivation inputs sha256: fdeefe4d03b88abd27dc290ac321756f65970c5b1d5d6be4d99f8e0a9dbbbcd1
- * Operation count (after CSE): contact: 8, gaussian: 90, averages: 814
+ * SymPy 1.14.0; derivation inputs sha256: 2a98a9166f6fad038beaca9eef36e10026b8415ddea3cb766650948563c6dcc7
+ * Operation count (after CSE): contact: 8, gaussian: 72, averages: 814
  * ---------------------------------------------------------------------------
  * The kinetic model (Enskog's dense-gas theory of rough disks, an anisotropic Gaussian)
  * and its rheology for solvers: the generated per-angle functions (derivation/kinetic.py)
@@ -99,33 +99,30 @@ static void rd_contact(double epsilon, double K, double B, double res[RD_NAB])
     res[AB_b] = (1.0/2.0)*(epsilon + 1);
 }
 
-static void rd_gaussian(double c_phi, double s_phi, double Mxx, double Mxy, double Myy, double W, double Omega, double Lxx, double Lxy, double Lyx, double Lyy, double res[RD_NG])
+static void rd_gaussian(double c_phi, double s_phi, double Mxx, double Mxy, double Myy, double W, double Omega, double Lxx, double Lxy, double Lyx, double Lyy, double rho_spin, double res[RD_NG])
 {
     const double x0 = c_phi*s_phi;
     const double x1 = pow(c_phi, 2);
     const double x2 = pow(s_phi, 2);
-    const double x3 = Mxy*x0;
-    const double x4 = 4*x3;
-    const double x5 = Mxx*x1;
-    const double x6 = Myy*x2;
-    const double x7 = 2*Mxx;
-    const double x8 = Mxy*x2;
-    const double x9 = 2*x3;
-    const double x10 = pow(c_phi, 4);
-    const double x11 = Mxx*Myy;
-    const double x12 = 4*x11;
-    const double x13 = pow(s_phi, 4);
-    const double x14 = pow(Mxy, 2);
-    const double x15 = 4*x14;
-    const double x16 = W/(W*x5 + W*x6 + W*x9 - 8*x1*x14*x2 + x10*x12 - x10*x15 + x12*x13 - x13*x15 + 8*x5*x6);
+    const double x3 = 4*Mxy*x0;
+    const double x4 = 2*x1;
+    const double x5 = 2*x2;
+    const double x6 = Mxx*x4 + Myy*x5 + x3;
+    const double x7 = 2*Mxx*x0 - 2*Mxy*x1 + Mxy*x5 - 2*Myy*c_phi*s_phi;
+    const double x8 = (1.0/2.0)*W;
+    const double x9 = 4*Mxx*Myy - 4*pow(Mxy, 2);
+    const double x10 = sqrt(2)*rho_spin*sqrt(W*x9/x6);
+    const double x11 = x10 + x8;
+    const double x12 = 1.0/(x11*x6 + x9);
+    const double x13 = x12*((1.0/2.0)*x10 + x8);
     res[G_m_n] = -Lxx*x1 - Lxy*x0 - Lyx*x0 - Lyy*x2;
     res[G_m_u] = Lxx*x0 + Lxy*x2 - Lyx*x1 - Lyy*x0 + Omega;
-    res[G_S_nn] = x4 + 2*x5 + 2*x6;
-    res[G_S_nu] = 2*Mxy*x1 + 2*Myy*c_phi*s_phi - x0*x7 - 2*x8;
-    res[G_S_uu] = 2*Myy*x1 + (1.0/2.0)*W + x2*x7 - x4;
-    res[G_beta_n] = x16*(Mxx*x0 - Mxy*x1 - Myy*x0 + x8);
-    res[G_beta_u] = x16*(x5 + x6 + x9);
-    res[G_tau2] = 2*x16*pow(x1 + x2, 2)*(x11 - x14);
+    res[G_S_nn] = x6;
+    res[G_S_nu] = -x7;
+    res[G_S_uu] = Mxx*x5 + Myy*x4 + x11 - x3;
+    res[G_beta_n] = x13*x7;
+    res[G_beta_u] = x13*x6;
+    res[G_tau2] = x12*x8*x9*(1 - pow(rho_spin, 2));
 }
 
 static void rd_averages(const double N_stick[RD_NMONOMIALS], const double N_slide[RD_NMONOMIALS], const double N_signed[RD_NMONOMIALS], double c_phi, double s_phi, double m_n, double m_u, double beta_n, double beta_u, double Omega, double epsilon, double mu, double K, double B, double Lxx, double Lxy, double Lyx, double Lyy, double res[RD_NI])
@@ -324,6 +321,7 @@ typedef struct {
     double epsilon, mu, K, B;     /* the contact law */
     double Lxx, Lxy, Lyx, Lyy;    /* the velocity gradient, in units of the rate scale */
     double nchi, source;          /* n chi; the supply of fluctuation energy (scaled) */
+    double rho_spin;              /* the pairs' spin-velocity correlation (0: the standard closure) */
     int torque;                   /* whether collisions exert a torque */
 } problem;
 
@@ -368,7 +366,7 @@ static void integrals(double Mxx, double Mxy, double Myy, double W, double Omega
 {
     const double epsilon = pb->epsilon, K = pb->K, B = pb->B;
     const double Lxx = pb->Lxx, Lxy = pb->Lxy, Lyx = pb->Lyx, Lyy = pb->Lyy;
-    const double mu = fmin(pb->mu, 1e100);
+    const double mu = fmin(pb->mu, 1e100), rho_spin = pb->rho_spin;
     double ab[RD_NAB], g[RD_NG], q[RD_NI];
     double N_stick[RD_NMONOMIALS], N_slide[RD_NMONOMIALS], N_signed[RD_NMONOMIALS];
     double up[RD_NMONOMIALS], down[RD_NMONOMIALS];
@@ -379,7 +377,7 @@ static void integrals(double Mxx, double Mxy, double Myy, double W, double Omega
     for (int node = 0; node < RD_ANGLE_NODES; ++node) {
         const double phi = PI * node / RD_ANGLE_NODES;
         const double c_phi = cos(phi), s_phi = sin(phi);
-        rd_gaussian(c_phi, s_phi, Mxx, Mxy, Myy, W, Omega, Lxx, Lxy, Lyx, Lyy, g);
+        rd_gaussian(c_phi, s_phi, Mxx, Mxy, Myy, W, Omega, Lxx, Lxy, Lyx, Lyy, rho_spin, g);
         wedge_moments(g, -psi, psi, N_stick);
         if (psi >= PI / 2) { /* no contact slides: the sliding wedges are empty */
             for (int j = 0; j < RD_NMONOMIALS; ++j)
@@ -571,7 +569,7 @@ static void start(const problem *pb, double C, double chi, double z[5])
 static problem make_problem(double epsilon, double C, double mu, double B, double K, const double L[4],
                             double source)
 {
-    problem pb = {epsilon, mu, K, B, L[0], L[1], L[2], L[3], 4 * C / PI * henderson(C), source,
+    problem pb = {epsilon, mu, K, B, L[0], L[1], L[2], L[3], 4 * C / PI * henderson(C), source, 0.0,
                   mu > 0 && B < 1};
     return pb;
 }

@@ -2,8 +2,8 @@
  * ---------------------------------------------------------------------------
  * GENERATED FILE -- DO NOT EDIT.  Regenerate with:  roughdisks derive --lang c
  * Model: kinetic (angle_nodes=48;name=kinetic;wedge_nodes=32)
- * SymPy 1.14.0; derivation inputs sha256: fdeefe4d03b88abd27dc290ac321756f65970c5b1d5d6be4d99f8e0a9dbbbcd1
- * Operation count (after CSE): contact: 8, gaussian: 90, averages: 814
+ * SymPy 1.14.0; derivation inputs sha256: 2a98a9166f6fad038beaca9eef36e10026b8415ddea3cb766650948563c6dcc7
+ * Operation count (after CSE): contact: 8, gaussian: 72, averages: 814
  * ---------------------------------------------------------------------------
  * The kinetic model (Enskog's dense-gas theory of rough disks, an anisotropic Gaussian)
  * and its rheology for solvers: the generated per-angle functions (derivation/kinetic.py)

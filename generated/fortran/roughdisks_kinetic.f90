@@ -1,8 +1,8 @@
 ! ---------------------------------------------------------------------------
 ! GENERATED FILE -- DO NOT EDIT.  Regenerate with:  roughdisks derive --lang fortran
 ! Model: kinetic (angle_nodes=48;name=kinetic;wedge_nodes=32)
-! SymPy 1.14.0; derivation inputs sha256: fdeefe4d03b88abd27dc290ac321756f65970c5b1d5d6be4d99f8e0a9dbbbcd1
-! Operation count (after CSE): contact: 8, gaussian: 90, averages: 814
+! SymPy 1.14.0; derivation inputs sha256: 2a98a9166f6fad038beaca9eef36e10026b8415ddea3cb766650948563c6dcc7
+! Operation count (after CSE): contact: 8, gaussian: 72, averages: 814
 ! ---------------------------------------------------------------------------
 ! The kinetic model (Enskog's dense-gas theory of rough disks, an anisotropic Gaussian)
 ! and its rheology for solvers: the generated per-angle functions (derivation/kinetic.py)
@@ -134,6 +134,7 @@ module roughdisks_kinetic
 
   type :: problem
     real(c_double) :: epsilon, mu, K, B, Lxx, Lxy, Lyx, Lyy, nchi, source
+    real(c_double) :: rho_spin  ! the pairs' spin-velocity correlation (0: the standard closure)
     logical :: torque
   end type problem
 
@@ -147,39 +148,35 @@ contains
     res(AB_b) = (1.0d0/2.0d0)*(epsilon + 1)
   end subroutine rd_contact
 
-  pure subroutine rd_gaussian(c_phi, s_phi, Mxx, Mxy, Myy, W, Omega, Lxx, Lxy, Lyx, Lyy, res)
+  pure subroutine rd_gaussian(c_phi, s_phi, Mxx, Mxy, Myy, W, Omega, Lxx, Lxy, Lyx, Lyy, rho_spin, &
+      res)
     real(c_double), intent(in) :: c_phi, s_phi, Mxx, Mxy, Myy, W, Omega, Lxx
-    real(c_double), intent(in) :: Lxy, Lyx, Lyy
+    real(c_double), intent(in) :: Lxy, Lyx, Lyy, rho_spin
     real(c_double), intent(out) :: res(RD_NG)
     real(c_double) :: x0, x1, x2, x3, x4, x5, x6, x7
-    real(c_double) :: x8, x9, x10, x11, x12, x13, x14, x15
-    real(c_double) :: x16
+    real(c_double) :: x8, x9, x10, x11, x12, x13
     x0 = c_phi*s_phi
     x1 = c_phi**2
     x2 = s_phi**2
-    x3 = Mxy*x0
-    x4 = 4*x3
-    x5 = Mxx*x1
-    x6 = Myy*x2
-    x7 = 2*Mxx
-    x8 = Mxy*x2
-    x9 = 2*x3
-    x10 = c_phi**4
-    x11 = Mxx*Myy
-    x12 = 4*x11
-    x13 = s_phi**4
-    x14 = Mxy**2
-    x15 = 4*x14
-    x16 = W/(W*x5 + W*x6 + W*x9 - 8*x1*x14*x2 + x10*x12 - x10*x15 + x12*x13 - x13* &
-        x15 + 8*x5*x6)
+    x3 = 4*Mxy*x0
+    x4 = 2*x1
+    x5 = 2*x2
+    x6 = Mxx*x4 + Myy*x5 + x3
+    x7 = 2*Mxx*x0 - 2*Mxy*x1 + Mxy*x5 - 2*Myy*c_phi*s_phi
+    x8 = (1.0d0/2.0d0)*W
+    x9 = 4*Mxx*Myy - 4*Mxy**2
+    x10 = sqrt(2.0d0)*rho_spin*sqrt(W*x9/x6)
+    x11 = x10 + x8
+    x12 = 1d0/(x11*x6 + x9)
+    x13 = x12*((1.0d0/2.0d0)*x10 + x8)
     res(G_m_n) = -Lxx*x1 - Lxy*x0 - Lyx*x0 - Lyy*x2
     res(G_m_u) = Lxx*x0 + Lxy*x2 - Lyx*x1 - Lyy*x0 + Omega
-    res(G_S_nn) = x4 + 2*x5 + 2*x6
-    res(G_S_nu) = 2*Mxy*x1 + 2*Myy*c_phi*s_phi - x0*x7 - 2*x8
-    res(G_S_uu) = 2*Myy*x1 + (1.0d0/2.0d0)*W + x2*x7 - x4
-    res(G_beta_n) = x16*(Mxx*x0 - Mxy*x1 - Myy*x0 + x8)
-    res(G_beta_u) = x16*(x5 + x6 + x9)
-    res(G_tau2) = 2*x16*(x1 + x2)**2*(x11 - x14)
+    res(G_S_nn) = x6
+    res(G_S_nu) = -x7
+    res(G_S_uu) = Mxx*x5 + Myy*x4 + x11 - x3
+    res(G_beta_n) = x13*x7
+    res(G_beta_u) = x13*x6
+    res(G_tau2) = x12*x8*x9*(1 - rho_spin**2)
   end subroutine rd_gaussian
 
   pure subroutine rd_averages(N_stick, N_slide, N_signed, c_phi, s_phi, m_n, m_u, beta_n, beta_u, &
@@ -494,7 +491,7 @@ contains
     real(c_double), intent(in) :: Mxx, Mxy, Myy, W, Omega
     type(problem), intent(in) :: pb
     real(c_double), intent(out) :: res(RD_NI)
-    real(c_double) :: epsilon, mu, K, B, Lxx, Lxy, Lyx, Lyy, psi, phi, c_phi, s_phi
+    real(c_double) :: epsilon, mu, K, B, Lxx, Lxy, Lyx, Lyy, rho_spin, psi, phi, c_phi, s_phi
     real(c_double) :: ab(RD_NAB), g(RD_NG), q(RD_NI)
     real(c_double), dimension(RD_NMONOMIALS) :: N_stick, N_slide, N_signed, up, down
     integer :: node
@@ -506,6 +503,7 @@ contains
     Lyx = pb%Lyx
     Lyy = pb%Lyy
     mu = min(pb%mu, 1d100)
+    rho_spin = pb%rho_spin
     call rd_contact(epsilon, K, B, ab)
     psi = atan2(min(pb%mu, 1d300) * ab(AB_b), ab(AB_a))  ! the sticking cone
     res = 0
@@ -513,7 +511,7 @@ contains
       phi = PI * node / RD_ANGLE_NODES
       c_phi = cos(phi)
       s_phi = sin(phi)
-      call rd_gaussian(c_phi, s_phi, Mxx, Mxy, Myy, W, Omega, Lxx, Lxy, Lyx, Lyy, g)
+      call rd_gaussian(c_phi, s_phi, Mxx, Mxy, Myy, W, Omega, Lxx, Lxy, Lyx, Lyy, rho_spin, g)
       call wedge_moments(g, -psi, psi, N_stick)
       if (psi >= PI / 2) then  ! no contact slides: the sliding wedges are empty
         N_slide = 0
@@ -684,7 +682,7 @@ contains
   pure function make_problem(epsilon, conc, mu, B, K, L, source) result(pb)
     real(c_double), intent(in) :: epsilon, conc, mu, B, K, L(4), source
     type(problem) :: pb
-    pb = problem(epsilon, mu, K, B, L(1), L(2), L(3), L(4), 4 * conc / PI * henderson(conc), source, &
+    pb = problem(epsilon, mu, K, B, L(1), L(2), L(3), L(4), 4 * conc / PI * henderson(conc), source, 0d0, &
                  mu > 0 .and. B < 1)
   end function make_problem
 
