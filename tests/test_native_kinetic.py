@@ -4,8 +4,10 @@ numpy run time (roughdisks.evaluate(model="kinetic"), roughdisks.rheology) -- an
 implementation of the same algorithm, in another language."""
 
 import ctypes
+import inspect
 import math
 import os
+import re
 import subprocess
 import warnings
 
@@ -106,6 +108,30 @@ def assert_kinetic_close(got, ref, rtol):
         assert np.isnan(got[k]) == np.isnan(ref[k]), k
         if not np.isnan(ref[k]):
             assert got[k] == pytest.approx(ref[k], rel=rtol, abs=rtol * abs(ref["T22_star_total"])), k
+
+
+def test_native_calls_follow_the_derivations_argument_lists():
+    """gaussian() and averages() take, in Python, C and Fortran, the derivation's argument lists in
+    order (C and Fortran leave out what the expressions never read), and are called with them."""
+    from roughdisks.derivation import kinetic as derived
+    from roughdisks.generated import kinetic as generated
+
+    lists = {"gaussian": derived.GAUSSIAN_ARGS, "averages": derived.AVERAGES_ARGS}
+    for name, args in lists.items():
+        assert tuple(inspect.signature(getattr(generated, name)).parameters) == args
+    c = (GEN / "c" / "roughdisks_kinetic.c").read_text()
+    f = (GEN / "fortran" / "roughdisks_kinetic.f90").read_text().replace("&\n", "")
+    outputs = derived.gaussian_parameters()
+    for name, args in lists.items():
+        c_def = re.search(rf"static void rd_{name}\((.*?)\)\n", c).group(1).split(", ")[:-1]
+        c_def = [a.split("[")[0].split()[-1] for a in c_def]
+        f_def = [a.strip() for a in re.search(rf"subroutine rd_{name}\((.*?)\)", f).group(1).split(",")][:-1]
+        assert c_def == f_def and c_def == [a for a in args if a in c_def], name
+        assert name != "gaussian" or c_def == list(args)  # it reads every input (rho_spin too)
+        for text, slot in ((c, "g[G_{}]"), (f, "g(G_{})")):
+            called = re.findall(rf"rd_{name}\(([^;]*?)\)\s*(?:;|\n)", text)[-1]  # the call, after the definition
+            assert [a.strip() for a in called.split(",")][:-1] == [slot.format(a) if a in outputs else a
+                                                                   for a in c_def], (name, called)
 
 
 # ---- C ----

@@ -46,7 +46,8 @@
    shear_viscosity     eta = sigma : D' / (2 D' : D'), N s/m (NaN where D' = 0)
    bulk_viscosity      zeta = (tr(sigma)/2 + p) / tr(D), N s/m (NaN where tr(D) = 0)
    fluctuation_velocity v', m/s (v'^2 = <|v - u|^2>)
-   A flow with no compressive direction and no source is at rest: zero stress, status 0. */
+   Every output pointer must be valid.  A flow with no compressive direction and no source is
+   at rest: zero stress, status 0. */
 int roughdisks_rheology(double Lxx, double Lxy, double Lyx, double Lyy, double concentration,
                         double thickness, double diameter, double density, double epsilon, double mu,
                         double B, double K, double fluctuation_source, double *sigma_xx,
