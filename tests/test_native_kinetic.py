@@ -160,7 +160,7 @@ def test_c_kinetic_evaluate_equals_numpy(c_kinetic, kinetic_reference):
     for law, ref in zip(LAWS, kinetic_reference):
         status, got = c_call(c_kinetic.roughdisks_kinetic_evaluate, law, OUTPUTS)
         assert status == 0, law
-        # C against numpy: measured 6.6e-16 (largest over the laws and outputs); 10x margin and more
+        # C against numpy: measured 6.7e-16 (largest over the laws and outputs); 10x margin and more
         assert_kinetic_close(got, ref, 1e-14)
 
 
@@ -168,7 +168,7 @@ def test_c_rheology_equals_numpy(c_kinetic, rheology_reference):
     for args, ref in zip(rheology_cases(), rheology_reference):
         status, got = c_call(c_kinetic.roughdisks_rheology, args, RHEOLOGY)
         assert status == 0, args
-        # C against numpy: measured 1.8e-15 of the cell's stress scale (rotation + shear with a source)
+        # C against numpy: measured 1.8e-15 of the cell's stress scale (the general gradient); 10x margin
         assert_rheology_close(got, ref, np.reshape(args[:4], (2, 2)), 3e-14)
     # expansion without a source: at rest, exactly zero stress (not an error)
     status, got = c_call(c_kinetic.roughdisks_rheology, (G, 0, 0, G, 0.5, 1.0, 100.0, 917.0, 0.8, math.inf, 0.0,
@@ -241,7 +241,7 @@ def test_fortran_kinetic_evaluate_equals_numpy(fortran_run, kinetic_reference):
     rows, _ = fortran_run
     for law, ref, (status, values) in zip(LAWS, kinetic_reference, rows):
         assert status == 0, law
-        # Fortran against numpy: measured 6.6e-16; 10x margin and more
+        # Fortran against numpy: measured 7.4e-16 (largest over the laws and outputs); 10x margin and more
         assert_kinetic_close(dict(zip(OUTPUTS, values)), ref, 1e-14)
     assert rows[-1][0] == 1 and all(np.isnan(rows[-1][1]))  # epsilon NaN: bad input
 
@@ -250,7 +250,7 @@ def test_fortran_rheology_equals_numpy(fortran_run, rheology_reference):
     _, rows = fortran_run
     for args, ref, (status, values) in zip(rheology_cases(), rheology_reference, rows):
         assert status == 0, args
-        # Fortran against numpy: measured 1.8e-15 of the cell's stress scale
+        # Fortran against numpy: measured 9.6e-16 of the cell's stress scale; 10x margin and more
         assert_rheology_close(dict(zip(RHEOLOGY, values)), ref, np.reshape(args[:4], (2, 2)), 3e-14)
     for (what, _), (status, values) in zip(BAD, rows[len(rheology_reference):-1], strict=True):
         assert status == 1 and all(np.isnan(values)), what
@@ -285,6 +285,6 @@ def test_documented_examples_compile_and_run(tmp_path, no_tables):
                     str(tmp_path / "ex_f")], check=True, capture_output=True, text=True)
     out = subprocess.run([str(tmp_path / "ex_f")], capture_output=True, text=True, check=True).stdout
     ref = roughdisks.rheology(np.array([[0.0, 1e-5], [0.0, 0.0]]), 0.6, epsilon=0.8, mu=0.5, **CELL)
-    # as the rheology tests: measured 4e-16
+    # as the rheology tests: measured 1.8e-16 (C and Fortran)
     assert float(line.split("=")[1].split()[0]) == pytest.approx(float(ref.stress[0, 1]), rel=1e-14)
     assert float(out) == pytest.approx(float(ref.stress[0, 1]), rel=1e-14)
