@@ -241,7 +241,7 @@ def test_fortran_kinetic_evaluate_equals_numpy(fortran_run, kinetic_reference):
     rows, _ = fortran_run
     for law, ref, (status, values) in zip(LAWS, kinetic_reference, rows):
         assert status == 0, law
-        # Fortran against numpy: measured 7.4e-16 (largest over the laws and outputs); 10x margin and more
+        # Fortran against numpy: measured 6.5e-16 (largest over the laws and outputs); 10x margin and more
         assert_kinetic_close(dict(zip(OUTPUTS, values)), ref, 1e-14)
     assert rows[-1][0] == 1 and all(np.isnan(rows[-1][1]))  # epsilon NaN: bad input
 
@@ -250,7 +250,7 @@ def test_fortran_rheology_equals_numpy(fortran_run, rheology_reference):
     _, rows = fortran_run
     for args, ref, (status, values) in zip(rheology_cases(), rheology_reference, rows):
         assert status == 0, args
-        # Fortran against numpy: measured 9.6e-16 of the cell's stress scale; 10x margin and more
+        # Fortran against numpy: measured 1.5e-15 of the cell's stress scale; 10x margin and more
         assert_rheology_close(dict(zip(RHEOLOGY, values)), ref, np.reshape(args[:4], (2, 2)), 3e-14)
     for (what, _), (status, values) in zip(BAD, rows[len(rheology_reference):-1], strict=True):
         assert status == 1 and all(np.isnan(values)), what

@@ -53,6 +53,10 @@ module roughdisks_kinetic
     logical :: torque
   end type problem
 
+  type :: wedge  ! the polar-angle nodes of a wedge: cos, sin and the half-width
+    real(c_double) :: c(RD_WEDGE_NODES), s(RD_WEDGE_NODES), half
+  end type wedge
+
 contains
 
   ! ---- generated: the per-angle functions, printed from derivation/kinetic.py ----
@@ -64,37 +68,48 @@ contains
     x = ieee_value(x, ieee_quiet_nan)
   end function nan
 
-  ! E[g_n^p u_t^q; the polar angle of (g_n, u_t) in [lo, hi]] for the Gaussian g (kinetic.wedge_moments)
-  pure subroutine wedge_moments(g, lo, hi, res)
-    real(c_double), intent(in) :: g(RD_NG), lo, hi
+  ! The polar-angle nodes of a wedge [lo, hi]: cos, sin of mid + half x_k and the half-width
+  pure function wedge_nodes(lo, hi) result(w)
+    real(c_double), intent(in) :: lo, hi
+    type(wedge) :: w
+    real(c_double) :: mid
+    w%half = (hi - lo) / 2
+    mid = (hi + lo) / 2
+    w%c = cos(mid + w%half * RD_GL_X)
+    w%s = sin(mid + w%half * RD_GL_X)
+  end function wedge_nodes
+
+  ! E[g_n^p u_t^q; the polar angle of (g_n, u_t) in the wedge] for the Gaussian g (kinetic.wedge_moments)
+  pure subroutine wedge_moments(g, w, res)
+    real(c_double), intent(in) :: g(RD_NG)
+    type(wedge), intent(in) :: w
     real(c_double), intent(out) :: res(RD_NMONOMIALS)
-    real(c_double) :: half, mid, det, i_nn, i_nu, i_uu, cc, psi, ce, se, aa, bb, r, Aq
+    real(c_double) :: det, i_nn, i_nu, i_uu, cc, e_c, norm, ce, se, aa, bb, r, Aq
     real(c_double) :: F(0:RD_DEGREE + 1), cp(0:RD_DEGREE), sq(0:RD_DEGREE)
     integer :: node, j
-    half = (hi - lo) / 2
-    mid = (hi + lo) / 2
     det = g(G_S_nn) * g(G_S_uu) - g(G_S_nu) * g(G_S_nu)
     i_nn = g(G_S_uu) / det
     i_nu = -g(G_S_nu) / det
     i_uu = g(G_S_nn) / det
     cc = i_nn * g(G_m_n) * g(G_m_n) + 2 * i_nu * g(G_m_n) * g(G_m_u) + i_uu * g(G_m_u) * g(G_m_u)
+    e_c = exp(-cc / 2)
+    norm = 2 * PI * sqrt(det)
     res = 0
     do node = 1, RD_WEDGE_NODES
-      psi = mid + half * RD_GL_X(node)
-      ce = cos(psi)
-      se = sin(psi)
+      ce = w%c(node)
+      se = w%s(node)
       aa = i_nn * ce * ce + 2 * i_nu * ce * se + i_uu * se * se
       bb = (i_nn * g(G_m_n) + i_nu * g(G_m_u)) * ce + (i_nu * g(G_m_n) + i_uu * g(G_m_u)) * se
       r = 1 / sqrt(aa)
       Aq = bb * r
       F(0) = sqrt(PI / 2) * erfc(-Aq / sqrt(2d0)) * exp(-max(cc - Aq * Aq, 0d0) / 2)
-      F(1) = exp(-cc / 2) + Aq * F(0)
+      F(1) = e_c + Aq * F(0)
       do j = 2, RD_DEGREE + 1
         F(j) = Aq * F(j - 1) + (j - 1) * F(j - 2)
       end do
       ce = ce * r
       se = se * r
-      cp(0) = half * RD_GL_W(node) * r * r / (2 * PI * sqrt(det))
+      cp(0) = w%half * RD_GL_W(node) * r * r / norm
       sq(0) = 1
       do j = 1, RD_DEGREE
         cp(j) = cp(j - 1) * ce
@@ -114,6 +129,8 @@ contains
     real(c_double) :: epsilon, mu, K, B, Lxx, Lxy, Lyx, Lyy, rho_spin, psi, phi, c_phi, s_phi
     real(c_double) :: ab(RD_NAB), g(RD_NG), q(RD_NI)
     real(c_double), dimension(RD_NMONOMIALS) :: N_stick, N_slide, N_signed, up, down
+    type(wedge) :: stick, above, below
+    logical :: slides
     integer :: node
     epsilon = pb%epsilon
     K = pb%K
@@ -126,19 +143,24 @@ contains
     rho_spin = pb%rho_spin
     @CALL_CONTACT@
     psi = atan2(min(pb%mu, 1d300) * ab(AB_b), ab(AB_a))  ! the sticking cone
+    slides = psi < PI / 2  ! else no contact slides: the sliding wedges are empty
+    ! the wedges' nodes depend on the contact law alone: once for every contact angle
+    stick = wedge_nodes(-psi, psi)
+    above = wedge_nodes(psi, PI / 2)
+    below = wedge_nodes(-PI / 2, -psi)
     res = 0
     do node = 0, RD_ANGLE_NODES - 1
       phi = PI * node / RD_ANGLE_NODES
       c_phi = cos(phi)
       s_phi = sin(phi)
       @CALL_GAUSSIAN@
-      call wedge_moments(g, -psi, psi, N_stick)
-      if (psi >= PI / 2) then  ! no contact slides: the sliding wedges are empty
+      call wedge_moments(g, stick, N_stick)
+      if (.not. slides) then
         N_slide = 0
         N_signed = 0
       else
-        call wedge_moments(g, psi, PI / 2, up)
-        call wedge_moments(g, -PI / 2, -psi, down)
+        call wedge_moments(g, above, up)
+        call wedge_moments(g, below, down)
         N_slide = up + down
         N_signed = up - down
       end if

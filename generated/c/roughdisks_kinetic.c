@@ -325,31 +325,49 @@ typedef struct {
     int torque;                   /* whether collisions exert a torque */
 } problem;
 
-/* E[g_n^p u_t^q; the polar angle of (g_n, u_t) in [lo, hi]] for the Gaussian g (kinetic.wedge_moments) */
-static void wedge_moments(const double g[RD_NG], double lo, double hi, double out[RD_NMONOMIALS])
+/* The polar-angle nodes of a wedge [lo, hi]: cos, sin of mid + half x_k and the half-width */
+typedef struct {
+    double cos[RD_WEDGE_NODES], sin[RD_WEDGE_NODES], half;
+} wedge;
+
+static wedge wedge_nodes(double lo, double hi)
+{
+    wedge w;
+    const double half = (hi - lo) / 2, mid = (hi + lo) / 2;
+    for (int node = 0; node < RD_WEDGE_NODES; ++node) {
+        const double psi = mid + half * RD_GL_X[node];
+        w.cos[node] = cos(psi);
+        w.sin[node] = sin(psi);
+    }
+    w.half = half;
+    return w;
+}
+
+/* E[g_n^p u_t^q; the polar angle of (g_n, u_t) in the wedge] for the Gaussian g (kinetic.wedge_moments) */
+static void wedge_moments(const double g[RD_NG], const wedge *w, double out[RD_NMONOMIALS])
 {
     const double m_n = g[G_m_n], m_u = g[G_m_u], S_nn = g[G_S_nn], S_nu = g[G_S_nu], S_uu = g[G_S_uu];
-    const double half = (hi - lo) / 2, mid = (hi + lo) / 2;
+    const double half = w->half;
     const double det = S_nn * S_uu - S_nu * S_nu;
     const double i_nn = S_uu / det, i_nu = -S_nu / det, i_uu = S_nn / det;
     const double cc = i_nn * m_n * m_n + 2 * i_nu * m_n * m_u + i_uu * m_u * m_u;
+    const double e_c = exp(-cc / 2), norm = 2 * PI * sqrt(det);
     for (int j = 0; j < RD_NMONOMIALS; ++j)
         out[j] = 0.0;
     for (int node = 0; node < RD_WEDGE_NODES; ++node) {
-        const double psi = mid + half * RD_GL_X[node];
-        double ce = cos(psi), se = sin(psi);
+        double ce = w->cos[node], se = w->sin[node];
         const double aa = i_nn * ce * ce + 2 * i_nu * ce * se + i_uu * se * se;
         const double bb = (i_nn * m_n + i_nu * m_u) * ce + (i_nu * m_n + i_uu * m_u) * se;
         const double r = 1 / sqrt(aa);
         const double A = bb * r;
         double F[RD_DEGREE + 2], cp[RD_DEGREE + 1], sq[RD_DEGREE + 1];
         F[0] = sqrt(PI / 2) * erfc(-A / sqrt(2.0)) * exp(-fmax(cc - A * A, 0.0) / 2);
-        F[1] = exp(-cc / 2) + A * F[0];
+        F[1] = e_c + A * F[0];
         for (int j = 2; j < RD_DEGREE + 2; ++j)
             F[j] = A * F[j - 1] + (j - 1) * F[j - 2];
         ce *= r;
         se *= r;
-        cp[0] = half * RD_GL_W[node] * r * r / (2 * PI * sqrt(det));
+        cp[0] = half * RD_GL_W[node] * r * r / norm;
         sq[0] = 1.0;
         for (int j = 1; j <= RD_DEGREE; ++j) {
             cp[j] = cp[j - 1] * ce;
@@ -372,19 +390,22 @@ static void integrals(double Mxx, double Mxy, double Myy, double W, double Omega
     double up[RD_NMONOMIALS], down[RD_NMONOMIALS];
     rd_contact(epsilon, K, B, ab);
     const double psi = atan2(fmin(pb->mu, 1e300) * ab[AB_b], ab[AB_a]); /* the sticking cone */
+    const int slides = psi < PI / 2; /* else no contact slides: the sliding wedges are empty */
+    /* the wedges' nodes depend on the contact law alone: once for every contact angle */
+    const wedge stick = wedge_nodes(-psi, psi), above = wedge_nodes(psi, PI / 2), below = wedge_nodes(-PI / 2, -psi);
     for (int j = 0; j < RD_NI; ++j)
         I[j] = 0.0;
     for (int node = 0; node < RD_ANGLE_NODES; ++node) {
         const double phi = PI * node / RD_ANGLE_NODES;
         const double c_phi = cos(phi), s_phi = sin(phi);
         rd_gaussian(c_phi, s_phi, Mxx, Mxy, Myy, W, Omega, Lxx, Lxy, Lyx, Lyy, rho_spin, g);
-        wedge_moments(g, -psi, psi, N_stick);
-        if (psi >= PI / 2) { /* no contact slides: the sliding wedges are empty */
+        wedge_moments(g, &stick, N_stick);
+        if (!slides) {
             for (int j = 0; j < RD_NMONOMIALS; ++j)
                 N_slide[j] = N_signed[j] = 0.0;
         } else {
-            wedge_moments(g, psi, PI / 2, up);
-            wedge_moments(g, -PI / 2, -psi, down);
+            wedge_moments(g, &above, up);
+            wedge_moments(g, &below, down);
             for (int j = 0; j < RD_NMONOMIALS; ++j) {
                 N_slide[j] = up[j] + down[j];
                 N_signed[j] = up[j] - down[j];
