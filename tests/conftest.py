@@ -23,16 +23,11 @@ def cold_cache(tmp_path, monkeypatch):
 @pytest.fixture(scope="session")
 def session_cache(tmp_path_factory):
     """One derivation cache for the whole session, empty at its start."""
-    import os
+    from tests.helpers import environ
 
     d = tmp_path_factory.mktemp("derivation-cache")
-    old = os.environ.get("ROUGHDISKS_CACHE_DIR")
-    os.environ["ROUGHDISKS_CACHE_DIR"] = str(d)
-    yield d
-    if old is None:
-        del os.environ["ROUGHDISKS_CACHE_DIR"]
-    else:
-        os.environ["ROUGHDISKS_CACHE_DIR"] = old
+    with environ("ROUGHDISKS_CACHE_DIR", str(d)):
+        yield d
 
 
 @pytest.fixture(scope="session")

@@ -1,5 +1,6 @@
 """What several test files share: running the command line, and its one-line errors."""
 
+import contextlib
 import os
 import subprocess
 import sys
@@ -17,3 +18,18 @@ def one_line_error(done, needle=""):
     assert "Traceback" not in done.stderr
     assert len(done.stderr.strip().splitlines()) == 1 and len(done.stderr) < 1000, done.stderr
     assert needle in done.stderr, done.stderr
+
+
+@contextlib.contextmanager
+def environ(name: str, value: str):
+    """The environment variable ``name`` set to ``value`` inside the block, restored after
+    (for fixtures wider than a test, where pytest's monkeypatch does not reach)."""
+    old = os.environ.get(name)
+    os.environ[name] = value
+    try:
+        yield value
+    finally:
+        if old is None:
+            del os.environ[name]
+        else:
+            os.environ[name] = old

@@ -5,7 +5,6 @@ import struct
 import subprocess
 from dataclasses import replace
 
-import numpy as np
 
 DOCS = ("README.md", "docs/model.md", "docs/validation.md", "docs/c_fortran.md", "docs/assumptions.md", "docs/kinetic.md",
         "docs/usage.md", "docs/models.md", "docs/friction.md", "docs/simulation.md", "docs/speed.md",

@@ -6,10 +6,8 @@ implementation of the same algorithm, in another language."""
 import ctypes
 import inspect
 import math
-import os
 import re
 import subprocess
-import warnings
 
 import numpy as np
 import pytest
@@ -17,6 +15,7 @@ import pytest
 import roughdisks
 from roughdisks import kinetic
 
+from .helpers import environ
 from .test_native import REPO, _blocks, compiler
 
 GEN = REPO / "generated"
@@ -53,13 +52,8 @@ BAD = [("epsilon NaN", (0.5, 1.0, 100.0, 917.0, math.nan, 1.0, 0.0, 0.5, 0.0)),
 @pytest.fixture(scope="module")
 def no_tables(tmp_path_factory):
     """An empty cache for the numpy references: every point is solved, never read from a table."""
-    old = os.environ.get("ROUGHDISKS_CACHE_DIR")
-    os.environ["ROUGHDISKS_CACHE_DIR"] = str(tmp_path_factory.mktemp("kinetic-cache"))
-    yield
-    if old is None:
-        del os.environ["ROUGHDISKS_CACHE_DIR"]
-    else:
-        os.environ["ROUGHDISKS_CACHE_DIR"] = old
+    with environ("ROUGHDISKS_CACHE_DIR", str(tmp_path_factory.mktemp("kinetic-cache"))):
+        yield
 
 
 @pytest.fixture(scope="module")
