@@ -319,10 +319,11 @@ def kinetic_table_law(tmp_path_factory):
     os.environ.pop("ROUGHDISKS_CACHE_DIR") if old is None else os.environ.update(ROUGHDISKS_CACHE_DIR=old)
 
 
-# the table against the direct solve, measured at the fixture's 200 points (AMD EPYC):
-# relative 5.2e-11 at most for the stresses (at epsilon = 1), 2.6e-11 for v', w' and the
-# rate, 2e-14 for Tr/Tt, 1.2e-11 absolute for the mean spin; tolerances 10x above
-TABLE_TOLERANCE = {"Tr_over_Tt": 2e-13, "mean_spin": 1.2e-10}
+# the table (evaluated on its patches) against the direct solve, measured at the fixture's
+# 200 points (AMD EPYC): relative 5.2e-11 at most for the stresses (at epsilon = 1),
+# 2.6e-11 for v', w' and the rate, 3e-14 for Tr/Tt, 6.1e-12 absolute for the mean spin
+# (the global series alone: the same, but 2.2e-14 for Tr/Tt); tolerances 10x above
+TABLE_TOLERANCE = {"Tr_over_Tt": 3e-13, "mean_spin": 1.2e-10}
 
 
 @pytest.mark.xdist_group("kinetic_table")  # one worker: the table is built once
@@ -343,6 +344,41 @@ def test_a_batch_builds_the_laws_table_and_it_agrees_with_the_direct_solve(kinet
             np.testing.assert_allclose(getattr(r, name), direct[name], rtol=tol, err_msg=name)
     solved = C > kinetic.C_TABLE
     np.testing.assert_allclose(r.v_prime[solved], direct["v_prime"][solved], rtol=1e-14)
+
+
+def test_the_tables_patches_evaluate_the_function_tabled():
+    """A table built from functions known in closed form (singular just beyond the range, as
+    the state is beyond epsilon = 1 and at close packing: the patches crowd there) is
+    evaluated, on its patches, to the functions themselves: batch and scalar calls, at random
+    points, the corners and the patches' edges.  Measured (AMD EPYC): relative 9.8e-13 at
+    most for v', absolute 6.5e-13 for the mean spin (the global series' own error 7.2e-13
+    of it, the patches' truncation 5.8e-13, bounded by PATCH_TOLERANCE = 1e-12 per
+    direction); tolerance 1e-11."""
+    from roughdisks import kinetic_table as kt
+
+    def g(e, C):  # log(v' C) and the mean spin
+        return (-0.5 * np.log(1.13 - e) + 0.3 * np.log(0.95 - C) + e * C,
+                np.sin(3 * e) * np.cos(2 * C) / (1.2 - e))
+
+    def solve(e, C, *law):
+        f, spin = g(e, C)
+        return {name: {"v_prime": np.exp(f) / C, "mean_spin": spin}.get(name, np.full(e.shape, np.nan))
+                for name in kt.POWERS}
+
+    tab = kt.Table(kt.build(math.inf, 0.0, 0.5, "henderson", solve))
+    assert tab.names == ["v_prime", "mean_spin"] and len(tab.patches) > 1
+    rng = np.random.default_rng(7)
+    e = np.concatenate([rng.uniform(0, 1, 5000), [0, 1, 0, 1], np.repeat([0.5, 0.125, 0.25, 0.9375], 3)])
+    C = np.concatenate([rng.uniform(1e-6, kt.C_TABLE, 5000), [1e-6, 1e-6, kt.C_TABLE, kt.C_TABLE],
+                        np.tile([0.2125, 0.425, kt.C_TABLE / 2], 4)])
+    f, spin = g(e, C)
+    got = tab.values(e, C)
+    np.testing.assert_allclose(got["v_prime"], np.exp(f) / C, rtol=1e-11)
+    np.testing.assert_allclose(got["mean_spin"], spin, rtol=0, atol=1e-11)
+    for i in (0, 5000, 5001, 5002, 5003, 5004, 5010):
+        one = tab.values(float(e[i]), float(C[i]))
+        assert one["v_prime"] == pytest.approx(got["v_prime"][i], rel=1e-14)
+        assert one["mean_spin"] == pytest.approx(got["mean_spin"][i], rel=0, abs=1e-14)
 
 
 @pytest.mark.xdist_group("kinetic_table")  # one worker: the table is built once

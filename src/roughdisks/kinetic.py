@@ -373,6 +373,9 @@ def _tabled_or_solved(e, C, m, b, k, g0_kind, dissipation=1.0) -> dict:
     shape = e.shape
     e, C, m, b, k = (np.ravel(v) for v in (e, C, m, b, k))
     inside = (C <= kt.C_TABLE) & ~np.isnan(e) & ~np.isnan(C) & ~np.isnan(m) & ~np.isnan(b) & ~np.isnan(k)
+    if inside.all():  # (a solver's batch: the table's arrays as they are)
+        tabled = tab.values(e, C)
+        return {name: tabled[name].reshape(shape) if name in tabled else np.full(shape, np.nan) for name in OUTPUTS}
     out = {name: np.full(e.shape, np.nan) for name in OUTPUTS}
     for name, v in tab.values(e[inside], C[inside]).items():
         out[name][inside] = v

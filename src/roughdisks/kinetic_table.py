@@ -1,13 +1,21 @@
 """Run-time tables of the kinetic model: one 2-D Chebyshev series per output over
 (epsilon, C) for one contact law and contact value, built once from the solved balances
 and kept in memory and on disk (the derivation cache), so that a solver's repeated calls
-cost a matrix product instead of a Newton solve per point.
+cost a few small matrix products instead of a Newton solve per point.
 
 Each output is tabled as log(|output| C^p) (p = 2 for the total stresses, which grow as
 1/C^2 as C -> 0, 1 for the collisional stresses, v' and w', 0 otherwise; the mean spin
 as it is), a smooth function on epsilon in [0, 1] and C in [0, C_TABLE], on the
 Chebyshev points of the first kind.  Where a contact loses no energy at epsilon = 1
 (kinetic.loses_no_energy_at_one) the state diverges there and no table is made.
+
+What is stored is that global series (NODES terms).  Evaluated, it is re-expanded
+exactly, in memory, on a grid of patches (each a rectangle of (epsilon, C)) as series
+of PATCH_NODES terms: the ranges are bisected (the ends near the singularities beyond
+epsilon = 1 and at close packing most often) until the terms dropped on every patch sum
+to at most PATCH_TOLERANCE in each direction -- a bound on the truncation, since
+|T_k| <= 1.  A point then costs PATCH_NODES[0] x PATCH_NODES[1] terms per output instead
+of NODES[0] x NODES[1].
 """
 
 from __future__ import annotations
@@ -31,11 +39,17 @@ NODES = (36, 56)
 #: how each output is tabled: log(|output| C^p) with this p (None: the value itself)
 POWERS = {"T11_star": 1, "T21_star": 1, "T22_star": 1, "T11_star_total": 2, "T21_star_total": 2,
           "T22_star_total": 2, "v_prime": 1, "w_prime": 1, "Tr_over_Tt": 0, "mean_spin": None, "collision_rate": 0}
+#: terms of the patches' series in epsilon and in C, and the bound on the terms each drops
+#: in each direction (in log(|output| C^p): a relative error; absolute for the mean spin)
+PATCH_NODES = (10, 10)
+PATCH_TOLERANCE = 1e-12
+#: the narrowest patch: 2^-MAX_LEVEL of a range
+MAX_LEVEL = 8
 #: a batch of at least this many points at one law builds its table (smaller calls solve,
 #: or use a table already built)
 TABLE_MIN = 64
 
-_ORDERS = (np.arange(NODES[0]), np.arange(NODES[1]))  # T_k(x) = cos(k acos x) at one point
+_ORDERS = (np.arange(PATCH_NODES[0]), np.arange(PATCH_NODES[1]))  # T_k(x) = cos(k acos x) at one point
 
 _LOG = logging.getLogger("roughdisks")
 _TABLES: dict = {}
@@ -84,29 +98,120 @@ def build(mu: float, B: float, K: float, g0: str, solve) -> dict:
     return coef
 
 
+@lru_cache(maxsize=4)
+def _from_values(n: int) -> np.ndarray:
+    """(n, n): values on the n Chebyshev points -> the series' coefficients."""
+    return np.linalg.inv(np.polynomial.chebyshev.chebvander(_points(n), n - 1))
+
+
+def _restricted(lo: float, hi: float, n: int) -> np.ndarray:
+    """(n, n): coefficients of a series of n terms on [0, 1] -> those of the same
+    polynomial on [lo, hi] (a part of [0, 1]), exact to rounding."""
+    x = lo + (hi - lo) * (_points(n) + 1) / 2
+    return _from_values(n) @ np.polynomial.chebyshev.chebvander(2 * x - 1, n - 1)
+
+
+def _patches(c: np.ndarray, axis: int) -> list[tuple[float, float]]:
+    """The patches' intervals along ``axis`` (0: epsilon, 2: C) of the series ``c``
+    (NODES[0], outputs, NODES[1]), as parts of [0, 1]: [0, 1] bisected until the terms
+    beyond PATCH_NODES along the axis sum to at most PATCH_TOLERANCE, for every output
+    and anywhere along the other axis (or the interval is 2^-MAX_LEVEL wide)."""
+    n, keep = c.shape[axis], PATCH_NODES[axis // 2]
+    todo, done = [(0.0, 1.0)], []
+    while todo:
+        lo, hi = todo.pop()
+        local = np.moveaxis(np.tensordot(_restricted(lo, hi, n), c, axes=([1], [axis])), 0, axis)
+        dropped = np.abs(local.take(range(keep, n), axis=axis)).sum(axis=(0, 2)).max()
+        if dropped > PATCH_TOLERANCE and hi - lo > 2.0**-MAX_LEVEL:
+            todo += [(lo, (lo + hi) / 2), ((lo + hi) / 2, hi)]
+        else:
+            done.append((lo, hi))
+    return sorted(done)
+
+
 class Table:
-    """A law's series, packed for evaluation: the output names, their log powers and the
-    coefficients as one (NODES[0], outputs x NODES[1]) matrix."""
+    """A law's series: the output names, their log powers, the global coefficients
+    ``coef`` (NODES[0], outputs x NODES[1]) and their patches (:func:`_patches`): for
+    each, the coefficients as one (outputs, PATCH_NODES[0] x PATCH_NODES[1]) matrix."""
 
     def __init__(self, coef: dict):
         self.names = list(coef)
         self.powers = [POWERS[n] for n in self.names]
         self.coef = np.stack([coef[n] for n in self.names], axis=1).reshape(NODES[0], -1)
+        c = self.coef.reshape(NODES[0], len(self.names), NODES[1])
+        (ne, nc), outputs = PATCH_NODES, len(self.names)
+        spans = [_patches(c, 0), _patches(c, 2)]
+        to_c = np.concatenate([_restricted(lo, hi, NODES[1])[:nc] for lo, hi in spans[1]])  # (C patches x nc, NODES[1])
+        blocks = []
+        for lo, hi in spans[0]:
+            a = np.tensordot(_restricted(lo, hi, NODES[0])[:ne], c, axes=([1], [0]))  # (ne, outputs, NODES[1])
+            blocks.append((a @ to_c.T).reshape(ne, outputs, len(spans[1]), nc).transpose(2, 1, 0, 3))
+        self.patches = np.ascontiguousarray(np.stack(blocks)).reshape(-1, outputs, ne * nc)
+        self.counts = (len(spans[0]), len(spans[1]))
+        # each range's finest cells, 2^level of them, -> the patch that holds the cell; a
+        # point's local coordinate in its patch is x scale + shift (x: epsilon, C / C_TABLE)
+        self._cells, self._scale, self._shift = [], [], []
+        for span, scale in zip(spans, (1.0, 1 / C_TABLE)):
+            lo, hi = np.array(span).T
+            n = round(1 / np.min(hi - lo))
+            self._cells.append((n, np.searchsorted(hi, (np.arange(n) + 0.5) / n)))
+            self._scale.append(2 * scale / (hi - lo))
+            self._shift.append(-(lo + hi) / (hi - lo))
+        self._lists = [(cells.tolist(), scale.tolist(), shift.tolist())
+                       for (_, cells), scale, shift in zip(self._cells, self._scale, self._shift)]
 
     def values(self, epsilon, C) -> dict:
         """Every tabled output at the points (flat arrays or floats, C <= C_TABLE)."""
-        if isinstance(epsilon, float):  # one point: the bases as cosines
-            Ve = np.cos(_ORDERS[0] * math.acos(2 * epsilon - 1))
-            Vc = np.cos(_ORDERS[1] * math.acos(2 * C / C_TABLE - 1))
-            f = (Ve @ self.coef).reshape(len(self.names), NODES[1]) @ Vc
-            return {n: float(v) if p is None else math.exp(v) / C**p for n, v, p in zip(self.names, f, self.powers)}
-        Ve = np.polynomial.chebyshev.chebvander(2 * epsilon - 1, NODES[0] - 1)
-        Vc = np.polynomial.chebyshev.chebvander(2 * C / C_TABLE - 1, NODES[1] - 1)
-        stacked = (Ve @ self.coef).reshape(len(epsilon), len(self.names), NODES[1])
-        f = np.matmul(stacked, Vc[:, :, None])[..., 0]  # (points, outputs)
+        (ne, nc), (n_e, cells_e), (n_c, cells_c) = PATCH_NODES, *self._cells
+        if isinstance(epsilon, float):  # one point: Python numbers, the bases as cosines
+            (cells_e, scale_e, shift_e), (cells_c, scale_c, shift_c) = self._lists
+            i, j = cells_e[min(int(epsilon * n_e), n_e - 1)], cells_c[min(int(C / C_TABLE * n_c), n_c - 1)]
+            xe = min(1.0, max(-1.0, epsilon * scale_e[i] + shift_e[i]))
+            xc = min(1.0, max(-1.0, C * scale_c[j] + shift_c[j]))
+            w = np.multiply.outer(np.cos(_ORDERS[0] * math.acos(xe)), np.cos(_ORDERS[1] * math.acos(xc)))
+            f = (self.patches[i * self.counts[1] + j] @ w.ravel()).tolist()
+            return {n: v if p is None else math.exp(v) / C**p for n, v, p in zip(self.names, f, self.powers)}
+        i = cells_e[np.minimum((epsilon * n_e).astype(np.intp), n_e - 1)]
+        j = cells_c[np.minimum((C * (n_c / C_TABLE)).astype(np.intp), n_c - 1)]
+        patch = i * self.counts[1] + j
+        # the points patch by patch (a stable sort of small integers: a radix sort)
+        order = np.argsort(patch.astype(np.int16 if len(self.patches) < 2**15 else np.int32), kind="stable")
+        ends = np.cumsum(np.bincount(patch, minlength=len(self.patches)))
+        Ve = _basis((epsilon * self._scale[0][i] + self._shift[0][i])[order], ne)
+        Vc = _basis((C * self._scale[1][j] + self._shift[1][j])[order], nc)
+        f = np.empty((len(self.names), epsilon.size))
+        # products of at most 2^18 multiply-adds: OpenBLAS runs those on one thread (its
+        # threads, started for each product this small, cost more than they save: x10 measured
+        # on a shared 2-core machine)
+        step = max(1, 2**18 // self.patches[0].size)
+        start = 0
+        for k in np.flatnonzero(np.diff(ends, prepend=0)):
+            for a in range(start, ends[k], step):
+                b = min(a + step, ends[k])
+                w = (Ve[:, None, a:b] * Vc[None, :, a:b]).reshape(ne * nc, b - a)
+                np.matmul(self.patches[k], w, out=f[:, a:b])
+            start = ends[k]
+        out = np.empty_like(f)
+        out[:, order] = f
+        inverse = {1: 1 / C}
+        inverse[2] = inverse[1] * inverse[1]
         # every tabled output but the mean spin is positive: tabled as a log
-        return {n: f[:, i] if p is None else np.exp(f[:, i]) / C**p
-                for i, (n, p) in enumerate(zip(self.names, self.powers))}
+        for row, p in zip(out, self.powers):
+            if p is not None:
+                np.exp(row, out=row)
+                if p:
+                    row *= inverse[p]
+        return dict(zip(self.names, out))
+
+
+def _basis(x: np.ndarray, n: int) -> np.ndarray:
+    """(n, points): T_0 .. T_{n-1} at x, by the three-term recurrence."""
+    V, twice = np.empty((n, x.size)), 2 * x
+    V[0], V[1] = 1.0, x
+    for k in range(2, n):
+        np.multiply(twice, V[k - 1], out=V[k])
+        V[k] -= V[k - 2]
+    return V
 
 
 def derivatives(tab: Table, epsilon: np.ndarray, C: np.ndarray, names=("T21_star", "T22_star")) -> dict:

@@ -445,7 +445,9 @@ def kinetic_measures(s: Settings, rng) -> dict:
     t_table = median_time(lambda: evaluate(eps, C, model="kinetic", **law), 1, s.repeats)
     cells = itertools.cycle(rng.uniform(0.05, 0.85, 97).tolist())
     out["scalar"] = median_time(lambda: evaluate(0.8, next(cells), model="kinetic", **law), s.scalar_calls, s.repeats)
-    out.update(t_exact=t_exact / n, t_table=t_table / n, ratio=t_table / t_exact)
+    out.update(t_exact=t_exact / n, t_table=t_table / n, ratio=t_table / t_exact,
+               patches=" × ".join(map(str, kinetic_table.table(math.inf, 0.1, 0.5, "henderson", make=False).counts)),
+               patch_nodes=" × ".join(map(str, kinetic_table.PATCH_NODES)))
     return out
 
 
@@ -546,7 +548,8 @@ def render_markdown(rows, tg, dt, s: Settings, others=(), friction=None, closure
                   f"directly (a law's first small call, or C > 0.85): {k['solve'] * 1e3:.3g} ms/point."]
         if "t_build" in k:
             lines[-1] += (f" The first batch call at a law builds its table (the balances solved on {k['nodes']} "
-                          f"Chebyshev points in (ε, C), kept on disk): {k['t_build']:.3g} s here; then {_count(k['n'])} "
+                          f"Chebyshev points in (ε, C), kept on disk): {k['t_build']:.3g} s here; read, the table "
+                          f"is re-expanded on {k['patches']} patches of {k['patch_nodes']} terms; then {_count(k['n'])} "
                           f"distinct random (ε, C) from the table cost {k['t_table'] * 1e9:.3g} ns/point, "
                           f"{k['ratio']:.3g} × `exact` on the same points; a scalar call from the table "
                           f"{k['scalar'] * 1e6:.3g} µs.")
