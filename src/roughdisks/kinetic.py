@@ -385,9 +385,8 @@ def _tabled_or_solved(e, C, m, b, k, g0_kind, dissipation=1.0, rho_spin=0.0) -> 
     out = {name: np.full(e.shape, np.nan) for name in OUTPUTS}
     for name, v in tab.values(e[inside], C[inside]).items():
         out[name][inside] = v
-    if not inside.all():
-        for name, v in kinetic_outputs(e[~inside], C[~inside], m[~inside], b[~inside], k[~inside], g0_kind).items():
-            out[name][~inside] = v
+    for name, v in kinetic_outputs(e[~inside], C[~inside], m[~inside], b[~inside], k[~inside], g0_kind).items():
+        out[name][~inside] = v
     return {name: v.reshape(shape) for name, v in out.items()}
 
 
