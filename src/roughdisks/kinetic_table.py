@@ -100,8 +100,10 @@ def build(mu: float, B: float, K: float, g0: str, solve) -> dict:
 
 @lru_cache(maxsize=4)
 def _from_values(n: int) -> np.ndarray:
-    """(n, n): values on the n Chebyshev points -> the series' coefficients."""
-    return np.linalg.inv(np.polynomial.chebyshev.chebvander(_points(n), n - 1))
+    """(n, n): values on the n Chebyshev points -> the series' coefficients (the discrete
+    orthogonality of the T_k there: (2/n) T_k(x_j), 1/n for k = 0)."""
+    V = np.polynomial.chebyshev.chebvander(_points(n), n - 1)
+    return V.T * np.where(np.arange(n) == 0, 1 / n, 2 / n)[:, None]
 
 
 def _restricted(lo: float, hi: float, n: int) -> np.ndarray:
@@ -120,8 +122,8 @@ def _patches(c: np.ndarray, axis: int) -> list[tuple[float, float]]:
     todo, done = [(0.0, 1.0)], []
     while todo:
         lo, hi = todo.pop()
-        local = np.moveaxis(np.tensordot(_restricted(lo, hi, n), c, axes=([1], [axis])), 0, axis)
-        dropped = np.abs(local.take(range(keep, n), axis=axis)).sum(axis=(0, 2)).max()
+        dropped = np.einsum("ki,iob->kob" if axis == 0 else "kj,aoj->aok", _restricted(lo, hi, n)[keep:], c)
+        dropped = np.abs(dropped).sum(axis=(0, 2)).max()
         if dropped > PATCH_TOLERANCE and hi - lo > 2.0**-MAX_LEVEL:
             todo += [(lo, (lo + hi) / 2), ((lo + hi) / 2, hi)]
         else:
@@ -142,10 +144,13 @@ class Table:
         (ne, nc), outputs = PATCH_NODES, len(self.names)
         spans = [_patches(c, 0), _patches(c, 2)]
         to_c = np.concatenate([_restricted(lo, hi, NODES[1])[:nc] for lo, hi in spans[1]])  # (C patches x nc, NODES[1])
+        # (einsum, not BLAS: threads started for products this small cost more than they
+        # save, x30 measured on a shared 2-core machine)
         blocks = []
         for lo, hi in spans[0]:
-            a = np.tensordot(_restricted(lo, hi, NODES[0])[:ne], c, axes=([1], [0]))  # (ne, outputs, NODES[1])
-            blocks.append((a @ to_c.T).reshape(ne, outputs, len(spans[1]), nc).transpose(2, 1, 0, 3))
+            a = np.einsum("ki,iob->kob", _restricted(lo, hi, NODES[0])[:ne], c)  # (ne, outputs, NODES[1])
+            blocks.append(np.einsum("aoj,mj->aom", a, to_c).reshape(ne, outputs, len(spans[1]), nc)
+                          .transpose(2, 1, 0, 3))
         self.patches = np.ascontiguousarray(np.stack(blocks)).reshape(-1, outputs, ne * nc)
         self.counts = (len(spans[0]), len(spans[1]))
         # each range's finest cells, 2^level of them, -> the patch that holds the cell; a

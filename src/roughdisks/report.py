@@ -421,7 +421,8 @@ def closure_measures(s: Settings, rng) -> dict:
 def kinetic_measures(s: Settings, rng) -> dict:
     """The kinetic model: the first call of a batch of kinetic_points distinct random (eps, C)
     at mu = inf, B = 0.1 (a law not met before: it builds the law's table, in an empty cache),
-    then friction_points distinct random (eps, C) from the table, x exact on the same points;
+    then that call again with the table on disk only (a new process's first call), then
+    friction_points distinct random (eps, C) from the table, x exact on the same points;
     a scalar call from the table; and the direct solve per point (a law's first small call,
     or C > 0.85), in seconds.  With fewer than TABLE_MIN kinetic_points (--quick) no table
     is built and only the direct solve is timed."""
@@ -440,6 +441,10 @@ def kinetic_measures(s: Settings, rng) -> dict:
         t0 = time.perf_counter()
         evaluate(eps[:m], C[:m], model="kinetic", **law)
         out["t_build"] = time.perf_counter() - t0
+        kinetic_table.forget()  # the table on disk only, as a new process finds it
+        t0 = time.perf_counter()
+        evaluate(eps[:m], C[:m], model="kinetic", **law)
+        out["t_read"] = time.perf_counter() - t0
     eps, C = eps[:n], C[:n]
     t_exact = median_time(lambda: evaluate(eps, C, model="exact"), 1, s.repeats)
     t_table = median_time(lambda: evaluate(eps, C, model="kinetic", **law), 1, s.repeats)
@@ -548,8 +553,9 @@ def render_markdown(rows, tg, dt, s: Settings, others=(), friction=None, closure
                   f"directly (a law's first small call, or C > 0.85): {k['solve'] * 1e3:.3g} ms/point."]
         if "t_build" in k:
             lines[-1] += (f" The first batch call at a law builds its table (the balances solved on {k['nodes']} "
-                          f"Chebyshev points in (ε, C), kept on disk): {k['t_build']:.3g} s here; read, the table "
-                          f"is re-expanded on {k['patches']} patches of {k['patch_nodes']} terms; then {_count(k['n'])} "
+                          f"Chebyshev points in (ε, C), kept on disk): {k['t_build']:.3g} s here. A new process's "
+                          f"first call at that law reads it from disk and re-expands it on {k['patches']} patches of "
+                          f"{k['patch_nodes']} terms: {k['t_read'] * 1e3:.3g} ms. Then {_count(k['n'])} "
                           f"distinct random (ε, C) from the table cost {k['t_table'] * 1e9:.3g} ns/point, "
                           f"{k['ratio']:.3g} × `exact` on the same points; a scalar call from the table "
                           f"{k['scalar'] * 1e6:.3g} µs.")
