@@ -46,6 +46,7 @@ from .collision import solve_collision, solve_sliding_collision
 from .friction import _function, contact_function
 from .inputs import code_hash
 from .maxwell_walton import gaussian_moment
+from .steps import Pipeline, Step
 from .symbols import (
     B, D, K, V_AN, V_AN_s, V_AP, V_AP_s, V_BN, V_BP, epsilon, mu, omega_A, omega_A_s, omega_B, omega_B_s,
     slip_sign,
@@ -158,7 +159,30 @@ def moment_symbols(region: str) -> dict[tuple[int, int], sp.Symbol]:
 def wedge_averages() -> dict[str, sp.Expr]:
     """Quantity -> its average over the approaching pairs at one contact angle, linear in the
     wedge moments: N_stick over |u_t| <= kappa g_n, N_slide and N_signed over the sliding
-    wedges (unsigned and times their slip sign)."""
+    wedges (unsigned and times their slip sign).  Through the derivation's step cache
+    (:mod:`.steps`, step ``kinetic_averages``): derived once per source."""
+    cached = pipeline().get(STEP.name)
+    if isinstance(cached, dict) and list(cached) == list(QUANTITIES) and all(
+            isinstance(e, sp.Expr) for e in cached.values()):
+        return cached
+    return derive_wedge_averages()  # (an entry of another shape: not these averages)
+
+
+def cache_symbols() -> tuple:
+    """The symbols of :func:`wedge_averages` besides :mod:`.symbols`' (those its cache entry
+    may name): this module's and the wedge moments."""
+    found = [*globals().values(),
+             *(s for region in ("stick", "slide", "signed") for s in moment_symbols(region).values())]
+    return tuple(s for s in found if isinstance(s, sp.Symbol))
+
+
+def pipeline() -> Pipeline:
+    """The step cache's pipeline of :data:`STEP`."""
+    return Pipeline(KINETIC, steps={STEP.name: STEP})
+
+
+def derive_wedge_averages() -> dict[str, sp.Expr]:
+    """:func:`wedge_averages` derived (the step cache's computation, :data:`STEP`)."""
     stick, slide, signed = (moment_symbols(r) for r in ("stick", "slide", "signed"))
     st, sl = integrands(False), integrands(True)
     out = {}
@@ -170,6 +194,12 @@ def wedge_averages() -> dict[str, sp.Expr]:
             total += coeff * (signed if s % 2 else slide)[(p, q)]
         out[name] = total
     return out
+
+
+#: :func:`wedge_averages` as a step of the derivation's cache (no configuration field:
+#: KineticConfig's choices are the run time's quadratures)
+STEP = Step("kinetic_averages", (), (), lambda cfg: derive_wedge_averages(),
+            "Enskog's collision integrals at one contact angle, linear in the wedge moments", cache_symbols)
 
 
 def gaussian_parameters() -> dict[str, sp.Expr]:

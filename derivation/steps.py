@@ -10,6 +10,10 @@ configuration re-derives only the steps that read what changed.
     collision ──┐
     mean_spin ──┴─ state ─────── dM1, dM2, dE      (averages, eq 19-32)
                  └ state_spin ── w2                (eq 9, 26-29)
+
+Another module may run its own steps through the same cache: :class:`Pipeline`'s
+``steps`` (derivation/kinetic.py's ``kinetic_averages``, the kinetic model's
+collision integrals).
 """
 
 from __future__ import annotations
@@ -36,6 +40,7 @@ class Step:
     fields: tuple[str, ...]  # configuration fields the step reads ("*": all)
     run: Callable
     doc: str
+    symbols: Callable[[], tuple] = tuple  # the symbols besides .symbols' that its value may hold
 
 
 def _in_r(expr: sp.Expr) -> sp.Expr:
@@ -77,10 +82,13 @@ class Pipeline:
     """Runs steps for one configuration, each at most once, through the disk cache.
 
     ``executed`` and ``cached`` list the step names computed and loaded, in order.
+    ``steps``: name -> :class:`Step` (default :data:`STEPS`).
     """
 
-    def __init__(self, config: ModelConfig, progress: Callable[[str], object] | None = None):
+    def __init__(self, config: ModelConfig, progress: Callable[[str], object] | None = None,
+                 steps: dict[str, Step] | None = None):
         self.config = config
+        self.steps = STEPS if steps is None else steps
         self.progress = progress
         self.executed: list[str] = []
         self.cached: list[str] = []
@@ -100,10 +108,10 @@ class Pipeline:
     def _resolve(self, name: str):
         if name in self._memo:
             return self._memo[name]
-        step = STEPS[name]
+        step = self.steps[name]
         deps = [self._resolve(d) for d in step.deps]
         key = self._key(step, [k for k, _ in deps])
-        result = cache.load(name, key)
+        result = cache.load(name, key, step.symbols())
         if result is not None and not _sympy_only(result):
             result = None  # text where an expression belongs would reach sympify (eval) later
         if result is not None:

@@ -1,7 +1,7 @@
 # ---------------------------------------------------------------------------
 # GENERATED FILE -- DO NOT EDIT.  Regenerate with:  roughdisks derive
 # Model: exact_flux (B=0;K=1/2;asin=exact;averages=derived;contact=rough;distribution=constant;maclaurin_terms=4;name=exact_flux;panel_nodes=40;r_order=None;theta_nodes=64;trig=exact;wedge_nodes=32;weighting=flux)
-# SymPy 1.14.0; derivation inputs sha256: e86cc6dede42701a6f789b24ee762ff3152564f186ad463ef2d7b2b01ff5e554
+# SymPy 1.14.0; derivation inputs sha256: bad4b55b8e0d5a099e1f46e05889fb2e021e1be7feb669a45f29adc6c2a3e1aa
 # Operation count (after CSE): R: 159, v_prime: 155, w_prime: 229, delta_M1: 293, delta_M2: 224, delta_E: 228, T21_star: 303, T22_star: 235, Tr_over_Tt: 72, evaluate: 526, derivatives: 749
 # ---------------------------------------------------------------------------
 """Constitutive relations of the 'exact_flux' model (Shen & Hopkins, rough disks).
@@ -37,7 +37,7 @@ import numpy
 MODEL = 'exact_flux'
 CONFIG = {'name': 'exact_flux', 'asin': 'exact', 'trig': 'exact', 'maclaurin_terms': '4', 'r_order': 'None', 'K': '1/2', 'B': '0', 'averages': 'derived', 'weighting': 'flux', 'contact': 'rough', 'distribution': 'constant', 'theta_nodes': '64', 'panel_nodes': '40', 'wedge_nodes': '32'}
 SYMPY_VERSION = '1.14.0'
-INPUTS_SHA256 = 'e86cc6dede42701a6f789b24ee762ff3152564f186ad463ef2d7b2b01ff5e554'
+INPUTS_SHA256 = 'bad4b55b8e0d5a099e1f46e05889fb2e021e1be7feb669a45f29adc6c2a3e1aa'
 OPERATION_COUNT = {'R': 159, 'v_prime': 155, 'w_prime': 229, 'delta_M1': 293, 'delta_M2': 224, 'delta_E': 228, 'T21_star': 303, 'T22_star': 235, 'Tr_over_Tt': 72, 'evaluate': 526, 'derivatives': 749}
 OUTPUTS = ('R', 'v_prime', 'w_prime', 'delta_M1', 'delta_M2', 'delta_E', 'T21_star', 'T22_star', 'Tr_over_Tt')
 

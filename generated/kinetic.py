@@ -1,7 +1,7 @@
 # ---------------------------------------------------------------------------
 # GENERATED FILE -- DO NOT EDIT.  Regenerate with:  roughdisks derive
 # Model: kinetic (angle_nodes=48;name=kinetic;wedge_nodes=32)
-# SymPy 1.14.0; derivation inputs sha256: 2a98a9166f6fad038beaca9eef36e10026b8415ddea3cb766650948563c6dcc7
+# SymPy 1.14.0; derivation inputs sha256: 9c5a035d5b91544987ae2bda660123ad90cae1ee93b56371998179ff9fd12dc4
 # ---------------------------------------------------------------------------
 """Enskog's collision integrals of rough disks for an anisotropic Gaussian in a homogeneous flow.
 
@@ -17,7 +17,7 @@ import numpy
 MODEL = 'kinetic'
 CONFIG = {'name': 'kinetic', 'angle_nodes': '48', 'wedge_nodes': '32'}
 SYMPY_VERSION = '1.14.0'
-INPUTS_SHA256 = '2a98a9166f6fad038beaca9eef36e10026b8415ddea3cb766650948563c6dcc7'
+INPUTS_SHA256 = '9c5a035d5b91544987ae2bda660123ad90cae1ee93b56371998179ff9fd12dc4'
 MONOMIALS = ((1, 0), (1, 1), (1, 2), (2, 0), (2, 1), (3, 0))
 QUANTITIES = ('rate', 'Qxx', 'Qxy', 'Qyy', 'Pxx', 'Pxy', 'Pyx', 'Pyy', 'spin', 'torque', 'loss')
 #: trapezoidal nodes on the contact angle in [0, pi) (KineticConfig.angle_nodes)

@@ -1,7 +1,7 @@
 # ---------------------------------------------------------------------------
 # GENERATED FILE -- DO NOT EDIT.  Regenerate with:  roughdisks derive
 # Model: maclaurin8 (B=0;K=1/2;asin=linear;averages=derived;contact=rough;distribution=constant;maclaurin_terms=8;name=maclaurin8;panel_nodes=40;r_order=2;theta_nodes=64;trig=maclaurin;wedge_nodes=32;weighting=uniform)
-# SymPy 1.14.0; derivation inputs sha256: a4f1b592bf6e50eb17424b60e6e4b924ee3072e1008d3aeb08b8b99ffbd5bb39
+# SymPy 1.14.0; derivation inputs sha256: cb356b34610b80c458d27c2e6bb681d39363e758152870e519656f189d621376
 # Operation count (after CSE): R: 16, v_prime: 12, w_prime: 17, delta_M1: 2, delta_M2: 19, delta_E: 15, T21_star: 22, T22_star: 29, Tr_over_Tt: 17, evaluate: 49, derivatives: 78
 # ---------------------------------------------------------------------------
 """Constitutive relations of the 'maclaurin8' model (Shen & Hopkins, rough disks).
@@ -33,7 +33,7 @@ import numpy
 MODEL = 'maclaurin8'
 CONFIG = {'name': 'maclaurin8', 'asin': 'linear', 'trig': 'maclaurin', 'maclaurin_terms': '8', 'r_order': '2', 'K': '1/2', 'B': '0', 'averages': 'derived', 'weighting': 'uniform', 'contact': 'rough', 'distribution': 'constant', 'theta_nodes': '64', 'panel_nodes': '40', 'wedge_nodes': '32'}
 SYMPY_VERSION = '1.14.0'
-INPUTS_SHA256 = 'a4f1b592bf6e50eb17424b60e6e4b924ee3072e1008d3aeb08b8b99ffbd5bb39'
+INPUTS_SHA256 = 'cb356b34610b80c458d27c2e6bb681d39363e758152870e519656f189d621376'
 OPERATION_COUNT = {'R': 16, 'v_prime': 12, 'w_prime': 17, 'delta_M1': 2, 'delta_M2': 19, 'delta_E': 15, 'T21_star': 22, 'T22_star': 29, 'Tr_over_Tt': 17, 'evaluate': 49, 'derivatives': 78}
 OUTPUTS = ('R', 'v_prime', 'w_prime', 'delta_M1', 'delta_M2', 'delta_E', 'T21_star', 'T22_star', 'Tr_over_Tt')
 

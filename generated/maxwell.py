@@ -1,7 +1,7 @@
 # ---------------------------------------------------------------------------
 # GENERATED FILE -- DO NOT EDIT.  Regenerate with:  roughdisks derive
 # Model: maxwell (B=0;K=1/2;asin=exact;averages=derived;contact=rough;distribution=maxwellian;maclaurin_terms=4;name=maxwell;panel_nodes=40;r_order=None;theta_nodes=64;trig=exact;wedge_nodes=32;weighting=uniform)
-# SymPy 1.14.0; derivation inputs sha256: 0215ec68ef9272b9349e0037faa5e7456c46cba35552f3c96c4ad36b59732107
+# SymPy 1.14.0; derivation inputs sha256: f7f3a45a0fd359dd443abf9e62889417094ba86ebd83d6ff99e944b146251491
 # ---------------------------------------------------------------------------
 """Maxwellian fluctuations in the collision averages (report's contact law, K and B at run time).
 
@@ -16,7 +16,7 @@ import scipy.special
 MODEL = 'maxwell'
 CONFIG = {'name': 'maxwell', 'asin': 'exact', 'trig': 'exact', 'maclaurin_terms': '4', 'r_order': 'None', 'K': '1/2', 'B': '0', 'averages': 'derived', 'weighting': 'uniform', 'contact': 'rough', 'distribution': 'maxwellian', 'theta_nodes': '64', 'panel_nodes': '40', 'wedge_nodes': '32'}
 SYMPY_VERSION = '1.14.0'
-INPUTS_SHA256 = '0215ec68ef9272b9349e0037faa5e7456c46cba35552f3c96c4ad36b59732107'
+INPUTS_SHA256 = 'f7f3a45a0fd359dd443abf9e62889417094ba86ebd83d6ff99e944b146251491'
 #: the theta rules of roughdisks.friction (ModelConfig.theta_nodes, .panel_nodes)
 THETA_NODES = 64
 PANEL_NODES = 40

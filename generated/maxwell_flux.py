@@ -1,7 +1,7 @@
 # ---------------------------------------------------------------------------
 # GENERATED FILE -- DO NOT EDIT.  Regenerate with:  roughdisks derive
 # Model: maxwell_flux (B=0;K=1/2;asin=exact;averages=derived;contact=rough;distribution=maxwellian;maclaurin_terms=4;name=maxwell_flux;panel_nodes=40;r_order=None;theta_nodes=64;trig=exact;wedge_nodes=32;weighting=flux)
-# SymPy 1.14.0; derivation inputs sha256: 1ba52599562931e1b1303e14771450859f47f20d7d2730f9b40b476723b41d84
+# SymPy 1.14.0; derivation inputs sha256: 93ed8d16145071f865eb3db65ebe1d67ffc4e8d54a3be9ebc1f5177508568f64
 # ---------------------------------------------------------------------------
 """Maxwellian fluctuations in the collision averages (report's contact law, K and B at run time).
 
@@ -16,7 +16,7 @@ import scipy.special
 MODEL = 'maxwell_flux'
 CONFIG = {'name': 'maxwell_flux', 'asin': 'exact', 'trig': 'exact', 'maclaurin_terms': '4', 'r_order': 'None', 'K': '1/2', 'B': '0', 'averages': 'derived', 'weighting': 'flux', 'contact': 'rough', 'distribution': 'maxwellian', 'theta_nodes': '64', 'panel_nodes': '40', 'wedge_nodes': '32'}
 SYMPY_VERSION = '1.14.0'
-INPUTS_SHA256 = '1ba52599562931e1b1303e14771450859f47f20d7d2730f9b40b476723b41d84'
+INPUTS_SHA256 = '93ed8d16145071f865eb3db65ebe1d67ffc4e8d54a3be9ebc1f5177508568f64'
 #: the theta rules of roughdisks.friction (ModelConfig.theta_nodes, .panel_nodes)
 THETA_NODES = 64
 PANEL_NODES = 40

@@ -1,7 +1,7 @@
 # ---------------------------------------------------------------------------
 # GENERATED FILE -- DO NOT EDIT.  Regenerate with:  roughdisks derive
 # Model: maxwell_walton (B=0;K=1/2;asin=exact;averages=derived;contact=walton;distribution=maxwellian;maclaurin_terms=4;name=maxwell_walton;panel_nodes=40;r_order=None;theta_nodes=64;trig=exact;wedge_nodes=32;weighting=uniform)
-# SymPy 1.14.0; derivation inputs sha256: 24a4582565b6a94a0d78670c27d6e6e5d502943a3bc1c21f40b89438ec69d650
+# SymPy 1.14.0; derivation inputs sha256: 2be597fbec93b084fd1885ef60091d46f4af009cb954e9157fdfa974d9d87f3a
 # ---------------------------------------------------------------------------
 """Maxwellian fluctuations with Walton's contact law (friction mu, roughness B, inertia K).
 
@@ -17,7 +17,7 @@ import numpy
 MODEL = 'maxwell_walton'
 CONFIG = {'name': 'maxwell_walton', 'asin': 'exact', 'trig': 'exact', 'maclaurin_terms': '4', 'r_order': 'None', 'K': '1/2', 'B': '0', 'averages': 'derived', 'weighting': 'uniform', 'contact': 'walton', 'distribution': 'maxwellian', 'theta_nodes': '64', 'panel_nodes': '40', 'wedge_nodes': '32'}
 SYMPY_VERSION = '1.14.0'
-INPUTS_SHA256 = '24a4582565b6a94a0d78670c27d6e6e5d502943a3bc1c21f40b89438ec69d650'
+INPUTS_SHA256 = '2be597fbec93b084fd1885ef60091d46f4af009cb954e9157fdfa974d9d87f3a'
 MONOMIALS = ((0, 0), (0, 1), (0, 2), (0, 3), (1, 0), (1, 1), (1, 2), (2, 0), (2, 1), (3, 0))
 #: Gauss-Legendre nodes on each wedge (ModelConfig.wedge_nodes)
 WEDGE_NODES = 32

@@ -1,7 +1,7 @@
 # ---------------------------------------------------------------------------
 # GENERATED FILE -- DO NOT EDIT.  Regenerate with:  roughdisks derive
 # Model: maxwell_walton_flux (B=0;K=1/2;asin=exact;averages=derived;contact=walton;distribution=maxwellian;maclaurin_terms=4;name=maxwell_walton_flux;panel_nodes=40;r_order=None;theta_nodes=64;trig=exact;wedge_nodes=32;weighting=flux)
-# SymPy 1.14.0; derivation inputs sha256: 70a9875068a8d62eee8bb0649a978a8c760d6f8a738e926ba4bb1c47102d9834
+# SymPy 1.14.0; derivation inputs sha256: de299b198a0c18ee13e66bc392a2d294149a661f9d94f857e72770be1fb3bf00
 # ---------------------------------------------------------------------------
 """Maxwellian fluctuations with Walton's contact law (friction mu, roughness B, inertia K).
 
@@ -17,7 +17,7 @@ import numpy
 MODEL = 'maxwell_walton_flux'
 CONFIG = {'name': 'maxwell_walton_flux', 'asin': 'exact', 'trig': 'exact', 'maclaurin_terms': '4', 'r_order': 'None', 'K': '1/2', 'B': '0', 'averages': 'derived', 'weighting': 'flux', 'contact': 'walton', 'distribution': 'maxwellian', 'theta_nodes': '64', 'panel_nodes': '40', 'wedge_nodes': '32'}
 SYMPY_VERSION = '1.14.0'
-INPUTS_SHA256 = '70a9875068a8d62eee8bb0649a978a8c760d6f8a738e926ba4bb1c47102d9834'
+INPUTS_SHA256 = 'de299b198a0c18ee13e66bc392a2d294149a661f9d94f857e72770be1fb3bf00'
 MONOMIALS = ((0, 0), (0, 1), (0, 2), (0, 3), (1, 0), (1, 1), (1, 2), (2, 0), (2, 1), (3, 0))
 #: Gauss-Legendre nodes on each wedge (ModelConfig.wedge_nodes)
 WEDGE_NODES = 32

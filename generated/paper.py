@@ -1,7 +1,7 @@
 # ---------------------------------------------------------------------------
 # GENERATED FILE -- DO NOT EDIT.  Regenerate with:  roughdisks derive
 # Model: paper (B=0;K=1/2;asin=linear;averages=derived;contact=rough;distribution=constant;maclaurin_terms=4;name=paper;panel_nodes=40;r_order=2;theta_nodes=64;trig=maclaurin;wedge_nodes=32;weighting=uniform)
-# SymPy 1.14.0; derivation inputs sha256: e45e71fb540de07d5f212ca4e74f6cf58506c8c0dafb7996bda482a6f28e0e7c
+# SymPy 1.14.0; derivation inputs sha256: e4ec84748bbec55797ce44ced4cccc54242f81dc7ba909227f8ed2227cff1d2d
 # Operation count (after CSE): R: 16, v_prime: 12, w_prime: 17, delta_M1: 2, delta_M2: 19, delta_E: 15, T21_star: 22, T22_star: 29, Tr_over_Tt: 17, evaluate: 49, derivatives: 78
 # ---------------------------------------------------------------------------
 """Constitutive relations of the 'paper' model (Shen & Hopkins, rough disks).
@@ -33,7 +33,7 @@ import numpy
 MODEL = 'paper'
 CONFIG = {'name': 'paper', 'asin': 'linear', 'trig': 'maclaurin', 'maclaurin_terms': '4', 'r_order': '2', 'K': '1/2', 'B': '0', 'averages': 'derived', 'weighting': 'uniform', 'contact': 'rough', 'distribution': 'constant', 'theta_nodes': '64', 'panel_nodes': '40', 'wedge_nodes': '32'}
 SYMPY_VERSION = '1.14.0'
-INPUTS_SHA256 = 'e45e71fb540de07d5f212ca4e74f6cf58506c8c0dafb7996bda482a6f28e0e7c'
+INPUTS_SHA256 = 'e4ec84748bbec55797ce44ced4cccc54242f81dc7ba909227f8ed2227cff1d2d'
 OPERATION_COUNT = {'R': 16, 'v_prime': 12, 'w_prime': 17, 'delta_M1': 2, 'delta_M2': 19, 'delta_E': 15, 'T21_star': 22, 'T22_star': 29, 'Tr_over_Tt': 17, 'evaluate': 49, 'derivatives': 78}
 OUTPUTS = ('R', 'v_prime', 'w_prime', 'delta_M1', 'delta_M2', 'delta_E', 'T21_star', 'T22_star', 'Tr_over_Tt')
 

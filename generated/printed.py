@@ -1,7 +1,7 @@
 # ---------------------------------------------------------------------------
 # GENERATED FILE -- DO NOT EDIT.  Regenerate with:  roughdisks derive
 # Model: printed (B=0;K=1/2;asin=linear;averages=printed;contact=rough;distribution=constant;maclaurin_terms=4;name=printed;panel_nodes=40;r_order=2;theta_nodes=64;trig=maclaurin;wedge_nodes=32;weighting=uniform)
-# SymPy 1.14.0; derivation inputs sha256: 8b0698e9226d5d0234bb97622c3415aacac3221e156dc06f5e55637f4e672964
+# SymPy 1.14.0; derivation inputs sha256: ecd502b7878590678afd08454371a778ba97d23ec0547dea10f0261d1259d1ba
 # Operation count (after CSE): R: 14, v_prime: 10, w_prime: 10, delta_M1: 2, delta_M2: 15, delta_E: 19, T21_star: 22, T22_star: 19, Tr_over_Tt: 9, evaluate: 71, derivatives: 72
 # ---------------------------------------------------------------------------
 """Constitutive relations of the 'printed' model (Shen & Hopkins, rough disks).
@@ -50,7 +50,7 @@ import numpy
 MODEL = 'printed'
 CONFIG = {'name': 'printed', 'asin': 'linear', 'trig': 'maclaurin', 'maclaurin_terms': '4', 'r_order': '2', 'K': '1/2', 'B': '0', 'averages': 'printed', 'weighting': 'uniform', 'contact': 'rough', 'distribution': 'constant', 'theta_nodes': '64', 'panel_nodes': '40', 'wedge_nodes': '32'}
 SYMPY_VERSION = '1.14.0'
-INPUTS_SHA256 = '8b0698e9226d5d0234bb97622c3415aacac3221e156dc06f5e55637f4e672964'
+INPUTS_SHA256 = 'ecd502b7878590678afd08454371a778ba97d23ec0547dea10f0261d1259d1ba'
 OPERATION_COUNT = {'R': 14, 'v_prime': 10, 'w_prime': 10, 'delta_M1': 2, 'delta_M2': 15, 'delta_E': 19, 'T21_star': 22, 'T22_star': 19, 'Tr_over_Tt': 9, 'evaluate': 71, 'derivatives': 72}
 OUTPUTS = ('R', 'v_prime', 'w_prime', 'delta_M1', 'delta_M2', 'delta_E', 'T21_star', 'T22_star', 'Tr_over_Tt')
 

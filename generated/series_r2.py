@@ -1,7 +1,7 @@
 # ---------------------------------------------------------------------------
 # GENERATED FILE -- DO NOT EDIT.  Regenerate with:  roughdisks derive
 # Model: series_r2 (B=0;K=1/2;asin=exact;averages=derived;contact=rough;distribution=constant;maclaurin_terms=4;name=series_r2;panel_nodes=40;r_order=2;theta_nodes=64;trig=exact;wedge_nodes=32;weighting=uniform)
-# SymPy 1.14.0; derivation inputs sha256: 0310025feb5ad0670f6fb300660a7d4da4f4e5fe0a9b0bd57afe55416558eb7f
+# SymPy 1.14.0; derivation inputs sha256: 39db688111d2e83da5306ac128a0373ae11a79de767a8a90c520b3cf05e11b61
 # Operation count (after CSE): R: 16, v_prime: 12, w_prime: 17, delta_M1: 2, delta_M2: 19, delta_E: 15, T21_star: 22, T22_star: 29, Tr_over_Tt: 17, evaluate: 49, derivatives: 78
 # ---------------------------------------------------------------------------
 """Constitutive relations of the 'series_r2' model (Shen & Hopkins, rough disks).
@@ -33,7 +33,7 @@ import numpy
 MODEL = 'series_r2'
 CONFIG = {'name': 'series_r2', 'asin': 'exact', 'trig': 'exact', 'maclaurin_terms': '4', 'r_order': '2', 'K': '1/2', 'B': '0', 'averages': 'derived', 'weighting': 'uniform', 'contact': 'rough', 'distribution': 'constant', 'theta_nodes': '64', 'panel_nodes': '40', 'wedge_nodes': '32'}
 SYMPY_VERSION = '1.14.0'
-INPUTS_SHA256 = '0310025feb5ad0670f6fb300660a7d4da4f4e5fe0a9b0bd57afe55416558eb7f'
+INPUTS_SHA256 = '39db688111d2e83da5306ac128a0373ae11a79de767a8a90c520b3cf05e11b61'
 OPERATION_COUNT = {'R': 16, 'v_prime': 12, 'w_prime': 17, 'delta_M1': 2, 'delta_M2': 19, 'delta_E': 15, 'T21_star': 22, 'T22_star': 29, 'Tr_over_Tt': 17, 'evaluate': 49, 'derivatives': 78}
 OUTPUTS = ('R', 'v_prime', 'w_prime', 'delta_M1', 'delta_M2', 'delta_E', 'T21_star', 'T22_star', 'Tr_over_Tt')
 

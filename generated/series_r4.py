@@ -1,7 +1,7 @@
 # ---------------------------------------------------------------------------
 # GENERATED FILE -- DO NOT EDIT.  Regenerate with:  roughdisks derive
 # Model: series_r4 (B=0;K=1/2;asin=exact;averages=derived;contact=rough;distribution=constant;maclaurin_terms=4;name=series_r4;panel_nodes=40;r_order=4;theta_nodes=64;trig=exact;wedge_nodes=32;weighting=uniform)
-# SymPy 1.14.0; derivation inputs sha256: 8711e5732e6e9b971a7fd79f0643f6d7e34829afa048c0520f9d072c128bf4c8
+# SymPy 1.14.0; derivation inputs sha256: ad7eae04c5eda44dd7b3c56d3f4a66a86256fd4ef691f2e54ce97b80d98ec79a
 # Operation count (after CSE): R: 16, v_prime: 12, w_prime: 17, delta_M1: 2, delta_M2: 24, delta_E: 15, T21_star: 22, T22_star: 33, Tr_over_Tt: 17, evaluate: 57, derivatives: 94
 # ---------------------------------------------------------------------------
 """Constitutive relations of the 'series_r4' model (Shen & Hopkins, rough disks).
@@ -35,7 +35,7 @@ import numpy
 MODEL = 'series_r4'
 CONFIG = {'name': 'series_r4', 'asin': 'exact', 'trig': 'exact', 'maclaurin_terms': '4', 'r_order': '4', 'K': '1/2', 'B': '0', 'averages': 'derived', 'weighting': 'uniform', 'contact': 'rough', 'distribution': 'constant', 'theta_nodes': '64', 'panel_nodes': '40', 'wedge_nodes': '32'}
 SYMPY_VERSION = '1.14.0'
-INPUTS_SHA256 = '8711e5732e6e9b971a7fd79f0643f6d7e34829afa048c0520f9d072c128bf4c8'
+INPUTS_SHA256 = 'ad7eae04c5eda44dd7b3c56d3f4a66a86256fd4ef691f2e54ce97b80d98ec79a'
 OPERATION_COUNT = {'R': 16, 'v_prime': 12, 'w_prime': 17, 'delta_M1': 2, 'delta_M2': 24, 'delta_E': 15, 'T21_star': 22, 'T22_star': 33, 'Tr_over_Tt': 17, 'evaluate': 57, 'derivatives': 94}
 OUTPUTS = ('R', 'v_prime', 'w_prime', 'delta_M1', 'delta_M2', 'delta_E', 'T21_star', 'T22_star', 'Tr_over_Tt')
 

@@ -1,7 +1,7 @@
 # ---------------------------------------------------------------------------
 # GENERATED FILE -- DO NOT EDIT.  Regenerate with:  roughdisks derive
 # Model: series_r4_linear_asin (B=0;K=1/2;asin=linear;averages=derived;contact=rough;distribution=constant;maclaurin_terms=4;name=series_r4_linear_asin;panel_nodes=40;r_order=4;theta_nodes=64;trig=exact;wedge_nodes=32;weighting=uniform)
-# SymPy 1.14.0; derivation inputs sha256: 8643c24185365d35bb3c1ab7f7ca41a6cebfd7b8df0a0b4c14e903d1090c7fbe
+# SymPy 1.14.0; derivation inputs sha256: 5152a3c74eb67b24078b0a60787a313e151a0203b7b297a957ac21702794fe03
 # Operation count (after CSE): R: 16, v_prime: 12, w_prime: 17, delta_M1: 2, delta_M2: 24, delta_E: 15, T21_star: 22, T22_star: 33, Tr_over_Tt: 17, evaluate: 57, derivatives: 94
 # ---------------------------------------------------------------------------
 """Constitutive relations of the 'series_r4_linear_asin' model (Shen & Hopkins, rough disks).
@@ -35,7 +35,7 @@ import numpy
 MODEL = 'series_r4_linear_asin'
 CONFIG = {'name': 'series_r4_linear_asin', 'asin': 'linear', 'trig': 'exact', 'maclaurin_terms': '4', 'r_order': '4', 'K': '1/2', 'B': '0', 'averages': 'derived', 'weighting': 'uniform', 'contact': 'rough', 'distribution': 'constant', 'theta_nodes': '64', 'panel_nodes': '40', 'wedge_nodes': '32'}
 SYMPY_VERSION = '1.14.0'
-INPUTS_SHA256 = '8643c24185365d35bb3c1ab7f7ca41a6cebfd7b8df0a0b4c14e903d1090c7fbe'
+INPUTS_SHA256 = '5152a3c74eb67b24078b0a60787a313e151a0203b7b297a957ac21702794fe03'
 OPERATION_COUNT = {'R': 16, 'v_prime': 12, 'w_prime': 17, 'delta_M1': 2, 'delta_M2': 24, 'delta_E': 15, 'T21_star': 22, 'T22_star': 33, 'Tr_over_Tt': 17, 'evaluate': 57, 'derivatives': 94}
 OUTPUTS = ('R', 'v_prime', 'w_prime', 'delta_M1', 'delta_M2', 'delta_E', 'T21_star', 'T22_star', 'Tr_over_Tt')
 

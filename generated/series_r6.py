@@ -1,7 +1,7 @@
 # ---------------------------------------------------------------------------
 # GENERATED FILE -- DO NOT EDIT.  Regenerate with:  roughdisks derive
 # Model: series_r6 (B=0;K=1/2;asin=exact;averages=derived;contact=rough;distribution=constant;maclaurin_terms=4;name=series_r6;panel_nodes=40;r_order=6;theta_nodes=64;trig=exact;wedge_nodes=32;weighting=uniform)
-# SymPy 1.14.0; derivation inputs sha256: 38a5e26fbc6dcf9a276bdd075fc1201c9ed763ca7de3496b550313f96a29360d
+# SymPy 1.14.0; derivation inputs sha256: 6470f88398f7c799fec9b34622b9b401347d3deb08133fea67b7bc58dfcd33cf
 # Operation count (after CSE): R: 16, v_prime: 12, w_prime: 17, delta_M1: 2, delta_M2: 29, delta_E: 15, T21_star: 22, T22_star: 38, Tr_over_Tt: 17, evaluate: 65, derivatives: 112
 # ---------------------------------------------------------------------------
 """Constitutive relations of the 'series_r6' model (Shen & Hopkins, rough disks).
@@ -37,7 +37,7 @@ import numpy
 MODEL = 'series_r6'
 CONFIG = {'name': 'series_r6', 'asin': 'exact', 'trig': 'exact', 'maclaurin_terms': '4', 'r_order': '6', 'K': '1/2', 'B': '0', 'averages': 'derived', 'weighting': 'uniform', 'contact': 'rough', 'distribution': 'constant', 'theta_nodes': '64', 'panel_nodes': '40', 'wedge_nodes': '32'}
 SYMPY_VERSION = '1.14.0'
-INPUTS_SHA256 = '38a5e26fbc6dcf9a276bdd075fc1201c9ed763ca7de3496b550313f96a29360d'
+INPUTS_SHA256 = '6470f88398f7c799fec9b34622b9b401347d3deb08133fea67b7bc58dfcd33cf'
 OPERATION_COUNT = {'R': 16, 'v_prime': 12, 'w_prime': 17, 'delta_M1': 2, 'delta_M2': 29, 'delta_E': 15, 'T21_star': 22, 'T22_star': 38, 'Tr_over_Tt': 17, 'evaluate': 65, 'derivatives': 112}
 OUTPUTS = ('R', 'v_prime', 'w_prime', 'delta_M1', 'delta_M2', 'delta_E', 'T21_star', 'T22_star', 'Tr_over_Tt')
 

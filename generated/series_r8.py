@@ -1,7 +1,7 @@
 # ---------------------------------------------------------------------------
 # GENERATED FILE -- DO NOT EDIT.  Regenerate with:  roughdisks derive
 # Model: series_r8 (B=0;K=1/2;asin=exact;averages=derived;contact=rough;distribution=constant;maclaurin_terms=4;name=series_r8;panel_nodes=40;r_order=8;theta_nodes=64;trig=exact;wedge_nodes=32;weighting=uniform)
-# SymPy 1.14.0; derivation inputs sha256: 9781d8169ecbd9ab95a5e118c8d568fa952628b73e21011a265fb223eb883598
+# SymPy 1.14.0; derivation inputs sha256: a3562dd585e6693d6dc7e8fc6c0a06e17a581a9450ea2890598fc25efc7021d3
 # Operation count (after CSE): R: 16, v_prime: 12, w_prime: 17, delta_M1: 2, delta_M2: 34, delta_E: 15, T21_star: 22, T22_star: 43, Tr_over_Tt: 17, evaluate: 73, derivatives: 131
 # ---------------------------------------------------------------------------
 """Constitutive relations of the 'series_r8' model (Shen & Hopkins, rough disks).
@@ -39,7 +39,7 @@ import numpy
 MODEL = 'series_r8'
 CONFIG = {'name': 'series_r8', 'asin': 'exact', 'trig': 'exact', 'maclaurin_terms': '4', 'r_order': '8', 'K': '1/2', 'B': '0', 'averages': 'derived', 'weighting': 'uniform', 'contact': 'rough', 'distribution': 'constant', 'theta_nodes': '64', 'panel_nodes': '40', 'wedge_nodes': '32'}
 SYMPY_VERSION = '1.14.0'
-INPUTS_SHA256 = '9781d8169ecbd9ab95a5e118c8d568fa952628b73e21011a265fb223eb883598'
+INPUTS_SHA256 = 'a3562dd585e6693d6dc7e8fc6c0a06e17a581a9450ea2890598fc25efc7021d3'
 OPERATION_COUNT = {'R': 16, 'v_prime': 12, 'w_prime': 17, 'delta_M1': 2, 'delta_M2': 34, 'delta_E': 15, 'T21_star': 22, 'T22_star': 43, 'Tr_over_Tt': 17, 'evaluate': 73, 'derivatives': 131}
 OUTPUTS = ('R', 'v_prime', 'w_prime', 'delta_M1', 'delta_M2', 'delta_E', 'T21_star', 'T22_star', 'Tr_over_Tt')
 

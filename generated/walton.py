@@ -1,7 +1,7 @@
 # ---------------------------------------------------------------------------
 # GENERATED FILE -- DO NOT EDIT.  Regenerate with:  roughdisks derive
 # Model: walton (B=0;K=1/2;asin=exact;averages=derived;contact=walton;distribution=constant;maclaurin_terms=4;name=walton;panel_nodes=40;r_order=None;theta_nodes=64;trig=exact;wedge_nodes=32;weighting=uniform)
-# SymPy 1.14.0; derivation inputs sha256: 91cd2795c80acd7604b5067a27fb4022af65a89ad8ec4d4d58892fdb3fdc8a5c
+# SymPy 1.14.0; derivation inputs sha256: a061a82933995668fc4c73e9e1f36c2ce786936c93eb99dbb1663421109403cd
 # ---------------------------------------------------------------------------
 """Walton's contact law (friction mu, roughness B, inertia K) in the collision averages.
 
@@ -16,7 +16,7 @@ import numpy
 MODEL = 'walton'
 CONFIG = {'name': 'walton', 'asin': 'exact', 'trig': 'exact', 'maclaurin_terms': '4', 'r_order': 'None', 'K': '1/2', 'B': '0', 'averages': 'derived', 'weighting': 'uniform', 'contact': 'walton', 'distribution': 'constant', 'theta_nodes': '64', 'panel_nodes': '40', 'wedge_nodes': '32'}
 SYMPY_VERSION = '1.14.0'
-INPUTS_SHA256 = '91cd2795c80acd7604b5067a27fb4022af65a89ad8ec4d4d58892fdb3fdc8a5c'
+INPUTS_SHA256 = 'a061a82933995668fc4c73e9e1f36c2ce786936c93eb99dbb1663421109403cd'
 MONOMIALS = ((0, 0), (0, 1), (0, 2), (0, 3), (1, 0), (1, 1), (1, 2), (2, 0), (2, 1), (3, 0))
 #: the theta rules of roughdisks.friction (ModelConfig.theta_nodes, .panel_nodes)
 THETA_NODES = 64

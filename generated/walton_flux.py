@@ -1,7 +1,7 @@
 # ---------------------------------------------------------------------------
 # GENERATED FILE -- DO NOT EDIT.  Regenerate with:  roughdisks derive
 # Model: walton_flux (B=0;K=1/2;asin=exact;averages=derived;contact=walton;distribution=constant;maclaurin_terms=4;name=walton_flux;panel_nodes=40;r_order=None;theta_nodes=64;trig=exact;wedge_nodes=32;weighting=flux)
-# SymPy 1.14.0; derivation inputs sha256: e555abb7aff904766c3f6e87231d53347c747f5e908ab438f2843681acc02a4b
+# SymPy 1.14.0; derivation inputs sha256: 61bc0ff6c02bea798426588d944b278d8f419df85b8ac2550c45866282eca8bd
 # ---------------------------------------------------------------------------
 """Walton's contact law (friction mu, roughness B, inertia K) in the collision averages.
 
@@ -16,7 +16,7 @@ import numpy
 MODEL = 'walton_flux'
 CONFIG = {'name': 'walton_flux', 'asin': 'exact', 'trig': 'exact', 'maclaurin_terms': '4', 'r_order': 'None', 'K': '1/2', 'B': '0', 'averages': 'derived', 'weighting': 'flux', 'contact': 'walton', 'distribution': 'constant', 'theta_nodes': '64', 'panel_nodes': '40', 'wedge_nodes': '32'}
 SYMPY_VERSION = '1.14.0'
-INPUTS_SHA256 = 'e555abb7aff904766c3f6e87231d53347c747f5e908ab438f2843681acc02a4b'
+INPUTS_SHA256 = '61bc0ff6c02bea798426588d944b278d8f419df85b8ac2550c45866282eca8bd'
 MONOMIALS = ((0, 0), (0, 1), (0, 2), (0, 3), (1, 0), (1, 1), (1, 2), (2, 0), (2, 1), (3, 0))
 #: the theta rules of roughdisks.friction (ModelConfig.theta_nodes, .panel_nodes)
 THETA_NODES = 64

@@ -107,3 +107,60 @@ def test_cache_hit_returns_equal_averages(cold_cache):
     rerun = Pipeline(PAPER)
     assert collision_averages(PAPER, pipeline=rerun) == first
     assert rerun.executed == []
+
+
+def test_the_kinetic_averages_are_a_step_cache_hit_and_a_tampered_entry_is_a_miss(
+        rendered, session_cache, tmp_path, monkeypatch):
+    """The kinetic model's collision integrals (derivation/kinetic.py, about 15 s to derive)
+    are the step ``kinetic_averages``: after the session's derivation (``rendered``) a new
+    pipeline loads them and derives nothing, and the module printed from the loaded entry
+    is the derivation's (``rendered``, itself the committed file: test_generated_is_up_to_date).
+    The entry names the kinetic symbols, which the reader allows only for this step.  A copy
+    of it tampered with is a miss: its text edited (the checksum no longer matches), or
+    replanted with a valid checksum but a symbol not of the engine; the pipeline then
+    computes the step (a stand-in here: the real one costs seconds)."""
+    import dataclasses
+    import json
+    import shutil
+
+    import sympy as sp
+
+    from roughdisks.derivation import cache, kinetic
+
+    hit = kinetic.pipeline()
+    averages = hit.get("kinetic_averages")
+    assert hit.executed == [] and hit.cached == ["kinetic_averages"]
+    assert list(averages) == list(kinetic.QUANTITIES)
+    assert kinetic.render() == rendered["kinetic.py"]
+
+    key = hit._memo["kinetic_averages"][0]
+    entry = next(p for p in session_cache.iterdir() if "-kinetic_averages-" in p.name)
+    assert cache.load("kinetic_averages", key, ()) is None  # (without the kinetic symbols: not parsed)
+    folder = tmp_path / "cache"
+    folder.mkdir(mode=0o700)
+    monkeypatch.setenv("ROUGHDISKS_CACHE_DIR", str(folder))
+    stand_in = {"rate": sp.Integer(1)}
+    monkeypatch.setattr(kinetic, "STEP", dataclasses.replace(kinetic.STEP, run=lambda cfg: stand_in))
+    copy = folder / entry.name
+    shutil.copyfile(entry, copy)
+    assert cache.load("kinetic_averages", key, kinetic.cache_symbols()) == averages  # the copy, untouched
+    data = json.loads(copy.read_text())
+    text = json.dumps(data["value"])
+    assert "Symbol('c_phi'" in text
+    for tampered in (lambda: copy.write_text(json.dumps({**data, "value": json.loads(text.replace("Integer(2)", "Integer(3)", 1))})),
+                     lambda: copy.write_text(json.dumps({**data, **_replanted(text.replace("Symbol('c_phi'", "Symbol('evil'"))}))):
+        tampered()
+        assert cache.load("kinetic_averages", key, kinetic.cache_symbols()) is None
+        again = kinetic.pipeline()
+        assert again.get("kinetic_averages") == stand_in and again.executed == ["kinetic_averages"]
+        shutil.copyfile(entry, copy)
+
+
+def _replanted(value_text: str) -> dict:
+    """An entry's value and its recomputed checksum (a forged entry the store accepts)."""
+    import json
+
+    from roughdisks.derivation import cache
+
+    value = json.loads(value_text)
+    return {"value": value, "sha256": cache._digest(value)}

@@ -2,7 +2,7 @@
  * ---------------------------------------------------------------------------
  * GENERATED FILE -- DO NOT EDIT.  Regenerate with:  roughdisks derive --lang c
  * Model: exact (B=0;K=1/2;asin=exact;averages=derived;contact=rough;distribution=constant;maclaurin_terms=4;name=exact;panel_nodes=40;r_order=None;theta_nodes=64;trig=exact;wedge_nodes=32;weighting=uniform)
- * SymPy 1.14.0; derivation inputs sha256: 5c821e880e1b604fb6b8bd3f6b23e7db8e4427be4a38cd48a43d9e3b1c2c75f6
+ * SymPy 1.14.0; derivation inputs sha256: 3c53691b5951572fec59f9e67e8f5bb84e3e52bf9fde62fe13d8b1a8db1ca532
  * Operation count (after CSE): R: 16, v_prime: 12, w_prime: 17, delta_M1: 2, delta_M2: 87, delta_E: 15, T21_star: 22, T22_star: 98, Tr_over_Tt: 17, dT21_star_dconcentration: 29, dT22_star_dconcentration: 102, dT21_star_depsilon: 34, dT22_star_depsilon: 181, evaluate: 231
  * ---------------------------------------------------------------------------
  * Constitutive relations of the 'exact' model (Shen & Hopkins, rough disks).

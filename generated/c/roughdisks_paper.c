@@ -2,7 +2,7 @@
  * ---------------------------------------------------------------------------
  * GENERATED FILE -- DO NOT EDIT.  Regenerate with:  roughdisks derive --lang c
  * Model: paper (B=0;K=1/2;asin=linear;averages=derived;contact=rough;distribution=constant;maclaurin_terms=4;name=paper;panel_nodes=40;r_order=2;theta_nodes=64;trig=maclaurin;wedge_nodes=32;weighting=uniform)
- * SymPy 1.14.0; derivation inputs sha256: e45e71fb540de07d5f212ca4e74f6cf58506c8c0dafb7996bda482a6f28e0e7c
+ * SymPy 1.14.0; derivation inputs sha256: e4ec84748bbec55797ce44ced4cccc54242f81dc7ba909227f8ed2227cff1d2d
  * Operation count (after CSE): R: 16, v_prime: 12, w_prime: 17, delta_M1: 2, delta_M2: 19, delta_E: 15, T21_star: 22, T22_star: 29, Tr_over_Tt: 17, dT21_star_dconcentration: 29, dT22_star_dconcentration: 33, dT21_star_depsilon: 34, dT22_star_depsilon: 45, evaluate: 104
  * ---------------------------------------------------------------------------
  * Constitutive relations of the 'paper' model (Shen & Hopkins, rough disks).

@@ -2,7 +2,7 @@
  * ---------------------------------------------------------------------------
  * GENERATED FILE -- DO NOT EDIT.  Regenerate with:  roughdisks derive --lang c
  * Model: series_r4 (B=0;K=1/2;asin=exact;averages=derived;contact=rough;distribution=constant;maclaurin_terms=4;name=series_r4;panel_nodes=40;r_order=4;theta_nodes=64;trig=exact;wedge_nodes=32;weighting=uniform)
- * SymPy 1.14.0; derivation inputs sha256: 8711e5732e6e9b971a7fd79f0643f6d7e34829afa048c0520f9d072c128bf4c8
+ * SymPy 1.14.0; derivation inputs sha256: ad7eae04c5eda44dd7b3c56d3f4a66a86256fd4ef691f2e54ce97b80d98ec79a
  * Operation count (after CSE): R: 16, v_prime: 12, w_prime: 17, delta_M1: 2, delta_M2: 24, delta_E: 15, T21_star: 22, T22_star: 33, Tr_over_Tt: 17, dT21_star_dconcentration: 29, dT22_star_dconcentration: 38, dT21_star_depsilon: 34, dT22_star_depsilon: 60, evaluate: 128
  * ---------------------------------------------------------------------------
  * Constitutive relations of the 'series_r4' model (Shen & Hopkins, rough disks).

@@ -2,7 +2,7 @@
  * ---------------------------------------------------------------------------
  * GENERATED FILE -- DO NOT EDIT.  Regenerate with:  roughdisks derive --lang c
  * Model: series_r4_linear_asin (B=0;K=1/2;asin=linear;averages=derived;contact=rough;distribution=constant;maclaurin_terms=4;name=series_r4_linear_asin;panel_nodes=40;r_order=4;theta_nodes=64;trig=exact;wedge_nodes=32;weighting=uniform)
- * SymPy 1.14.0; derivation inputs sha256: 8643c24185365d35bb3c1ab7f7ca41a6cebfd7b8df0a0b4c14e903d1090c7fbe
+ * SymPy 1.14.0; derivation inputs sha256: 5152a3c74eb67b24078b0a60787a313e151a0203b7b297a957ac21702794fe03
  * Operation count (after CSE): R: 16, v_prime: 12, w_prime: 17, delta_M1: 2, delta_M2: 24, delta_E: 15, T21_star: 22, T22_star: 33, Tr_over_Tt: 17, dT21_star_dconcentration: 29, dT22_star_dconcentration: 38, dT21_star_depsilon: 34, dT22_star_depsilon: 60, evaluate: 128
  * ---------------------------------------------------------------------------
  * Constitutive relations of the 'series_r4_linear_asin' model (Shen & Hopkins, rough disks).

@@ -2,7 +2,7 @@
  * ---------------------------------------------------------------------------
  * GENERATED FILE -- DO NOT EDIT.  Regenerate with:  roughdisks derive --lang c
  * Model: series_r6 (B=0;K=1/2;asin=exact;averages=derived;contact=rough;distribution=constant;maclaurin_terms=4;name=series_r6;panel_nodes=40;r_order=6;theta_nodes=64;trig=exact;wedge_nodes=32;weighting=uniform)
- * SymPy 1.14.0; derivation inputs sha256: 38a5e26fbc6dcf9a276bdd075fc1201c9ed763ca7de3496b550313f96a29360d
+ * SymPy 1.14.0; derivation inputs sha256: 6470f88398f7c799fec9b34622b9b401347d3deb08133fea67b7bc58dfcd33cf
  * Operation count (after CSE): R: 16, v_prime: 12, w_prime: 17, delta_M1: 2, delta_M2: 29, delta_E: 15, T21_star: 22, T22_star: 38, Tr_over_Tt: 17, dT21_star_dconcentration: 29, dT22_star_dconcentration: 45, dT21_star_depsilon: 34, dT22_star_depsilon: 74, evaluate: 152
  * ---------------------------------------------------------------------------
  * Constitutive relations of the 'series_r6' model (Shen & Hopkins, rough disks).

@@ -1,7 +1,7 @@
 ! ---------------------------------------------------------------------------
 ! GENERATED FILE -- DO NOT EDIT.  Regenerate with:  roughdisks derive --lang fortran
 ! Model: kinetic (angle_nodes=48;name=kinetic;wedge_nodes=32)
-! SymPy 1.14.0; derivation inputs sha256: 2a98a9166f6fad038beaca9eef36e10026b8415ddea3cb766650948563c6dcc7
+! SymPy 1.14.0; derivation inputs sha256: 9c5a035d5b91544987ae2bda660123ad90cae1ee93b56371998179ff9fd12dc4
 ! Operation count (after CSE): contact: 8, gaussian: 72, averages: 814
 ! ---------------------------------------------------------------------------
 ! The kinetic model (Enskog's dense-gas theory of rough disks, an anisotropic Gaussian)

@@ -1,7 +1,7 @@
 ! ---------------------------------------------------------------------------
 ! GENERATED FILE -- DO NOT EDIT.  Regenerate with:  roughdisks derive --lang fortran
 ! Model: maclaurin5 (B=0;K=1/2;asin=linear;averages=derived;contact=rough;distribution=constant;maclaurin_terms=5;name=maclaurin5;panel_nodes=40;r_order=2;theta_nodes=64;trig=maclaurin;wedge_nodes=32;weighting=uniform)
-! SymPy 1.14.0; derivation inputs sha256: 1b19ad08290fcefc3cbfca9330acae0fcacc0405ffc05b607a10ea85de006bc4
+! SymPy 1.14.0; derivation inputs sha256: b3f30007dbad79b0e43ff0eb948fd2fa6af991549a5f5a5d4d8a8dbc421b2ae9
 ! Operation count (after CSE): R: 16, v_prime: 12, w_prime: 17, delta_M1: 2, delta_M2: 19, delta_E: 15, T21_star: 22, T22_star: 29, Tr_over_Tt: 17, dT21_star_dconcentration: 29, dT22_star_dconcentration: 33, dT21_star_depsilon: 34, dT22_star_depsilon: 45, evaluate: 104
 ! ---------------------------------------------------------------------------
 ! Constitutive relations of the 'maclaurin5' model (Shen & Hopkins, rough disks).

@@ -1,7 +1,7 @@
 ! ---------------------------------------------------------------------------
 ! GENERATED FILE -- DO NOT EDIT.  Regenerate with:  roughdisks derive --lang fortran
 ! Model: maclaurin6 (B=0;K=1/2;asin=linear;averages=derived;contact=rough;distribution=constant;maclaurin_terms=6;name=maclaurin6;panel_nodes=40;r_order=2;theta_nodes=64;trig=maclaurin;wedge_nodes=32;weighting=uniform)
-! SymPy 1.14.0; derivation inputs sha256: dcf85cfb81666d80194c5abb87e3757a52cfec3ab069d4f66caed8e75c4cc6e9
+! SymPy 1.14.0; derivation inputs sha256: bd4a8cb803544fbb19fd5f9545af3f4bfa04cdc2d368345a71df1f51320cc88c
 ! Operation count (after CSE): R: 16, v_prime: 12, w_prime: 17, delta_M1: 2, delta_M2: 19, delta_E: 15, T21_star: 22, T22_star: 29, Tr_over_Tt: 17, dT21_star_dconcentration: 29, dT22_star_dconcentration: 33, dT21_star_depsilon: 34, dT22_star_depsilon: 45, evaluate: 104
 ! ---------------------------------------------------------------------------
 ! Constitutive relations of the 'maclaurin6' model (Shen & Hopkins, rough disks).

@@ -1,7 +1,7 @@
 ! ---------------------------------------------------------------------------
 ! GENERATED FILE -- DO NOT EDIT.  Regenerate with:  roughdisks derive --lang fortran
 ! Model: printed (B=0;K=1/2;asin=linear;averages=printed;contact=rough;distribution=constant;maclaurin_terms=4;name=printed;panel_nodes=40;r_order=2;theta_nodes=64;trig=maclaurin;wedge_nodes=32;weighting=uniform)
-! SymPy 1.14.0; derivation inputs sha256: 8b0698e9226d5d0234bb97622c3415aacac3221e156dc06f5e55637f4e672964
+! SymPy 1.14.0; derivation inputs sha256: ecd502b7878590678afd08454371a778ba97d23ec0547dea10f0261d1259d1ba
 ! Operation count (after CSE): R: 14, v_prime: 10, w_prime: 10, delta_M1: 2, delta_M2: 15, delta_E: 19, T21_star: 22, T22_star: 19, Tr_over_Tt: 9, dT21_star_dconcentration: 29, dT22_star_dconcentration: 26, dT21_star_depsilon: 34, dT22_star_depsilon: 29, evaluate: 114
 ! ---------------------------------------------------------------------------
 ! Constitutive relations of the 'printed' model (Shen & Hopkins, rough disks).

@@ -1,7 +1,7 @@
 ! ---------------------------------------------------------------------------
 ! GENERATED FILE -- DO NOT EDIT.  Regenerate with:  roughdisks derive --lang fortran
 ! Model: series_r2 (B=0;K=1/2;asin=exact;averages=derived;contact=rough;distribution=constant;maclaurin_terms=4;name=series_r2;panel_nodes=40;r_order=2;theta_nodes=64;trig=exact;wedge_nodes=32;weighting=uniform)
-! SymPy 1.14.0; derivation inputs sha256: 0310025feb5ad0670f6fb300660a7d4da4f4e5fe0a9b0bd57afe55416558eb7f
+! SymPy 1.14.0; derivation inputs sha256: 39db688111d2e83da5306ac128a0373ae11a79de767a8a90c520b3cf05e11b61
 ! Operation count (after CSE): R: 16, v_prime: 12, w_prime: 17, delta_M1: 2, delta_M2: 19, delta_E: 15, T21_star: 22, T22_star: 29, Tr_over_Tt: 17, dT21_star_dconcentration: 29, dT22_star_dconcentration: 33, dT21_star_depsilon: 34, dT22_star_depsilon: 45, evaluate: 104
 ! ---------------------------------------------------------------------------
 ! Constitutive relations of the 'series_r2' model (Shen & Hopkins, rough disks).

@@ -1,7 +1,7 @@
 ! ---------------------------------------------------------------------------
 ! GENERATED FILE -- DO NOT EDIT.  Regenerate with:  roughdisks derive --lang fortran
 ! Model: series_r8 (B=0;K=1/2;asin=exact;averages=derived;contact=rough;distribution=constant;maclaurin_terms=4;name=series_r8;panel_nodes=40;r_order=8;theta_nodes=64;trig=exact;wedge_nodes=32;weighting=uniform)
-! SymPy 1.14.0; derivation inputs sha256: 9781d8169ecbd9ab95a5e118c8d568fa952628b73e21011a265fb223eb883598
+! SymPy 1.14.0; derivation inputs sha256: a3562dd585e6693d6dc7e8fc6c0a06e17a581a9450ea2890598fc25efc7021d3
 ! Operation count (after CSE): R: 16, v_prime: 12, w_prime: 17, delta_M1: 2, delta_M2: 34, delta_E: 15, T21_star: 22, T22_star: 43, Tr_over_Tt: 17, dT21_star_dconcentration: 29, dT22_star_dconcentration: 52, dT21_star_depsilon: 34, dT22_star_depsilon: 89, evaluate: 177
 ! ---------------------------------------------------------------------------
 ! Constitutive relations of the 'series_r8' model (Shen & Hopkins, rough disks).
