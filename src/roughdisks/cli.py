@@ -9,6 +9,7 @@
     roughdisks simulate [--epsilon 0.8] [--concentration 0.5] [--mu inf] [--disks 480] [--strain 60]
                         [--seeds 2] [--ranks 1] [--json]       (needs the dem extra: LAMMPS)
     roughdisks validate --out DIR [--figures | --quick | --install-data] [--workers N | --scheduler ADDRESS]
+    roughdisks validate --out DIR --pure-shear    (planar pure shear against the rheology)
 
 Errors -- bad input, a file-system fault, Ctrl-C -- print one line to stderr
 and exit with status 2 (a closed output pipe, as in ``| head``, exits 2
@@ -227,6 +228,13 @@ def cmd_validate(args) -> int:
         written = validation.redraw(out)
     elif args.install_data:
         written = [validation.install_data(out)]
+    elif args.pure_shear:
+        from . import pure_shear
+
+        if args.workers != 1 or args.scheduler:
+            raise ValueError("--pure-shear runs in this process (about 10 min); --workers and --scheduler are "
+                             "for the simple-shear dataset")
+        written = pure_shear.run(out, progress=_progress)
     else:
         if args.workers < 1:
             raise ValueError(f"workers must be a positive integer; got {args.workers}")
@@ -333,6 +341,9 @@ def build_parser() -> argparse.ArgumentParser:
                                                             "holding a full dataset")
     mode.add_argument("--install-data", action="store_true",
                       help="only copy the folder's dem.csv into the installed package (roughdisks/data/dem.csv)")
+    mode.add_argument("--pure-shear", action="store_true",
+                      help="the planar pure-shear runs against the rheology: pure_shear.csv and pure_shear.json "
+                           "(the committed ones: docs/validation)")
     va.add_argument("--workers", type=int, default=1,
                     help="state points run at once on a Dask LocalCluster of this many processes (default 1: "
                          "in this process)")
