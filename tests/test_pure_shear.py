@@ -6,7 +6,7 @@ import math
 import numpy as np
 import pytest
 
-from roughdisks import pure_shear
+from roughdisks import pure_shear, validation
 
 from tests.helpers import cli, one_line_error
 
@@ -63,3 +63,33 @@ def test_bad_settings_are_one_line_errors(tmp_path):
                    "--pure-shear runs in this process")
     assert not (tmp_path / "x").exists()
 
+
+def test_rheology_document_quotes_the_current_pure_shear_dataset(repo):
+    """The pure-shear table of docs/rheology.md is what the committed datasets and the rheology give."""
+    doc = (repo / "docs" / "rheology.md").read_text(encoding="utf-8")
+    rows = pure_shear.load(repo / "docs" / "validation" / "pure_shear.csv")
+    shear = validation.load(repo / "docs" / "validation" / "dem.csv")
+    table = doc.split("pure shear table: written", 1)[1].split("-->\n", 1)[1].split(
+        "<!-- end of pure shear table -->", 1)[0]
+    assert table == pure_shear.table(rows, shear)
+
+
+def test_coherent_fraction_of_uncorrelated_disks_is_zero_and_of_a_wave_its_energy_share():
+    """coherent_fraction against analytic values: 5000 disks scattered uniformly with
+    Gaussian fluctuations about the affine field carry no coherent part (measured |f| <= 0.0044);
+    adding a shear wave sin(2 pi y / 50) along x (energy 1/2 against 2 of the Gaussian) gives
+    its share 0.2 times the cells' smoothing sinc^2(pi h / 50), h the cells' height (measured
+    within 0.002)."""
+    rng = np.random.default_rng(1)
+    n, box = 5000, (0.0, 100.0, 0.0, 50.0, 0.0)
+    f = np.column_stack([np.arange(n), rng.uniform(0, 100, n), rng.uniform(0, 50, n), rng.normal(size=n),
+                         rng.normal(size=n), np.zeros(n)])
+    f[:, 3] += pure_shear.RATE * (f[:, 1] - 50)
+    f[:, 4] -= pure_shear.RATE * (f[:, 2] - 25)
+    for cell in (3.0, 6.0):
+        assert abs(pure_shear.coherent_fraction(box, f, cell)) < 0.05
+    f[:, 3] += np.sin(2 * np.pi * f[:, 2] / 50)
+    for cell in (3.0, 6.0):
+        h = 50 / (50 // cell)
+        expected = 0.2 * np.sinc(h / 50) ** 2  # np.sinc(x) = sin(pi x) / (pi x)
+        assert pure_shear.coherent_fraction(box, f, cell) == pytest.approx(expected, abs=0.03)

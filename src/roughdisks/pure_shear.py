@@ -1,31 +1,36 @@
 """Planar pure shear of rough disks in LAMMPS, against :func:`roughdisks.rheology`.
 
-``roughdisks validate --pure-shear --out DIR`` runs every state point of :data:`PLAN`
+``roughdisks validate --pure-shear --out DIR`` runs every state point of :func:`jobs`
 and writes ``DIR/pure_shear.csv`` (columns :data:`COLUMNS`) and ``DIR/pure_shear.json``
-(settings, LAMMPS version, per-seed values); the committed copy is
-``docs/validation/``, and docs/rheology.md quotes :func:`table` of it.
+(LAMMPS version, settings, per-seed values); the committed copies are in
+``docs/validation/``, and docs/rheology.md quotes :func:`table` of them.
 
-The flow: u = (r (x - x_c), -r (y - y_c)), L = [[r, 0], [0, -r]].  The disks, the
-contact law (the calibrated restitution, the tangential dashpot that destroys slip,
-Coulomb's mu) and the time step and stiffness rules are those of the simple-shear
-runs (:mod:`roughdisks.dem`, reused, not copied).  The periodic box is deformed by
-``fix deform`` with ``x trate r y trate -r remap v``: the *true* strain rate, so the
-box lengths go as exp(+-r t) and the area stays constant (``erate``, the engineering
-rate, grows the lengths as 1 +- r t: the area falls as 1 - (r t)^2 and the velocity
-gradient drifts); ``remap v`` makes the streaming velocity the affine field, which
-``compute temp/deform`` removes (LAMMPS builds it from the box's rate of change,
-h_rate, about the box's centre).  The box starts elongated along y, with aspect
-ratio A = Ly/Lx (a hexagonal lattice, melted by a hot start), and the run ends when
-the aspect is 1/A: Hencky strain ln A, the same thin side at both ends.
+The flow: u = (r (x - x_c), -r (y - y_c)), L = [[r, 0], [0, -r]], r = :data:`RATE` = 1/2
+(the deviatoric strain rate sqrt(2 D':D') = 2 r is then the simple shear's gamma = 1,
+the speeds dem's stiffness rule is set for).  The disks, the contact law (the
+calibrated restitution, the tangential dashpot that destroys slip, Coulomb's mu) and
+the time step and stiffness rules are those of the simple-shear runs
+(:mod:`roughdisks.dem`, reused, not copied).  The LAMMPS input ``data/pure_shear.in``:
 
-r = 1/2, so that the deviatoric strain rate sqrt(2 D':D') is that of the simple
-shear at gamma = 1 (the speeds dem's stiffness rule is set for).  Measured over the
-part of each run after the transient (MSER-5 on the pressure and on the normal
-stress difference, the later of the two), with errors from :data:`BLOCKS` block
-averages per seed pooled over seeds: the stress, kinetic (about the affine field,
-``compute pressure`` with ``temp/deform``) plus contact virial, in the units
-sigma* = sigma / (rho_s d C D^2 r^2) (tension positive); v' / (D r); the mean spin
-and w' over r; the hexatic order psi6 of frames at the end.
+* ``fix deform`` with ``x trate r y trate -r remap v``: the *true* strain rate, so the
+  box lengths go as exp(+-r t) and the area stays constant (``erate``, the engineering
+  rate, stretches as 1 +- r t: the area falls as 1 - (r t)^2, the gradient drifts and
+  Ly vanishes at t = 1/r); ``remap v`` makes the streaming velocity the affine field,
+  which ``compute temp/deform`` removes (LAMMPS builds it from the box's rate of
+  change about the box's centre);
+* the body force m L.L (x - x_c) = m r^2 (x - x_c) that a steady affine field in
+  extension needs (Du/Dt = L.L x): the fluctuations then obey SLLOD, dc/dt = F/m - L c;
+* the hexagonal lattice is melted by the reverse flow first, from a box wide along x
+  (Ly/Lx = 1/A) until it is as tall as it was wide; the measured run takes it back,
+  a Hencky strain ln A (:attr:`PureShear.strain`), the same thin side at both ends.
+
+Measured from :data:`MIN_CUT` of Hencky strain on, or later where MSER-5 on the
+pressure or on the normal stress difference puts the end of the transient, with
+errors from :data:`BLOCKS` block averages per seed pooled over seeds: the stress,
+kinetic (about the affine field, ``compute pressure`` with ``temp/deform``) plus
+contact virial, as sigma* = sigma / (rho_s d C D^2 r^2) (tension positive); v' / (D r);
+the mean spin and w' over r; the hexatic order psi6 of frames at the end; and the
+share of v'^2 that moves together over cells of :data:`CELLS` (:func:`coherent_fraction`).
 """
 
 from __future__ import annotations
@@ -33,7 +38,6 @@ from __future__ import annotations
 import csv
 import hashlib
 import io
-import json
 import math
 import os
 import tempfile
@@ -56,15 +60,19 @@ BLOCKS = 5  # block averages per seed
 #: Hencky strain of the measured flow always discarded: the melting flow's anisotropy, the reverse
 #: of the measured one, relaxes over ~0.4 (MSER-5 alone cut at 0.2 and kept part of it)
 MIN_CUT = 0.5
+#: frames saved over the measured run (the coherent fractions), and the cell sides (D) of those
+MID_FRAMES = 20
+CELLS = (3.0, 6.0)
 SEEDS = 4
 #: (epsilon, concentrations, mu) of the committed dataset
 PLAN: tuple = ((0.8, (0.3, 0.5, 0.6, 0.7), dem.INFINITE_MU), (0.6, (0.5,), dem.INFINITE_MU))
-#: the finite-size check: (epsilon, C) again with twice the disks (the thin side 1.4 times wider)
-SIZE_CHECK = (0.8, 0.5, 1920)
+#: the finite-size check: (epsilon, C, disks), the densest point again with twice the disks (the thin side
+#: 1.4 times wider)
+SIZE_CHECK = (0.8, 0.7, 1920)
 COLUMNS = ("epsilon", "concentration", "mu", "B", "N", "aspect", "strain", "steady_strain", "seeds",
            "sigma_diff_star", "sigma_diff_star_err", "pressure_star", "pressure_star_err",
            "sigma_xy_star", "sigma_xy_star_err", "collisional_pressure_star", "v_prime", "v_prime_err",
-           "mean_spin", "mean_spin_err", "w_prime", "psi6")
+           "mean_spin", "mean_spin_err", "w_prime", "psi6", "coherent_fraction_3D", "coherent_fraction_6D")
 
 
 @dataclass(frozen=True)
@@ -143,7 +151,8 @@ def input_script(s: PureShear) -> tuple[str, dict]:
                   xc=repr(Lx / 2), yc=repr(Ly / 2), rate=repr(RATE), initial_temperature=s.initial_temperature,
                   seed=1000 + s.seed, contact_law=c.pair_coeff(), thermo_every=row_every * 20, sample_every=10,
                   samples_per_row=row_every // 10, row_every=row_every, dt=repr(c.dt), steps_melt=steps,
-                  steps_main=steps_main, frame_every=steps_frames // s.frames, steps_frames=steps_frames)
+                  steps_main=steps_main, mid_every=steps_main // MID_FRAMES, frame_every=steps_frames // s.frames,
+                  steps_frames=steps_frames)
     text = Template(resources.files("roughdisks").joinpath("data/pure_shear.in").read_text()).substitute(params)
     return text, params
 
@@ -165,6 +174,7 @@ def run_seed(s: PureShear, folder: Path | None = None) -> dict:
         dem._run_lmp(text, tmp)
         raw = np.loadtxt(tmp / "series.txt", comments="#")
         boxes, frames = _frames(tmp / "frames.dump", n)
+        mid = _frames(tmp / "mid.dump", n)
     C, r2 = s.concentration, RATE**2
     scale = -1 / (C * r2)  # sigma* = -P / (C r^2): tension positive
     rows = np.column_stack([(raw[:, 0] - params["steps_melt"]) * dt * RATE, scale * (raw[:, 1] + raw[:, 4]),
@@ -176,7 +186,31 @@ def run_seed(s: PureShear, folder: Path | None = None) -> dict:
     start = max(mser5(pressure), mser5(rows[:, 1] - rows[:, 2]), int(np.searchsorted(rows[:, 0], MIN_CUT)))
     _, _, a = s.lattice()
     psi6 = _impacts(boxes, frames, psi6_cutoff=1.25 * a)["psi6"]
-    return {"rows": rows, "start": start, "psi6": float(np.mean(psi6)), "wall_time_s": time.perf_counter() - t0}
+    strain = np.arange(len(mid[1])) * params["mid_every"] * dt * RATE
+    kept = [k for k, e in enumerate(strain) if e >= rows[start, 0]]
+    coherent = np.array([[coherent_fraction(mid[0][k], mid[1][k], cell) for cell in CELLS] for k in kept])
+    return {"rows": rows, "start": start, "psi6": float(np.mean(psi6)), "coherent": coherent,
+            "wall_time_s": time.perf_counter() - t0}
+
+
+def coherent_fraction(box, frame: np.ndarray, cell: float) -> float:
+    """The part of v'^2 carried by the mean fluctuation velocity of the cells of a grid of
+    the box (sides at least ``cell``), corrected for the sampling noise (a cell's mean of n
+    uncorrelated disks carries 1/n of their v'^2): about 0 for uncorrelated disks, the
+    energy fraction of what moves together over ``cell`` and more (``frame``: id x y vx vy
+    omegaz, ``box``: xlo xhi ylo yhi xy)."""
+    xlo, xhi, ylo, yhi, _ = box
+    c = np.column_stack([frame[:, 3] - RATE * (frame[:, 1] - (xlo + xhi) / 2),
+                         frame[:, 4] + RATE * (frame[:, 2] - (ylo + yhi) / 2)])
+    v2 = float((c**2).sum(axis=1).mean())
+    nx, ny = max(1, int((xhi - xlo) // cell)), max(1, int((yhi - ylo) // cell))
+    ix = np.clip(((frame[:, 1] - xlo) / (xhi - xlo) * nx).astype(int), 0, nx - 1)
+    iy = np.clip(((frame[:, 2] - ylo) / (yhi - ylo) * ny).astype(int), 0, ny - 1)
+    k = ix * ny + iy
+    count = np.bincount(k, minlength=nx * ny)
+    mean = np.stack([np.bincount(k, c[:, i], nx * ny) for i in (0, 1)], -1) / np.maximum(count, 1)[:, None]
+    noise = 1 / count[count > 0].mean()  # the cell mean of n uncorrelated disks carries 1/n of their v'^2
+    return float(((mean[k] ** 2).sum(axis=1).mean() / v2 - noise) / (1 - noise))
 
 
 def _blocks(x: np.ndarray) -> np.ndarray:
@@ -207,6 +241,9 @@ def reduce_runs(s: PureShear, runs: list[dict], B: float) -> dict:
     for k in ("sigma_diff_star", "pressure_star", "sigma_xy_star", "mean_spin"):
         row[k], row[k + "_err"] = mean[k], err[k]
     row["collisional_pressure_star"] = mean["collisional_pressure_star"]
+    coherent = np.concatenate([run["coherent"] for run in runs])
+    for i, cell in enumerate(CELLS):
+        row[f"coherent_fraction_{cell:g}D"] = float(coherent[:, i].mean())
     return row
 
 
@@ -236,8 +273,8 @@ def code_version() -> str:
 
     from .validation import code_version as shear_code
 
-    h = hashlib.sha256(repr((RATE, MIN_THIN_SIDE, BLOCKS, MIN_CUT, SERIES)).encode())
-    for part in (PureShear, input_script, run_seed, _blocks, reduce_runs, simulate):
+    h = hashlib.sha256(repr((RATE, MIN_THIN_SIDE, BLOCKS, MIN_CUT, SERIES, MID_FRAMES, CELLS)).encode())
+    for part in (PureShear, input_script, run_seed, coherent_fraction, _blocks, reduce_runs, simulate):
         h.update(inspect.getsource(part).encode())
     h.update(resources.files("roughdisks").joinpath("data/pure_shear.in").read_bytes())
     h.update(shear_code().encode())
@@ -364,7 +401,8 @@ def table(rows: list[dict], shear_rows: list[dict]) -> str:
     rheology at L = [[0, gamma], [0, 0]]."""
     ps = pure_shear_ratios(rows)
     lines = ["| ε | C | N | strain kept | σ*xx − σ*yy | p* = −(σ*xx + σ*yy)/2 | p* against `pressure`* | "
-             "σ*xy (LAMMPS) | v′/(D r) | w′/r | Ω/r (LAMMPS) | ψ6 |", "|---|---|---|---|---|---|---|---|---|---|---|---|"]
+             "σ*xy (LAMMPS) | v′/(D r) | w′/r | Ω/r (LAMMPS) | ψ6 | coherent over 3 D, 6 D |",
+             "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for i, r in enumerate(rows):
         lines.append(f"| {r['epsilon']:g} | {r['concentration']:g} | {int(r['N'])} | {r['steady_strain']:.2f} | "
                      f"{_cell(*(v[i] for v in ps['sigma_diff_star']), r['sigma_diff_star_err'])} | "
@@ -373,7 +411,7 @@ def table(rows: list[dict], shear_rows: list[dict]) -> str:
                      f"{r['sigma_xy_star']:.2g} ± {r['sigma_xy_star_err']:.2g} | "
                      f"{_cell(*(v[i] for v in ps['v_prime']), r['v_prime_err'])} | "
                      f"{_cell(*(v[i] for v in ps['w_prime']))} | {r['mean_spin']:.2g} ± {r['mean_spin_err']:.2g} | "
-                     f"{r['psi6']:.2f} |")
+                     f"{r['psi6']:.2f} | {r['coherent_fraction_3D']:.3f}, {r['coherent_fraction_6D']:.3f} |")
     keys = {(r["epsilon"], r["concentration"], r["mu"]) for r in rows}
     shear = [r for r in shear_rows if (r["epsilon"], r["concentration"], r["mu"]) in keys]
     lines += ["", "| ε | C | σ*xy = T21* total | −σ*yy = T22* total | −σ*xx = T11* total | v′/(D γ) |",
