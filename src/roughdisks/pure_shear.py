@@ -318,7 +318,6 @@ def run(out: Path, progress=print, points: list[PureShear] | None = None, seeds:
     store.mkdir(exist_ok=True)
     points = jobs() if points is None else points
     version = code_version()
-    t0 = time.perf_counter()
     rows = []
     scratch = Path(tempfile.mkdtemp(prefix="roughdisks-pure-shear-"))
     try:
@@ -337,7 +336,9 @@ def run(out: Path, progress=print, points: list[PureShear] | None = None, seeds:
     finally:
         shutil.rmtree(scratch, ignore_errors=True)
     meta = {"lammps": dem.lammps_version(), "code": version, "rate": RATE, "seeds": seeds, "blocks": BLOCKS,
-            "min_cut": MIN_CUT, "wall_time_s": time.perf_counter() - t0, "machine_cores": os.cpu_count(),
+            "min_cut": MIN_CUT, "machine_cores": os.cpu_count(),
+            # the points' own cost (a resumed run's are those of the runs that computed them)
+            "wall_time_s": float(sum(r["wall_time_s"] for r in rows)),
             "points": rows}
     with OutputFolder(out) as stage:
         write_file(stage / "pure_shear.csv", render_csv(rows))
