@@ -69,7 +69,10 @@ PLAN: tuple = ((0.8, (0.3, 0.5, 0.6, 0.7), dem.INFINITE_MU), (0.6, (0.5,), dem.I
 #: the finite-size check: (epsilon, C, disks), the densest point again with twice the disks (the thin side
 #: 1.4 times wider)
 SIZE_CHECK = (0.8, 0.7, 1920)
-COLUMNS = ("epsilon", "concentration", "mu", "B", "N", "aspect", "strain", "steady_strain", "seeds",
+#: the hard-disk check: the densest point with the contact stiffness halved and doubled
+#: (the contact time sqrt(2) longer and shorter)
+STIFFNESS_CHECK = (0.8, 0.7, (1e5, 4e5))
+COLUMNS = ("epsilon", "concentration", "mu", "B", "N", "kn", "aspect", "strain", "steady_strain", "seeds",
            "sigma_diff_star", "sigma_diff_star_err", "pressure_star", "pressure_star_err",
            "sigma_xy_star", "sigma_xy_star_err", "collisional_pressure_star", "v_prime", "v_prime_err",
            "mean_spin", "mean_spin_err", "w_prime", "psi6", "coherent_fraction_3D", "coherent_fraction_6D")
@@ -260,9 +263,12 @@ def simulate(s: PureShear, seeds: int = SEEDS, folder: Path | None = None) -> di
 # --------------------------------------------------------------------------- the dataset
 
 def jobs() -> list[PureShear]:
-    """The state points of the committed dataset (:data:`PLAN`, then :data:`SIZE_CHECK`)."""
+    """The state points of the committed dataset (:data:`PLAN`, then :data:`SIZE_CHECK` and
+    :data:`STIFFNESS_CHECK`)."""
     e, c, n = SIZE_CHECK
-    return [PureShear(e, c, mu) for e, cs, mu in PLAN for c in cs] + [PureShear(e, c, disks=n)]
+    ek, ck, kns = STIFFNESS_CHECK
+    return ([PureShear(e, c, mu) for e, cs, mu in PLAN for c in cs] + [PureShear(e, c, disks=n)]
+            + [PureShear(ek, ck, kn=kn) for kn in kns])
 
 
 def code_version() -> str:
@@ -329,7 +335,7 @@ def run(out: Path, progress=print, points: list[PureShear] | None = None, seeds:
             if res is None:
                 res = simulate(s, seeds, scratch)
                 write_file(path, json_text({"header": header, "result": res}) + "\n")
-            rows.append(res)
+            rows.append({**res, "kn": s.kn})
             progress(f"  [{k + 1}/{len(points)}] eps={s.epsilon:g} C={s.concentration:g}: sigma*xx - sigma*yy = "
                      f"{res['sigma_diff_star']:.4g} +- {res['sigma_diff_star_err']:.2g}, "
                      f"v' = {res['v_prime']:.4g} ({res['wall_time_s']:.0f} s)")
@@ -401,11 +407,12 @@ def table(rows: list[dict], shear_rows: list[dict]) -> str:
     ratio; the mean normal stress p* against -tr(sigma*)/2 and against the ``pressure`` output), then the simple-shear dataset's rows at the same (epsilon, C, mu) against the
     rheology at L = [[0, gamma], [0, 0]]."""
     ps = pure_shear_ratios(rows)
-    lines = ["| ε | C | N | strain kept | σ*xx − σ*yy | p* = −(σ*xx + σ*yy)/2 | p* against `pressure`* | "
+    lines = ["| ε | C | N | kn | strain kept | σ*xx − σ*yy | p* = −(σ*xx + σ*yy)/2 | p* against `pressure`* | "
              "σ*xy (LAMMPS) | v′/(D r) | w′/r | Ω/r (LAMMPS) | ψ6 | coherent over 3 D, 6 D |",
-             "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+             "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for i, r in enumerate(rows):
-        lines.append(f"| {r['epsilon']:g} | {r['concentration']:g} | {int(r['N'])} | {r['steady_strain']:.2f} | "
+        lines.append(f"| {r['epsilon']:g} | {r['concentration']:g} | {int(r['N'])} | {r['kn']:.3g} | "
+                     f"{r['steady_strain']:.2f} | "
                      f"{_cell(*(v[i] for v in ps['sigma_diff_star']), r['sigma_diff_star_err'])} | "
                      f"{_cell(*(v[i] for v in ps['pressure_star']), r['pressure_star_err'])} | "
                      f"{_cell(*(v[i] for v in ps['pressure_output']))} | "
