@@ -232,7 +232,7 @@ def cmd_validate(args) -> int:
         from . import pure_shear
 
         if args.workers != 1 or args.scheduler:
-            raise ValueError("--pure-shear runs in this process (about 10 min); --workers and --scheduler are "
+            raise ValueError("--pure-shear runs in this process (about 15 min); --workers and --scheduler are "
                              "for the simple-shear dataset")
         written = pure_shear.run(out, progress=_progress)
     else:
