@@ -50,8 +50,9 @@ class Rheology:
     shear_viscosity  eta = sigma : D' / (2 D' : D'), N s/m (D' the deviatoric strain rate;
                      NaN where D' = 0)
     bulk_viscosity   zeta = (tr(sigma) / 2 + p) / tr(D), N s/m (NaN where tr(D) = 0), so that
-                     sigma = -p I + zeta tr(D) I + 2 eta D' + the normal-stress difference
-                     sigma' - 2 eta D' that a viscous-plastic form drops
+                     sigma = -p I + zeta tr(D) I + 2 eta D' + R, R what a viscous-plastic form
+                     drops: the normal-stress difference sigma' - 2 eta D' and, where tr(D) = 0,
+                     the isotropic -tr(sigma)/2 - p (p is not the mean normal stress there)
     fluctuation_velocity  v', m/s, v'^2 = <|v - u|^2>
     temperature      the granular temperature per unit mass, v'^2 / 2, m^2/s^2
     spin_fluctuation w', rad/s, the standard deviation of the floes' spin (NaN where
