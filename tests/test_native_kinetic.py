@@ -59,9 +59,9 @@ def no_tables(tmp_path_factory):
 @pytest.fixture(scope="module")
 def kinetic_reference(no_tables):
     out = []
-    for e, C, mu, B, K in LAWS:
-        r = roughdisks.evaluate(np.array([e]), np.array([C]), model="kinetic", mu=mu, B=B, K=K)
-        out.append({k: float(getattr(r, k)[0]) for k in OUTPUTS})
+    for e, C, mu, B, K in LAWS:  # the direct solve: a table another test built in this process is 5e-11 off
+        r = kinetic.kinetic_outputs(np.array([e]), np.array([C]), mu, B, K)
+        out.append({k: float(r[k][0]) for k in OUTPUTS})
     return out
 
 
