@@ -47,6 +47,7 @@ def rendered(session_cache):
 def _no_kept_per_law_values():
     """Each test starts without the per-law values kept by earlier calls of the run-time
     path (a test that switches tables or solves off must see its own calls)."""
-    from roughdisks import friction
+    from roughdisks import friction, rheology_table
 
     friction.forget(tables=False)
+    rheology_table.forget()  # (a rheology table is per law: tests at that law would meet it)

@@ -432,7 +432,7 @@ def kinetic_measures(s: Settings, rng) -> dict:
     law = {"mu": math.inf, "B": 0.1}
     out = {"n": n, "nodes": " × ".join(map(str, kinetic_table.NODES)),
            "solve": median_time(lambda: kinetic.kinetic_outputs(eps[:k], C[:k], math.inf, 0.1, 0.5), 1, 3) / k}
-    out.update(rheology_measures(k, rng))
+    out.update(rheology_measures(s, rng))
     if m < kinetic_table.TABLE_MIN:
         return out
     with _empty_cache():
@@ -449,20 +449,49 @@ def kinetic_measures(s: Settings, rng) -> dict:
     return out
 
 
-def rheology_measures(k: int, rng) -> dict:
-    """roughdisks.rheology: s per cell over k cells of random gradients (normal entries, 1e-5
-    1/s) and random C, and one simple-shear cell (each a direct solve; no table)."""
+def rheology_measures(s: Settings, rng) -> dict:
+    """roughdisks.rheology at epsilon = 0.8, mu = inf, B = 0 (sea ice, D = 100 m, h = 1 m):
+    the direct solve, s per cell over kinetic_calls random gradients (normal entries, 1e-5
+    1/s) and C in (0.05, 0.8), in an empty cache (too few cells to build a table); then,
+    with at least TABLE_MIN friction_points, the first call of friction_points such cells
+    inside the table's domain (compression >= COMPRESSION_MIN of the rate scale: it builds
+    the law's table), the same cells from the table against `exact` on as many points
+    (medians, same run), and a scalar simple-shear call from the table."""
     import warnings
 
+    from . import rheology_table
     from .rheology import rheology
 
+    k, n = s.kinetic_calls, s.friction_points
     L, C = rng.normal(size=(k, 2, 2)) * 1e-5, rng.uniform(0.05, 0.8, k)
     ice = {"epsilon": 0.8, "diameter": 100.0, "thickness": 1.0}
-    with warnings.catch_warnings():
+    out = {}
+    with warnings.catch_warnings(), _empty_cache():
         warnings.simplefilter("ignore", RuntimeWarning)  # the weakly compressive cells taken as at rest
-        per_cell = median_time(lambda: rheology(L, C, **ice), 1, 3) / k
-    one = median_time(lambda: rheology([[0.0, 1e-5], [0.0, 0.0]], 0.5, **ice), 1, 3)
-    return {"rheology": per_cell, "rheology_scalar": one}
+        rheology_table.forget()
+        out["rheology"] = median_time(lambda: rheology(L, C, **ice), 1, 3) / k
+        out["rheology_scalar"] = median_time(lambda: rheology([[0.0, 1e-5], [0.0, 0.0]], 0.5, **ice), 1, 3)
+    if n < rheology_table.TABLE_MIN:
+        return out
+    L = rng.normal(size=(2 * n, 2, 2)) * 1e-5
+    kappa = rheology_table.frame(L)[-1]
+    out["outside"] = float(np.mean(kappa < rheology_table.COMPRESSION_MIN))  # of random normal gradients
+    L, C = L[kappa >= rheology_table.COMPRESSION_MIN][:n], rng.uniform(0.05, 0.8, n)
+    with _empty_cache():
+        rheology_table.forget()
+        t0 = time.perf_counter()
+        rheology(L[: rheology_table.TABLE_MIN], C[: rheology_table.TABLE_MIN], **ice)
+        out["rheology_build"] = time.perf_counter() - t0
+        eps = rng.uniform(0, 1, n)
+        t_exact = median_time(lambda: evaluate(eps, C, model="exact"), 1, s.repeats)
+        t_table = median_time(lambda: rheology(L, C, **ice), 1, s.repeats)
+        shear = [[0.0, 1e-5], [0.0, 0.0]]
+        out["rheology_table_scalar"] = median_time(lambda: rheology(shear, 0.5, **ice), s.scalar_calls // 10 or 1,
+                                                   s.repeats)
+        rheology_table.forget()
+    out.update(rheology_cells=n, rheology_table=t_table / n, rheology_ratio=t_table / t_exact,
+               table_min=rheology_table.TABLE_MIN, compression_min=rheology_table.COMPRESSION_MIN)
+    return out
 
 
 def _count(n: int) -> str:
@@ -552,9 +581,18 @@ def render_markdown(rows, tg, dt, s: Settings, others=(), friction=None, closure
                           f"{k['scalar'] * 1e6:.3g} µs.")
         else:
             lines[-1] += " (--quick: no table built.)"
-        lines += ["", f"`roughdisks.rheology` (a direct solve per cell, no table yet): {k['rheology'] * 1e3:.3g} "
+        lines += ["", f"`roughdisks.rheology` at ε = 0.8, μ = ∞, B = 0, solved directly: {k['rheology'] * 1e3:.3g} "
                       f"ms per cell over {s.kinetic_calls} random gradients (normal entries) and C; one "
                       f"simple-shear cell {k['rheology_scalar'] * 1e3:.3g} ms."]
+        if "rheology_build" in k:
+            lines[-1] += (f" The first call with at least {k['table_min']} cells in the table's domain (no "
+                          f"source, 0.05 <= C <= 0.85, a compression of at least {k['compression_min']:g} of "
+                          f"the rate scale; {k['outside']:.0%} of random normal gradients compress less and are "
+                          f"solved directly) builds the law's table: {k['rheology_build']:.3g} s here; then "
+                          f"{_count(k['rheology_cells'])} distinct random cells (L, C) in that domain cost "
+                          f"{k['rheology_table'] * 1e9:.3g} ns per cell, {k['rheology_ratio']:.3g} × `exact` on as "
+                          f"many points; a scalar simple-shear call from the table "
+                          f"{k['rheology_table_scalar'] * 1e6:.3g} µs.")
     if closures:
         lines += ["", "## Closure choices", "",
                   f"μ = ∞, {_count(s.friction_points)} points sharing {_count(_shared(s))} values of ε, after a "
@@ -663,8 +701,11 @@ def run(out_dir: Path, s: Settings = Settings(), progress=print) -> list[Path]:
         tg["kinetic model, distinct (ε, C) after the table's build: × exact"] = (kin["ratio"], 20)
         tg["kinetic model, the table's build: s"] = (kin["t_build"], 60)
         tg["kinetic model, scalar call from the table: µs"] = (kin["scalar"] * 1e6, 50)
-        tg["rheology, random gradients: × exact per point"] = (kin["rheology"] / kin["t_exact"], 50)
-        tg["rheology, scalar call: µs"] = (kin["rheology_scalar"] * 1e6, 100)
+    if "rheology_build" in kin:
+        tg["rheology, distinct cells in the table's domain after its build: × exact per point"] = (
+            kin["rheology_ratio"], 50)
+        tg["rheology, the table's build: s"] = (kin["rheology_build"], 60)
+        tg["rheology, scalar call from the table: µs"] = (kin["rheology_table_scalar"] * 1e6, 100)
     progress("derivation cost ...")
     dt = derive_times(s)
     with OutputFolder(out_dir) as stage:

@@ -26,7 +26,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from . import kinetic
+from . import kinetic, rheology_table
 from .api import _filled, _out_arrays
 from .checks import _as_float_array, _real
 
@@ -162,8 +162,12 @@ def rheology(L, concentration, *, epsilon, diameter, thickness, density=917.0, m
                       roughdisks.evaluate's out= rules); the returned Rheology holds them
 
     Every argument but L broadcasts against L's leading axes (L.shape[:-2]).  Returns a
-    :class:`Rheology`.  Each cell is a direct solve of the kinetic model's balances (no
-    table; `roughdisks report` times it).
+    :class:`Rheology`.  Without a source, at one law (epsilon, mu, B, K) for every
+    compressing cell, cells with C <= 0.85 compressing by at least
+    rheology_table.COMPRESSION_MIN of their rate scale come from the law's table (built by
+    the first call with at least rheology_table.TABLE_MIN such cells, kept on disk;
+    docs/rheology.md states its accuracy); every other cell is a direct solve of the kinetic
+    model's balances.
     """
     if model != "kinetic":
         raise ValueError(f"model must be 'kinetic' (the rheology is the kinetic model's); got {model!r}")
@@ -196,8 +200,16 @@ def rheology(L, concentration, *, epsilon, diameter, thickness, density=917.0, m
     P = np.zeros((n, 2, 2))
     trM, W, Omega = np.zeros(n), np.zeros(n), (Lf[:, 1, 0] - Lf[:, 0, 1]) / 2
     rate, chi = np.zeros(n), np.ones(n)
-    if warm.any():
-        i, s = np.nonzero(warm)[0], scale[warm]
+    tabled = rheology_table.cells(Lf, C, q, warm, e, m, b, k, g0, rheology)
+    direct = warm
+    if tabled is not None:
+        inside, Pt, trMt, Wt, Omt, ratet = tabled
+        direct = warm & ~inside
+        P[inside], trM[inside] = Pt[inside] * D[inside, None, None] ** 2, trMt[inside] * D[inside] ** 2
+        W[inside], Omega[inside], rate[inside] = Wt[inside], Omt[inside], ratet[inside]
+        chi[inside] = kinetic.g0(C[inside], g0)
+    if direct.any():
+        i, s = np.nonzero(direct)[0], scale[direct]
         Lh = Lf[i] / s[:, None, None]
         with np.errstate(invalid="ignore", divide="ignore", over="ignore"):
             (Mxx, Mxy, Myy, Wh, Om), I, nchi, norm = _solved(e[i], C[i], m[i], b[i], k[i], g0, Lh,
