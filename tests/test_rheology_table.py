@@ -132,3 +132,16 @@ def test_a_corrupt_stored_table_is_a_miss(tmp_path, monkeypatch):
     key = rheology_table._key(0.5, 0.3, 0.0, 0.5, "henderson")
     store.store_text("rheology_table", key, json.dumps({"log_trP": [[1.0]]}))
     assert rheology_table.table(0.5, 0.3, 0.0, 0.5, "henderson", make=False) is None
+
+
+def test_a_scalar_call_is_the_batch_s_cell(cases):
+    """The one-cell path (plain floats) gives the batch's values from the same table (to rounding)."""
+    rng = np.random.default_rng(3)
+    L, C = _cells(rng, 3)
+    L[2] = np.array([[0.0, 1.0], [0.0, 0.0]]) * 1e-5  # simple shear, w < 0
+    batch = rheology(L, C, **LAW, **ICE)
+    for j in range(3):
+        one = rheology(L[j].tolist(), float(C[j]), **LAW, **ICE)
+        assert one.stress.shape == (2, 2) and np.ndim(one.pressure) == 0
+        for name in batch.__dataclass_fields__:
+            np.testing.assert_allclose(getattr(one, name), getattr(batch, name)[j], rtol=1e-12, atol=0)

@@ -169,6 +169,13 @@ def rheology(L, concentration, *, epsilon, diameter, thickness, density=917.0, m
     docs/rheology.md states its accuracy); every other cell is a direct solve of the kinetic
     model's balances.
     """
+    if (out is None and model == "kinetic" and closure == "gaussian" and isinstance(g0, str)
+            and all(type(v) is float for v in (concentration, epsilon, diameter, thickness, density, mu, B, K,
+                                               fluctuation_source)) and fluctuation_source == 0
+            and isinstance(L, (list, tuple, np.ndarray)) and np.shape(L) == (2, 2)):  # one cell: a table if it serves
+        cell = rheology_table.one_cell(L, concentration, epsilon, diameter, thickness, density, mu, B, K, g0)
+        if cell is not None:
+            return Rheology(**cell)
     if model != "kinetic":
         raise ValueError(f"model must be 'kinetic' (the rheology is the kinetic model's); got {model!r}")
     L = _gradient(L)

@@ -260,3 +260,60 @@ def cells(L, C, q, warm, e, m, b, k, g0, solve):
     if tab is None:
         return None
     return (inside, *state(tab, L, C, inside))
+
+
+def one_cell(L, C, epsilon, D, h, rho, mu, B, K, g0):
+    """roughdisks.rheology's outputs (a dict) for one cell of plain floats in a table's domain
+    whose law's table is in memory or on disk, in pure Python and one small numpy gather (the
+    scalar call); None where it is not (the general path then checks and solves).  The same
+    values as :func:`state` (to rounding)."""
+    try:
+        (Lxx, Lxy), (Lyx, Lyy) = ((float(a), float(b)) for a, b in L)
+    except (TypeError, ValueError):
+        return None
+    if not (all(map(math.isfinite, (Lxx, Lxy, Lyx, Lyy, D, h, rho))) and C_MIN <= C <= C_TABLE
+            and 0 <= epsilon < 1 and 0 <= mu and -1 <= B <= 1 and 0 < K <= 1 and D > 0 and h > 0 and rho > 0):
+        return None
+    div, Dxy, w = (Lxx + Lyy) / 2, (Lxy + Lyx) / 2, (Lyx - Lxy) / 2
+    dev = math.hypot((Lxx - Lyy) / 2, Dxy)
+    norm = math.sqrt(div * div + dev * dev + w * w)
+    if not norm > 0 or (dev - div) < COMPRESSION_MIN * math.sqrt(2) * norm:
+        return None
+    tab = _TABLES.get(_key(epsilon, mu, B, K, g0)) or table(epsilon, mu, B, K, g0, make=False)
+    if tab is None:
+        return None
+    delta = math.acos(min((dev - div) / (math.sqrt(2) * norm), 1.0))
+    zeta = math.atan2(math.sqrt(2) * abs(w), div + dev)
+    idx, corner = 0, [1.0]
+    for v, (lo, hi), g, st in zip((C, delta, zeta), _RANGES, GRID, tab.stride):
+        x = min(max((v - lo) / (hi - lo), 0.0), 1.0) * (g - 1)
+        i = min(int(x), g - 2)
+        f = x - i
+        idx += i * int(st)
+        corner = [c * u for c in corner for u in (1 - f, f)]
+    f = dict(zip(tab.names, (np.array(corner) @ tab.grid[idx + tab.offsets]).tolist()))
+    s2, sign = 2 * norm * norm, (-1.0 if w < 0 else 1.0)
+    theta = math.atan2(2 * Dxy, Lxx - Lyy) / 2
+    c, sn = math.cos(theta), math.sin(theta)
+    trP = math.exp(f["log_trP"]) / (C * C)
+    Pxx, Pyy, Pxy = trP * (1 + f["aniso"]) / 2, trP * (1 - f["aniso"]) / 2, sign * trP * f["shear"]
+    areal = -rho * h * C * D * D * s2
+    sxx = areal * (c * c * Pxx - 2 * c * sn * Pxy + sn * sn * Pyy)
+    syy = areal * (sn * sn * Pxx + 2 * c * sn * Pxy + c * c * Pyy)
+    sxy = areal * (c * sn * (Pxx - Pyy) + (c * c - sn * sn) * Pxy)
+    trM = math.exp(f["log_trM"]) / (C * C) * D * D * s2
+    from .kinetic import g0 as contact_value
+
+    chi = float(contact_value(C, g0))
+    p = rho * h * C * trM / 2 * (1 + (1 + epsilon) * C * chi)
+    ddev = (Lxx - div, Dxy, Lyy - div)
+    dd = ddev[0] ** 2 + 2 * ddev[1] ** 2 + ddev[2] ** 2
+    eta = (sxx * ddev[0] + 2 * sxy * ddev[1] + syy * ddev[2]) / (2 * dd) if dd > 0 else math.nan
+    zeta_b = ((sxx + syy) / 2 + p) / (2 * div) if div != 0 else math.nan
+    spin = "log_W" in f
+    W = math.exp(f["log_W"]) / (C * C) * s2 if spin else math.nan
+    F = np.float64
+    return {"stress": np.array([[sxx, sxy], [sxy, syy]]), "pressure": F(p), "shear_viscosity": F(eta),
+            "bulk_viscosity": F(zeta_b), "fluctuation_velocity": F(math.sqrt(trM)), "temperature": F(trM / 2),
+            "spin_fluctuation": F(math.sqrt(W)), "mean_spin": F(sign * f["Omega"] * math.sqrt(s2) if spin else math.nan),
+            "collision_rate": F(math.exp(f["log_rate"]) * math.sqrt(s2))}
