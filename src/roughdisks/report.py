@@ -453,10 +453,10 @@ def rheology_measures(s: Settings, rng) -> dict:
     """roughdisks.rheology at epsilon = 0.8, mu = inf, B = 0 (sea ice, D = 100 m, h = 1 m):
     the direct solve, s per cell over kinetic_calls random gradients (normal entries, 1e-5
     1/s) and C in (0.05, 0.8), in an empty cache (too few cells to build a table); then,
-    with at least TABLE_MIN friction_points, the first call of friction_points such cells
-    inside the table's domain (compression >= COMPRESSION_MIN of the rate scale: it builds
-    the law's table), the same cells from the table against `exact` on as many points
-    (medians, same run), and a scalar simple-shear call from the table."""
+    with at least TABLE_MIN friction_points, the first call of TABLE_MIN such cells inside
+    the table's domain (C in [C_MIN, 0.8], compression >= COMPRESSION_MIN of the rate scale:
+    it builds the law's table), friction_points cells of that domain from the table against
+    `exact` on as many points (medians, same run), and a scalar simple-shear call from it."""
     import warnings
 
     from . import rheology_table
@@ -476,7 +476,7 @@ def rheology_measures(s: Settings, rng) -> dict:
     L = rng.normal(size=(2 * n, 2, 2)) * 1e-5
     kappa = rheology_table.frame(L)[-1]
     out["outside"] = float(np.mean(kappa < rheology_table.COMPRESSION_MIN))  # of random normal gradients
-    L, C = L[kappa >= rheology_table.COMPRESSION_MIN][:n], rng.uniform(0.05, 0.8, n)
+    L, C = L[kappa >= rheology_table.COMPRESSION_MIN][:n], rng.uniform(rheology_table.C_MIN, 0.8, n)
     with _empty_cache():
         rheology_table.forget()
         t0 = time.perf_counter()
@@ -490,7 +490,8 @@ def rheology_measures(s: Settings, rng) -> dict:
                                                    s.repeats)
         rheology_table.forget()
     out.update(rheology_cells=n, rheology_table=t_table / n, rheology_ratio=t_table / t_exact,
-               table_min=rheology_table.TABLE_MIN, compression_min=rheology_table.COMPRESSION_MIN)
+               table_min=rheology_table.TABLE_MIN, compression_min=rheology_table.COMPRESSION_MIN,
+               c_min=rheology_table.C_MIN)
     return out
 
 
@@ -586,7 +587,7 @@ def render_markdown(rows, tg, dt, s: Settings, others=(), friction=None, closure
                       f"simple-shear cell {k['rheology_scalar'] * 1e3:.3g} ms."]
         if "rheology_build" in k:
             lines[-1] += (f" The first call with at least {k['table_min']} cells in the table's domain (no "
-                          f"source, 0.05 <= C <= 0.85, a compression of at least {k['compression_min']:g} of "
+                          f"source, {k['c_min']:g} <= C <= 0.85, a compression of at least {k['compression_min']:g} of "
                           f"the rate scale; {k['outside']:.0%} of random normal gradients compress less and are "
                           f"solved directly) builds the law's table: {k['rheology_build']:.3g} s here; then "
                           f"{_count(k['rheology_cells'])} distinct random cells (L, C) in that domain cost "
