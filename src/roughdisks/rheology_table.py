@@ -18,11 +18,12 @@ fraction of the rate scale, and tan zeta = sqrt 2 w / (div + dev).  The state de
 Tabled: log(tr P C^2), (Pxx - Pyy) / tr P, Pxy / tr P (P = -sigma / (rho h C) in units of
 D^2 |L|^2, the pressure tensor in the frame), log(tr M C^2) (the fluctuations' second
 moment), log(W C^2) and Omega / |L| (the spins, where collisions exert a torque) and
-log(collision rate / |L|): a 3-D Chebyshev series over C in [0, C_TABLE],
+log(collision rate / |L|): a 3-D Chebyshev series over C in [C_MIN, C_TABLE],
 delta in [0, acos COMPRESSION_MIN] and zeta in [0, pi], fitted on NODES Chebyshev points
 (the direct solves, the build), then sampled on GRID evenly spaced points, evaluated by
-trilinear interpolation (the run time).  Cells with less compression, C > C_TABLE, a
-source, or a law with no table are solved directly (roughdisks.rheology).
+trilinear interpolation (the run time).  Cells with less compression, C < C_MIN or
+C > C_TABLE, a source, or a law with no table are solved directly (roughdisks.rheology);
+docs/rheology.md gives the measured accuracy.
 """
 
 from __future__ import annotations
