@@ -268,9 +268,15 @@ def one_cell(L, C, epsilon, D, h, rho, mu, B, K, g0):
     whose law's table is in memory or on disk, in pure Python and one small numpy gather (the
     scalar call); None where it is not (the general path then checks and solves).  The same
     values as :func:`state` (to rounding)."""
+    if isinstance(L, np.ndarray):
+        if L.dtype != np.float64:
+            return None
+        L = L.tolist()
     try:
-        (Lxx, Lxy), (Lyx, Lyy) = ((float(a), float(b)) for a, b in L)
+        (Lxx, Lxy), (Lyx, Lyy) = L
     except (TypeError, ValueError):
+        return None
+    if not all(type(v) in (float, int) for v in (Lxx, Lxy, Lyx, Lyy)):  # (no bools, strings, numpy scalars)
         return None
     if not (all(map(math.isfinite, (Lxx, Lxy, Lyx, Lyy, D, h, rho))) and C_MIN <= C <= C_TABLE
             and 0 <= epsilon < 1 and 0 <= mu and -1 <= B <= 1 and 0 < K <= 1 and D > 0 and h > 0 and rho > 0):
