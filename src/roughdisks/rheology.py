@@ -26,7 +26,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from . import kinetic
+from . import kinetic, rheology_table
 from .api import _filled, _out_arrays
 from .checks import _as_float_array, _real
 
@@ -142,7 +142,7 @@ def _solved(e, C, m, b, k, g0, Lh, qh):
 
 def rheology(L, concentration, *, epsilon, diameter, thickness, density=917.0, mu=math.inf, B=0.0, K=0.5,
              model: str = "kinetic", closure: str = "gaussian", g0: str = "henderson",
-             fluctuation_source=0.0, out=None) -> Rheology:
+             fluctuation_source=0.0, table: bool = False, out=None) -> Rheology:
     """The stress of a field of rough disks for the velocity gradient ``L`` (SI units).
 
     L                 velocity gradient L[..., i, j] = du_i/dx_j, 1/s, shape (..., 2, 2): any
@@ -157,15 +157,32 @@ def rheology(L, concentration, *, epsilon, diameter, thickness, density=917.0, m
     model, closure, g0  "kinetic", "gaussian", "henderson" or "shy" (roughdisks.evaluate)
     fluctuation_source  supply of fluctuation energy q, W/kg (m^2/s^3), >= 0, isotropic in
                       the plane: at L = 0 the stress is then the pressure of its temperature
+    table             False (default): every cell is a direct solve of the kinetic model's
+                      balances; True: cells the law's table serves come from it (below), for
+                      speed, at the accuracy docs/rheology.md states (about 2 % of the
+                      stress at worst, 2.5e-4 median)
     out               None, or the caller's arrays for every output (a Rheology or a mapping
                       of its field names to float64 arrays: stress of shape (..., 2, 2), the
                       rest of the broadcast shape), checked first and filled (np.copyto;
                       roughdisks.evaluate's out= rules); the returned Rheology holds them
 
     Every argument but L broadcasts against L's leading axes (L.shape[:-2]).  Returns a
-    :class:`Rheology`.  Each cell is a direct solve of the kinetic model's balances (no
-    table; `roughdisks report` times it).
+    :class:`Rheology`.  With table=True, without a source, at one law (epsilon, mu, B, K) for
+    every compressing cell, cells with C <= 0.85 compressing by at least
+    rheology_table.COMPRESSION_MIN of their rate scale come from the law's table (built by
+    the first call with at least rheology_table.TABLE_MIN such cells, kept on disk;
+    docs/rheology.md states its accuracy); every other cell is a direct solve of the kinetic
+    model's balances.
     """
+    if not isinstance(table, bool):
+        raise ValueError(f"table must be True or False; got {table!r}")
+    if (table and out is None and model == "kinetic" and closure == "gaussian" and isinstance(g0, str)
+            and all(type(v) is float for v in (concentration, epsilon, diameter, thickness, density, mu, B, K,
+                                               fluctuation_source)) and fluctuation_source == 0
+            and isinstance(L, (list, tuple, np.ndarray)) and np.shape(L) == (2, 2)):  # one cell: a table if it serves
+        cell = rheology_table.one_cell(L, concentration, epsilon, diameter, thickness, density, mu, B, K, g0)
+        if cell is not None:
+            return Rheology(**cell)
     if model != "kinetic":
         raise ValueError(f"model must be 'kinetic' (the rheology is the kinetic model's); got {model!r}")
     L = _gradient(L)
@@ -197,8 +214,16 @@ def rheology(L, concentration, *, epsilon, diameter, thickness, density=917.0, m
     P = np.zeros((n, 2, 2))
     trM, W, Omega = np.zeros(n), np.zeros(n), (Lf[:, 1, 0] - Lf[:, 0, 1]) / 2
     rate, chi = np.zeros(n), np.ones(n)
-    if warm.any():
-        i, s = np.nonzero(warm)[0], scale[warm]
+    tabled = rheology_table.cells(Lf, C, q, warm, e, m, b, k, g0, rheology) if table else None
+    direct = warm
+    if tabled is not None:
+        inside, Pt, trMt, Wt, Omt, ratet = tabled
+        direct = warm & ~inside
+        P[inside], trM[inside] = Pt[inside] * D[inside, None, None] ** 2, trMt[inside] * D[inside] ** 2
+        W[inside], Omega[inside], rate[inside] = Wt[inside], Omt[inside], ratet[inside]
+        chi[inside] = kinetic.g0(C[inside], g0)
+    if direct.any():
+        i, s = np.nonzero(direct)[0], scale[direct]
         Lh = Lf[i] / s[:, None, None]
         with np.errstate(invalid="ignore", divide="ignore", over="ignore"):
             (Mxx, Mxy, Myy, Wh, Om), I, nchi, norm = _solved(e[i], C[i], m[i], b[i], k[i], g0, Lh,
