@@ -51,7 +51,7 @@ import numpy as np
 
 from . import dem
 from .dem_frames import _frames, _impacts, mser5
-from .files import OutputFolder, check_folder, json_text, write_file
+from .files import OutputFolder, json_text, write_file
 
 RATE = 0.5  # r: sqrt(2 D':D') = 2 r = 1, the simple shear's gamma
 #: the thin side of the box, at the start (along x) and the end (along y), in D: at least this
@@ -310,18 +310,11 @@ def run(out: Path, progress=print, points: list[PureShear] | None = None, seeds:
     whole) and a rerun computes only the points missing there or computed by other code."""
     import shutil
 
-    from .files import mark
-    from .validation import _finished
+    from .validation import _finished, point_store
 
     if not (isinstance(seeds, int) and 1 <= seeds <= 100):
         raise ValueError(f"seeds must be an integer in [1, 100]; got {seeds!r}")
-    check_folder(out)
-    out = Path(out)
-    if not out.exists() or not any(out.iterdir()):
-        out.mkdir(exist_ok=True)
-        mark(out)
-    store = out / "points"
-    store.mkdir(exist_ok=True)
+    out, store = point_store(out)
     points = jobs() if points is None else points
     version = code_version()
     rows = []

@@ -39,7 +39,7 @@ from pathlib import Path
 import numpy as np
 
 from . import store
-from .kinetic_table import C_TABLE
+from .kinetic_table import C_TABLE, _points  # _points: Chebyshev points of the first kind
 
 #: cells whose compression -d_min / |L| is below this are solved directly (d_min the strain
 #: rate's lowest eigenvalue): near no compression the state is not smooth in the shape
@@ -68,10 +68,6 @@ _BUILDING: set = set()  # the keys of the tables being built (their nodes are so
 def forget() -> None:
     """Drop the tables kept in memory (those on disk stay)."""
     _TABLES.clear()
-
-
-def _points(n: int) -> np.ndarray:
-    return np.cos(np.pi * (np.arange(n) + 0.5) / n)
 
 
 @lru_cache(maxsize=1)

@@ -206,6 +206,22 @@ def compute(tasks: list, workers: int = 1, scheduler: str | None = None, scratch
     return results
 
 
+def point_store(out) -> tuple[Path, Path]:
+    """(out, out/points): the output folder checked (:func:`.files.check_folder`), made and
+    marked as roughdisks' where it is new or empty, and the folder of its finished points
+    (what a rerun resumes from)."""
+    from .files import mark
+
+    check_folder(out)
+    out = Path(out)
+    if not out.exists() or not any(out.iterdir()):
+        out.mkdir(exist_ok=True)
+        mark(out)
+    store = out / "points"
+    store.mkdir(exist_ok=True)
+    return out, store
+
+
 def run(out: Path, progress=print, workers: int = 1, quick: bool = False, scheduler: str | None = None) -> list[Path]:
     """Simulate the whole plan (:func:`jobs`; on :func:`compute`'s engines) and write the
     dataset, its metadata and the figures into ``out``, and nothing anywhere else (the
@@ -217,20 +233,12 @@ def run(out: Path, progress=print, workers: int = 1, quick: bool = False, schedu
     import shutil
     import tempfile
 
-    from .files import mark
-
     if quick and _holds_full_dataset(out):
         raise ValueError(f"{out} holds a full dataset, which --quick would replace; give --quick an --out "
                          "of its own")
     if workers < 1:
         raise ValueError(f"workers must be a positive integer; got {workers}")
-    check_folder(out)
-    out = Path(out)
-    if not out.exists() or not any(out.iterdir()):
-        out.mkdir(exist_ok=True)
-        mark(out)
-    store = out / "points"
-    store.mkdir(exist_ok=True)
+    out, store = point_store(out)
     t0 = time.perf_counter()
     plan, checks = jobs(quick)
     tasks = plan + checks
