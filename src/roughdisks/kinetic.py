@@ -171,8 +171,8 @@ def integrals(Mxx, Mxy, Myy, W, Omega, epsilon, mu, K, B, angle_nodes: int | Non
     Omega), contact law (epsilon, mu, K, B) and mean velocity gradient L = (Lxx, Lxy, Lyx,
     Lyy) (simple shear by default) and pair spin-velocity correlation rho_spin (the
     correlation of the pair's spins with its tangential velocity at contact, given the normal
-    one; 0: independent); units D = m = 1 and the rate scale of L.  Arrays broadcast.  The rules' nodes default to the generated module's (ANGLE_NODES,
-    WEDGE_NODES)."""
+    one; 0: independent); units D = m = 1 and the rate scale of L.  Arrays broadcast.  The
+    rules' nodes default to the generated module's (ANGLE_NODES, WEDGE_NODES)."""
     gen = _gen()
     args = np.broadcast_arrays(*(np.asarray(v, dtype=float) for v in (Mxx, Mxy, Myy, W, Omega, epsilon, mu, K, B,
                                                                       *L, rho_spin)))
@@ -242,9 +242,8 @@ def _start(nchi, C, chi, epsilon, B, K, L=SIMPLE_SHEAR, source=0.0, dissipation=
     """A first guess: an isotropic state whose deformation work (the shear rate
     sqrt(2 D':D') of L's deviatoric strain rate D', and its compression) balances the loss,
     with Gass's Enskog viscosity and the smooth-disk dissipation (B's tangential loss
-    added, times the dissipation factor), or whose loss balances the supply, whichever is hotter;
-    the spin energy of a
-    rough Maxwellian, W/T = 4 (1 - B) / (1 + 2K + B)."""
+    added, times the dissipation factor), or whose loss balances the supply, whichever is
+    hotter; the spin energy of a rough Maxwellian, W/T = 4 (1 - B) / (1 + 2K + B)."""
     Lxx, Lxy, Lyx, Lyy = L
     rate2 = (Lxx - Lyy) ** 2 + (Lxy + Lyx) ** 2 + np.maximum(-(Lxx + Lyy), 0) ** 2  # 2 D':D' + compression^2
     f = 1 / chi + 2 * C + (1 + 8 / np.pi) * C * C * chi
@@ -477,7 +476,6 @@ def derivatives(epsilon, concentration, *, mu=math.inf, B=0.0, K=0.5, g0: str = 
     differentiated term by term; where no table serves (C > C_TABLE, a law that loses no
     energy at epsilon = 1) by central differences of the solved balances, step
     DIFFERENCE_STEP.  mu, B, K must be one law (numbers)."""
-
     if not isinstance(g0, str):
         raise ValueError(f"g0 must be {' or '.join(map(repr, G0))} for the kinetic model's derivatives (a given "
                          "contact value has no dependence on C to differentiate)")

@@ -86,15 +86,14 @@ def build(mu: float, B: float, K: float, g0: str, solve) -> dict:
     E, C = np.meshgrid((te + 1) / 2, C_TABLE * (tc + 1) / 2, indexing="ij")
     with np.errstate(invalid="ignore", divide="ignore"):
         out = solve(E.ravel(), C.ravel(), mu, B, K, g0)
-    Ve = np.polynomial.chebyshev.chebvander(te, NODES[0] - 1)
-    Vc = np.polynomial.chebyshev.chebvander(tc, NODES[1] - 1)
+    Fe, Fc = _from_values(NODES[0]), _from_values(NODES[1])
     coef = {}
     for name, p in POWERS.items():
         v = out[name].reshape(NODES)
         if not np.all(np.isfinite(v)):
             continue  # w', Tr/Tt, mean spin where collisions exert no torque
         f = v if p is None else np.log(np.abs(v) * C**p)
-        coef[name] = np.linalg.solve(Ve, np.linalg.solve(Vc, f.T).T)
+        coef[name] = Fe @ f @ Fc.T
     return coef
 
 

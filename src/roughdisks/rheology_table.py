@@ -39,7 +39,8 @@ from pathlib import Path
 import numpy as np
 
 from . import store
-from .kinetic_table import C_TABLE, _points  # _points: Chebyshev points of the first kind
+from .kinetic_table import C_TABLE, _from_values, _points  # Chebyshev points of the first kind, and
+# values there -> coefficients
 
 #: cells whose compression -d_min / |L| is below this are solved directly (d_min the strain
 #: rate's lowest eigenvalue): near no compression the state is not smooth in the shape
@@ -100,13 +101,13 @@ def frame(L: np.ndarray):
     return math.sqrt(2) * norm, np.cos(theta), np.sin(theta), np.where(w < 0, -1.0, 1.0), delta, zeta, kappa
 
 
-def state(tab: "Table", L: np.ndarray, C: np.ndarray, inside: np.ndarray):
+def state(tab: "Table", fr: tuple, C: np.ndarray, inside: np.ndarray):
     """The tabled cells' state, as roughdisks.rheology's direct path has it: (P (n, 2, 2) in
     units of D^2, tr M in units of D^2, W, Omega, the collision rate), each in SI units of
-    the cell's rate scale |L|; L (n, 2, 2) and C (n,) the cells, ``inside`` where the table
-    serves (the rest: zeros)."""
+    the cell's rate scale |L|; ``fr`` the cells' :func:`frame`, C (n,) their concentrations,
+    ``inside`` where the table serves (the rest: zeros)."""
     n = len(C)
-    s, c, sn, sign, delta, zeta, _ = frame(L[inside])
+    s, c, sn, sign, delta, zeta, _ = (v[inside] for v in fr)
     v = tab.values(C[inside], delta, zeta)
     Ci = C[inside]
     trP = np.exp(v["log_trP"]) / Ci**2
@@ -155,8 +156,7 @@ def build(epsilon: float, mu: float, B: float, K: float, g0: str, solve) -> dict
         values = {"log_trP": np.log(trP * C**2), "aniso": (P[:, 0, 0] - P[:, 1, 1]) / trP,
                   "shear": P[:, 0, 1] / trP, "log_trM": np.log(trM * C**2), "log_rate": np.log(r.collision_rate),
                   "log_W": np.log(r.spin_fluctuation**2 * C**2), "Omega": r.mean_spin}
-    V = [np.polynomial.chebyshev.chebvander(x, n - 1) for x, n in zip(t, NODES)]
-    inverse = [np.linalg.inv(v) for v in V]
+    inverse = [_from_values(n) for n in NODES]
     coef = {}
     for name, v in values.items():
         f = v.reshape(NODES)
@@ -232,7 +232,6 @@ def _well_formed(text) -> dict | None:
     return out
 
 
-
 def cells(L, C, q, warm, e, m, b, k, g0, solve):
     """The cells roughdisks.rheology takes from a table, and their state: None, or (inside,
     P, tr M, W, Omega, rate) as :func:`state` (P and tr M still to be multiplied by D^2).
@@ -244,10 +243,8 @@ def cells(L, C, q, warm, e, m, b, k, g0, solve):
     law = [np.unique(v[warm]) for v in (e, m, b, k)]
     if any(len(v) != 1 for v in law):
         return None
-    Dxx, Dyy, Dxy = L[:, 0, 0], L[:, 1, 1], (L[:, 0, 1] + L[:, 1, 0]) / 2
-    with np.errstate(invalid="ignore", divide="ignore"):
-        lowest = (Dxx + Dyy) / 2 - np.hypot((Dxx - Dyy) / 2, Dxy)
-        inside = warm & (q == 0) & (C >= C_MIN) & (C <= C_TABLE) & (-lowest >= COMPRESSION_MIN * np.sqrt((L * L).sum(axis=(1, 2))))
+    fr = frame(L)
+    inside = warm & (q == 0) & (C >= C_MIN) & (C <= C_TABLE) & (fr[-1] >= COMPRESSION_MIN)
     if not inside.any():
         return None
     epsilon, mu, B, K = (float(v[0]) for v in law)
@@ -256,7 +253,7 @@ def cells(L, C, q, warm, e, m, b, k, g0, solve):
     tab = table(epsilon, mu, B, K, g0, make=int(inside.sum()) >= TABLE_MIN, solve=solve)
     if tab is None:
         return None
-    return (inside, *state(tab, L, C, inside))
+    return (inside, *state(tab, fr, C, inside))
 
 
 def one_cell(L, C, epsilon, D, h, rho, mu, B, K, g0):
