@@ -35,9 +35,7 @@ share of v'^2 that moves together over cells of :data:`CELLS` (:func:`coherent_f
 
 from __future__ import annotations
 
-import csv
 import hashlib
-import io
 import math
 import os
 import tempfile
@@ -287,18 +285,11 @@ def code_version() -> str:
     return h.hexdigest()[:16]
 
 
-def render_csv(rows: list[dict]) -> str:
-    buf = io.StringIO()
-    w = csv.writer(buf, lineterminator="\n")
-    w.writerow(COLUMNS)
-    for p in rows:
-        w.writerow([f"{p[c]:.6g}" if isinstance(p[c], float) else p[c] for c in COLUMNS])
-    return buf.getvalue()
-
-
 def load(path: Path) -> list[dict]:
-    """A pure_shear.csv's rows as dicts of floats."""
-    return [{k: float(v) for k, v in row.items()} for row in csv.DictReader(io.StringIO(Path(path).read_text()))]
+    """A pure_shear.csv's rows as dicts of floats (validation.load's reading)."""
+    from .validation import load as read
+
+    return read(path)
 
 
 def run(out: Path, progress=print, points: list[PureShear] | None = None, seeds: int = SEEDS) -> list[Path]:
@@ -310,7 +301,7 @@ def run(out: Path, progress=print, points: list[PureShear] | None = None, seeds:
     whole) and a rerun computes only the points missing there or computed by other code."""
     import shutil
 
-    from .validation import _finished, point_store
+    from .validation import _finished, point_store, render_csv
 
     if not (isinstance(seeds, int) and 1 <= seeds <= 100):
         raise ValueError(f"seeds must be an integer in [1, 100]; got {seeds!r}")
@@ -340,7 +331,7 @@ def run(out: Path, progress=print, points: list[PureShear] | None = None, seeds:
             "wall_time_s": float(sum(r["wall_time_s"] for r in rows)),
             "points": rows}
     with OutputFolder(out) as stage:
-        write_file(stage / "pure_shear.csv", render_csv(rows))
+        write_file(stage / "pure_shear.csv", render_csv(rows, COLUMNS))
         write_file(stage / "pure_shear.json", json_text(meta, indent=1) + "\n")
     return [out / "pure_shear.csv", out / "pure_shear.json"]
 

@@ -317,12 +317,13 @@ def install_data(folder: Path) -> Path:
     return target
 
 
-def render_csv(points: list[dict]) -> str:
+def render_csv(points: list[dict], columns=dem.COLUMNS) -> str:
+    """The points as CSV text: one row each, ``columns`` in order, floats to 6 digits."""
     buf = io.StringIO()
     w = csv.writer(buf, lineterminator="\n")
-    w.writerow(dem.COLUMNS)
+    w.writerow(columns)
     for p in points:
-        w.writerow([f"{p[c]:.6g}" if isinstance(p[c], float) else p[c] for c in dem.COLUMNS])
+        w.writerow([f"{p[c]:.6g}" if isinstance(p[c], float) else p[c] for c in columns])
     return buf.getvalue()
 
 
