@@ -66,7 +66,8 @@ INFINITE_MU = 1e6
 COLUMNS = ("epsilon", "concentration", "mu", "B", "N", "strain", "seeds", "T21_star", "T21_star_err",
            "T22_star", "T22_star_err", "T21_star_total", "T22_star_total", "v_prime", "w_prime", "Tr_over_Tt",
            "collision_rate", "T11_star", "T11_star_err", "T11_star_total", "chi_measured", "chi_measured_err",
-           "collision_rate_over_enskog", "dissipation_over_enskog", "spin_velocity_correlation", "psi6")
+           "collision_rate_over_enskog", "dissipation_over_enskog", "spin_velocity_correlation", "spin_pair_correlation",
+           "psi6")
 
 
 def gap_factor(concentration: float) -> float:
@@ -498,6 +499,10 @@ def reduce_runs(s: Settings, runs: list[Run], slip: float | None = None) -> dict
     sv = np.concatenate([r.frames["slip_v"] for r in runs])
     sw = np.concatenate([r.frames["slip_w"] for r in runs])
     corr = float(np.corrcoef(sv, sw)[0, 1]) if len(sv) > 2 else float("nan")
+    # the partners' spin fluctuations at impact, both orders (the correlation of a pair, not of A with B)
+    sa = np.concatenate([r.frames["spin_a"] for r in runs])
+    sb = np.concatenate([r.frames["spin_b"] for r in runs])
+    pair_corr = float(np.corrcoef(np.r_[sa, sb], np.r_[sb, sa])[0, 1]) if len(sa) > 2 else float("nan")
     B = slip if slip is not None else 0.0
     enskog = enskog_loss(s.epsilon, s.mu, B, v_prime, w_prime, mean["Omega"], chi, n)
     T21_total = mean["T21_star"] + mean["T21_kin"]
@@ -515,7 +520,7 @@ def reduce_runs(s: Settings, runs: list[Run], slip: float | None = None) -> dict
         "chi_measured": chi, "chi_measured_err": chi_err, "collision_rate_over_enskog": _ratio(rate, enskog_rate),
         # measured loss per disk and unit time: the shear work T21 gamma / n (steady state), T21 = C T21*_total
         "dissipation_over_enskog": _ratio(s.concentration * T21_total / n, enskog["loss_rate"]),
-        "spin_velocity_correlation": corr,
+        "spin_velocity_correlation": corr, "spin_pair_correlation": pair_corr,
         "psi6": float(np.mean(np.concatenate([r.frames["psi6"] for r in runs]))),
         # beyond the CSV columns
         "T11_star_total_err": math.hypot(err["T11_star"], err["T11_kin"]),

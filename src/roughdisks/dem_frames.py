@@ -69,8 +69,8 @@ def _impacts(boxes, frames, psi6_cutoff: float):
     theta in [0, pi] (A above B), the approach angle alpha of the relative fluctuation, its
     speed, and the two halves of the contact slip along p: the relative fluctuation velocity
     w.p and the spins' part (D/2)(omega_A - Omega + omega_B - Omega), Omega the frame's mean
-    spin; and per frame the hexatic order |<psi6>| (neighbours closer than ``psi6_cutoff``)."""
-    theta, alpha, w_rel, slip_v, slip_w, psi6 = [], [], [], [], [], []
+    spin, and the two spin fluctuations omega_A - Omega, omega_B - Omega; and per frame the hexatic order |<psi6>| (neighbours closer than ``psi6_cutoff``)."""
+    theta, alpha, w_rel, slip_v, slip_w, spin_a, spin_b, psi6 = [], [], [], [], [], [], [], []
     prev_pairs, prev = {}, None
     for box, f in zip(boxes, frames):
         i, j, dx, dy = _pairs(f, box, max(1.0, psi6_cutoff))
@@ -102,9 +102,12 @@ def _impacts(boxes, frames, psi6_cutoff: float):
                 w_rel.append(float(np.hypot(*w)))
                 slip_v.append(float(w @ p))
                 slip_w.append(0.5 * float(spin[a] + spin[b]))
+                spin_a.append(float(spin[a]))
+                spin_b.append(float(spin[b]))
         prev_pairs, prev = pairs, f
     return {"theta": np.array(theta), "alpha": np.array(alpha), "w_rel": np.array(w_rel),
-            "slip_v": np.array(slip_v), "slip_w": np.array(slip_w), "psi6": np.array(psi6)}
+            "slip_v": np.array(slip_v), "slip_w": np.array(slip_w), "spin_a": np.array(spin_a),
+            "spin_b": np.array(spin_b), "psi6": np.array(psi6)}
 
 
 def _rdf(path: Path) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
