@@ -65,12 +65,14 @@ def test_rough_maxwellian_spin_balance(B, K):
     assert K * W / 4 == pytest.approx((1 - B) * K / (1 + 2 * K + B), rel=1e-10)
 
 
-def _raw_collisions(M, W, Omega, epsilon, mu, K, B, n, seed, grad=((0.0, 1.0), (0.0, 0.0)), rho=0.0):
+def _raw_collisions(M, W, Omega, epsilon, mu, K, B, n, seed, grad=((0.0, 1.0), (0.0, 0.0)), rho=0.0, pair=0.0):
     """pi E[(g.k)_+ q] over contact angles phi in [0, pi) and pairs drawn from the Gaussians,
     each collision resolved from the impulse (Walton's law, written from the mechanics), and
     the standard errors; the mean flow u = grad x (simple shear by default).  rho: the pair's
     spins eta = (xi_1 + xi_2)/2 drawn correlated with the part of G_t = (C1 - C2).t
-    independent of G_n (correlation rho), delta = (xi_2 - xi_1)/2 independent."""
+    independent of G_n (correlation rho), delta = (xi_2 - xi_1)/2 independent.  pair (with
+    rho = 0): the two spin fluctuations xi_1, xi_2 drawn as a bivariate Gaussian, variance W
+    each and correlation pair."""
     rng = np.random.default_rng(seed)
     phi = rng.uniform(0, np.pi, n)
     k = np.stack([np.cos(phi), np.sin(phi)])
@@ -85,6 +87,9 @@ def _raw_collisions(M, W, Omega, epsilon, mu, K, B, n, seed, grad=((0.0, 1.0), (
                               + math.sqrt(1 - rho * rho) * rng.standard_normal(n))
     delta = math.sqrt(W / 2) * rng.standard_normal(n)
     w1, w2 = Omega + eta - delta, Omega + eta + delta
+    if pair:
+        z1, z2 = rng.standard_normal((2, n))
+        w1, w2 = Omega + math.sqrt(W) * z1, Omega + math.sqrt(W) * (pair * z1 + math.sqrt(1 - pair * pair) * z2)
     c1, c2 = C1, C2 + np.asarray(grad) @ k  # disk 1 at the origin, disk 2 at k: u(k) = grad k
     g = c1 - c2
     gn, gt = (g * k).sum(0), (g * t).sum(0)
@@ -287,14 +292,14 @@ def test_validation_document_quotes_the_kinetic_model_on_the_current_dataset():
     """The kinetic table of docs/validation.md is what the committed dataset and the model give."""
     from pathlib import Path
 
-    from roughdisks import validation
+    from roughdisks import validation, validation_kinetic
 
     repo = Path(__file__).resolve().parents[1]
     doc = (repo / "docs" / "validation.md").read_text(encoding="utf-8")
     rows = validation.load(repo / "docs" / "validation" / "dem.csv")
     table = doc.split("kinetic model table: written", 1)[1].split("-->\n", 1)[1].split(
         "<!-- end of kinetic model table -->", 1)[0]
-    assert table == validation.kinetic_table(rows)
+    assert table == validation_kinetic.kinetic_table(rows)
 
 
 def test_the_old_name_of_exact_flux_maxwellian_still_works_with_a_warning():
@@ -577,3 +582,44 @@ def test_a_spin_velocity_correlation_is_an_input_of_the_kinetic_model_only():
     assert printed["Tr_over_Tt"] == pytest.approx(float(roughdisks.evaluate(
         0.8, 0.6, model="kinetic", spin_velocity_correlation=-0.3).Tr_over_Tt), rel=1e-12)
     one_line_error(run("--spin-velocity-correlation", "1.5"), "spin_velocity_correlation must be in")
+
+
+def test_partners_spin_correlation_is_the_steady_spin_energy_of_raw_collisions():
+    """spin_pair_correlation r: at the state the model gives for r (its M, Omega and w_prime),
+    1e6 raw collisions with the partners' spins drawn correlated r, variance w'^2 each, leave
+    the spin energy in balance and every integral that of the solved state, within five
+    standard errors, at finite friction and B != 0; drawn independent at that w'^2, the spin
+    energy is many standard errors from balance."""
+    eps, C, law, r = 0.75, 0.6, dict(mu=0.4, B=0.2, K=0.45), -0.3
+    (Mxx, Mxy, Myy, W, Omega), I, _, norm = kinetic.solve(np.array([eps]), np.array([C]), **law)
+    assert norm[0] < 1e-12
+    w2 = float(roughdisks.evaluate(eps, C, model="kinetic", spin_pair_correlation=r, **law).w_prime) ** 2
+    M = [[Mxx[0], Mxy[0]], [Mxy[0], Myy[0]]]
+    mc, se = _raw_collisions(M, w2, Omega[0], eps, n=1_000_000, seed=17, pair=r, **law)
+    assert abs(mc["spin"]) < 5 * se["spin"] and se["spin"] < 1e-2 * abs(mc["loss"])
+    for name in ("rate", "torque", "loss", "Qxx", "Qxy", "Qyy", "Pxy", "Pyy"):
+        assert abs(I[name][0] - mc[name]) < 5 * se[name], (name, I[name][0], mc[name], se[name])
+    independent, se0 = _raw_collisions(M, w2, Omega[0], eps, n=1_000_000, seed=17, **law)
+    assert abs(independent["spin"]) > 20 * se0["spin"]
+
+
+def test_a_spin_pair_correlation_is_an_input_of_the_kinetic_model_only():
+    """spin_pair_correlation broadcasts with the rest and leaves every output but w_prime and
+    Tr_over_Tt as they are; NaN gives NaN (every output, as NaN in any input does); outside
+    (-1, 1] it is refused, and so it is for another model, at the API and the CLI (one line)."""
+    base = roughdisks.evaluate([0.8, 0.6], 0.6, model="kinetic", mu=0.5)
+    paired = roughdisks.evaluate([0.8, 0.6], 0.6, model="kinetic", mu=0.5, spin_pair_correlation=[[-0.3], [np.nan]])
+    assert paired.T21_star.shape == (2, 2)
+    np.testing.assert_array_equal(paired.T22_star_total[0], base.T22_star_total)
+    assert np.all(paired.Tr_over_Tt[0] > 1.3 * base.Tr_over_Tt)
+    assert all(np.all(np.isnan(v[1])) for v in paired.as_dict().values())
+    for bad in (-1.0, 1.5):
+        with pytest.raises(ValueError, match=r"spin_pair_correlation must be in \(-1, 1\]"):
+            roughdisks.evaluate(0.8, 0.5, model="kinetic", spin_pair_correlation=bad)
+    with pytest.raises(ValueError, match="spin_pair_correlation is the kinetic model's"):
+        roughdisks.evaluate(0.8, 0.5, model="paper", spin_pair_correlation=-0.2)
+    run = lambda *a: cli("evaluate", "--model", "kinetic", "--epsilon", "0.8", "--concentration", "0.6",  # noqa: E731
+                         "--json", *a)
+    printed = json.loads(run("--spin-pair-correlation", "-0.25").stdout)
+    assert printed["spin_pair_correlation"] == -0.25
+    one_line_error(run("--spin-pair-correlation", "-1"), "spin_pair_correlation must be in")

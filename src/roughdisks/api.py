@@ -271,7 +271,7 @@ def evaluate(epsilon, concentration, *, model: str = "paper", Co: float = CO_DEF
              outputs=None, backend: str = "numpy", weighting: str | None = None,
              mu=math.inf, B=0.0, K=0.5, spins: str | None = None, distribution: str | None = None,
              rate: str | None = None, closure: str = "gaussian", g0="henderson", dissipation_factor=1.0,
-             spin_velocity_correlation=0.0, out=None):
+             spin_velocity_correlation=0.0, spin_pair_correlation=0.0, out=None):
     """Evaluate the outputs of ``model`` at restitution ``epsilon`` and area concentration.
 
     epsilon: coefficient of restitution, in [0, 1].
@@ -319,7 +319,9 @@ def evaluate(epsilon, concentration, *, model: str = "paper", Co: float = CO_DEF
     collisional energy loss over Enskog's uncorrelated rate, a measured correlation;
     1 by default and for every other model) and spin_velocity_correlation (of a pair's
     spins with its tangential velocity at contact, a measured input in (-1, 1); 0 by
-    default and for every other model), not Co, outputs, backend or the closure choices
+    default and for every other model) and spin_pair_correlation (of the two partners'
+    spins at contact, a measured input in (-1, 1]; 0 by default and for every other
+    model), not Co, outputs, backend or the closure choices
     of the report's framework.
     Array arguments broadcast against each other like a numpy ufunc.
     out: None (fresh arrays) or the caller's output arrays, filled and returned (the
@@ -339,9 +341,11 @@ def evaluate(epsilon, concentration, *, model: str = "paper", Co: float = CO_DEF
         return _kinetic(epsilon, concentration, Co=Co, outputs=outputs, backend=backend, weighting=weighting,
                         spins=spins, distribution=distribution, rate=rate, closure=closure, g0=g0, mu=mu, B=B, K=K,
                         dissipation_factor=dissipation_factor,
-                        spin_velocity_correlation=spin_velocity_correlation, out=out)
+                        spin_velocity_correlation=spin_velocity_correlation,
+                        spin_pair_correlation=spin_pair_correlation, out=out)
     for name, value, neutral in (("dissipation_factor", dissipation_factor, 1),
-                                 ("spin_velocity_correlation", spin_velocity_correlation, 0)):
+                                 ("spin_velocity_correlation", spin_velocity_correlation, 0),
+                                 ("spin_pair_correlation", spin_pair_correlation, 0)):
         if not (type(value) in _SCALARS and value == neutral):
             raise ValueError(f"{name} is the kinetic model's (model='kinetic'); model {model!r} takes none, "
                              f"got {value!r}")
@@ -382,7 +386,7 @@ def evaluate(epsilon, concentration, *, model: str = "paper", Co: float = CO_DEF
 
 
 def _kinetic(epsilon, concentration, *, Co, outputs, backend, closure, g0, mu, B, K, dissipation_factor=1.0,
-             spin_velocity_correlation=0.0, out=None, **choices):
+             spin_velocity_correlation=0.0, spin_pair_correlation=0.0, out=None, **choices):
     """evaluate(model="kinetic"): the report framework's choices are refused, not ignored;
     ``out`` is filled from the computed outputs (np.copyto; the solver allocates its own)."""
     for name, value in choices.items():
@@ -395,19 +399,22 @@ def _kinetic(epsilon, concentration, *, Co, outputs, backend, closure, g0, mu, B
     fields = kinetic.OUTPUTS
     given = None if out is None else _kinetic_out(out, fields, fields, epsilon, concentration, closure=closure,
                                                   g0=g0, mu=mu, B=B, K=K, dissipation_factor=dissipation_factor,
-                                                  spin_velocity_correlation=spin_velocity_correlation)
+                                                  spin_velocity_correlation=spin_velocity_correlation,
+                                                  spin_pair_correlation=spin_pair_correlation)
     res = kinetic.evaluate(epsilon, concentration, closure=closure, g0=g0, mu=mu, B=B, K=K,
-                           dissipation_factor=dissipation_factor, spin_velocity_correlation=spin_velocity_correlation)
+                           dissipation_factor=dissipation_factor, spin_velocity_correlation=spin_velocity_correlation,
+                           spin_pair_correlation=spin_pair_correlation)
     return res if given is None else kinetic.KineticResult(**_filled(given, res.as_dict()))
 
 
 def _kinetic_out(out, names, valid, epsilon, concentration, closure="gaussian", g0="henderson", mu=math.inf, B=0.0,
-                 K=0.5, dissipation_factor=1.0, spin_velocity_correlation=0.0, **_):
+                 K=0.5, dissipation_factor=1.0, spin_velocity_correlation=0.0, spin_pair_correlation=0.0, **_):
     """:func:`_out_arrays` for the kinetic model, after its input checks (the shape is theirs)."""
     shape = kinetic._checked(epsilon, concentration, closure, g0, mu, B, K, dissipation_factor,
-                             spin_velocity_correlation)[0].shape
+                             spin_velocity_correlation, spin_pair_correlation)[0].shape
     inputs = {"epsilon": epsilon, "concentration": concentration, "mu": mu, "B": B, "K": K,
-              "dissipation_factor": dissipation_factor, "spin_velocity_correlation": spin_velocity_correlation}
+              "dissipation_factor": dissipation_factor, "spin_velocity_correlation": spin_velocity_correlation,
+              "spin_pair_correlation": spin_pair_correlation}
     return _out_arrays(out, names, valid, shape, inputs)
 
 

@@ -125,10 +125,12 @@ def cmd_evaluate(args) -> int:
     res = evaluate(args.epsilon, args.concentration, model=model, Co=args.Co,
                    mu=args.mu, B=args.B, K=args.K, closure=args.closure, g0=_contact_value(args.g0),
                    dissipation_factor=args.dissipation_factor,
-                   spin_velocity_correlation=args.spin_velocity_correlation, **given).as_dict()
+                   spin_velocity_correlation=args.spin_velocity_correlation,
+                   spin_pair_correlation=args.spin_pair_correlation, **given).as_dict()
     # the closure choices used (checked by evaluate)
     choices = ({"closure": args.closure, "g0": _contact_value(args.g0), "dissipation_factor": args.dissipation_factor,
-                "spin_velocity_correlation": args.spin_velocity_correlation}
+                "spin_velocity_correlation": args.spin_velocity_correlation,
+                "spin_pair_correlation": args.spin_pair_correlation}
                if model == "kinetic" else _preset(model, given)[1])
     values = {k: float(v) for k, v in res.items()}
     contact = {"mu": args.mu, "B": args.B, "K": args.K}
@@ -308,6 +310,9 @@ def build_parser() -> argparse.ArgumentParser:
     e.add_argument("--spin-velocity-correlation", type=_finite, default=0.0,
                    help="the kinetic model's correlation of a colliding pair's spins with its tangential velocity, "
                         "a measured input, in (-1, 1) (default 0: independent)")
+    e.add_argument("--spin-pair-correlation", type=_finite, default=0.0,
+                   help="the kinetic model's correlation of the two partners' spins at contact, a measured input, "
+                        "in (-1, 1] (default 0: independent)")
     e.add_argument("--json", action="store_true", help=f"print the inputs and outputs as one JSON object ({JSON_RULES})")
     e.set_defaults(func=cmd_evaluate)
 

@@ -4,7 +4,7 @@ anisotropic Gaussian (model="kinetic", closure="gaussian").
 
 State: each disk's velocity fluctuation is a Gaussian of second moment M
 (Mxx, Mxy, Myy), its spin omega = Omega + xi with xi ~ N(0, W) independent of
-the velocities.  A pair at contact vector k (from disk 1 to disk 2, D apart)
+the velocities (and, unless spin_pair_correlation says otherwise, of each other).  A pair at contact vector k (from disk 1 to disk 2, D apart)
 collides at the Enskog rate chi(C) n^2 D (g.k)_+ / 2 per unit area and contact
 angle, the relative velocity g carrying the mean flow's difference gamma D k_y
 across the pair.  The collision is the engine's (A1a-f with B and K, Walton's
@@ -390,7 +390,7 @@ def _tabled_or_solved(e, C, m, b, k, g0_kind, dissipation=1.0, rho_spin=0.0) -> 
 
 
 def _checked(epsilon, concentration, closure, g0, mu, B, K, dissipation_factor=1.0,
-             spin_velocity_correlation=0.0) -> tuple:
+             spin_velocity_correlation=0.0, spin_pair_correlation=0.0) -> tuple:
     """The inputs as float64 arrays of the broadcast shape, after the checks of :func:`evaluate`
     (ValueError naming the parameter and its range)."""
     if not isinstance(closure, str) or closure not in CLOSURES:
@@ -400,7 +400,8 @@ def _checked(epsilon, concentration, closure, g0, mu, B, K, dissipation_factor=1
                          f"got {g0!r}")
     chi = () if isinstance(g0, str) else (_real("g0", g0, 1.0, CHI_MAX, False, False),)
     chi += (_real("dissipation_factor", dissipation_factor, 0.0, DISSIPATION_MAX, True, False),
-            _real("spin_velocity_correlation", spin_velocity_correlation, -1.0, 1.0, True, True))
+            _real("spin_velocity_correlation", spin_velocity_correlation, -1.0, 1.0, True, True),
+            _real("spin_pair_correlation", spin_pair_correlation, -1.0, 1.0, True, False))
     values = {"epsilon": _real("epsilon", epsilon, 0.0, 1.0, False, False),
               "concentration": _real("concentration", concentration, 0.0, C_CLOSE, True, True),
               "mu": _real("mu", mu, 0.0, math.inf, False, False, allow_inf=True),
@@ -408,11 +409,12 @@ def _checked(epsilon, concentration, closure, g0, mu, B, K, dissipation_factor=1
     try:
         arrays = np.broadcast_arrays(*(np.asarray(v, dtype=float) for v in (*values.values(), *chi)))
     except ValueError:
-        raise ValueError("epsilon, concentration, mu, B, K, dissipation_factor, spin_velocity_correlation (and a "
-                         "g0 contact value) must broadcast together; got shapes "
+        raise ValueError("epsilon, concentration, mu, B, K, dissipation_factor, spin_velocity_correlation, "
+                         "spin_pair_correlation (and a g0 contact value) must broadcast together; got shapes "
                          + ", ".join(f"{k} {np.shape(v)}" for k, v in values.items())
-                         + f", dissipation_factor {np.shape(chi[-2])}, spin_velocity_correlation {np.shape(chi[-1])}"
-                         + (f", g0 {np.shape(chi[0])}" if len(chi) > 2 else "")) from None
+                         + f", dissipation_factor {np.shape(chi[-3])}, spin_velocity_correlation {np.shape(chi[-2])}"
+                         + f", spin_pair_correlation {np.shape(chi[-1])}"
+                         + (f", g0 {np.shape(chi[0])}" if len(chi) > 3 else "")) from None
     e, C, m, b, k = arrays[:5]
     lossless = (e == 1) & loses_no_energy_at_one(m, b)
     if lossless.any():
@@ -423,7 +425,8 @@ def _checked(epsilon, concentration, closure, g0, mu, B, K, dissipation_factor=1
 
 
 def evaluate(epsilon, concentration, *, closure: str = "gaussian", g0="henderson", mu=math.inf, B=0.0,
-             K=0.5, dissipation_factor=1.0, spin_velocity_correlation=0.0) -> KineticResult:
+             K=0.5, dissipation_factor=1.0, spin_velocity_correlation=0.0,
+             spin_pair_correlation=0.0) -> KineticResult:
     """The kinetic model at restitution ``epsilon`` and area concentration (roughdisks.evaluate
     with model="kinetic"; the same input rules).
 
@@ -441,6 +444,13 @@ def evaluate(epsilon, concentration, *, closure: str = "gaussian", g0="henderson
     fluctuations (xi_1 + xi_2)/2 with its tangential relative velocity, given the normal
     one -- the spins of colliding neighbours in a dense flow, a measured input (0: the
     standard closure's independent spins; other values are solved without a table).
+    spin_pair_correlation in (-1, 1]: the correlation, at contact, of the two partners' spin
+    fluctuations xi_1, xi_2 -- neighbours that spin against each other, like meshing gears,
+    in a dense flow; a measured input (0: molecular chaos).  Collisions see the spins only
+    through the pair's mean eta = (xi_1 + xi_2)/2, of variance w'^2 (1 + r)/2, and never
+    change xi_1 - xi_2, so the balances fix w'^2 (1 + r): w_prime and Tr_over_Tt are
+    those of r = 0 over sqrt(1 + r) and (1 + r), every other output is unchanged (a table
+    still serves).
     Arrays broadcast like a numpy ufunc.
     """
     if (type(epsilon) is float and type(concentration) is float and type(mu) is float and type(B) is float
@@ -449,20 +459,30 @@ def evaluate(epsilon, concentration, *, closure: str = "gaussian", g0="henderson
             and 0 <= epsilon <= 1
             and 0 < concentration <= C_TABLE and 0 <= mu and -1 <= B <= 1 and 0 < K <= 1):  # one point, in range: a table if the law has one
         tab = None if loses_no_energy_at_one(mu, B) else kt.table(mu, B, K, g0, make=False)
-        if tab is not None:
-            out = tab.values(epsilon, concentration)
+        if tab is not None and type(spin_pair_correlation) in (float, int) and -1 < spin_pair_correlation <= 1:
+            out = _partnered(tab.values(epsilon, concentration), spin_pair_correlation)
             return KineticResult(*(np.float64(out.get(name, math.nan)) for name in OUTPUTS))
     e, C, m, b, k = _checked(epsilon, concentration, closure, g0, mu, B, K, dissipation_factor,
-                             spin_velocity_correlation)
+                             spin_velocity_correlation, spin_pair_correlation)
     if not isinstance(g0, str):
         g0 = np.broadcast_to(np.asarray(g0, dtype=float), e.shape)
-    f, rho = (np.broadcast_to(np.asarray(v, dtype=float), e.shape) for v in (dissipation_factor,
-                                                                           spin_velocity_correlation))
+    f, rho, r = (np.broadcast_to(np.asarray(v, dtype=float), e.shape)
+                 for v in (dissipation_factor, spin_velocity_correlation, spin_pair_correlation))
     with np.errstate(invalid="ignore", divide="ignore", over="ignore"):
-        out = _tabled_or_solved(e, C, m, b, k, g0, f, rho)
+        out = _partnered(_tabled_or_solved(e, C, m, b, k, g0, f, rho), r)
     shape = e.shape
     return KineticResult(**{name: (np.float64(v) if shape == () else np.asarray(v, dtype=float).reshape(shape))
                             for name, v in out.items()})
+
+
+def _partnered(out: dict, r) -> dict:
+    """The outputs for partners' spins correlated r at contact, from those of uncorrelated ones
+    (:func:`evaluate`'s spin_pair_correlation): the balances fix the pair's spin variance
+    w'^2 (1 + r) / 2, so w'^2 and Tr/Tt are those of r = 0 over 1 + r; NaN r gives NaN."""
+    if np.all(r == 0):
+        return out
+    return {**out, "w_prime": out["w_prime"] / np.sqrt(1 + r), "Tr_over_Tt": out["Tr_over_Tt"] / (1 + r),
+            **{name: out[name] + 0 * r for name in OUTPUTS if name not in ("w_prime", "Tr_over_Tt")}}
 
 
 #: the step of the central differences where no table serves (relative to the point)

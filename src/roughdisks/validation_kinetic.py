@@ -1,0 +1,112 @@
+"""The kinetic model (model="kinetic") against the LAMMPS dataset: simulation over theory at
+every row, and the mean factors exp(mean |ln(sim/theory)|) of docs/validation.md, with
+Henderson's and SHY's contact values and with the simulation's own measurements as inputs
+(:data:`MEASURED_INPUTS`: measurements, never fits).  The theory is taken at the row's mu
+(inf for the dataset's 1e6) and its measured B.  Units: the dataset's (eq 36's T*).
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from . import dem
+
+
+#: the outputs the kinetic model is held against, and the target metric's subset
+KINETIC_COLUMNS = ("T21_star", "T22_star", "T21_star_total", "T22_star_total", "v_prime", "Tr_over_Tt",
+                   "collision_rate")
+KINETIC_TARGET = ("T21_star", "T22_star", "T21_star_total", "T22_star_total", "v_prime", "Tr_over_Tt")
+
+
+def _rate_chi(f):
+    """The contact value that gives Enskog's collision rate the measured one at the measured
+    temperature: chi_measured x collision_rate_over_enskog (at least 1)."""
+    return np.maximum(f("chi_measured") * f("collision_rate_over_enskog"), 1.0)
+
+
+#: the kinetic model's inputs taken from the simulation's own measurements (not fits): variant ->
+#: (its label, the keywords of kinetic.evaluate from the rows' columns f(name))
+MEASURED_INPUTS = {
+    "measured": ("chi_measured (input)", lambda f: {"g0": f("chi_measured")}),
+    "measured_rate": ("chi_measured × collision_rate_over_enskog (input)", lambda f: {"g0": _rate_chi(f)}),
+    "dissipation": ("henderson, dissipation_factor = dissipation_over_enskog (input)",
+                    lambda f: {"dissipation_factor": f("dissipation_over_enskog")}),
+    "spin": ("henderson, spin_velocity_correlation (input)",
+             lambda f: {"spin_velocity_correlation": f("spin_velocity_correlation")}),
+    "measured_rate_spin": ("chi_measured × collision_rate_over_enskog, spin_velocity_correlation (inputs)",
+                           lambda f: {"g0": _rate_chi(f), "spin_velocity_correlation": f("spin_velocity_correlation")}),
+    "pair": ("henderson, spin_pair_correlation (input)",
+             lambda f: {"spin_pair_correlation": f("spin_pair_correlation")}),
+    "spin_pair": ("henderson, spin_velocity_correlation, spin_pair_correlation (inputs)",
+                  lambda f: {"spin_velocity_correlation": f("spin_velocity_correlation"),
+                             "spin_pair_correlation": f("spin_pair_correlation")}),
+    "measured_rate_spin_pair": ("chi_measured × collision_rate_over_enskog, spin_velocity_correlation, "
+                                "spin_pair_correlation (inputs)",
+                                lambda f: {"g0": _rate_chi(f), "spin_velocity_correlation": f("spin_velocity_correlation"),
+                                           "spin_pair_correlation": f("spin_pair_correlation")}),
+}
+
+
+def kinetic_ratios(rows: list[dict], variant: str = "henderson") -> dict:
+    """{output: simulation / kinetic model} at every row, the theory at the row's mu (inf for
+    the dataset's 1e6) and its measured B (the calibrated contact law: an input, not a fit).
+    variant: a name of kinetic.G0 (the contact value g0=), or of :data:`MEASURED_INPUTS`:
+    the simulation's own measurements put into the model -- "measured": the row's
+    chi_measured, the pair distribution at contact; "measured_rate": the contact value that
+    gives Enskog's collision rate the measured one, chi_measured x collision_rate_over_enskog;
+    "dissipation": the measured loss over Enskog's as dissipation_factor; "spin": the measured
+    spin-velocity correlation of colliding pairs as spin_velocity_correlation;
+    "measured_rate_spin": the last two contact-value and spin inputs together; "pair": the
+    measured correlation of colliding partners' spins as spin_pair_correlation; "spin_pair":
+    both spin correlations; "measured_rate_spin_pair": those with the rate's contact value."""
+    from .kinetic import evaluate
+
+    f = lambda k: np.array([r[k] for r in rows], dtype=float)  # noqa: E731
+    mu = np.where(f("mu") >= dem.INFINITE_MU, math.inf, f("mu"))
+    given = MEASURED_INPUTS[variant][1](f) if variant in MEASURED_INPUTS else {"g0": variant}
+    t = evaluate(f("epsilon"), f("concentration"), mu=mu, B=f("B"), **given).as_dict()
+    return {k: f(k) / t[k] for k in KINETIC_COLUMNS}
+
+
+def _measured(row: dict, variant: str) -> bool:
+    """Whether the dataset's rows have the columns a variant of :data:`MEASURED_INPUTS` reads
+    (an older dataset lacks the later ones)."""
+    try:
+        MEASURED_INPUTS[variant][1](lambda k: row[k])
+    except KeyError:
+        return False
+    return True
+
+
+def _factor(r: np.ndarray) -> float:
+    return float(np.exp(np.mean(np.abs(np.log(r)))))
+
+
+def kinetic_table(rows: list[dict]) -> str:
+    """Markdown: simulation over the kinetic model (closure="gaussian", Henderson's chi) at every
+    row, then the mean factors exp(mean |ln(sim/theory)|) over 0.1 <= C <= 0.7 and C >= 0.6 for
+    each g0 and each variant of :data:`MEASURED_INPUTS`."""
+    ratios = kinetic_ratios(rows)
+    names = {"T21_star": "T21*", "T22_star": "T22*", "T21_star_total": "T21* total", "T22_star_total": "T22* total",
+             "v_prime": "v′", "Tr_over_Tt": "Tr/Tt", "collision_rate": "collision rate"}
+    lines = ["| ε | C | μ | " + " | ".join(f"{names[k]} sim / kinetic" for k in KINETIC_COLUMNS) + " |",
+             "|---|---|---|" + "---|" * len(KINETIC_COLUMNS)]
+    for i, r in enumerate(rows):
+        mu = "∞" if r["mu"] >= dem.INFINITE_MU else f"{r['mu']:g}"
+        lines.append(f"| {r['epsilon']:g} | {r['concentration']:g} | {mu} | "
+                     + " | ".join(f"{ratios[k][i]:.3g}" for k in KINETIC_COLUMNS) + " |")
+    rapid = [r for r in rows if 0.1 <= r["concentration"] <= 0.7]  # the mean factors' rows: rapid flow
+    C = np.array([r["concentration"] for r in rapid])
+    lines += ["", "| g0, measured inputs | points | " + " | ".join(names[k] for k in KINETIC_COLUMNS) + " | over T21*, T22* "
+              "(collisional and total), v′, Tr/Tt |", "|---|---|" + "---|" * (len(KINETIC_COLUMNS) + 1)]
+    measured = tuple(v for v in MEASURED_INPUTS if rows and _measured(rows[0], v))
+    for variant in ("henderson", "shy") + measured:
+        by = kinetic_ratios(rapid, variant)
+        for label, sel in (("0.1 ≤ C ≤ 0.7", C >= 0.1), ("0.6 ≤ C ≤ 0.7", C >= 0.6)):
+            cells = [f"{_factor(by[k][sel]):.3f}" for k in KINETIC_COLUMNS]
+            overall = _factor(np.concatenate([by[k][sel] for k in KINETIC_TARGET]))
+            name = MEASURED_INPUTS[variant][0] if variant in MEASURED_INPUTS else variant
+            lines.append(f"| {name} | {label} ({int(sel.sum())}) | " + " | ".join(cells) + f" | {overall:.3f} |")
+    return "\n".join(lines) + "\n"
