@@ -289,7 +289,8 @@ def test_kinetic_model_in_a_scene_and_at_the_cli(tmp_path, capsys):
 
 
 def test_validation_document_quotes_the_kinetic_model_on_the_current_dataset():
-    """The kinetic table of docs/validation.md is what the committed dataset and the model give."""
+    """The kinetic table of docs/validation.md, and the README's sentence on the model's error,
+    are what the committed dataset and the model give."""
     from pathlib import Path
 
     from roughdisks import validation, validation_kinetic
@@ -300,6 +301,9 @@ def test_validation_document_quotes_the_kinetic_model_on_the_current_dataset():
     table = doc.split("kinetic model table: written", 1)[1].split("-->\n", 1)[1].split(
         "<!-- end of kinetic model table -->", 1)[0]
     assert table == validation_kinetic.kinetic_table(rows)
+    readme = (repo / "README.md").read_text(encoding="utf-8")
+    quoted = readme.split("kinetic error: written", 1)[1].split("-->\n", 1)[1].split("  <!-- end of kinetic error")[0]
+    assert quoted == validation_kinetic.readme_summary(rows)
 
 
 def test_the_old_name_of_exact_flux_maxwellian_still_works_with_a_warning():

@@ -7,6 +7,7 @@ Henderson's and SHY's contact values and with the simulation's own measurements 
 
 from __future__ import annotations
 
+import functools
 import math
 
 import numpy as np
@@ -84,6 +85,35 @@ def _factor(r: np.ndarray) -> float:
     return float(np.exp(np.mean(np.abs(np.log(r)))))
 
 
+#: the rows the mean factors are taken over: rapid flow (at C = 0.8 the lattice does not melt)
+RAPID = (0.1, 0.7)
+
+
+def mean_factors(rows: list[dict], variant: str = "henderson") -> dict:
+    """{"0.1 ≤ C ≤ 0.7" and "0.6 ≤ C ≤ 0.7": (number of rows, {output: mean factor}, the mean
+    factor over KINETIC_TARGET together)} for one variant (:func:`kinetic_ratios`), the mean
+    factor of ratios r being exp(mean |ln r|)."""
+    rapid = [r for r in rows if RAPID[0] <= r["concentration"] <= RAPID[1]]
+    C = np.array([r["concentration"] for r in rapid])
+    by = kinetic_ratios(rapid, variant)
+    return {label: (int(sel.sum()), {k: _factor(by[k][sel]) for k in KINETIC_COLUMNS},
+                    _factor(np.concatenate([by[k][sel] for k in KINETIC_TARGET])))
+            for label, sel in (("0.1 ≤ C ≤ 0.7", C >= 0.1), ("0.6 ≤ C ≤ 0.7", C >= 0.6))}
+
+
+def _all_factors(rows: list[dict]) -> dict:
+    """{variant: :func:`mean_factors`} for Henderson's and SHY's chi and each variant of
+    :data:`MEASURED_INPUTS` whose columns the rows have; computed once per dataset."""
+    return _factors_of(tuple(tuple(r.items()) for r in rows))
+
+
+@functools.lru_cache(maxsize=4)
+def _factors_of(rows: tuple) -> dict:
+    rows = [dict(r) for r in rows]
+    measured = tuple(v for v in MEASURED_INPUTS if rows and _measured(rows[0], v))
+    return {variant: mean_factors(rows, variant) for variant in ("henderson", "shy") + measured}
+
+
 def kinetic_table(rows: list[dict]) -> str:
     """Markdown: simulation over the kinetic model (closure="gaussian", Henderson's chi) at every
     row, then the mean factors exp(mean |ln(sim/theory)|) over 0.1 <= C <= 0.7 and C >= 0.6 for
@@ -97,16 +127,30 @@ def kinetic_table(rows: list[dict]) -> str:
         mu = "∞" if r["mu"] >= dem.INFINITE_MU else f"{r['mu']:g}"
         lines.append(f"| {r['epsilon']:g} | {r['concentration']:g} | {mu} | "
                      + " | ".join(f"{ratios[k][i]:.3g}" for k in KINETIC_COLUMNS) + " |")
-    rapid = [r for r in rows if 0.1 <= r["concentration"] <= 0.7]  # the mean factors' rows: rapid flow
-    C = np.array([r["concentration"] for r in rapid])
     lines += ["", "| g0, measured inputs | points | " + " | ".join(names[k] for k in KINETIC_COLUMNS) + " | over T21*, T22* "
               "(collisional and total), v′, Tr/Tt |", "|---|---|" + "---|" * (len(KINETIC_COLUMNS) + 1)]
-    measured = tuple(v for v in MEASURED_INPUTS if rows and _measured(rows[0], v))
-    for variant in ("henderson", "shy") + measured:
-        by = kinetic_ratios(rapid, variant)
-        for label, sel in (("0.1 ≤ C ≤ 0.7", C >= 0.1), ("0.6 ≤ C ≤ 0.7", C >= 0.6)):
-            cells = [f"{_factor(by[k][sel]):.3f}" for k in KINETIC_COLUMNS]
-            overall = _factor(np.concatenate([by[k][sel] for k in KINETIC_TARGET]))
-            name = MEASURED_INPUTS[variant][0] if variant in MEASURED_INPUTS else variant
-            lines.append(f"| {name} | {label} ({int(sel.sum())}) | " + " | ".join(cells) + f" | {overall:.3f} |")
+    for variant, factors in _all_factors(rows).items():
+        name = MEASURED_INPUTS[variant][0] if variant in MEASURED_INPUTS else variant
+        for label, (count, cells, overall) in factors.items():
+            lines.append(f"| {name} | {label} ({count}) | " + " | ".join(f"{cells[k]:.3f}" for k in KINETIC_COLUMNS)
+                         + f" | {overall:.3f} |")
     return "\n".join(lines) + "\n"
+
+
+def readme_summary(rows: list[dict]) -> str:
+    """The README's sentence on the kinetic model's error against the dataset: the default's mean
+    factors and those of the best variant with measured inputs (:func:`mean_factors`)."""
+    dense, overall = "0.6 ≤ C ≤ 0.7", "0.1 ≤ C ≤ 0.7"
+    default = _all_factors(rows)["henderson"]
+    factors = _all_factors(rows)
+    measured = [v for v in factors if v in MEASURED_INPUTS]
+    text = (f"Against the dataset's {default[overall][0]} rapid-flow rows (0.1 ≤ C ≤ 0.7, every ε and μ) the "
+            f"default kinetic model (Henderson's χ, molecular chaos) is off by a mean factor of "
+            f"{default[overall][2]:.3f} over T21*, T22* (collisional and total), v′ and Tr/Tt, and "
+            f"{default[dense][2]:.3f} at C ≥ 0.6")
+    if measured:
+        best = min(measured, key=lambda v: factors[v][overall][2])
+        f = factors[best]
+        text += (f"; with the simulation's own measurements as inputs the best is {f[overall][2]:.3f} and "
+                 f"{f[dense][2]:.3f} ({MEASURED_INPUTS[best][0]})")
+    return text + ".\n"

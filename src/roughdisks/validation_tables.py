@@ -10,7 +10,9 @@ from __future__ import annotations
 
 import math
 
-from . import dem
+import numpy as np
+
+from . import dem, kinetic
 
 
 def _mu(mu: float) -> str:
@@ -41,17 +43,43 @@ def collision_table(meta: dict) -> str:
 
 
 def hard_disk_table(meta: dict) -> str:
-    """The reference point (ε = 0.8, C = 0.5, μ = ∞) beside its stiffness and size changes."""
-    ref = next(p for p in meta["points"] if (p["epsilon"], p["concentration"], p["mu"]) == (0.8, 0.5, dem.INFINITE_MU))
+    """Each checked point (ε = 0.8, C = 0.5 and the dense ones, μ = ∞) beside its stiffness and
+    size changes; where three or more stiffnesses were run, the rigid limit: each stress and v′
+    fitted (least squares) linear in the contact time, which goes as kn^(-1/2), and taken at 0;
+    and the kinetic model's values there (Henderson's χ, the point's measured B)."""
     lines = ["| run | T21* | T22* | T11* | v′/(Dγ) | w′/γ | Tr/Tt | χ measured | ψ6 |",
              "|---|---|---|---|---|---|---|---|---|"]
-    for name, p in [(f"reference (kn = {ref['kn']:g}, N = {ref['N']})", ref)] + \
-            [(h["change"] + f" (N = {h['N']})", h) for h in meta["hard_disk"]]:
-        lines.append(f"| {name} | {p['T21_star']:.4f} ± {p['T21_star_err']:.4f} | {p['T22_star']:.4f} ± "
-                     f"{p['T22_star_err']:.4f} | {p['T11_star']:.4f} ± {p['T11_star_err']:.4f} | {p['v_prime']:.4f} ± "
-                     f"{p['v_prime_err']:.4f} | {p['w_prime']:.4f} ± {p['w_prime_err']:.4f} | {p['Tr_over_Tt']:.4f} "
-                     f"| {p['chi_measured']:.3f} ± {p['chi_measured_err']:.3f} | {p['psi6']:.3f} |")
+    checked = list(dict.fromkeys((h["epsilon"], h["concentration"]) for h in meta["hard_disk"]))
+    for e, c in checked:
+        ref = next(p for p in meta["points"] if (p["epsilon"], p["concentration"], p["mu"]) == (e, c, dem.INFINITE_MU))
+        changes = [h for h in meta["hard_disk"] if (h["epsilon"], h["concentration"]) == (e, c)]
+        at = f"ε = {e:g}, C = {c:g}: "
+        for name, p in [(at + f"reference (kn = {ref['kn']:g}, N = {ref['N']})", ref)] + \
+                [(h["change"].split(" at ")[0] + f" (N = {h['N']})", h) for h in changes]:
+            lines.append(f"| {name} | {p['T21_star']:.4f} ± {p['T21_star_err']:.4f} | {p['T22_star']:.4f} ± "
+                         f"{p['T22_star_err']:.4f} | {p['T11_star']:.4f} ± {p['T11_star_err']:.4f} | "
+                         f"{p['v_prime']:.4f} ± {p['v_prime_err']:.4f} | {p['w_prime']:.4f} ± {p['w_prime_err']:.4f} "
+                         f"| {p['Tr_over_Tt']:.4f} | {p['chi_measured']:.3f} ± {p['chi_measured_err']:.3f} "
+                         f"| {p['psi6']:.3f} |")
+        stiff = [ref] + [h for h in changes if h["N"] == ref["N"]]
+        if len(stiff) >= 3:
+            rigid = rigid_limit(stiff)
+            lines.append(f"| rigid limit (linear in contact time) | {rigid['T21_star']:.4f} | {rigid['T22_star']:.4f} "
+                         f"| {rigid['T11_star']:.4f} | {rigid['v_prime']:.4f} | | | | |")
+        theory = kinetic.evaluate(e, c, B=ref["B"])  # the kinetic model, Henderson's chi, the point's measured B
+        lines.append(f"| kinetic model (Henderson's χ, measured B) | {theory.T21_star:.4f} | {theory.T22_star:.4f} "
+                     f"| {theory.T11_star:.4f} | {theory.v_prime:.4f} | {theory.w_prime:.4f} "
+                     f"| {theory.Tr_over_Tt:.4f} | | |")
     return "\n".join(lines) + "\n"
+
+
+def rigid_limit(runs: list[dict]) -> dict:
+    """T21*, T22*, T11*, v′ of runs at several stiffnesses kn, each fitted linear in the contact
+    time (proportional to kn^(-1/2)) by least squares and taken at zero contact time."""
+    t = np.array([r["kn"] ** -0.5 for r in runs])
+    A = np.column_stack([np.ones_like(t), t])
+    return {k: float(np.linalg.lstsq(A, np.array([r[k] for r in runs]), rcond=None)[0][0])
+            for k in ("T21_star", "T22_star", "T11_star", "v_prime")}
 
 
 def statistics_table(meta: dict) -> str:
