@@ -481,8 +481,9 @@ def _partnered(out: dict, r) -> dict:
     w'^2 (1 + r) / 2, so w'^2 and Tr/Tt are those of r = 0 over 1 + r; NaN r gives NaN."""
     if np.all(r == 0):
         return out
-    return {**out, "w_prime": out["w_prime"] / np.sqrt(1 + r), "Tr_over_Tt": out["Tr_over_Tt"] / (1 + r),
-            **{name: out[name] + 0 * r for name in OUTPUTS if name not in ("w_prime", "Tr_over_Tt")}}
+    unknown = np.where(np.isnan(r), np.nan, 1.0)  # NaN r: every output NaN, as for any NaN input
+    return {name: out[name] * unknown / {"w_prime": np.sqrt(1 + r), "Tr_over_Tt": 1 + r}.get(name, 1.0)
+            for name in OUTPUTS}
 
 
 #: the step of the central differences where no table serves (relative to the point)
