@@ -38,6 +38,18 @@ def rendered(session_cache):
     return derivation.render_all()
 
 
+@pytest.fixture
+def warm_cache(tmp_path, rendered, session_cache, monkeypatch):
+    """A copy, for this test only, of the session's derivation cache after every generated file
+    was derived into it (a derive against it derives nothing; what the test plants stays here)."""
+    import shutil
+
+    d = tmp_path / "cache"
+    shutil.copytree(session_cache, d)
+    monkeypatch.setenv("ROUGHDISKS_CACHE_DIR", str(d))
+    return d
+
+
 @pytest.fixture(autouse=True)
 def _no_kept_per_law_values():
     """Each test starts without the per-law values kept by earlier calls of the run-time

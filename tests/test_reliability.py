@@ -158,7 +158,10 @@ def test_cache_off_in_any_case_creates_no_folder(tmp_path, monkeypatch, value):
 
 
 def test_no_cache_flag_on_run_and_report(tmp_path):
-    for args in (["run", "--no-cache", "--no-progress", "--out", str(tmp_path / "o")],
+    scene = tmp_path / "small.toml"  # (the built-in scene's run is tested by test_scene)
+    scene.write_text('[scene]\noutputs = ["T21_star"]\nmodel = "paper"\n[material]\nepsilon = 0.8\n'
+                     '[flow]\nconcentration = [0.3, 0.5]\n')
+    for args in (["run", str(scene), "--no-cache", "--no-progress", "--out", str(tmp_path / "o")],
                  ["report", "--no-cache", "--help"], ["derive", "--no-cache", "--help"]):
         assert cli(*args, cwd=tmp_path).returncode == 0, args
 

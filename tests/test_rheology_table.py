@@ -21,6 +21,7 @@ from roughdisks import rheology, rheology_table, store
 
 LAW = {"epsilon": 0.8, "mu": math.inf, "B": 0.1, "K": 0.5}  # no other test's law
 ICE = {"diameter": 80.0, "thickness": 1.2, "density": 917.0}
+pytestmark = pytest.mark.xdist_group("rheology_table")  # one worker: `cases` builds the law's table once
 STRESS_TOL = 0.2  # 10 x the largest stress error measured (2.0e-2 of the cell's largest |sigma_ij|)
 MEDIAN_TOL = 2.5e-3  # 10 x the median measured (2.5e-4)
 OTHER_TOL = 0.25  # 10 x the largest relative error measured in the pressure (2.4e-2), v', w', the rate

@@ -7,6 +7,7 @@ symlinks and folders; no mocks.
 
 import json
 import os
+import shutil
 import subprocess
 import sys
 
@@ -118,18 +119,17 @@ def test_an_entry_that_is_not_a_small_regular_file_is_a_miss(cold_cache, plant):
 
 # --------------------------------------------------------------------------- item 3: generated text
 
-def test_a_forged_runtime_module_entry_does_not_reach_generated(tmp_path, monkeypatch):
+def test_a_forged_runtime_module_entry_does_not_reach_generated(tmp_path, warm_cache, repo):
     """The run-time modules' text is not taken from the cache: a forged entry (a valid
     entry, checksum and all) under the key of their text (as the derivation used to
-    cache them) is ignored, and one of their expressions holding text is a miss."""
+    cache them) is ignored, and one of their expressions holding text is a miss (the
+    cache otherwise warm: the forged entries replace real ones)."""
     import hashlib
 
     from roughdisks.derivation.config import CONTACT
 
-    root, out = tmp_path / "cache", tmp_path / "gen"
-    monkeypatch.setenv("ROUGHDISKS_CACHE_DIR", str(root))
-    assert cli("derive", "--out", str(out)).returncode == 0
-    clean = {p.name: p.read_text() for p in out.glob("*.py")}
+    out = tmp_path / "gen"
+    clean = {p.name: p.read_text() for p in (repo / "generated").glob("*.py")}  # (== a derive: the drift test)
     marker = tmp_path / "pwned"
     evil = f"__import__('pathlib').Path({str(marker)!r}).touch() or 1"
     for config in CONTACT.values():
@@ -287,9 +287,9 @@ def test_a_forged_chebyshev_entry_is_recomputed(cold_cache, value):
 
 # --------------------------------------------------------------------------- items 6, 9, 10
 
-def test_check_names_a_generated_file_that_is_not_utf8(tmp_path, cold_cache):
+def test_check_names_a_generated_file_that_is_not_utf8(tmp_path, warm_cache, repo):
     out = tmp_path / "gen"
-    assert cli("derive", "--out", str(out)).returncode == 0
+    shutil.copytree(repo / "generated", out)  # (what a derive writes: the drift test)
     (out / "paper.py").write_bytes(b"# caf\xe9\n")
     done = cli("derive", "--check", "--out", str(out))
     assert done.returncode == 1, done.stderr
