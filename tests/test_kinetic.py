@@ -289,8 +289,9 @@ def test_kinetic_model_in_a_scene_and_at_the_cli(tmp_path, capsys):
 
 
 def test_validation_document_quotes_the_kinetic_model_on_the_current_dataset():
-    """The kinetic table of docs/validation.md, and the README's sentence on the model's error,
-    are what the committed dataset and the model give."""
+    """The kinetic tables of docs/validation.md (as run and with the dense rows at their
+    rigid-contact limit), and the README's sentence on the model's error, are what the
+    committed dataset and the model give."""
     from pathlib import Path
 
     from roughdisks import validation, validation_kinetic
@@ -301,9 +302,13 @@ def test_validation_document_quotes_the_kinetic_model_on_the_current_dataset():
     table = doc.split("kinetic model table: written", 1)[1].split("-->\n", 1)[1].split(
         "<!-- end of kinetic model table -->", 1)[0]
     assert table == validation_kinetic.kinetic_table(rows)
+    meta = json.loads((repo / "docs" / "validation" / "dem.json").read_text(encoding="utf-8"))
+    rigid = doc.split("kinetic rigid table: written", 1)[1].split("-->\n", 1)[1].split(
+        "<!-- end of kinetic rigid table -->")[0]
+    assert rigid == validation_kinetic.rigid_table(meta)
     readme = (repo / "README.md").read_text(encoding="utf-8")
     quoted = readme.split("kinetic error: written", 1)[1].split("-->\n", 1)[1].split("  <!-- end of kinetic error")[0]
-    assert quoted == validation_kinetic.readme_summary(rows)
+    assert quoted == validation_kinetic.readme_summary(meta)
 
 
 def test_the_old_name_of_exact_flux_maxwellian_still_works_with_a_warning():

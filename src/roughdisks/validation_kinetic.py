@@ -114,43 +114,88 @@ def _factors_of(rows: tuple) -> dict:
     return {variant: mean_factors(rows, variant) for variant in ("henderson", "shy") + measured}
 
 
-def kinetic_table(rows: list[dict]) -> str:
-    """Markdown: simulation over the kinetic model (closure="gaussian", Henderson's chi) at every
-    row, then the mean factors exp(mean |ln(sim/theory)|) over 0.1 <= C <= 0.7 and C >= 0.6 for
-    each g0 and each variant of :data:`MEASURED_INPUTS`."""
-    ratios = kinetic_ratios(rows)
-    names = {"T21_star": "T21*", "T22_star": "T22*", "T21_star_total": "T21* total", "T22_star_total": "T22* total",
-             "v_prime": "v′", "Tr_over_Tt": "Tr/Tt", "collision_rate": "collision rate"}
-    lines = ["| ε | C | μ | " + " | ".join(f"{names[k]} sim / kinetic" for k in KINETIC_COLUMNS) + " |",
+#: the column heads of the outputs
+NAMES = {"T21_star": "T21*", "T22_star": "T22*", "T21_star_total": "T21* total", "T22_star_total": "T22* total",
+         "v_prime": "v′", "Tr_over_Tt": "Tr/Tt", "collision_rate": "collision rate"}
+
+
+def _row_lines(rows: list[dict], head: str, cell) -> list[str]:
+    """A markdown table: ε, C, μ and one column per output, cell(output, row index) its text."""
+    lines = ["| ε | C | μ | " + " | ".join(f"{NAMES[k]} {head}" for k in KINETIC_COLUMNS) + " |",
              "|---|---|---|" + "---|" * len(KINETIC_COLUMNS)]
     for i, r in enumerate(rows):
         mu = "∞" if r["mu"] >= dem.INFINITE_MU else f"{r['mu']:g}"
         lines.append(f"| {r['epsilon']:g} | {r['concentration']:g} | {mu} | "
-                     + " | ".join(f"{ratios[k][i]:.3g}" for k in KINETIC_COLUMNS) + " |")
-    lines += ["", "| g0, measured inputs | points | " + " | ".join(names[k] for k in KINETIC_COLUMNS) + " | over T21*, T22* "
-              "(collisional and total), v′, Tr/Tt |", "|---|---|" + "---|" * (len(KINETIC_COLUMNS) + 1)]
+                     + " | ".join(cell(k, i) for k in KINETIC_COLUMNS) + " |")
+    return lines
+
+
+def _factor_lines(rows: list[dict], head: str) -> list[str]:
+    """A markdown table of :func:`_all_factors`: one line per variant and range of C."""
+    lines = [f"| {head} | points | " + " | ".join(NAMES[k] for k in KINETIC_COLUMNS)
+             + " | over T21*, T22* (collisional and total), v′, Tr/Tt |",
+             "|---|---|" + "---|" * (len(KINETIC_COLUMNS) + 1)]
     for variant, factors in _all_factors(rows).items():
         name = MEASURED_INPUTS[variant][0] if variant in MEASURED_INPUTS else variant
         for label, (count, cells, overall) in factors.items():
             lines.append(f"| {name} | {label} ({count}) | " + " | ".join(f"{cells[k]:.3f}" for k in KINETIC_COLUMNS)
                          + f" | {overall:.3f} |")
-    return "\n".join(lines) + "\n"
+    return lines
 
 
-def readme_summary(rows: list[dict]) -> str:
-    """The README's sentence on the kinetic model's error against the dataset: the default's mean
-    factors and those of the best variant with measured inputs (:func:`mean_factors`)."""
+def kinetic_table(rows: list[dict]) -> str:
+    """Markdown: simulation over the kinetic model (closure="gaussian", Henderson's chi) at every
+    row, then the mean factors exp(mean |ln(sim/theory)|) over 0.1 <= C <= 0.7 and C >= 0.6 for
+    each g0 and each variant of :data:`MEASURED_INPUTS`."""
+    ratios = kinetic_ratios(rows)
+    lines = _row_lines(rows, "sim / kinetic", lambda k, i: f"{ratios[k][i]:.3g}")
+    return "\n".join(lines + [""] + _factor_lines(rows, "g0, measured inputs")) + "\n"
+
+
+def readme_summary(meta: dict) -> str:
+    """The README's sentence on the kinetic model's error against the dataset (dem.json's points):
+    the default's mean factors and those of the best variant with measured inputs
+    (:func:`mean_factors`), against the simulations as run and with the dense rows at their
+    rigid-contact limit (:func:`rigid_rows`)."""
     dense, overall = "0.6 ≤ C ≤ 0.7", "0.1 ≤ C ≤ 0.7"
-    default = _all_factors(rows)["henderson"]
-    factors = _all_factors(rows)
-    measured = [v for v in factors if v in MEASURED_INPUTS]
-    text = (f"Against the dataset's {default[overall][0]} rapid-flow rows (0.1 ≤ C ≤ 0.7, every ε and μ) the "
-            f"default kinetic model (Henderson's χ, molecular chaos) is off by a mean factor of "
-            f"{default[overall][2]:.3f} over T21*, T22* (collisional and total), v′ and Tr/Tt, and "
-            f"{default[dense][2]:.3f} at C ≥ 0.6")
+    as_run = _all_factors([{k: p[k] for k in dem.COLUMNS} for p in meta["points"]])
+    rigid = _all_factors(rigid_rows(meta))
+    pair = lambda f, v: f"{f[v][overall][2]:.3f} and {f[v][dense][2]:.3f}"  # noqa: E731
+    text = (f"Against the dataset's {as_run['henderson'][overall][0]} rapid-flow rows (0.1 ≤ C ≤ 0.7, every ε "
+            f"and μ) the default kinetic model (Henderson's χ, molecular chaos) is off by a mean factor of "
+            f"{pair(as_run, 'henderson')} at C ≥ 0.6, over T21*, T22* (collisional and total), v′ and Tr/Tt; "
+            f"{pair(rigid, 'henderson')} with the dense rows' simulations extrapolated to rigid contacts")
+    measured = [v for v in as_run if v in MEASURED_INPUTS]
     if measured:
-        best = min(measured, key=lambda v: factors[v][overall][2])
-        f = factors[best]
-        text += (f"; with the simulation's own measurements as inputs the best is {f[overall][2]:.3f} and "
-                 f"{f[dense][2]:.3f} ({MEASURED_INPUTS[best][0]})")
-    return text + ".\n"
+        best = min(measured, key=lambda v: rigid[v][overall][2])
+        text += (f". With the simulation's own measurements as inputs the best ({MEASURED_INPUTS[best][0]}) "
+                 f"is off by {pair(as_run, best)}, and {pair(rigid, best)} against the rigid limit")
+    return text + " (targets: 1.05 and 1.15).\n"
+
+
+def rigid_rows(meta: dict) -> list[dict]:
+    """The dataset's rows (its CSV columns, from dem.json) with each output of the dense rows run
+    at several stiffnesses replaced by its rigid-contact limit
+    (:func:`roughdisks.validation_tables.rigid_points`); the measured inputs stay the row's."""
+    from .validation_tables import rigid_points
+
+    rigid = rigid_points(meta)
+    rows = [{k: p[k] for k in dem.COLUMNS} for p in meta["points"]]
+    return [{**r, **rigid.get((r["epsilon"], r["concentration"], r["mu"]), {})} for r in rows]
+
+
+def rigid_table(meta: dict) -> str:
+    """Markdown: at each dense row extrapolated to rigid contacts, the rigid limit over the
+    kinetic model (Henderson's chi) beside the dataset's value over it; then the mean factors of
+    :func:`kinetic_table` with the dense rows' outputs at their rigid limit."""
+    from .validation_tables import rigid_points
+
+    rigid = rigid_points(meta)
+    rows = rigid_rows(meta)
+    chosen = [i for i, r in enumerate(rows) if (r["epsilon"], r["concentration"], r["mu"]) in rigid
+              and RAPID[0] <= r["concentration"] <= RAPID[1]]
+    at_rigid = kinetic_ratios([rows[i] for i in chosen])
+    at_kn = kinetic_ratios([{k: meta["points"][i][k] for k in dem.COLUMNS} for i in chosen])
+    lines = _row_lines([rows[i] for i in chosen], "rigid (kn) / kinetic",
+                       lambda k, i: f"{at_rigid[k][i]:.3g} ({at_kn[k][i]:.3g})")
+    return "\n".join(lines + [""] + _factor_lines(rows, "g0, measured inputs (dense rows at their rigid limit)")) + "\n"

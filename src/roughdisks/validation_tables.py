@@ -42,44 +42,79 @@ def collision_table(meta: dict) -> str:
     return "\n".join(lines) + "\n"
 
 
+def _checked_groups(meta: dict) -> dict:
+    """{(ε, C, μ): (the dataset's point, [its hard-disk checks])} for every checked point."""
+    groups = {}
+    for h in meta["hard_disk"]:
+        key = (h["epsilon"], h["concentration"], h["mu"])
+        if key not in groups:
+            groups[key] = (next(p for p in meta["points"] if (p["epsilon"], p["concentration"], p["mu"]) == key), [])
+        groups[key][1].append(h)
+    return groups
+
+
+#: the outputs extrapolated to rigid contacts
+RIGID = ("T21_star", "T22_star", "T11_star", "T21_star_total", "T22_star_total", "v_prime", "w_prime", "Tr_over_Tt",
+         "collision_rate")
+
+
+def rigid_limit(runs: list[dict]) -> dict:
+    """The outputs :data:`RIGID` of runs at several stiffnesses kn (one N), each fitted linear in
+    the contact time (proportional to kn^(-1/2)) by least squares and taken at zero contact time;
+    and, for an output whose runs carry a standard error (name_err), the limit's, propagated
+    through the fit (the runs independent)."""
+    t = np.array([r["kn"] ** -0.5 for r in runs])
+    weights = np.linalg.pinv(np.column_stack([np.ones_like(t), t]))[0]  # the limit is weights @ values
+    out = {k: float(weights @ np.array([r[k] for r in runs])) for k in RIGID}
+    out.update({f"{k}_err": float(np.sqrt(weights**2 @ np.array([r[f"{k}_err"] for r in runs]) ** 2))
+                for k in RIGID if all(f"{k}_err" in r for r in runs)})
+    return out
+
+
+def rigid_points(meta: dict) -> dict:
+    """{(ε, C, μ): :func:`rigid_limit` of the point's runs at the dataset's stiffness and stiffer}
+    for every point run at two or more stiffnesses from the dataset's kn up (the leading
+    correction is linear in the contact time only as it tends to 0: softer runs are left out)."""
+    out = {}
+    for key, (ref, checks) in _checked_groups(meta).items():
+        stiff = [ref] + [h for h in checks if h["N"] == ref["N"] and h["kn"] > ref["kn"]]
+        if len(stiff) >= 2:
+            out[key] = rigid_limit(stiff)
+    return out
+
+
 def hard_disk_table(meta: dict) -> str:
-    """Each checked point (ε = 0.8, C = 0.5 and the dense ones, μ = ∞) beside its stiffness and
-    size changes; where three or more stiffnesses were run, the rigid limit: each stress and v′
-    fitted (least squares) linear in the contact time, which goes as kn^(-1/2), and taken at 0;
-    and the kinetic model's values there (Henderson's χ, the point's measured B)."""
+    """The reference point (ε = 0.8, C = 0.5, μ = ∞) and the dense points run at half the
+    stiffness too, each beside its stiffness and size changes; the rigid limit (each output
+    linear in the contact time, which goes as kn^(-1/2), taken at 0) fitted over the runs from
+    the dataset's stiffness up and over all of them; and the kinetic model's values there
+    (Henderson's χ, the point's measured B)."""
     lines = ["| run | T21* | T22* | T11* | v′/(Dγ) | w′/γ | Tr/Tt | χ measured | ψ6 |",
              "|---|---|---|---|---|---|---|---|---|"]
-    checked = list(dict.fromkeys((h["epsilon"], h["concentration"]) for h in meta["hard_disk"]))
-    for e, c in checked:
-        ref = next(p for p in meta["points"] if (p["epsilon"], p["concentration"], p["mu"]) == (e, c, dem.INFINITE_MU))
-        changes = [h for h in meta["hard_disk"] if (h["epsilon"], h["concentration"]) == (e, c)]
-        at = f"ε = {e:g}, C = {c:g}: "
-        for name, p in [(at + f"reference (kn = {ref['kn']:g}, N = {ref['N']})", ref)] + \
+    rigid = rigid_points(meta)
+    for (e, c, mu), (ref, changes) in _checked_groups(meta).items():
+        if not any(h["kn"] < ref["kn"] for h in changes):
+            continue  # (a dense row run only stiffer: the rigid-limit table of the kinetic model)
+        for name, p in [(f"ε = {e:g}, C = {c:g}: reference (kn = {ref['kn']:g}, N = {ref['N']})", ref)] + \
                 [(h["change"].split(" at ")[0] + f" (N = {h['N']})", h) for h in changes]:
             lines.append(f"| {name} | {p['T21_star']:.4f} ± {p['T21_star_err']:.4f} | {p['T22_star']:.4f} ± "
                          f"{p['T22_star_err']:.4f} | {p['T11_star']:.4f} ± {p['T11_star_err']:.4f} | "
                          f"{p['v_prime']:.4f} ± {p['v_prime_err']:.4f} | {p['w_prime']:.4f} ± {p['w_prime_err']:.4f} "
                          f"| {p['Tr_over_Tt']:.4f} | {p['chi_measured']:.3f} ± {p['chi_measured_err']:.3f} "
                          f"| {p['psi6']:.3f} |")
-        stiff = [ref] + [h for h in changes if h["N"] == ref["N"]]
-        if len(stiff) >= 3:
-            rigid = rigid_limit(stiff)
-            lines.append(f"| rigid limit (linear in contact time) | {rigid['T21_star']:.4f} | {rigid['T22_star']:.4f} "
-                         f"| {rigid['T11_star']:.4f} | {rigid['v_prime']:.4f} | | | | |")
+        every = [ref] + [h for h in changes if h["N"] == ref["N"]]
+        for label, r in (("from kn up", rigid.get((e, c, mu))), ("all stiffnesses", rigid_limit(every))):
+            if r is not None:
+                lines.append(f"| rigid limit (linear in contact time, {label}) | {r['T21_star']:.4f} ± "
+                             f"{r['T21_star_err']:.4f} | {r['T22_star']:.4f} ± {r['T22_star_err']:.4f} | "
+                             f"{r['T11_star']:.4f} ± {r['T11_star_err']:.4f} | {r['v_prime']:.4f} ± "
+                             f"{r['v_prime_err']:.4f} | {r['w_prime']:.4f} ± {r['w_prime_err']:.4f} "
+                             f"| {r['Tr_over_Tt']:.4f} | | |")
         theory = kinetic.evaluate(e, c, B=ref["B"])  # the kinetic model, Henderson's chi, the point's measured B
         lines.append(f"| kinetic model (Henderson's χ, measured B) | {theory.T21_star:.4f} | {theory.T22_star:.4f} "
                      f"| {theory.T11_star:.4f} | {theory.v_prime:.4f} | {theory.w_prime:.4f} "
                      f"| {theory.Tr_over_Tt:.4f} | | |")
     return "\n".join(lines) + "\n"
-
-
-def rigid_limit(runs: list[dict]) -> dict:
-    """T21*, T22*, T11*, v′ of runs at several stiffnesses kn, each fitted linear in the contact
-    time (proportional to kn^(-1/2)) by least squares and taken at zero contact time."""
-    t = np.array([r["kn"] ** -0.5 for r in runs])
-    A = np.column_stack([np.ones_like(t), t])
-    return {k: float(np.linalg.lstsq(A, np.array([r[k] for r in runs]), rcond=None)[0][0])
-            for k in ("T21_star", "T22_star", "T11_star", "v_prime")}
 
 
 def statistics_table(meta: dict) -> str:
