@@ -32,7 +32,8 @@ def test_quick_report_writes_table_and_plot(tmp_path):
     assert "Not judged: at --quick sizes" in targets and "| met |" in targets
     rows = [line for line in targets.splitlines() if line.startswith("| ") and "≤" in line]
     assert rows and all(line.endswith("| not judged |") for line in rows), rows
-    assert "60 points sharing 60 values of ε" in md and not re.search(r"e[+-]\d+ points", md)
+    n = report.QUICK.friction_points
+    assert f"{n} points sharing {n} values of ε" in md and not re.search(r"e[+-]\d+ points", md)
     assert (out / "speed_vs_error.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     umask = os.umask(0)
     os.umask(umask)

@@ -46,8 +46,9 @@ PATCH_TOLERANCE = 1e-12
 #: the narrowest patch: 2^-MAX_LEVEL of a range
 MAX_LEVEL = 8
 #: a batch of at least this many points at one law builds its table (smaller calls solve,
-#: or use a table already built)
-TABLE_MIN = 64
+#: or use a table already built): a build solves the table's 36 x 56 points, so a smaller
+#: batch solved directly costs under a sixteenth of one (a scene's curve of some tens of C)
+TABLE_MIN = 128
 
 _ORDERS = (np.arange(PATCH_NODES[0]), np.arange(PATCH_NODES[1]))  # T_k(x) = cos(k acos x) at one point
 

@@ -60,8 +60,8 @@ class Settings:
     judged: bool = True
 
 
-QUICK = Settings(points=10**4, repeats=3, scalar_calls=200, grid=11, mc_sizes=(10**3, 10**4),
-                 quadrature_eps=(), derive_repeats=0, friction_points=60, friction_combos=10,
+QUICK = Settings(points=10**4, repeats=3, scalar_calls=20, grid=11, mc_sizes=(10**3, 10**4),
+                 quadrature_eps=(), derive_repeats=0, friction_points=30, friction_combos=10,
                  finite_mu_closures=False, kinetic_points=10, kinetic_calls=2, judged=False)
 
 
