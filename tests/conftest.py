@@ -12,6 +12,14 @@ def repo() -> Path:
     return REPO
 
 
+def pytest_collection_modifyitems(items):
+    """The tests that need every generated file derived (the session's `rendered`) run on one
+    xdist worker, so that the derivation from scratch is paid once, not once per worker."""
+    for item in items:
+        if {"rendered", "warm_cache"} & set(getattr(item, "fixturenames", ())):
+            item.add_marker(pytest.mark.xdist_group("derivation"))
+
+
 @pytest.fixture
 def cold_cache(tmp_path, monkeypatch):
     """A fresh, empty derivation cache for this test only."""

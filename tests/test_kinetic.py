@@ -421,9 +421,12 @@ def test_the_tables_patches_evaluate_the_function_tabled():
 
 
 @pytest.mark.xdist_group("kinetic_table")  # one worker: the table is built once
-def test_a_scalar_call_reads_the_table_and_a_malformed_stored_table_is_a_miss(kinetic_table_law):
+def test_a_scalar_call_reads_the_table_and_a_malformed_stored_table_is_a_miss(kinetic_table_law, tmp_path,
+                                                                               monkeypatch):
     """A scalar call at a law with a table takes it (the same value as the batch's to rounding);
-    a table entry on disk that is not a table of the right shape is not read (built again)."""
+    a table entry on disk that is not a table of the right shape is not read (built again).
+    (The malformed entry goes to a cache folder of this test's: the module's table stays good
+    for the tests after it.)"""
     from roughdisks import kinetic_table
     from roughdisks.derivation import cache
 
@@ -433,9 +436,11 @@ def test_a_scalar_call_reads_the_table_and_a_malformed_stored_table_is_a_miss(ki
     key = kinetic_table._key(law["mu"], law["B"], law["K"], "henderson")
     for junk in ('{"v_prime": [[1, 2], [3, 4]]}', '{"nope": 1}', "[1, 2]", '{"v_prime": [[NaN]]}'):
         assert kinetic_table._well_formed(junk) is None
+    monkeypatch.setenv("ROUGHDISKS_CACHE_DIR", str(tmp_path))
     cache.store("run_time_table", key, '{"v_prime": [[1, 2], [3, 4]]}')
     kinetic_table.forget()
     assert kinetic_table.table(law["mu"], law["B"], law["K"], "henderson", make=False) is None
+    kinetic_table.forget()  # (nothing of this folder's kept for the tests after it)
 
 
 @pytest.mark.xdist_group("kinetic_table")  # one worker: the table is built once

@@ -8,6 +8,7 @@ size limit), not mocks.
 
 import json
 import os
+import shutil
 import pickle
 import re
 import resource
@@ -228,9 +229,12 @@ def test_scene_output_is_all_or_nothing_and_says_what_was_kept(tmp_path):
     assert stat.S_IMODE((out / "results.csv").stat().st_mode) == 0o666 & ~umask
 
 
-def test_derive_on_a_full_disk_leaves_the_old_folder_whole(tmp_path, rendered):
+def test_derive_on_a_full_disk_leaves_the_old_folder_whole(tmp_path, rendered, repo):
     out = tmp_path / "gen"  # (rendered: the session's derivation cache is warm, so nothing is written to it)
-    assert cli("derive", "--out", str(out)).returncode == 0
+    out.mkdir()  # what a derive writes (the drift test), its output marker included: the folder's files
+    for f in (repo / "generated").iterdir():
+        if f.is_file():
+            shutil.copy(f, out / f.name)
     written = [p for p in out.iterdir() if p.name != ".roughdisks-output"]  # (the marker: an output folder)
     for p in written:
         p.write_text(p.read_text() + "# old\n")

@@ -289,7 +289,10 @@ def test_a_forged_chebyshev_entry_is_recomputed(cold_cache, value):
 
 def test_check_names_a_generated_file_that_is_not_utf8(tmp_path, warm_cache, repo):
     out = tmp_path / "gen"
-    shutil.copytree(repo / "generated", out)  # (what a derive writes: the drift test)
+    out.mkdir()  # (what a derive writes: the drift test)
+    for f in (repo / "generated").iterdir():
+        if f.is_file():
+            shutil.copy(f, out / f.name)
     (out / "paper.py").write_bytes(b"# caf\xe9\n")
     done = cli("derive", "--check", "--out", str(out))
     assert done.returncode == 1, done.stderr
