@@ -584,18 +584,27 @@ def test_a_spin_velocity_correlation_is_an_input_of_the_kinetic_model_only():
     np.testing.assert_allclose(zero.T21_star, base.T21_star, rtol=1e-10)
     assert np.all(low.Tr_over_Tt > 1.05 * base.Tr_over_Tt)
     assert np.isnan(roughdisks.evaluate(0.8, 0.5, model="kinetic", spin_velocity_correlation=np.nan).T21_star)
-    for bad in (1.0, -1.0):
-        with pytest.raises(ValueError, match=r"spin_velocity_correlation must be in \(-1, 1\)"):
-            roughdisks.evaluate(0.8, 0.5, model="kinetic", spin_velocity_correlation=bad)
-    with pytest.raises(ValueError, match="spin_velocity_correlation is the kinetic model's"):
-        roughdisks.evaluate(0.8, 0.5, model="exact", spin_velocity_correlation=-0.2)
-    run = lambda *a: cli("evaluate", "--model", "kinetic", "--epsilon", "0.8", "--concentration", "0.6",  # noqa: E731
-                         "--json", *a)
-    printed = json.loads(run("--spin-velocity-correlation", "-0.3").stdout)
-    assert printed["spin_velocity_correlation"] == -0.3
+    printed = _a_measured_input_of_the_kinetic_model_only("spin_velocity_correlation", r"\(-1, 1\)", (1.0, -1.0),
+                                                         "exact", -0.3, 1.5)
     assert printed["Tr_over_Tt"] == pytest.approx(float(roughdisks.evaluate(
         0.8, 0.6, model="kinetic", spin_velocity_correlation=-0.3).Tr_over_Tt), rel=1e-12)
-    one_line_error(run("--spin-velocity-correlation", "1.5"), "spin_velocity_correlation must be in")
+
+
+def _a_measured_input_of_the_kinetic_model_only(name, valid, bad, other_model, value, bad_value) -> dict:
+    """``name`` refused outside ``valid`` (each of ``bad``) and for ``other_model``; the CLI takes
+    ``value`` (printed back in --json: returned) and refuses ``bad_value`` in one line."""
+    for b in bad:
+        with pytest.raises(ValueError, match=f"{name} must be in {valid}"):
+            roughdisks.evaluate(0.8, 0.5, model="kinetic", **{name: b})
+    with pytest.raises(ValueError, match=f"{name} is the kinetic model's"):
+        roughdisks.evaluate(0.8, 0.5, model=other_model, **{name: -0.2})
+    flag = "--" + name.replace("_", "-")
+    run = lambda *a: cli("evaluate", "--model", "kinetic", "--epsilon", "0.8", "--concentration", "0.6",  # noqa: E731
+                         "--json", *a)
+    printed = json.loads(run(flag, str(value)).stdout)
+    assert printed[name] == value
+    one_line_error(run(flag, str(bad_value)), f"{name} must be in")
+    return printed
 
 
 def test_partners_spin_correlation_is_the_steady_spin_energy_of_raw_collisions():
@@ -627,13 +636,4 @@ def test_a_spin_pair_correlation_is_an_input_of_the_kinetic_model_only():
     np.testing.assert_array_equal(paired.T22_star_total[0], base.T22_star_total)
     assert np.all(paired.Tr_over_Tt[0] > 1.3 * base.Tr_over_Tt)
     assert all(np.all(np.isnan(v[1])) for v in paired.as_dict().values())
-    for bad in (-1.0, 1.5):
-        with pytest.raises(ValueError, match=r"spin_pair_correlation must be in \(-1, 1\]"):
-            roughdisks.evaluate(0.8, 0.5, model="kinetic", spin_pair_correlation=bad)
-    with pytest.raises(ValueError, match="spin_pair_correlation is the kinetic model's"):
-        roughdisks.evaluate(0.8, 0.5, model="paper", spin_pair_correlation=-0.2)
-    run = lambda *a: cli("evaluate", "--model", "kinetic", "--epsilon", "0.8", "--concentration", "0.6",  # noqa: E731
-                         "--json", *a)
-    printed = json.loads(run("--spin-pair-correlation", "-0.25").stdout)
-    assert printed["spin_pair_correlation"] == -0.25
-    one_line_error(run("--spin-pair-correlation", "-1"), "spin_pair_correlation must be in")
+    _a_measured_input_of_the_kinetic_model_only("spin_pair_correlation", r"\(-1, 1\]", (-1.0, 1.5), "paper", -0.25, -1)
