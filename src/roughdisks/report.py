@@ -54,7 +54,7 @@ class Settings:
     #: builds the run-time tables, about 100 s in an empty cache)
     friction_combos: int = 100
     #: distinct random (eps, C) of the kinetic model's batch, and its scalar calls (each a solve)
-    kinetic_points: int = 100
+    kinetic_points: int = 200  # at least kinetic_table.TABLE_MIN: the batch builds its law's table
     kinetic_calls: int = 20
     #: whether the targets are judged (full sizes); at --quick sizes the ratios mean nothing
     judged: bool = True
