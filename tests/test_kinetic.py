@@ -306,9 +306,32 @@ def test_validation_document_quotes_the_kinetic_model_on_the_current_dataset():
     rigid = doc.split("kinetic rigid table: written", 1)[1].split("-->\n", 1)[1].split(
         "<!-- end of kinetic rigid table -->")[0]
     assert rigid == validation_kinetic.rigid_table(meta)
+    at_temperature = doc.split("kinetic temperature table: written", 1)[1].split("-->\n", 1)[1].split(
+        "<!-- end of kinetic temperature table -->")[0]
+    assert at_temperature == validation_kinetic.temperature_table(rows)
     readme = (repo / "README.md").read_text(encoding="utf-8")
     quoted = readme.split("kinetic error: written", 1)[1].split("-->\n", 1)[1].split("  <!-- end of kinetic error")[0]
     assert quoted == validation_kinetic.readme_summary(meta)
+
+
+def test_the_measured_temperature_diagnostic_recovers_a_known_loss_factor():
+    """Rows made by the model itself run with a loss factor f0 (0.6, 1, 1.4; dilute, dense,
+    finite mu): run as hot as they are, the model needs f0 again, and every output equals
+    theirs (simulation over model 1), the measured loss (their shear work) being f0 times
+    the model's uncorrelated loss."""
+    from roughdisks import validation_kinetic as vk
+
+    eps, C, mu, B, f0 = (np.array(v) for v in ([0.8, 0.6, 0.95], [0.2, 0.65, 0.5], [math.inf, math.inf, 0.3],
+                                               [0.0, 0.1, -0.2], [0.6, 1.0, 1.4]))
+    made = roughdisks.evaluate(eps, C, model="kinetic", mu=mu, B=B, dissipation_factor=f0).as_dict()
+    rows = [{"epsilon": eps[i], "concentration": C[i], "mu": 1e6 if math.isinf(mu[i]) else mu[i], "B": B[i],
+             **{k: float(made[k][i]) for k in ("v_prime",) + vk.AT_TEMPERATURE}} for i in range(3)]
+    at = vk.at_measured_temperature(rows)
+    # measured: 1e-15; the secant stops within 1e-10 in v′, at most 2e-10 in f0
+    np.testing.assert_allclose(at["factor"], f0, rtol=1e-8)
+    np.testing.assert_allclose(at["loss"], f0, rtol=1e-8)
+    for k in vk.AT_TEMPERATURE:
+        np.testing.assert_allclose(at[k], 1.0, rtol=1e-8)
 
 
 def test_the_old_name_of_exact_flux_maxwellian_still_works_with_a_warning():

@@ -27,13 +27,24 @@ def _rate_chi(f):
     return np.maximum(f("chi_measured") * f("collision_rate_over_enskog"), 1.0)
 
 
+def _henderson_loss(f):
+    """The measured loss over Enskog's for uncorrelated pairs at the measured temperature and
+    Henderson's chi (dissipation_over_enskog is over Enskog's at chi_measured; Enskog's loss goes
+    as chi)."""
+    from .kinetic import g0
+
+    return f("dissipation_over_enskog") * f("chi_measured") / g0(f("concentration"), "henderson")
+
+
 #: the kinetic model's inputs taken from the simulation's own measurements (not fits): variant ->
 #: (its label, the keywords of kinetic.evaluate from the rows' columns f(name))
 MEASURED_INPUTS = {
     "measured": ("chi_measured (input)", lambda f: {"g0": f("chi_measured")}),
     "measured_rate": ("chi_measured × collision_rate_over_enskog (input)", lambda f: {"g0": _rate_chi(f)}),
-    "dissipation": ("henderson, dissipation_factor = dissipation_over_enskog (input)",
-                    lambda f: {"dissipation_factor": f("dissipation_over_enskog")}),
+    "dissipation": ("chi_measured, dissipation_factor = dissipation_over_enskog (inputs)",
+                    lambda f: {"g0": f("chi_measured"), "dissipation_factor": f("dissipation_over_enskog")}),
+    "dissipation_henderson": ("henderson, dissipation_factor = dissipation_over_enskog × chi_measured / "
+                              "Henderson's χ (input)", lambda f: {"dissipation_factor": _henderson_loss(f)}),
     "spin": ("henderson, spin_velocity_correlation (input)",
              lambda f: {"spin_velocity_correlation": f("spin_velocity_correlation")}),
     "measured_rate_spin": ("chi_measured × collision_rate_over_enskog, spin_velocity_correlation (inputs)",
@@ -57,7 +68,10 @@ def kinetic_ratios(rows: list[dict], variant: str = "henderson") -> dict:
     the simulation's own measurements put into the model -- "measured": the row's
     chi_measured, the pair distribution at contact; "measured_rate": the contact value that
     gives Enskog's collision rate the measured one, chi_measured x collision_rate_over_enskog;
-    "dissipation": the measured loss over Enskog's as dissipation_factor; "spin": the measured
+    "dissipation": the measured loss over Enskog's as dissipation_factor, with the chi_measured
+    that ratio is taken at; "dissipation_henderson": the same loss over Enskog's at Henderson's
+    chi, with Henderson's chi (the measured loss is the shear work T21*_total, so these two
+    take a measured stress as an input: diagnostics, not closures); "spin": the measured
     spin-velocity correlation of colliding pairs as spin_velocity_correlation;
     "measured_rate_spin": the last two contact-value and spin inputs together; "pair": the
     measured correlation of colliding partners' spins as spin_pair_correlation; "spin_pair":
@@ -199,3 +213,54 @@ def rigid_table(meta: dict) -> str:
     lines = _row_lines([rows[i] for i in chosen], "rigid (kn) / kinetic",
                        lambda k, i: f"{at_rigid[k][i]:.3g} ({at_kn[k][i]:.3g})")
     return "\n".join(lines + [""] + _factor_lines(rows, "g0, measured inputs (dense rows at their rigid limit)")) + "\n"
+
+
+#: the outputs of :func:`at_measured_temperature`'s table besides the loss factor
+AT_TEMPERATURE = ("T21_star", "T22_star", "T21_star_total", "T22_star_total", "Tr_over_Tt", "collision_rate")
+
+
+def at_measured_temperature(rows: list[dict], tol: float = 1e-10, iters: int = 40) -> dict:
+    """The kinetic model (Henderson's chi, the row's mu and measured B) made to run exactly as hot
+    as each row: the factor f on its collisional energy loss (dissipation_factor) that brings its
+    v' to the row's measured v', by the secant method on ln v' against ln f (started with
+    v' ~ f^(-2/3)), to a relative error ``tol`` in v'.  Returns {"factor": f, output:
+    simulation / model at that state for each of :data:`AT_TEMPERATURE`, "loss": the measured
+    loss (per disk, the shear work m D^2 gamma^3 T21*_total) over the model's own collisional
+    loss at that state (its shear work over f)}.  A diagnostic, not a closure: it takes the
+    measured temperature as given, to show what Enskog's collisions carry and lose at it."""
+    from .kinetic import evaluate
+
+    f = lambda k: np.array([r[k] for r in rows], dtype=float)  # noqa: E731
+    law = dict(mu=np.where(f("mu") >= dem.INFINITE_MU, math.inf, f("mu")), B=f("B"))
+    ln_f, slope, last = np.zeros(len(rows)), np.full(len(rows), -2 / 3), None
+    for _ in range(iters):
+        t = evaluate(f("epsilon"), f("concentration"), dissipation_factor=np.exp(ln_f), **law).as_dict()
+        miss = np.log(t["v_prime"] / f("v_prime"))
+        if np.all(np.abs(miss) <= tol):
+            break
+        if last is not None:
+            moved = ln_f != last[0]
+            slope = np.where(moved, (miss - last[1]) / np.where(moved, ln_f - last[0], 1), slope)
+        last = (ln_f, miss)
+        ln_f = ln_f - miss / slope
+    else:
+        raise RuntimeError(f"the loss factor that gives the measured v' did not converge in {iters} steps")
+    factor = np.exp(ln_f)
+    out = {"factor": factor, **{k: f(k) / t[k] for k in AT_TEMPERATURE}}
+    out["loss"] = f("T21_star_total") * factor / t["T21_star_total"]
+    return out
+
+
+def temperature_table(rows: list[dict]) -> str:
+    """Markdown: at every rapid-flow row (:data:`RAPID`), :func:`at_measured_temperature`'s loss
+    factor, simulation over model for each of :data:`AT_TEMPERATURE` at the measured v', and the
+    measured loss over the model's there."""
+    rapid = [r for r in rows if RAPID[0] <= r["concentration"] <= RAPID[1]]
+    at = at_measured_temperature(rapid)
+    heads = ["ε", "C", "μ", "loss factor for the measured v′"] + [f"{NAMES[k]} sim / kinetic" for k in AT_TEMPERATURE]
+    lines = ["| " + " | ".join(heads + ["loss sim / kinetic"]) + " |", "|---" * (len(heads) + 1) + "|"]
+    for i, r in enumerate(rapid):
+        mu = "∞" if r["mu"] >= dem.INFINITE_MU else f"{r['mu']:g}"
+        cells = [f"{at[k][i]:.3g}" for k in ("factor",) + AT_TEMPERATURE + ("loss",)]
+        lines.append(f"| {r['epsilon']:g} | {r['concentration']:g} | {mu} | " + " | ".join(cells) + " |")
+    return "\n".join(lines) + "\n"
