@@ -289,9 +289,9 @@ def test_kinetic_model_in_a_scene_and_at_the_cli(tmp_path, capsys):
 
 
 def test_validation_document_quotes_the_kinetic_model_on_the_current_dataset():
-    """The kinetic tables of docs/validation.md (as run and with the dense rows at their
-    rigid-contact limit), and the README's sentence on the model's error, are what the
-    committed dataset and the model give."""
+    """The kinetic tables of docs/validation.md (as run, with the dense rows at their
+    rigid-contact limit, from the larger runs and at the measured temperature), and the
+    README's sentence on the model's error, are what the committed dataset and the model give."""
     from pathlib import Path
 
     from roughdisks import validation, validation_kinetic
@@ -306,6 +306,9 @@ def test_validation_document_quotes_the_kinetic_model_on_the_current_dataset():
     rigid = doc.split("kinetic rigid table: written", 1)[1].split("-->\n", 1)[1].split(
         "<!-- end of kinetic rigid table -->")[0]
     assert rigid == validation_kinetic.rigid_table(meta)
+    bigger = doc.split("kinetic size table: written", 1)[1].split("-->\n", 1)[1].split(
+        "<!-- end of kinetic size table -->")[0]
+    assert bigger == validation_kinetic.size_table(meta)
     at_temperature = doc.split("kinetic temperature table: written", 1)[1].split("-->\n", 1)[1].split(
         "<!-- end of kinetic temperature table -->")[0]
     assert at_temperature == validation_kinetic.temperature_table(rows)

@@ -59,15 +59,16 @@ def _at(e: float, c: float, mu: float) -> str:
 
 
 #: the hard-disk limit at (0.8, 0.5): stiffness halved and doubled, twice the disks; the
-#: stiffness changes of the dense rows; four times the disks at the two dense checks, and eight
-#: times at the most inelastic (where the stresses rise with the box: SIZE_CHECK)
+#: stiffness changes of the dense rows; four times the disks at every dense row at mu = inf, and
+#: eight times at the most inelastic dense check (where the stresses rise with the box: SIZE_CHECK)
 HARD_DISK = {"kn/2": {"kn": BASE.kn / 2}, "2 kn": {"kn": BASE.kn * 2}, "2 N": {"disks": 2 * BASE.disks},
              **{f"{name} {_at(e, c, mu)}": {"epsilon": e, "concentration": c, "mu": mu, "kn": BASE.kn * f}
                 for e, cs, mu in PLAN for c in cs if DENSE[0] <= c <= DENSE[1]
                 for name, f in ((("kn/2", 0.5),) if (e, c) in DENSE_CHECKS and mu >= dem.INFINITE_MU else ())
                 + (("2 kn", 2.0), ("4 kn", 4.0))},
-             **{f"{f} N {_at(e, c, dem.INFINITE_MU)}": {"epsilon": e, "concentration": c, "disks": f * BASE.disks}
-                for e, c in DENSE_CHECKS for f in ((4, 8) if (e, c) == SIZE_CHECK else (4,))}}
+             **{f"{f} N {_at(e, c, mu)}": {"epsilon": e, "concentration": c, "disks": f * BASE.disks}
+                for e, cs, mu in PLAN for c in cs if DENSE[0] <= c <= DENSE[1] and mu >= dem.INFINITE_MU
+                for f in ((4, 8) if (e, c) == SIZE_CHECK else (4,))}}
 COLLISION_ANGLES = (0.0, 15.0, 30.0, 45.0, 60.0, 75.0)
 THEORY_MODELS = ("paper", "exact", "exact_flux")
 

@@ -169,50 +169,84 @@ def kinetic_table(rows: list[dict]) -> str:
 def readme_summary(meta: dict) -> str:
     """The README's sentence on the kinetic model's error against the dataset (dem.json's points):
     the default's mean factors and those of the best variant with measured inputs
-    (:func:`mean_factors`), against the simulations as run and with the dense rows at their
-    rigid-contact limit (:func:`rigid_rows`)."""
+    (:func:`mean_factors`), against the simulations as run, with the dense rows at their
+    rigid-contact limit (:func:`rigid_rows`) and with them from the larger runs
+    (:func:`size_rows`)."""
     dense, overall = "0.6 ≤ C ≤ 0.7", "0.1 ≤ C ≤ 0.7"
     as_run = _all_factors([{k: p[k] for k in dem.COLUMNS} for p in meta["points"]])
-    rigid = _all_factors(rigid_rows(meta))
+    rigid, bigger = _all_factors(rigid_rows(meta)), _all_factors(size_rows(meta))
     pair = lambda f, v: f"{f[v][overall][2]:.3f} and {f[v][dense][2]:.3f}"  # noqa: E731
     text = (f"Against the dataset's {as_run['henderson'][overall][0]} rapid-flow rows (0.1 ≤ C ≤ 0.7, every ε "
             f"and μ) the default kinetic model (Henderson's χ, molecular chaos) is off by a mean factor of "
             f"{pair(as_run, 'henderson')} at C ≥ 0.6, over T21*, T22* (collisional and total), v′ and Tr/Tt; "
-            f"{pair(rigid, 'henderson')} with the dense rows' simulations extrapolated to rigid contacts")
+            f"{pair(rigid, 'henderson')} with the dense rows' simulations extrapolated to rigid contacts, and "
+            f"{pair(bigger, 'henderson')} with the dense rows from runs of {SIZE} times the disks")
     measured = [v for v in as_run if v in MEASURED_INPUTS]
     if measured:
         best = min(measured, key=lambda v: rigid[v][overall][2])
         text += (f". With the simulation's own measurements as inputs the best ({MEASURED_INPUTS[best][0]}) "
-                 f"is off by {pair(as_run, best)}, and {pair(rigid, best)} against the rigid limit")
+                 f"is off by {pair(as_run, best)}, {pair(rigid, best)} against the rigid limit and "
+                 f"{pair(bigger, best)} against the larger runs")
     return text + " (targets: 1.05 and 1.15).\n"
 
 
+def _replaced_rows(meta: dict, replaced: dict) -> list[dict]:
+    """The dataset's rows (its CSV columns, from dem.json) with the columns ``replaced`` gives a
+    row ({(ε, C, μ): {column: value}}) put in."""
+    rows = [{k: p[k] for k in dem.COLUMNS} for p in meta["points"]]
+    return [{**r, **replaced.get((r["epsilon"], r["concentration"], r["mu"]), {})} for r in rows]
+
+
 def rigid_rows(meta: dict) -> list[dict]:
-    """The dataset's rows (its CSV columns, from dem.json) with each output of the dense rows run
-    at several stiffnesses replaced by its rigid-contact limit
-    (:func:`roughdisks.validation_tables.rigid_points`); the measured inputs stay the row's."""
+    """The dataset's rows with each output of the dense rows run at several stiffnesses replaced
+    by its rigid-contact limit (:func:`roughdisks.validation_tables.rigid_points`); the measured
+    inputs stay the row's."""
     from .validation_tables import rigid_points
 
-    rigid = rigid_points(meta)
-    rows = [{k: p[k] for k in dem.COLUMNS} for p in meta["points"]]
-    return [{**r, **rigid.get((r["epsilon"], r["concentration"], r["mu"]), {})} for r in rows]
+    return _replaced_rows(meta, rigid_points(meta))
+
+
+#: the size of the larger runs the dense rows are held against (times the dataset's disks)
+SIZE = 4
+
+
+def size_rows(meta: dict) -> list[dict]:
+    """The dataset's rows with each dense row run with :data:`SIZE` times the disks (at the
+    dataset's stiffness) replaced by that run: its outputs and its own measured inputs."""
+    from .validation_tables import _checked_groups
+
+    bigger = {key: {k: h[k] for k in dem.COLUMNS} for key, (ref, checks) in _checked_groups(meta).items()
+              for h in checks if h["kn"] == ref["kn"] and abs(h["N"] - SIZE * ref["N"]) < ref["N"]}
+    return _replaced_rows(meta, bigger)
+
+
+def _replaced_table(meta: dict, rows: list[dict], head: str, factors_head: str) -> str:
+    """Markdown: at each rapid-flow row that ``rows`` changes from the dataset's, the changed row
+    over the kinetic model (Henderson's chi) beside the dataset's over it; then the mean factors
+    of :func:`kinetic_table` over ``rows``."""
+    dataset = [{k: p[k] for k in dem.COLUMNS} for p in meta["points"]]
+    chosen = [i for i, (r, d) in enumerate(zip(rows, dataset))
+              if r != d and RAPID[0] <= r["concentration"] <= RAPID[1]]
+    changed = kinetic_ratios([rows[i] for i in chosen])
+    as_run = kinetic_ratios([dataset[i] for i in chosen])
+    lines = _row_lines([rows[i] for i in chosen], head, lambda k, i: f"{changed[k][i]:.3g} ({as_run[k][i]:.3g})")
+    return "\n".join(lines + [""] + _factor_lines(rows, factors_head)) + "\n"
 
 
 def rigid_table(meta: dict) -> str:
     """Markdown: at each dense row extrapolated to rigid contacts, the rigid limit over the
     kinetic model (Henderson's chi) beside the dataset's value over it; then the mean factors of
     :func:`kinetic_table` with the dense rows' outputs at their rigid limit."""
-    from .validation_tables import rigid_points
+    return _replaced_table(meta, rigid_rows(meta), "rigid (kn) / kinetic",
+                           "g0, measured inputs (dense rows at their rigid limit)")
 
-    rigid = rigid_points(meta)
-    rows = rigid_rows(meta)
-    chosen = [i for i, r in enumerate(rows) if (r["epsilon"], r["concentration"], r["mu"]) in rigid
-              and RAPID[0] <= r["concentration"] <= RAPID[1]]
-    at_rigid = kinetic_ratios([rows[i] for i in chosen])
-    at_kn = kinetic_ratios([{k: meta["points"][i][k] for k in dem.COLUMNS} for i in chosen])
-    lines = _row_lines([rows[i] for i in chosen], "rigid (kn) / kinetic",
-                       lambda k, i: f"{at_rigid[k][i]:.3g} ({at_kn[k][i]:.3g})")
-    return "\n".join(lines + [""] + _factor_lines(rows, "g0, measured inputs (dense rows at their rigid limit)")) + "\n"
+
+def size_table(meta: dict) -> str:
+    """Markdown: at each dense row run with :data:`SIZE` times the disks, that run over the
+    kinetic model (Henderson's chi) beside the dataset's row over it; then the mean factors of
+    :func:`kinetic_table` with those rows (outputs and measured inputs) from the larger runs."""
+    return _replaced_table(meta, size_rows(meta), f"{SIZE} N (N) / kinetic",
+                           f"g0, measured inputs (dense rows at {SIZE} N)")
 
 
 #: the outputs of :func:`at_measured_temperature`'s table besides the loss factor
