@@ -213,9 +213,9 @@ SIZE = 4
 def size_rows(meta: dict) -> list[dict]:
     """The dataset's rows with each dense row run with :data:`SIZE` times the disks (at the
     dataset's stiffness) replaced by that run: its outputs and its own measured inputs."""
-    from .validation_tables import _checked_groups
+    from .validation_tables import checked_groups
 
-    bigger = {key: {k: h[k] for k in dem.COLUMNS} for key, (ref, checks) in _checked_groups(meta).items()
+    bigger = {key: {k: h[k] for k in dem.COLUMNS} for key, (ref, checks) in checked_groups(meta).items()
               for h in checks if h["kn"] == ref["kn"] and abs(h["N"] - SIZE * ref["N"]) < ref["N"]}
     return _replaced_rows(meta, bigger)
 

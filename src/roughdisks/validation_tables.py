@@ -42,7 +42,7 @@ def collision_table(meta: dict) -> str:
     return "\n".join(lines) + "\n"
 
 
-def _checked_groups(meta: dict) -> dict:
+def checked_groups(meta: dict) -> dict:
     """{(ε, C, μ): (the dataset's point, [its hard-disk checks])} for every checked point."""
     groups = {}
     for h in meta["hard_disk"]:
@@ -76,7 +76,7 @@ def rigid_points(meta: dict) -> dict:
     for every point run at two or more stiffnesses from the dataset's kn up (the leading
     correction is linear in the contact time only as it tends to 0: softer runs are left out)."""
     out = {}
-    for key, (ref, checks) in _checked_groups(meta).items():
+    for key, (ref, checks) in checked_groups(meta).items():
         stiff = [ref] + [h for h in checks if h["N"] == ref["N"] and h["kn"] > ref["kn"]]
         if len(stiff) >= 2:
             out[key] = rigid_limit(stiff)
@@ -92,7 +92,7 @@ def hard_disk_table(meta: dict) -> str:
     lines = ["| run | T21* | T22* | T11* | v′/(Dγ) | w′/γ | Tr/Tt | χ measured | ψ6 |",
              "|---|---|---|---|---|---|---|---|---|"]
     rigid = rigid_points(meta)
-    for (e, c, mu), (ref, changes) in _checked_groups(meta).items():
+    for (e, c, mu), (ref, changes) in checked_groups(meta).items():
         if not any(h["kn"] < ref["kn"] for h in changes):
             continue  # (a dense row run only stiffer: the rigid-limit table of the kinetic model)
         for name, p in [(f"ε = {e:g}, C = {c:g}: reference (kn = {ref['kn']:g}, N = {ref['N']})", ref)] + \
