@@ -318,23 +318,30 @@ def test_validation_document_quotes_the_kinetic_model_on_the_current_dataset():
 
 
 def test_the_measured_temperature_diagnostic_recovers_a_known_loss_factor():
-    """Rows made by the model itself run with a loss factor f0 (0.6, 1, 1.4; dilute, dense,
+    """Rows made by the model itself run with a loss factor f0 (0.6, 0.8, 1.4; dilute, dense,
     finite mu): run as hot as they are, the model needs f0 again, and every output equals
-    theirs (simulation over model 1), the measured loss (their shear work) being f0 times
-    the model's uncorrelated loss."""
+    theirs (simulation over model 1).  The measured loss is the rows' shear work: given a
+    shear work 1.2 times the model's at the same v' (one row), the loss ratio is 1.2 times
+    that row's loss over the model's own collisional loss n chi I_loss, which the loss
+    integral itself gives (kinetic.solve), and the factor does not move."""
+    from roughdisks import kinetic
     from roughdisks import validation_kinetic as vk
 
     eps, C, mu, B, f0 = (np.array(v) for v in ([0.8, 0.6, 0.95], [0.2, 0.65, 0.5], [math.inf, math.inf, 0.3],
-                                               [0.0, 0.1, -0.2], [0.6, 1.0, 1.4]))
+                                               [0.0, 0.1, -0.2], [0.6, 0.8, 1.4]))
     made = roughdisks.evaluate(eps, C, model="kinetic", mu=mu, B=B, dissipation_factor=f0).as_dict()
     rows = [{"epsilon": eps[i], "concentration": C[i], "mu": 1e6 if math.isinf(mu[i]) else mu[i], "B": B[i],
              **{k: float(made[k][i]) for k in ("v_prime",) + vk.AT_TEMPERATURE}} for i in range(3)]
+    rows[1]["T21_star_total"] *= 1.2
     at = vk.at_measured_temperature(rows)
     # measured: 1e-15; the secant stops within 1e-10 in v′, at most 2e-10 in f0
     np.testing.assert_allclose(at["factor"], f0, rtol=1e-8)
-    np.testing.assert_allclose(at["loss"], f0, rtol=1e-8)
+    *_, I, nchi, _ = kinetic.solve(eps, C, mu, B, 0.5, dissipation=f0)
+    own_loss = nchi * I["loss"]  # per unit mass and time, units D = m = gamma = 1: the shear work's units
+    np.testing.assert_allclose(at["loss"], [r["T21_star_total"] for r in rows] / own_loss, rtol=1e-8)
+    np.testing.assert_allclose(at["loss"][1], 1.2 * f0[1], rtol=1e-8)
     for k in vk.AT_TEMPERATURE:
-        np.testing.assert_allclose(at[k], 1.0, rtol=1e-8)
+        np.testing.assert_allclose(at[k], [1.0, 1.2, 1.0] if k == "T21_star_total" else 1.0, rtol=1e-8)
 
 
 def test_the_old_name_of_exact_flux_maxwellian_still_works_with_a_warning():

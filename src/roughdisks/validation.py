@@ -50,8 +50,10 @@ BASE = dem.Settings(0.8, 0.5)  # disks, strain, stiffness of every point
 #: validation_tables.rigid_limit); two of them at half the stiffness as well
 DENSE = (0.6, 0.7)
 DENSE_CHECKS = ((0.6, 0.65), (0.8, 0.7))
-#: the dense checks run with more than four times the disks as well: (ε, C) -> the factors on N
-SIZE_CHECKS = {(0.6, 0.65): (4, 8, 16), (0.8, 0.7): (4, 8)}
+#: the larger box every dense row at mu = inf is run in as well (times the dataset's disks)
+LARGER = 4
+#: the dense checks run in still larger boxes: (ε, C) -> the factors on the disks
+SIZE_CHECKS = {(0.6, 0.65): (LARGER, 8, 16), (0.8, 0.7): (LARGER, 8)}
 
 
 def _at(e: float, c: float, mu: float) -> str:
@@ -68,7 +70,7 @@ HARD_DISK = {"kn/2": {"kn": BASE.kn / 2}, "2 kn": {"kn": BASE.kn * 2}, "2 N": {"
                 + (("2 kn", 2.0), ("4 kn", 4.0))},
              **{f"{f} N {_at(e, c, mu)}": {"epsilon": e, "concentration": c, "disks": f * BASE.disks}
                 for e, cs, mu in PLAN for c in cs if DENSE[0] <= c <= DENSE[1] and mu >= dem.INFINITE_MU
-                for f in SIZE_CHECKS.get((e, c), (4,))}}
+                for f in SIZE_CHECKS.get((e, c), (LARGER,))}}
 COLLISION_ANGLES = (0.0, 15.0, 30.0, 45.0, 60.0, 75.0)
 THEORY_MODELS = ("paper", "exact", "exact_flux")
 

@@ -172,15 +172,17 @@ def readme_summary(meta: dict) -> str:
     (:func:`mean_factors`), against the simulations as run, with the dense rows at their
     rigid-contact limit (:func:`rigid_rows`) and with them from the larger runs
     (:func:`size_rows`)."""
+    from .validation import LARGER
+
     dense, overall = "0.6 ≤ C ≤ 0.7", "0.1 ≤ C ≤ 0.7"
-    as_run = _all_factors([{k: p[k] for k in dem.COLUMNS} for p in meta["points"]])
+    as_run = _all_factors(_replaced_rows(meta, {}))
     rigid, bigger = _all_factors(rigid_rows(meta)), _all_factors(size_rows(meta))
     pair = lambda f, v: f"{f[v][overall][2]:.3f} and {f[v][dense][2]:.3f}"  # noqa: E731
     text = (f"Against the dataset's {as_run['henderson'][overall][0]} rapid-flow rows (0.1 ≤ C ≤ 0.7, every ε "
             f"and μ) the default kinetic model (Henderson's χ, molecular chaos) is off by a mean factor of "
             f"{pair(as_run, 'henderson')} at C ≥ 0.6, over T21*, T22* (collisional and total), v′ and Tr/Tt; "
             f"{pair(rigid, 'henderson')} with the dense rows' simulations extrapolated to rigid contacts, and "
-            f"{pair(bigger, 'henderson')} with the dense rows from runs of {SIZE} times the disks")
+            f"{pair(bigger, 'henderson')} with the dense rows from runs of {LARGER} times the disks")
     measured = [v for v in as_run if v in MEASURED_INPUTS]
     if measured:
         best = min(measured, key=lambda v: rigid[v][overall][2])
@@ -206,17 +208,15 @@ def rigid_rows(meta: dict) -> list[dict]:
     return _replaced_rows(meta, rigid_points(meta))
 
 
-#: the size of the larger runs the dense rows are held against (times the dataset's disks)
-SIZE = 4
-
-
 def size_rows(meta: dict) -> list[dict]:
-    """The dataset's rows with each dense row run with :data:`SIZE` times the disks (at the
-    dataset's stiffness) replaced by that run: its outputs and its own measured inputs."""
+    """The dataset's rows with each dense row run in the larger box
+    (:data:`roughdisks.validation.LARGER` times the disks, the check named "<LARGER> N at ...")
+    replaced by that run: its outputs and its own measured inputs."""
+    from .validation import LARGER
     from .validation_tables import checked_groups
 
-    bigger = {key: {k: h[k] for k in dem.COLUMNS} for key, (ref, checks) in checked_groups(meta).items()
-              for h in checks if h["kn"] == ref["kn"] and abs(h["N"] - SIZE * ref["N"]) < ref["N"]}
+    bigger = {key: {k: h[k] for k in dem.COLUMNS} for key, (_, checks) in checked_groups(meta).items()
+              for h in checks if h["change"].startswith(f"{LARGER} N at ")}
     return _replaced_rows(meta, bigger)
 
 
@@ -224,7 +224,7 @@ def _replaced_table(meta: dict, rows: list[dict], head: str, factors_head: str) 
     """Markdown: at each rapid-flow row that ``rows`` changes from the dataset's, the changed row
     over the kinetic model (Henderson's chi) beside the dataset's over it; then the mean factors
     of :func:`kinetic_table` over ``rows``."""
-    dataset = [{k: p[k] for k in dem.COLUMNS} for p in meta["points"]]
+    dataset = _replaced_rows(meta, {})
     chosen = [i for i, (r, d) in enumerate(zip(rows, dataset))
               if r != d and RAPID[0] <= r["concentration"] <= RAPID[1]]
     changed = kinetic_ratios([rows[i] for i in chosen])
@@ -242,11 +242,13 @@ def rigid_table(meta: dict) -> str:
 
 
 def size_table(meta: dict) -> str:
-    """Markdown: at each dense row run with :data:`SIZE` times the disks, that run over the
+    """Markdown: at each dense row run in the larger box (:func:`size_rows`), that run over the
     kinetic model (Henderson's chi) beside the dataset's row over it; then the mean factors of
     :func:`kinetic_table` with those rows (outputs and measured inputs) from the larger runs."""
-    return _replaced_table(meta, size_rows(meta), f"{SIZE} N (N) / kinetic",
-                           f"g0, measured inputs (dense rows at {SIZE} N)")
+    from .validation import LARGER
+
+    return _replaced_table(meta, size_rows(meta), f"{LARGER} N (N) / kinetic",
+                           f"g0, measured inputs (dense rows at {LARGER} N)")
 
 
 #: the outputs of :func:`at_measured_temperature`'s table besides the loss factor
