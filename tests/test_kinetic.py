@@ -342,6 +342,9 @@ def test_the_measured_temperature_diagnostic_recovers_a_known_loss_factor():
     np.testing.assert_allclose(at["loss"][1], 1.2 * f0[1], rtol=1e-8)
     for k in vk.AT_TEMPERATURE:
         np.testing.assert_allclose(at[k], [1.0, 1.2, 1.0] if k == "T21_star_total" else 1.0, rtol=1e-8)
+    rows[0]["v_prime"] *= 100  # as hot as no loss factor in range makes it
+    with pytest.raises(RuntimeError, match=r"no loss factor in \[0.05, 5\] gives the measured v'"):
+        vk.at_measured_temperature(rows)
 
 
 def test_the_old_name_of_exact_flux_maxwellian_still_works_with_a_warning():

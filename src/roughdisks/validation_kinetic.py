@@ -255,11 +255,16 @@ def size_table(meta: dict) -> str:
 AT_TEMPERATURE = ("T21_star", "T22_star", "T21_star_total", "T22_star_total", "Tr_over_Tt", "collision_rate")
 
 
+#: ln of the loss factors :func:`at_measured_temperature` searches (within dissipation_factor's range)
+LOSS_RANGE = (math.log(0.05), math.log(5.0))
+
+
 def at_measured_temperature(rows: list[dict], tol: float = 1e-10, iters: int = 40) -> dict:
     """The kinetic model (Henderson's chi, the row's mu and measured B) made to run exactly as hot
     as each row: the factor f on its collisional energy loss (dissipation_factor) that brings its
     v' to the row's measured v', by the secant method on ln v' against ln f (started with
-    v' ~ f^(-2/3)), to a relative error ``tol`` in v'.  Returns {"factor": f, output:
+    v' ~ f^(-2/3), each step kept within :data:`LOSS_RANGE`), to a relative error ``tol`` in v'
+    (RuntimeError where no factor there gives it).  Returns {"factor": f, output:
     simulation / model at that state for each of :data:`AT_TEMPERATURE`, "loss": the measured
     loss (per disk, the shear work m D^2 gamma^3 T21*_total) over the model's own collisional
     loss at that state (its shear work over f)}.  A diagnostic, not a closure: it takes the
@@ -278,9 +283,10 @@ def at_measured_temperature(rows: list[dict], tol: float = 1e-10, iters: int = 4
             moved = ln_f != last[0]
             slope = np.where(moved, (miss - last[1]) / np.where(moved, ln_f - last[0], 1), slope)
         last = (ln_f, miss)
-        ln_f = ln_f - miss / slope
+        ln_f = np.clip(ln_f - miss / slope, *LOSS_RANGE)
     else:
-        raise RuntimeError(f"the loss factor that gives the measured v' did not converge in {iters} steps")
+        raise RuntimeError(f"no loss factor in [{math.exp(LOSS_RANGE[0]):g}, {math.exp(LOSS_RANGE[1]):g}] gives "
+                           f"the measured v' (not converged in {iters} steps)")
     factor = np.exp(ln_f)
     out = {"factor": factor, **{k: f(k) / t[k] for k in AT_TEMPERATURE}}
     out["loss"] = f("T21_star_total") * factor / t["T21_star_total"]
