@@ -372,14 +372,15 @@ def theory(epsilon: float, concentration, model: str, mu: float = math.inf) -> d
 def ratio_table(rows: list[dict], model: str = "exact", at_mu: bool = False) -> str:
     """Markdown: simulation over theory for T21*, T22*, v', w', Tr/Tt and the collision rate;
     with ``at_mu`` the theory takes each row's friction coefficient (Walton's law)."""
+    from .validation_tables import mu_text
+
     lines = [f"| ε | C | μ | T21* sim / {model} | T22* sim / {model} | v′ sim / {model} | w′ sim / {model} "
              f"| Tr/Tt sim / {model} | rate sim / (v′/s) |", "|---|---|---|---|---|---|---|---|---|"]
     for r in rows:
         t = theory(r["epsilon"], r["concentration"], model, r["mu"] if at_mu else math.inf)
         gap = dem.gap_factor(r["concentration"])
-        mu = "∞" if r["mu"] >= dem.INFINITE_MU else f"{r['mu']:g}"
         lines.append(
-            f"| {r['epsilon']:g} | {r['concentration']:g} | {mu} | {r['T21_star'] / t['T21_star']:.3g} "
+            f"| {r['epsilon']:g} | {r['concentration']:g} | {mu_text(r['mu'])} | {r['T21_star'] / t['T21_star']:.3g} "
             f"± {r['T21_star_err'] / t['T21_star']:.2g} | {r['T22_star'] / t['T22_star']:.3g} "
             f"± {r['T22_star_err'] / t['T22_star']:.2g} | {r['v_prime'] / t['v_prime']:.3g} "
             f"| {r['w_prime'] / t['w_prime']:.3g} | {r['Tr_over_Tt'] / t['Tr_over_Tt']:.3g} "

@@ -61,6 +61,13 @@ MEASURED_INPUTS = {
 }
 
 
+def _columns(rows: list[dict]):
+    """(f, mu): f(name) the rows' column as a float array, and the theory's mu (inf for the
+    dataset's stand-in for infinite friction)."""
+    f = lambda k: np.array([r[k] for r in rows], dtype=float)  # noqa: E731
+    return f, np.where(f("mu") >= dem.INFINITE_MU, math.inf, f("mu"))
+
+
 def kinetic_ratios(rows: list[dict], variant: str = "henderson") -> dict:
     """{output: simulation / kinetic model} at every row, the theory at the row's mu (inf for
     the dataset's 1e6) and its measured B (the calibrated contact law: an input, not a fit).
@@ -78,8 +85,7 @@ def kinetic_ratios(rows: list[dict], variant: str = "henderson") -> dict:
     both spin correlations; "measured_rate_spin_pair": those with the rate's contact value."""
     from .kinetic import evaluate
 
-    f = lambda k: np.array([r[k] for r in rows], dtype=float)  # noqa: E731
-    mu = np.where(f("mu") >= dem.INFINITE_MU, math.inf, f("mu"))
+    f, mu = _columns(rows)
     given = MEASURED_INPUTS[variant][1](f) if variant in MEASURED_INPUTS else {"g0": variant}
     t = evaluate(f("epsilon"), f("concentration"), mu=mu, B=f("B"), **given).as_dict()
     return {k: f(k) / t[k] for k in KINETIC_COLUMNS}
@@ -133,15 +139,22 @@ NAMES = {"T21_star": "T21*", "T22_star": "T22*", "T21_star_total": "T21* total",
          "v_prime": "v′", "Tr_over_Tt": "Tr/Tt", "collision_rate": "collision rate"}
 
 
-def _row_lines(rows: list[dict], head: str, cell) -> list[str]:
-    """A markdown table: ε, C, μ and one column per output, cell(output, row index) its text."""
-    lines = ["| ε | C | μ | " + " | ".join(f"{NAMES[k]} {head}" for k in KINETIC_COLUMNS) + " |",
-             "|---|---|---|" + "---|" * len(KINETIC_COLUMNS)]
+def _row_lines(rows: list[dict], heads: list[str], cells) -> list[str]:
+    """A markdown table: ε, C, μ and the columns ``heads``, cells(row index) their texts."""
+    from .validation_tables import mu_text
+
+    lines = ["| ε | C | μ | " + " | ".join(heads) + " |", "|---|---|---|" + "---|" * len(heads)]
     for i, r in enumerate(rows):
-        mu = "∞" if r["mu"] >= dem.INFINITE_MU else f"{r['mu']:g}"
-        lines.append(f"| {r['epsilon']:g} | {r['concentration']:g} | {mu} | "
-                     + " | ".join(cell(k, i) for k in KINETIC_COLUMNS) + " |")
+        lines.append(f"| {r['epsilon']:g} | {r['concentration']:g} | {mu_text(r['mu'])} | "
+                     + " | ".join(cells(i)) + " |")
     return lines
+
+
+def _output_lines(rows: list[dict], head: str, cell) -> list[str]:
+    """:func:`_row_lines` with one column per output of :data:`KINETIC_COLUMNS`, headed by its
+    name and ``head``, cell(output, row index) its text."""
+    return _row_lines(rows, [f"{NAMES[k]} {head}" for k in KINETIC_COLUMNS],
+                      lambda i: [cell(k, i) for k in KINETIC_COLUMNS])
 
 
 def _factor_lines(rows: list[dict], head: str) -> list[str]:
@@ -162,7 +175,7 @@ def kinetic_table(rows: list[dict]) -> str:
     row, then the mean factors exp(mean |ln(sim/theory)|) over 0.1 <= C <= 0.7 and C >= 0.6 for
     each g0 and each variant of :data:`MEASURED_INPUTS`."""
     ratios = kinetic_ratios(rows)
-    lines = _row_lines(rows, "sim / kinetic", lambda k, i: f"{ratios[k][i]:.3g}")
+    lines = _output_lines(rows, "sim / kinetic", lambda k, i: f"{ratios[k][i]:.3g}")
     return "\n".join(lines + [""] + _factor_lines(rows, "g0, measured inputs")) + "\n"
 
 
@@ -229,7 +242,7 @@ def _replaced_table(meta: dict, rows: list[dict], head: str, factors_head: str) 
               if r != d and RAPID[0] <= r["concentration"] <= RAPID[1]]
     changed = kinetic_ratios([rows[i] for i in chosen])
     as_run = kinetic_ratios([dataset[i] for i in chosen])
-    lines = _row_lines([rows[i] for i in chosen], head, lambda k, i: f"{changed[k][i]:.3g} ({as_run[k][i]:.3g})")
+    lines = _output_lines([rows[i] for i in chosen], head, lambda k, i: f"{changed[k][i]:.3g} ({as_run[k][i]:.3g})")
     return "\n".join(lines + [""] + _factor_lines(rows, factors_head)) + "\n"
 
 
@@ -271,8 +284,8 @@ def at_measured_temperature(rows: list[dict], tol: float = 1e-10, iters: int = 4
     measured temperature as given, to show what Enskog's collisions carry and lose at it."""
     from .kinetic import evaluate
 
-    f = lambda k: np.array([r[k] for r in rows], dtype=float)  # noqa: E731
-    law = dict(mu=np.where(f("mu") >= dem.INFINITE_MU, math.inf, f("mu")), B=f("B"))
+    f, mu = _columns(rows)
+    law = dict(mu=mu, B=f("B"))
     ln_f, slope, last = np.zeros(len(rows)), np.full(len(rows), -2 / 3), None
     for _ in range(iters):
         t = evaluate(f("epsilon"), f("concentration"), dissipation_factor=np.exp(ln_f), **law).as_dict()
@@ -299,10 +312,7 @@ def temperature_table(rows: list[dict]) -> str:
     measured loss over the model's there."""
     rapid = [r for r in rows if RAPID[0] <= r["concentration"] <= RAPID[1]]
     at = at_measured_temperature(rapid)
-    heads = ["ε", "C", "μ", "loss factor for the measured v′"] + [f"{NAMES[k]} sim / kinetic" for k in AT_TEMPERATURE]
-    lines = ["| " + " | ".join(heads + ["loss sim / kinetic"]) + " |", "|---" * (len(heads) + 1) + "|"]
-    for i, r in enumerate(rapid):
-        mu = "∞" if r["mu"] >= dem.INFINITE_MU else f"{r['mu']:g}"
-        cells = [f"{at[k][i]:.3g}" for k in ("factor",) + AT_TEMPERATURE + ("loss",)]
-        lines.append(f"| {r['epsilon']:g} | {r['concentration']:g} | {mu} | " + " | ".join(cells) + " |")
-    return "\n".join(lines) + "\n"
+    heads = (["loss factor for the measured v′"] + [f"{NAMES[k]} sim / kinetic" for k in AT_TEMPERATURE]
+             + ["loss sim / kinetic"])
+    columns = ("factor",) + AT_TEMPERATURE + ("loss",)
+    return "\n".join(_row_lines(rapid, heads, lambda i: [f"{at[k][i]:.3g}" for k in columns])) + "\n"

@@ -15,7 +15,8 @@ import numpy as np
 from . import dem, kinetic
 
 
-def _mu(mu: float) -> str:
+def mu_text(mu: float) -> str:
+    """A table's μ: ∞ for the dataset's stand-in for infinite friction."""
     return "∞" if mu >= dem.INFINITE_MU else f"{mu:g}"
 
 
@@ -25,7 +26,7 @@ def calibration_table(meta: dict) -> str:
     lines = ["| ε | μ | law parameter | ε over 64 phases (mean) | spread (std) | min – max | ε at a step boundary |",
              "|---|---|---|---|---|---|---|"]
     for r in meta["calibration"]:
-        lines.append(f"| {r['epsilon']:g} | {_mu(r['mu'])} | {r['epsilon_law']:.6f} | {r['epsilon_phase_mean']:.6f} "
+        lines.append(f"| {r['epsilon']:g} | {mu_text(r['mu'])} | {r['epsilon_law']:.6f} | {r['epsilon_phase_mean']:.6f} "
                      f"| {r['epsilon_phase_std']:.4f} | {r['epsilon_phase_min']:.4f} – {r['epsilon_phase_max']:.4f} "
                      f"| {r['epsilon_at_step_boundary']:.4f} |")
     return "\n".join(lines) + "\n"
@@ -36,7 +37,7 @@ def collision_table(meta: dict) -> str:
     lines = ["| μ | ε | impact angle | ε measured | B measured | V*_BN LAMMPS | V*_BN (A1a–f) | ω*_B LAMMPS "
              "| ω*_B (A1a–f) |", "|---|---|---|---|---|---|---|---|---|"]
     for r in meta["collisions"]:
-        lines.append(f"| {_mu(r['mu'])} | {r['epsilon']:g} | {r['angle_deg']:g}° | {r['epsilon_measured']:.4f} "
+        lines.append(f"| {mu_text(r['mu'])} | {r['epsilon']:g} | {r['angle_deg']:g}° | {r['epsilon_measured']:.4f} "
                      f"| {r['B_measured']:.4f} | {r['vB_normal']:.5f} | {r['vB_normal_theory']:.5f} "
                      f"| {r['wB']:.5f} | {r['wB_theory']:.5f} |")
     return "\n".join(lines) + "\n"
@@ -145,7 +146,7 @@ def inputs_table(rows: list[dict]) -> str:
     for r in rows:
         t22 = r["T22_star_total"]
         diff = (r["T11_star_total"] - t22) / t22 if t22 else math.nan
-        lines.append(f"| {r['epsilon']:g} | {r['concentration']:g} | {_mu(r['mu'])} | {r['T11_star']:.4g} ± "
+        lines.append(f"| {r['epsilon']:g} | {r['concentration']:g} | {mu_text(r['mu'])} | {r['T11_star']:.4g} ± "
                      f"{r['T11_star_err']:.2g} | {r['T11_star_total']:.4g} | {diff:+.3f} | {r['chi_measured']:.3g} ± "
                      f"{r['chi_measured_err']:.2g} | {henderson(r['concentration']):.3g} "
                      f"| {r['collision_rate_over_enskog']:.3g} | {r['dissipation_over_enskog']:.3g} "
