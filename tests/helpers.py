@@ -1,9 +1,14 @@
-"""What several test files share: running the command line, and its one-line errors."""
+"""What several test files share: running the command line, its one-line errors, and a copy
+of the committed generated files."""
 
 import contextlib
 import os
+import shutil
 import subprocess
 import sys
+from pathlib import Path
+
+REPO = Path(__file__).resolve().parents[1]
 
 
 def cli(*args, cwd=None, env=None, **kw):
@@ -33,3 +38,13 @@ def environ(name: str, value: str):
             del os.environ[name]
         else:
             os.environ[name] = old
+
+
+def copy_of_generated(out: Path) -> Path:
+    """``out``, made, holding a copy of the committed generated/ files: what a derive writes there
+    (the drift test holds them equal), without paying for one."""
+    out.mkdir()
+    for f in (REPO / "generated").iterdir():
+        if f.is_file():
+            shutil.copy(f, out / f.name)
+    return out

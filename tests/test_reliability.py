@@ -8,7 +8,6 @@ size limit), not mocks.
 
 import json
 import os
-import shutil
 import pickle
 import re
 import resource
@@ -26,7 +25,7 @@ import roughdisks
 from roughdisks.derivation import cache
 from roughdisks.scene import SceneError, derive_for, load_scene, parse_scene, run
 
-from tests.helpers import cli, one_line_error
+from tests.helpers import cli, copy_of_generated, one_line_error
 
 BASE = {"scene": {"outputs": ["T21_star"], "model": "paper"}, "material": {"epsilon": 0.8},
         "flow": {"concentration": [0.3, 0.5]}}
@@ -229,12 +228,9 @@ def test_scene_output_is_all_or_nothing_and_says_what_was_kept(tmp_path):
     assert stat.S_IMODE((out / "results.csv").stat().st_mode) == 0o666 & ~umask
 
 
-def test_derive_on_a_full_disk_leaves_the_old_folder_whole(tmp_path, rendered, repo):
+def test_derive_on_a_full_disk_leaves_the_old_folder_whole(tmp_path, rendered):
     out = tmp_path / "gen"  # (rendered: the session's derivation cache is warm, so nothing is written to it)
-    out.mkdir()  # what a derive writes (the drift test), its output marker included: the folder's files
-    for f in (repo / "generated").iterdir():
-        if f.is_file():
-            shutil.copy(f, out / f.name)
+    copy_of_generated(out)  # what a derive writes, its output marker included
     written = [p for p in out.iterdir() if p.name != ".roughdisks-output"]  # (the marker: an output folder)
     for p in written:
         p.write_text(p.read_text() + "# old\n")

@@ -7,7 +7,6 @@ symlinks and folders; no mocks.
 
 import json
 import os
-import shutil
 import subprocess
 import sys
 
@@ -18,7 +17,7 @@ from roughdisks.derivation import cache
 from roughdisks.derivation.inputs import inputs_hash
 from roughdisks.scene import derive_for
 
-from tests.helpers import cli, one_line_error
+from tests.helpers import cli, copy_of_generated, one_line_error
 
 PAPER_T21 = float(roughdisks.evaluate(0.8, 0.5, model="paper").T21_star)
 
@@ -287,12 +286,8 @@ def test_a_forged_chebyshev_entry_is_recomputed(cold_cache, value):
 
 # --------------------------------------------------------------------------- items 6, 9, 10
 
-def test_check_names_a_generated_file_that_is_not_utf8(tmp_path, warm_cache, repo):
-    out = tmp_path / "gen"
-    out.mkdir()  # (what a derive writes: the drift test)
-    for f in (repo / "generated").iterdir():
-        if f.is_file():
-            shutil.copy(f, out / f.name)
+def test_check_names_a_generated_file_that_is_not_utf8(tmp_path, warm_cache):
+    out = copy_of_generated(tmp_path / "gen")
     (out / "paper.py").write_bytes(b"# caf\xe9\n")
     done = cli("derive", "--check", "--out", str(out))
     assert done.returncode == 1, done.stderr
